@@ -1,0 +1,33 @@
+//! The command line (clap). Exit codes: 0 success, 1 some input failed (the rest were still
+//! rendered), 2 no usable GPU adapter or bad arguments.
+mod render_cmd;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(name = "smush-viewer", version, about = "Viewer and material editor for Super Smash Bros. Ultimate models")]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Render models (or the built-in demo scene) to PNG files, headless.
+    Render(render_cmd::RenderArgs),
+}
+
+pub fn main() -> i32 {
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return code;
+        }
+    };
+    match cli.command {
+        Command::Render(args) => render_cmd::run(args),
+    }
+}

@@ -1,0 +1,214 @@
+//! `smush-viewer render [INPUT...] -o OUT`.
+use crate::error::Error;
+use crate::gpu::GpuContext;
+use crate::load;
+use crate::render::Renderer;
+use crate::scene::{Background, Camera, Projection, RenderSettings, Scene};
+use clap::Args;
+use glam::Vec3;
+use std::path::{Path, PathBuf};
+
+#[derive(Args, Debug, Clone)]
+pub struct RenderArgs {
+    /// Models (.gltf/.glb) or directories searched for them. None: the built-in demo scene.
+    pub inputs: Vec<PathBuf>,
+    /// Output PNG for one model; output directory for several models or a directory input.
+    #[arg(short, long)]
+    pub output: PathBuf,
+    #[arg(long, default_value_t = 1280)]
+    pub width: u32,
+    #[arg(long, default_value_t = 720)]
+    pub height: u32,
+    /// yaw,pitch,distance in degrees and model units (yaw 0 pitch 0: on +Z looking toward −Z).
+    #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
+    pub camera: Option<Vec3>,
+    /// Orbit target x,y,z (default: the bounds centre).
+    #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
+    pub target: Option<Vec3>,
+    /// Vertical field of view in degrees.
+    #[arg(long, default_value_t = 30.0)]
+    pub fov: f32,
+    /// Orthographic projection.
+    #[arg(long)]
+    pub ortho: bool,
+    /// `transparent` or `#rrggbb`.
+    #[arg(long, default_value = "#333333", value_parser = Background::parse)]
+    pub background: Background,
+    #[arg(long)]
+    pub no_bloom: bool,
+    /// Colour grading LUT: a 256×16 strip PNG or a .cube file.
+    #[arg(long)]
+    pub lut: Option<PathBuf>,
+    /// Material overrides in ssbh_data_json format, replacing materials by label.
+    #[arg(long)]
+    pub materials: Option<PathBuf>,
+}
+
+fn parse_vec3(s: &str) -> Result<Vec3, String> {
+    let v: Vec<f32> = s.split(',').map(|p| p.trim().parse::<f32>()).collect::<Result<_, _>>().map_err(|_| format!("'{s}': expected three numbers x,y,z"))?;
+    match v.as_slice() {
+        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok(Vec3::new(*x, *y, *z)),
+        _ => Err(format!("'{s}': expected three numbers x,y,z")),
+    }
+}
+
+/// The camera `render` uses for a scene with these arguments.
+pub fn camera_for(scene: &Scene, args: &RenderArgs) -> Camera {
+    let (lo, hi) = scene.bounds().unwrap_or((Vec3::splat(-1.0), Vec3::splat(1.0)));
+    let center = (lo + hi) * 0.5;
+    let radius = ((hi - lo).length() * 0.5).max(1e-3);
+    let target = args.target.unwrap_or(center);
+    let (yaw, pitch) = args.camera.map(|c| (c.x, c.y)).unwrap_or((0.0, 0.0));
+    // Frame the bounds as seen from the target (which may be off-centre).
+    let radius_from_target = radius + (center - target).length();
+    let mut cam = Camera::framing(target, radius_from_target, yaw, pitch, args.fov, args.ortho);
+    let aspect = args.width as f32 / args.height.max(1) as f32;
+    if aspect < 1.0 {
+        // Portrait: the horizontal field of view is the narrow one.
+        cam.distance /= aspect;
+        if let Projection::Orthographic { half_height } = &mut cam.projection {
+            *half_height /= aspect;
+        }
+    }
+    if let Some(c) = args.camera {
+        cam.distance = c.z.max(1e-4);
+    }
+    cam.fit_clip_planes(center, radius);
+    cam
+}
+
+fn settings_for(args: &RenderArgs) -> RenderSettings {
+    RenderSettings {
+        width: args.width.max(1),
+        height: args.height.max(1),
+        background: args.background,
+        bloom: !args.no_bloom,
+        ..Default::default()
+    }
+}
+
+fn load_input(path: &Path, args: &RenderArgs) -> crate::Result<Scene> {
+    let mut scene = load::load_model(path)?;
+    if let Some(m) = &args.materials {
+        load::matl_json::apply_overrides(&mut scene, m)?;
+    }
+    Ok(scene)
+}
+
+fn render_one(renderer: &mut Renderer, scene: &Scene, args: &RenderArgs, out: &Path) -> crate::Result<()> {
+    let gpu = renderer.upload_scene(scene);
+    for w in scene.warnings.iter().chain(gpu.warnings.iter()) {
+        log::warn!("{w}");
+    }
+    let camera = camera_for(scene, args);
+    let image = renderer.render(&gpu, &camera, &settings_for(args))?;
+    renderer.context().check_errors()?;
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| Error::file(dir, e))?;
+    }
+    image.save(out).map_err(|e| Error::file(out, e))
+}
+
+pub fn run(args: RenderArgs) -> i32 {
+    // Expand directories into the models below them.
+    let mut inputs = Vec::new();
+    let mut batch = args.inputs.len() > 1;
+    let mut failed = 0usize;
+    for p in &args.inputs {
+        if p.is_dir() {
+            batch = true;
+            match load::find_models(p) {
+                Ok(found) => inputs.extend(found.into_iter().map(|f| (Some(p.clone()), f))),
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    failed += 1;
+                }
+            }
+        } else {
+            inputs.push((None, p.clone()));
+        }
+    }
+
+    let ctx = match GpuContext::new() {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 2;
+        }
+    };
+    let mut renderer = match Renderer::new(ctx) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 2;
+        }
+    };
+    if let Some(lut) = &args.lut {
+        if let Err(e) = load::lut::load(lut).and_then(|l| renderer.set_lut(&l)) {
+            eprintln!("error: {e}");
+            return 1;
+        }
+    }
+
+    if args.inputs.is_empty() {
+        let mut scene = load::demo::demo_scene();
+        if let Some(m) = &args.materials {
+            if let Err(e) = load::matl_json::apply_overrides(&mut scene, m) {
+                eprintln!("error: {e}");
+                return 1;
+            }
+        }
+        return match render_one(&mut renderer, &scene, &args, &args.output) {
+            Ok(()) => 0,
+            Err(e) => {
+                eprintln!("error: {e}");
+                1
+            }
+        };
+    }
+
+    if !batch {
+        let (_, path) = &inputs[0];
+        return match load_input(path, &args).and_then(|s| render_one(&mut renderer, &s, &args, &args.output)) {
+            Ok(()) => failed.min(1) as i32,
+            Err(e) => {
+                eprintln!("error: {e}");
+                1
+            }
+        };
+    }
+
+    if let Err(e) = std::fs::create_dir_all(&args.output) {
+        eprintln!("error: {}: {e}", args.output.display());
+        return 1;
+    }
+    let bar = indicatif::ProgressBar::new(inputs.len() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {elapsed_precise} {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    for (root, path) in &inputs {
+        let out = args.output.join(output_name(root.as_deref(), path));
+        bar.set_message(path.display().to_string());
+        if let Err(e) = load_input(path, &args).and_then(|s| render_one(&mut renderer, &s, &args, &out)) {
+            bar.suspend(|| eprintln!("error: {e}"));
+            failed += 1;
+        }
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    if failed > 0 {
+        eprintln!("{failed} of {} inputs failed", inputs.len());
+        1
+    } else {
+        0
+    }
+}
+
+/// `dir/sub/model.glb` under root `dir` → `sub_model.png`; a plain file → `model.png`.
+pub fn output_name(root: Option<&Path>, path: &Path) -> String {
+    let rel = root.and_then(|r| path.strip_prefix(r).ok()).unwrap_or_else(|| Path::new(path.file_name().unwrap_or_default()));
+    let stem = rel.with_extension("");
+    let parts: Vec<String> = stem.components().map(|c| c.as_os_str().to_string_lossy().into_owned()).collect();
+    format!("{}.png", parts.join("_"))
+}

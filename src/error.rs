@@ -1,0 +1,24 @@
+//! Errors the library reports. Every error that comes from user data names the file and the reason.
+use std::path::PathBuf;
+
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    #[error("{path}: {reason}")]
+    File { path: PathBuf, reason: String },
+    #[error("no Vulkan adapter found{detail}.\n  fix: install a Vulkan driver, e.g. on Debian/Ubuntu `sudo apt-get install mesa-vulkan-drivers` (software lavapipe),\n       or pick another backend/adapter with WGPU_BACKEND / WGPU_ADAPTER_NAME")]
+    NoAdapter { detail: String },
+    #[error("could not create the GPU device: {0}")]
+    Device(String),
+    #[error("GPU validation error: {0}")]
+    Validation(String),
+    #[error("{0}")]
+    Other(String),
+}
+
+impl Error {
+    pub fn file(path: impl Into<PathBuf>, reason: impl std::fmt::Display) -> Self {
+        Error::File { path: path.into(), reason: reason.to_string() }
+    }
+}
+
+pub type Result<T, E = Error> = std::result::Result<T, E>;

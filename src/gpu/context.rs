@@ -1,0 +1,100 @@
+//! The headless device: a Vulkan adapter without a surface, with validation errors captured.
+use crate::error::{Error, Result};
+use std::sync::{Arc, Mutex};
+
+/// Device, queue and the errors wgpu reported outside an error scope.
+///
+/// Creating a `GpuContext` is costly (instance + adapter + device, 0.1–0.3 s on lavapipe);
+/// make one and share it across every model of a batch.
+pub struct GpuContext {
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub adapter_info: wgpu::AdapterInfo,
+    errors: Arc<Mutex<Vec<String>>>,
+}
+
+impl GpuContext {
+    /// Picks an adapter: `WGPU_BACKEND` (default: vulkan) and `WGPU_ADAPTER_NAME` (substring,
+    /// case-insensitive) are honoured. No adapter → [`Error::NoAdapter`] with the fix.
+    pub fn new() -> Result<Self> {
+        pollster::block_on(Self::new_async())
+    }
+
+    async fn new_async() -> Result<Self> {
+        let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN);
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        desc.backends = backends;
+        desc.flags = wgpu::InstanceFlags::from_build_config().with_env();
+        let instance = wgpu::Instance::new(desc);
+        let adapters = instance.enumerate_adapters(backends).await;
+        let wanted = std::env::var("WGPU_ADAPTER_NAME").ok().map(|s| s.to_lowercase());
+        let names: Vec<String> = adapters.iter().map(|a| a.get_info().name).collect();
+        let adapter = match &wanted {
+            Some(w) => adapters.into_iter().find(|a| a.get_info().name.to_lowercase().contains(w)),
+            None => {
+                // Prefer a real GPU, then anything (lavapipe reports DeviceType::Cpu).
+                let mut sorted = adapters;
+                sorted.sort_by_key(|a| match a.get_info().device_type {
+                    wgpu::DeviceType::DiscreteGpu => 0,
+                    wgpu::DeviceType::IntegratedGpu => 1,
+                    wgpu::DeviceType::VirtualGpu => 2,
+                    wgpu::DeviceType::Cpu => 3,
+                    wgpu::DeviceType::Other => 4,
+                });
+                sorted.into_iter().next()
+            }
+        };
+        let Some(adapter) = adapter else {
+            let detail = match (&wanted, names.is_empty()) {
+                (Some(w), false) => format!(" matching WGPU_ADAPTER_NAME='{w}' (found: {})", names.join(", ")),
+                (Some(w), true) => format!(" matching WGPU_ADAPTER_NAME='{w}' (backends {backends:?})"),
+                (None, _) => format!(" (backends {backends:?})"),
+            };
+            return Err(Error::NoAdapter { detail });
+        };
+        let adapter_info = adapter.get_info();
+        let features = adapter.features()
+            & (wgpu::Features::TEXTURE_COMPRESSION_BC
+                | wgpu::Features::POLYGON_MODE_LINE
+                | wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES
+                | wgpu::Features::FLOAT32_FILTERABLE);
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("smush_viewer"),
+                required_features: features,
+                required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
+                ..Default::default()
+            })
+            .await
+            .map_err(|e| Error::Device(e.to_string()))?;
+        let errors = Arc::new(Mutex::new(Vec::new()));
+        let sink = errors.clone();
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            log::error!("wgpu: {e}");
+            if let Ok(mut v) = sink.lock() {
+                v.push(e.to_string());
+            }
+        }));
+        Ok(GpuContext { device, queue, adapter_info, errors })
+    }
+
+    /// Takes the validation errors reported so far. Tests assert this is empty.
+    pub fn take_errors(&self) -> Vec<String> {
+        self.errors.lock().map(|mut v| std::mem::take(&mut *v)).unwrap_or_default()
+    }
+
+    /// Errors so far as a `Result`, for front ends that must fail on any.
+    pub fn check_errors(&self) -> Result<()> {
+        let errs = self.take_errors();
+        if errs.is_empty() {
+            Ok(())
+        } else {
+            Err(Error::Validation(errs.join("\n")))
+        }
+    }
+
+    /// Blocks until all submitted GPU work is done.
+    pub fn wait_idle(&self) {
+        let _ = self.device.poll(wgpu::PollType::wait_indefinitely());
+    }
+}

@@ -1,0 +1,157 @@
+//! Vertex and index buffers and the per-mesh uniform block.
+use super::material::attribute_bits;
+use crate::scene::{Mesh, UvSet};
+use glam::{Mat4, Vec4};
+
+/// Interleaved vertex: every attribute the shaders can read. A mesh without an attribute gets
+/// its neutral value, and the attribute bit tells the shader it is missing (yellow checkerboard).
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct Vertex {
+    pub position: [f32; 3],
+    pub normal: [f32; 3],
+    pub tangent: [f32; 4],
+    /// map1, uvSet, uvSet1, uvSet2, bake1.
+    pub uvs: [[f32; 2]; 5],
+    /// colorSet1..7 as unorm bytes (the game stores them as bytes, material_facts.md 4.1).
+    pub color_sets: [[u8; 4]; 7],
+}
+
+pub const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 9] = wgpu::vertex_attr_array![
+    0 => Float32x3, 1 => Float32x3, 2 => Float32x4,
+    3 => Float32x2, 4 => Float32x2, 5 => Float32x2, 6 => Float32x2, 7 => Float32x2,
+    8 => Unorm8x4,
+];
+
+pub fn vertex_layout() -> wgpu::VertexBufferLayout<'static> {
+    wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<Vertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &VERTEX_ATTRIBUTES,
+    }
+}
+
+/// Raw value of a missing colour set that scales to the neutral value (colorSet1/3: 0.5 × 2 = 1).
+fn neutral_color_set(index: usize) -> [u8; 4] {
+    match index {
+        0 | 2 => [128; 4],
+        _ => [0; 4],
+    }
+}
+
+fn unorm8(v: Vec4) -> [u8; 4] {
+    let c = |x: f32| (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+    [c(v.x), c(v.y), c(v.z), c(v.w)]
+}
+
+/// Cheap (CPU only): interleaves the attributes and returns the attribute bit set.
+pub fn interleave(mesh: &Mesh) -> (Vec<Vertex>, u32) {
+    let mut bits = 0;
+    for set in UvSet::ALL {
+        if mesh.uv(set).is_some() {
+            bits |= 1 << set as u32;
+        }
+    }
+    for (i, c) in mesh.color_sets.iter().enumerate() {
+        if c.is_some() {
+            bits |= attribute_bits::COLOR_SET1 << i;
+        }
+    }
+    let vertices = (0..mesh.positions.len())
+        .map(|i| Vertex {
+            position: mesh.positions[i].to_array(),
+            normal: mesh.normals.as_ref().map(|n| n[i].to_array()).unwrap_or([0.0, 0.0, 1.0]),
+            tangent: mesh.tangents.as_ref().map(|t| t[i].to_array()).unwrap_or([1.0, 0.0, 0.0, 1.0]),
+            uvs: std::array::from_fn(|s| mesh.uvs[s].as_ref().map(|u| u[i].to_array()).unwrap_or([0.0; 2])),
+            color_sets: std::array::from_fn(|c| {
+                mesh.color_sets[c].as_ref().map(|v| unorm8(v[i])).unwrap_or(neutral_color_set(c))
+            }),
+        })
+        .collect();
+    (vertices, bits)
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct MeshUniforms {
+    pub model: [[f32; 4]; 4],
+    pub normal_matrix: [[f32; 4]; 4],
+    pub attributes: [u32; 4],
+}
+
+impl MeshUniforms {
+    pub fn new(transform: Mat4, attributes: u32) -> Self {
+        MeshUniforms {
+            model: transform.to_cols_array_2d(),
+            normal_matrix: transform.inverse().transpose().to_cols_array_2d(),
+            attributes: [attributes, 0, 0, 0],
+        }
+    }
+}
+
+/// Costly (needs a `Device`).
+pub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("mesh"),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<MeshUniforms>() as u64),
+            },
+            count: None,
+        }],
+    })
+}
+
+pub struct GpuMesh {
+    pub name: String,
+    pub vertex_buffer: wgpu::Buffer,
+    pub index_buffer: wgpu::Buffer,
+    pub index_count: u32,
+    pub bind_group: wgpu::BindGroup,
+    /// Index into the renderer's materials; `None` = not drawn.
+    pub material: Option<usize>,
+    /// World-space bounding-sphere centre, for back-to-front sorting.
+    pub center: glam::Vec3,
+}
+
+impl GpuMesh {
+    /// Costly (needs a `Device`): creates the buffers and bind group.
+    pub fn new(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh, material: Option<usize>) -> Self {
+        use wgpu::util::DeviceExt;
+        let (vertices, bits) = interleave(mesh);
+        let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(&mesh.name),
+            contents: bytemuck::cast_slice(&vertices),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let index_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(&mesh.name),
+            contents: bytemuck::cast_slice(&mesh.indices),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("mesh uniforms"),
+            contents: bytemuck::bytes_of(&MeshUniforms::new(mesh.transform, bits)),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("mesh"),
+            layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniforms.as_entire_binding() }],
+        });
+        let center = mesh.world_bounds().map(|(lo, hi)| (lo + hi) * 0.5).unwrap_or_default();
+        GpuMesh {
+            name: mesh.name.clone(),
+            vertex_buffer,
+            index_buffer,
+            index_count: mesh.indices.len() as u32,
+            bind_group,
+            material,
+            center,
+        }
+    }
+}

@@ -1,0 +1,182 @@
+//! The model pipeline cache, keyed by fixed-function state. A blend, cull, fill or pass change
+//! picks another cached pipeline; creating one is costly (LLVM compile on lavapipe), so each
+//! key is built once per renderer.
+use super::{DEPTH_FORMAT, HDR_FORMAT};
+use crate::scene::material::{BlendFactor, BlendStateData, CullMode, FillMode, RasterizerStateData};
+use std::collections::HashMap;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct PipelineKey {
+    pub source_color: u32,
+    pub destination_color: u32,
+    pub cull: u32,
+    pub line: bool,
+    /// Opaque writes depth; `_far`/`_sort`/`_near` test against it without writing.
+    pub depth_write: bool,
+}
+
+impl PipelineKey {
+    pub fn new(blend: &BlendStateData, raster: &RasterizerStateData, depth_write: bool, line_supported: bool) -> Self {
+        PipelineKey {
+            source_color: blend.source_color as u32,
+            destination_color: blend.destination_color as u32,
+            cull: raster.cull_mode as u32,
+            line: raster.fill_mode == FillMode::Line && line_supported,
+            depth_write,
+        }
+    }
+}
+
+fn factor(f: u32) -> wgpu::BlendFactor {
+    use wgpu::BlendFactor as W;
+    match f {
+        x if x == BlendFactor::Zero as u32 => W::Zero,
+        x if x == BlendFactor::One as u32 => W::One,
+        x if x == BlendFactor::SourceAlpha as u32 => W::SrcAlpha,
+        x if x == BlendFactor::DestinationAlpha as u32 => W::DstAlpha,
+        x if x == BlendFactor::SourceColor as u32 => W::Src,
+        x if x == BlendFactor::DestinationColor as u32 => W::Dst,
+        x if x == BlendFactor::OneMinusSourceAlpha as u32 => W::OneMinusSrcAlpha,
+        x if x == BlendFactor::OneMinusDestinationAlpha as u32 => W::OneMinusDstAlpha,
+        x if x == BlendFactor::OneMinusSourceColor as u32 => W::OneMinusSrc,
+        x if x == BlendFactor::OneMinusDestinationColor as u32 => W::OneMinusDst,
+        _ => W::SrcAlphaSaturated,
+    }
+}
+
+/// Costly (needs a `Device`): the frame bind group layout (group 0).
+pub fn frame_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("frame"),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        }],
+    })
+}
+
+pub struct ModelPipelines {
+    module: wgpu::ShaderModule,
+    layout: wgpu::PipelineLayout,
+    cache: HashMap<PipelineKey, wgpu::RenderPipeline>,
+    line_supported: bool,
+    /// How many pipelines were created (tests use it to prove edits build none).
+    pub created: usize,
+}
+
+impl ModelPipelines {
+    /// Costly: compiles the model shader module.
+    pub fn new(device: &wgpu::Device, layouts: [&wgpu::BindGroupLayout; 3]) -> Self {
+        let module = super::shaders::create_module(device, "model", &[super::shaders::COMMON, super::shaders::MODEL]);
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("model"),
+            bind_group_layouts: &[Some(layouts[0]), Some(layouts[1]), Some(layouts[2])],
+            immediate_size: 0,
+        });
+        let line_supported = device.features().contains(wgpu::Features::POLYGON_MODE_LINE);
+        ModelPipelines { module, layout, cache: HashMap::new(), line_supported, created: 0 }
+    }
+
+    pub fn key(&self, blend: &BlendStateData, raster: &RasterizerStateData, depth_write: bool) -> PipelineKey {
+        PipelineKey::new(blend, raster, depth_write, self.line_supported)
+    }
+
+    /// Costly the first time a key is seen (pipeline compile), cheap after.
+    pub fn get(&mut self, device: &wgpu::Device, key: PipelineKey) -> &wgpu::RenderPipeline {
+        if !self.cache.contains_key(&key) {
+            let p = self.build(device, key);
+            self.created += 1;
+            self.cache.insert(key, p);
+        }
+        &self.cache[&key]
+    }
+
+    /// Builds several keys at once on worker threads (lavapipe compiles each with LLVM).
+    pub fn prepare(&mut self, device: &wgpu::Device, keys: &[PipelineKey]) {
+        let mut missing: Vec<PipelineKey> = keys.iter().copied().filter(|k| !self.cache.contains_key(k)).collect();
+        missing.sort_by_key(|k| (k.source_color, k.destination_color, k.cull, k.line, k.depth_write));
+        missing.dedup();
+        let this = &*self;
+        let built: Vec<(PipelineKey, wgpu::RenderPipeline)> = std::thread::scope(|s| {
+            let handles: Vec<_> = missing.iter().map(|&k| s.spawn(move || (k, this.build(device, k)))).collect();
+            handles.into_iter().filter_map(|h| h.join().ok()).collect()
+        });
+        for (k, p) in built {
+            self.created += 1;
+            self.cache.insert(k, p);
+        }
+    }
+
+    fn build(&self, device: &wgpu::Device, key: PipelineKey) -> wgpu::RenderPipeline {
+        let opaque = key.source_color == BlendFactor::One as u32 && key.destination_color == BlendFactor::Zero as u32;
+        // Colour factors from BlendState0; alpha accumulates coverage (One, OneMinusSrcAlpha) so the
+        // transparent background composites correctly (alpha factors are undocumented, material_facts.md 3).
+        let blend = (!opaque).then(|| wgpu::BlendState {
+            color: wgpu::BlendComponent {
+                src_factor: factor(key.source_color),
+                dst_factor: factor(key.destination_color),
+                operation: wgpu::BlendOperation::Add,
+            },
+            alpha: wgpu::BlendComponent {
+                src_factor: wgpu::BlendFactor::One,
+                dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+                operation: wgpu::BlendOperation::Add,
+            },
+        });
+        let cull = match key.cull {
+            x if x == CullMode::Back as u32 => Some(wgpu::Face::Back),
+            x if x == CullMode::Front as u32 => Some(wgpu::Face::Front),
+            _ => None,
+        };
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("model"),
+            layout: Some(&self.layout),
+            vertex: wgpu::VertexState {
+                module: &self.module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[Some(super::mesh::vertex_layout())],
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::TriangleList,
+                front_face: wgpu::FrontFace::Ccw,
+                cull_mode: cull,
+                polygon_mode: if key.line { wgpu::PolygonMode::Line } else { wgpu::PolygonMode::Fill },
+                ..Default::default()
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(key.depth_write),
+                depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &self.module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: HDR_FORMAT,
+                    blend,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+    }
+}
+
+impl ModelPipelines {
+    /// Cheap: a pipeline built earlier by [`ModelPipelines::prepare`] or [`ModelPipelines::get`].
+    pub fn cached(&self, key: PipelineKey) -> Option<&wgpu::RenderPipeline> {
+        self.cache.get(&key)
+    }
+}

@@ -1,0 +1,148 @@
+//! Colour grading LUTs: 16×16×16 RGBA8 unorm 3D textures (material_facts.md 7.2), from a
+//! 256×16 strip PNG (Smush-LUT layout: red = x mod 16, green = x div 16, blue = y) or a `.cube` file.
+use crate::error::{Error, Result};
+use crate::scene::{TextureData, TextureDimension, TextureFormat};
+use std::path::Path;
+
+pub const SIZE: u32 = 16;
+
+fn lut_texture(data: Vec<u8>) -> TextureData {
+    TextureData {
+        width: SIZE,
+        height: SIZE,
+        depth_or_layers: SIZE,
+        mip_count: 1,
+        format: TextureFormat::Rgba8Unorm,
+        dimension: TextureDimension::D3,
+        data,
+    }
+}
+
+/// The neutral LUT: value = index · 17.
+pub fn identity() -> TextureData {
+    let mut data = Vec::with_capacity((SIZE * SIZE * SIZE * 4) as usize);
+    for b in 0..SIZE {
+        for g in 0..SIZE {
+            for r in 0..SIZE {
+                data.extend_from_slice(&[(r * 17) as u8, (g * 17) as u8, (b * 17) as u8, 255]);
+            }
+        }
+    }
+    lut_texture(data)
+}
+
+/// From a 256×16 strip image: pixel (x, y) is red x mod 16, green x div 16, blue y, so the
+/// image bytes are the 3D texture bytes in red-fastest order after reordering rows.
+pub fn from_strip(img: &image::RgbaImage) -> std::result::Result<TextureData, String> {
+    if img.width() != SIZE * SIZE || img.height() != SIZE {
+        return Err(format!("a LUT strip must be 256×16 pixels, this one is {}×{}", img.width(), img.height()));
+    }
+    let mut data = Vec::with_capacity((SIZE * SIZE * SIZE * 4) as usize);
+    for b in 0..SIZE {
+        for g in 0..SIZE {
+            for r in 0..SIZE {
+                let p = img.get_pixel(g * SIZE + r, b);
+                data.extend_from_slice(&[p[0], p[1], p[2], 255]);
+            }
+        }
+    }
+    Ok(lut_texture(data))
+}
+
+/// Parses an Adobe/Resolve `.cube` 3D LUT (LUT_3D_SIZE N, red fastest, values 0..1 unless
+/// the default domain) and resamples it to 16³ with trilinear interpolation.
+pub fn parse_cube(text: &str) -> std::result::Result<TextureData, String> {
+    let mut size = 0usize;
+    let mut min = [0.0f32; 3];
+    let mut max = [1.0f32; 3];
+    let mut values: Vec<[f32; 3]> = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') || line.starts_with("TITLE") {
+            continue;
+        }
+        let mut words = line.split_whitespace();
+        let first = words.next().unwrap_or_default();
+        let floats = |words: std::str::SplitWhitespace| -> std::result::Result<Vec<f32>, String> {
+            words.map(|w| w.parse::<f32>().map_err(|_| format!("line {}: '{w}' is not a number", n + 1))).collect()
+        };
+        match first {
+            "LUT_3D_SIZE" => {
+                size = words.next().and_then(|w| w.parse().ok()).ok_or(format!("line {}: bad LUT_3D_SIZE", n + 1))?;
+                if !(2..=256).contains(&size) {
+                    return Err(format!("line {}: LUT_3D_SIZE {size} out of range 2..256", n + 1));
+                }
+            }
+            "LUT_1D_SIZE" => return Err("1D .cube LUTs are not supported; use a 3D LUT".into()),
+            "DOMAIN_MIN" | "DOMAIN_MAX" => {
+                let v = floats(words)?;
+                if v.len() != 3 {
+                    return Err(format!("line {}: {first} needs 3 numbers", n + 1));
+                }
+                let dst = if first == "DOMAIN_MIN" { &mut min } else { &mut max };
+                dst.copy_from_slice(&v);
+            }
+            _ => {
+                let mut v = vec![first.parse::<f32>().map_err(|_| format!("line {}: unknown keyword '{first}'", n + 1))?];
+                v.extend(floats(words)?);
+                if v.len() != 3 {
+                    return Err(format!("line {}: expected 3 numbers", n + 1));
+                }
+                values.push([v[0], v[1], v[2]]);
+            }
+        }
+    }
+    if min != [0.0; 3] || max != [1.0; 3] {
+        return Err("only DOMAIN_MIN 0 0 0 / DOMAIN_MAX 1 1 1 .cube files are supported".into());
+    }
+    if size == 0 {
+        return Err("no LUT_3D_SIZE line".into());
+    }
+    if values.len() != size * size * size {
+        return Err(format!("{} entries for LUT_3D_SIZE {size} (expected {})", values.len(), size * size * size));
+    }
+    let at = |r: usize, g: usize, b: usize| values[r + g * size + b * size * size];
+    let sample = |x: f32, y: f32, z: f32| -> [f32; 3] {
+        let s = (size - 1) as f32;
+        let (fx, fy, fz) = (x * s, y * s, z * s);
+        let (x0, y0, z0) = (fx.floor() as usize, fy.floor() as usize, fz.floor() as usize);
+        let (x1, y1, z1) = ((x0 + 1).min(size - 1), (y0 + 1).min(size - 1), (z0 + 1).min(size - 1));
+        let (tx, ty, tz) = (fx - x0 as f32, fy - y0 as f32, fz - z0 as f32);
+        let mut out = [0.0; 3];
+        for (c, o) in out.iter_mut().enumerate() {
+            let l = |a: f32, b: f32, t: f32| a + (b - a) * t;
+            let c00 = l(at(x0, y0, z0)[c], at(x1, y0, z0)[c], tx);
+            let c10 = l(at(x0, y1, z0)[c], at(x1, y1, z0)[c], tx);
+            let c01 = l(at(x0, y0, z1)[c], at(x1, y0, z1)[c], tx);
+            let c11 = l(at(x0, y1, z1)[c], at(x1, y1, z1)[c], tx);
+            *o = l(l(c00, c10, ty), l(c01, c11, ty), tz);
+        }
+        out
+    };
+    let mut data = Vec::with_capacity((SIZE * SIZE * SIZE * 4) as usize);
+    for b in 0..SIZE {
+        for g in 0..SIZE {
+            for r in 0..SIZE {
+                let v = sample(r as f32 / 15.0, g as f32 / 15.0, b as f32 / 15.0);
+                for c in 0..3 {
+                    let n = v[c].clamp(0.0, 1.0);
+                    data.push((n * 255.0).round() as u8);
+                }
+                data.push(255);
+            }
+        }
+    }
+    Ok(lut_texture(data))
+}
+
+/// Loads `--lut FILE`: a 256×16 strip image or a `.cube` file.
+pub fn load(path: &Path) -> Result<TextureData> {
+    let is_cube = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("cube"));
+    if is_cube {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::file(path, e))?;
+        parse_cube(&text).map_err(|e| Error::file(path, e))
+    } else {
+        let img = image::open(path).map_err(|e| Error::file(path, e))?.to_rgba8();
+        from_strip(&img).map_err(|e| Error::file(path, e))
+    }
+}

@@ -1,0 +1,55 @@
+//! Size-dependent render targets, recreated only when the output size changes.
+use crate::gpu::{DEPTH_FORMAT, HDR_FORMAT, OUTPUT_FORMAT};
+
+pub struct Target {
+    pub texture: wgpu::Texture,
+    pub view: wgpu::TextureView,
+    pub width: u32,
+    pub height: u32,
+}
+
+impl Target {
+    pub fn new(device: &wgpu::Device, label: &str, width: u32, height: u32, format: wgpu::TextureFormat, usage: wgpu::TextureUsages) -> Self {
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&Default::default());
+        Target { texture, view, width, height }
+    }
+}
+
+/// The HDR colour, depth, output and bloom chain for one output size.
+pub struct FrameTargets {
+    pub hdr: Target,
+    pub depth: Target,
+    pub output: Target,
+    /// 1/4 (threshold), 1/8, 1/16, 1/32, 1/64 (blur levels), and 1/4 again (combined).
+    pub bloom: Vec<Target>,
+}
+
+impl FrameTargets {
+    /// Costly (needs a `Device`).
+    pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Self {
+        use wgpu::TextureUsages as U;
+        let rt = U::RENDER_ATTACHMENT | U::TEXTURE_BINDING | U::COPY_SRC | U::COPY_DST;
+        let scaled = |d: u32| ((width / d).max(1), (height / d).max(1));
+        let mut bloom = Vec::new();
+        for (i, d) in [4, 8, 16, 32, 64, 4].into_iter().enumerate() {
+            let (w, h) = scaled(d);
+            bloom.push(Target::new(device, &format!("bloom{i}"), w, h, HDR_FORMAT, rt));
+        }
+        FrameTargets {
+            hdr: Target::new(device, "hdr", width, height, HDR_FORMAT, rt),
+            depth: Target::new(device, "depth", width, height, DEPTH_FORMAT, U::RENDER_ATTACHMENT),
+            output: Target::new(device, "output", width, height, OUTPUT_FORMAT, rt),
+            bloom,
+        }
+    }
+}

@@ -1,0 +1,82 @@
+//! Render settings and the light.
+use glam::Vec3;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Background {
+    Transparent,
+    /// Linear RGB.
+    Color(Vec3),
+}
+
+impl Background {
+    /// Parses `transparent` or `#rrggbb` (sRGB hex, as a colour picker shows it).
+    pub fn parse(s: &str) -> Result<Self, String> {
+        if s.eq_ignore_ascii_case("transparent") {
+            return Ok(Background::Transparent);
+        }
+        let hex = s.strip_prefix('#').unwrap_or(s);
+        if hex.len() != 6 || !hex.chars().all(|c| c.is_ascii_hexdigit()) {
+            return Err(format!("background '{s}' is neither 'transparent' nor '#rrggbb'"));
+        }
+        let byte = |i: usize| u8::from_str_radix(&hex[i..i + 2], 16).unwrap_or(0);
+        let c = Vec3::new(byte(0) as f32, byte(2) as f32, byte(4) as f32) / 255.0;
+        Ok(Background::Color(Vec3::new(srgb_to_linear(c.x), srgb_to_linear(c.y), srgb_to_linear(c.z))))
+    }
+}
+
+pub fn srgb_to_linear(c: f32) -> f32 {
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+pub fn linear_to_srgb(c: f32) -> f32 {
+    if c <= 0.0031308 {
+        c * 12.92
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// One directional light. Defaults follow the reference viewer's training-stage `LightChr`
+/// (material_facts.md 6.1): colour (4,4,4) times strength, direction = the node quaternion applied to +Z.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Light {
+    /// Direction the light travels (from the light toward the scene).
+    pub direction: Vec3,
+    pub color: Vec3,
+    pub intensity: f32,
+}
+
+impl Default for Light {
+    fn default() -> Self {
+        let q = glam::Quat::from_xyzw(-0.453154, -0.365998, -0.211309, 0.784886).normalize();
+        Light { direction: (q * Vec3::Z).normalize(), color: Vec3::splat(4.0), intensity: 1.0 }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct RenderSettings {
+    pub width: u32,
+    pub height: u32,
+    pub background: Background,
+    pub bloom: bool,
+    /// Colour grading (the guide's post-processing function). Off = raw linear HDR to sRGB.
+    pub post_processing: bool,
+    pub light: Light,
+}
+
+impl Default for RenderSettings {
+    fn default() -> Self {
+        RenderSettings {
+            width: 1280,
+            height: 720,
+            background: Background::Color(Vec3::splat(srgb_to_linear(0.2))),
+            bloom: true,
+            post_processing: true,
+            light: Light::default(),
+        }
+    }
+}
