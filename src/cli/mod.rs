@@ -2,6 +2,8 @@
 //! rendered), 2 no usable GPU adapter or bad arguments.
 mod render_cmd;
 
+pub use render_cmd::{camera_for, output_name, RenderArgs};
+
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
@@ -30,4 +32,10 @@ pub fn main() -> i32 {
     match cli.command {
         Command::Render(args) => render_cmd::run(args),
     }
+}
+
+/// The `render` arguments a plain `smush-viewer render -o out.png --width W --height H` gets:
+/// lets other front ends and tests frame a scene exactly as `render` does.
+pub fn render_args(width: u32, height: u32) -> RenderArgs {
+    RenderArgs::new(width, height)
 }

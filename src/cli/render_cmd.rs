@@ -26,13 +26,13 @@ pub struct RenderArgs {
     #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
     pub target: Option<Vec3>,
     /// Vertical field of view in degrees.
-    #[arg(long, default_value_t = 30.0)]
+    #[arg(long, default_value_t = DEFAULT_FOV)]
     pub fov: f32,
     /// Orthographic projection.
     #[arg(long)]
     pub ortho: bool,
     /// `transparent` or `#rrggbb`.
-    #[arg(long, default_value = "#333333", value_parser = Background::parse)]
+    #[arg(long, default_value = DEFAULT_BACKGROUND, value_parser = Background::parse)]
     pub background: Background,
     #[arg(long)]
     pub no_bloom: bool,
@@ -43,6 +43,29 @@ pub struct RenderArgs {
     #[arg(long)]
     pub materials: Option<PathBuf>,
 }
+
+impl RenderArgs {
+    /// The defaults clap gives, for an output of `width`×`height`.
+    pub fn new(width: u32, height: u32) -> Self {
+        RenderArgs {
+            inputs: Vec::new(),
+            output: PathBuf::from("out.png"),
+            width,
+            height,
+            camera: None,
+            target: None,
+            fov: DEFAULT_FOV,
+            ortho: false,
+            background: Background::parse(DEFAULT_BACKGROUND).unwrap_or(Background::Transparent),
+            no_bloom: false,
+            lut: None,
+            materials: None,
+        }
+    }
+}
+
+pub const DEFAULT_FOV: f32 = 30.0;
+pub const DEFAULT_BACKGROUND: &str = "#333333";
 
 fn parse_vec3(s: &str) -> Result<Vec3, String> {
     let v: Vec<f32> = s.split(',').map(|p| p.trim().parse::<f32>()).collect::<Result<_, _>>().map_err(|_| format!("'{s}': expected three numbers x,y,z"))?;

@@ -1,0 +1,168 @@
+//! The benchmark harness (plain, no criterion): `cargo bench --bench bench [-- NAME...]`.
+//!
+//! - `frame`: 1920×1080 frame of the demo scene (16 PBR spheres + 3 + a plane), shaded +
+//!   bloom + LUT, GPU work waited for; median of 30 frames after 3 warm-up frames.
+//! - `cold`: process start → first 512×512 PNG of the demo (`smush-viewer render`), median of 5.
+//! - `edit`: one CustomVector edit with 200 materials (CPU time of the call: one queue write),
+//!   and 256×256 frame time with and without an edit every frame.
+//! - `batch`: 100 small glTF models (a few hundred triangles each) rendered at 256×256 by one
+//!   `smush-viewer render DIR -o OUT` process: images per second, every PNG checked.
+use glam::{Vec2, Vec3, Vec4};
+use smush_viewer::gpu::GpuContext;
+use smush_viewer::load::demo::{demo_scene, pbr_material, sphere};
+use smush_viewer::render::Renderer;
+use smush_viewer::scene::{Camera, RenderPass, RenderSettings, Scene};
+use smush_viewer::shader_db::known;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+fn median(mut v: Vec<Duration>) -> Duration {
+    v.sort();
+    v[v.len() / 2]
+}
+
+fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1000.0
+}
+
+fn renderer() -> Renderer {
+    let ctx = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
+    println!("adapter: {} ({:?})", ctx.adapter_info.name, ctx.adapter_info.backend);
+    Renderer::new(ctx).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn frame_times(r: &mut Renderer, scene: &Scene, cam: &Camera, s: &RenderSettings, frames: usize, mut each: impl FnMut(&Renderer, &smush_viewer::render::GpuScene, usize)) -> Duration {
+    let gpu = r.upload_scene(scene);
+    for _ in 0..3 {
+        r.render_frame(&gpu, cam, s).expect("frame");
+        r.context().wait_idle();
+    }
+    let mut times = Vec::new();
+    for i in 0..frames {
+        let t = Instant::now();
+        each(r, &gpu, i);
+        r.render_frame(&gpu, cam, s).expect("frame");
+        r.context().wait_idle();
+        times.push(t.elapsed());
+    }
+    assert!(r.context().take_errors().is_empty());
+    median(times)
+}
+
+fn bench_frame() {
+    let mut r = renderer();
+    let scene = demo_scene();
+    let s = RenderSettings { width: 1920, height: 1080, ..Default::default() };
+    let cam = smush_viewer::cli::camera_for(&scene, &smush_viewer::cli::render_args(1920, 1080));
+    let t = frame_times(&mut r, &scene, &cam, &s, 30, |_, _, _| {});
+    println!("frame 1920x1080 demo (shaded + bloom + LUT): median {:.1} ms", ms(t));
+}
+
+fn binary() -> PathBuf {
+    let exe = std::env::current_exe().expect("exe");
+    // target/release/deps/bench-xxxx → target/release/smush-viewer
+    let dir = exe.parent().and_then(Path::parent).expect("target dir");
+    let bin = dir.join("smush-viewer");
+    assert!(bin.exists(), "build the binary first: cargo build --release ({})", bin.display());
+    bin
+}
+
+fn bench_cold() {
+    let bin = binary();
+    let out = std::env::temp_dir().join("smush_bench_cold.png");
+    let mut times = Vec::new();
+    for _ in 0..5 {
+        let t = Instant::now();
+        let status = Command::new(&bin).args(["render", "--width", "512", "--height", "512", "-o"]).arg(&out).status().expect("run");
+        times.push(t.elapsed());
+        assert!(status.success());
+    }
+    println!("cold start -> first 512x512 PNG: median {:.0} ms (runs: {:?})", ms(median(times.clone())), times.iter().map(|d| ms(*d).round()).collect::<Vec<_>>());
+}
+
+fn many_materials(n: usize) -> Scene {
+    let mut scene = Scene::default();
+    let side = (n as f32).sqrt().ceil() as usize;
+    for i in 0..n {
+        let label = format!("m{i}");
+        let m = pbr_material(&mut scene, &label, known::PBR, RenderPass::Opaque, [150, 100, 80, 255], [(i % 2) as f32, 0.5, 1.0, 0.16]);
+        scene.materials.push(m);
+        let c = Vec3::new((i % side) as f32 * 2.2, (i / side) as f32 * 2.2, 0.0);
+        let mut s = sphere(&label, c, 0.9, 12, 6);
+        s.material = Some(label);
+        scene.meshes.push(s);
+    }
+    scene
+}
+
+fn bench_edit() {
+    let mut r = renderer();
+    let mut scene = many_materials(200);
+    let s = RenderSettings { width: 256, height: 256, ..Default::default() };
+    let cam = smush_viewer::cli::camera_for(&scene, &smush_viewer::cli::render_args(256, 256));
+    let gpu = r.upload_scene(&scene);
+    let pipelines = r.pipeline_count();
+    // CPU cost of one edit: update the material and write its 16 bytes.
+    let mut times = Vec::new();
+    for i in 0..2000 {
+        let t = Instant::now();
+        let m = &mut scene.materials[i % 200];
+        m.vectors[13] = Some(Vec4::new((i % 7) as f32 / 7.0, 0.5, 0.5, 1.0));
+        r.write_vector(&gpu, i % 200, &scene.materials[i % 200], 13);
+        times.push(t.elapsed());
+    }
+    r.context().wait_idle();
+    let per_edit = median(times);
+    let idle = frame_times(&mut r, &scene, &cam, &s, 30, |_, _, _| {});
+    let editing = frame_times(&mut r, &scene, &cam, &s, 30, |r, gpu, i| {
+        let mut m = scene.materials[7].clone();
+        m.vectors[13] = Some(Vec4::new((i % 10) as f32 / 10.0, 0.5, 0.5, 1.0));
+        r.write_vector(gpu, 7, &m, 13);
+    });
+    assert_eq!(pipelines, r.pipeline_count(), "edits must not build pipelines");
+    println!("CustomVector edit, 200 materials: median {:.4} ms per edit", ms(per_edit));
+    println!("frame 256x256, 200 materials: {:.1} ms idle, {:.1} ms with one CustomVector edit per frame", ms(idle), ms(editing));
+    let _ = Vec2::ZERO;
+}
+
+fn bench_batch() {
+    let bin = binary();
+    let dir = std::env::temp_dir().join("smush_bench_batch");
+    let out = std::env::temp_dir().join("smush_bench_batch_out");
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&out);
+    std::fs::create_dir_all(&dir).expect("dir");
+    let n = 100;
+    let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+        .args(["run", "--release", "--quiet", "--example", "make_gltf_batch", "--"])
+        .arg(&dir)
+        .arg(n.to_string())
+        .status()
+        .expect("make models");
+    assert!(status.success());
+    let t = Instant::now();
+    let status = Command::new(&bin).args(["render", "--width", "256", "--height", "256", "-o"]).arg(&out).arg(&dir).status().expect("run");
+    let elapsed = t.elapsed();
+    assert!(status.success());
+    let written = std::fs::read_dir(&out).map(|d| d.count()).unwrap_or(0);
+    assert_eq!(written, n, "every PNG written");
+    println!("batch: {n} models at 256x256 in {:.2} s = {:.1} images/s (one process, all PNGs written)", elapsed.as_secs_f64(), n as f64 / elapsed.as_secs_f64());
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with('-')).collect();
+    let want = |n: &str| args.is_empty() || args.iter().any(|a| a == n);
+    if want("frame") {
+        bench_frame();
+    }
+    if want("cold") {
+        bench_cold();
+    }
+    if want("edit") {
+        bench_edit();
+    }
+    if want("batch") {
+        bench_batch();
+    }
+}

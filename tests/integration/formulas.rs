@@ -1,0 +1,112 @@
+//! The post-processing function and the bloom threshold: GPU passes vs their CPU twins.
+use crate::common::*;
+use glam::Vec3;
+use smush_viewer::load::lut;
+use smush_viewer::scene::TextureData;
+use smush_viewer::twin;
+
+/// Known HDR colours, including values above 1 and near black.
+fn test_colors() -> Vec<Vec3> {
+    let mut v = Vec::new();
+    for &a in &[0.0f32, 0.02, 0.18, 0.5, 0.9, 1.4] {
+        for &b in &[0.05f32, 0.35, 0.8] {
+            v.push(Vec3::new(a, b, (a + b) * 0.5));
+            v.push(Vec3::new(b, a * 0.5, a));
+        }
+    }
+    v.truncate(32);
+    v
+}
+
+/// Rounds through f16 exactly as the HDR target stores the values.
+fn f16(v: Vec3) -> Vec3 {
+    let h = |c: f32| half::f16::from_f32(c).to_f32();
+    Vec3::new(h(v.x), h(v.y), h(v.z))
+}
+
+/// A graded LUT: red boosted, blue crushed, green inverted a little.
+fn graded_lut() -> TextureData {
+    let mut t = lut::identity();
+    for px in t.data.chunks_exact_mut(4) {
+        let (r, g, b) = (px[0] as f32 / 255.0, px[1] as f32 / 255.0, px[2] as f32 / 255.0);
+        px[0] = (r.sqrt() * 255.0).round() as u8;
+        px[1] = ((0.1 + 0.8 * g) * 255.0).round() as u8;
+        px[2] = (b * b * 255.0).round() as u8;
+    }
+    t
+}
+
+fn check_post(lut_data: &TextureData) {
+    let mut r = renderer();
+    r.set_lut(lut_data).expect("lut");
+    let colors = test_colors();
+    let (w, h) = (colors.len() as u32, 1);
+    let hdr: Vec<[f32; 4]> = colors.iter().map(|c| [c.x, c.y, c.z, 1.0]).collect();
+    let mut s = settings(w, h);
+    s.bloom = false;
+    let img = r.post_process_pixels(w, h, &hdr, &s).expect("post");
+    assert_no_gpu_errors(&r);
+    r.set_lut(&lut::identity()).expect("lut");
+    for (i, c) in colors.iter().enumerate() {
+        let expected = twin::encode_srgb8(twin::post_processing(f16(*c), lut_data));
+        let got = img.get_pixel(i as u32, 0);
+        for ch in 0..3 {
+            let d = (got[ch] as i32 - expected[ch] as i32).abs();
+            assert!(d <= 1, "colour {c:?}: GPU {:?} vs twin {expected:?} (channel {ch} differs by {d}/255)", &got.0[..3]);
+        }
+        assert_eq!(got[3], 255);
+    }
+}
+
+#[test]
+fn post_processing_matches_twin_identity_lut() {
+    check_post(&lut::identity());
+}
+
+#[test]
+fn post_processing_matches_twin_graded_lut() {
+    check_post(&graded_lut());
+}
+
+#[test]
+fn post_processing_with_identity_lut_brightens_like_the_guide_says() {
+    // The guide: a 180/255 albedo-like value appears almost white after post-processing.
+    let l = lut::identity();
+    let grey = twin::post_processing(Vec3::splat(smush_viewer::scene::settings::srgb_to_linear(180.0 / 255.0)), &l);
+    assert!(grey.x > 0.85, "{grey:?}");
+}
+
+#[test]
+fn bloom_threshold_matches_twin() {
+    let mut r = renderer();
+    let quadrants = [Vec3::new(0.3, 0.3, 0.3), Vec3::new(1.0, 0.5, 0.2), Vec3::new(2.0, 2.0, 2.0), Vec3::new(0.6, 0.9, 0.1)];
+    let (w, h) = (64u32, 64u32);
+    let hdr: Vec<[f32; 4]> = (0..w * h)
+        .map(|i| {
+            let (x, y) = (i % w, i / w);
+            let q = quadrants[((y >= h / 2) as usize) * 2 + (x >= w / 2) as usize];
+            [q.x, q.y, q.z, 1.0]
+        })
+        .collect();
+    let (bw, bh, out) = r.bloom_threshold_pixels(w, h, &hdr).expect("threshold");
+    assert_no_gpu_errors(&r);
+    assert_eq!((bw, bh), (16, 16));
+    for y in 0..bh {
+        for x in 0..bw {
+            // Only texels whose footprint lies inside one quadrant.
+            if x == 7 || x == 8 || y == 7 || y == 8 {
+                continue;
+            }
+            let q = quadrants[((y >= bh / 2) as usize) * 2 + (x >= bw / 2) as usize];
+            let expected = twin::bloom_threshold(f16(q));
+            let got = out[(y * bw + x) as usize];
+            for ch in 0..3 {
+                let tol = (1.0 / 255.0f32).max(expected[ch].abs() * 2e-3);
+                assert!((got[ch] - expected[ch]).abs() <= tol, "{q:?} at ({x},{y}): GPU {got:?} vs twin {expected:?}");
+            }
+        }
+    }
+    // The threshold really cuts: a 0.3 grey gives no bloom, a 2.0 white a lot.
+    assert_eq!(twin::bloom_threshold(Vec3::splat(0.3)), Vec3::ZERO);
+    assert!(twin::bloom_threshold(Vec3::splat(2.0)).x > 8.0);
+}
