@@ -7,7 +7,7 @@
 //!   and 256×256 frame time with and without an edit every frame.
 //! - `batch`: 100 small glTF models (a few hundred triangles each) rendered at 256×256 by one
 //!   `smush-viewer render DIR -o OUT` process: images per second, every PNG checked.
-use glam::{Vec2, Vec3, Vec4};
+use glam::{Vec3, Vec4};
 use smush_viewer::gpu::GpuContext;
 use smush_viewer::load::demo::{demo_scene, pbr_material, sphere};
 use smush_viewer::render::Renderer;
@@ -71,14 +71,24 @@ fn binary() -> PathBuf {
 fn bench_cold() {
     let bin = binary();
     let out = std::env::temp_dir().join("smush_bench_cold.png");
-    let mut times = Vec::new();
-    for _ in 0..5 {
-        let t = Instant::now();
-        let status = Command::new(&bin).args(["render", "--width", "512", "--height", "512", "-o"]).arg(&out).status().expect("run");
-        times.push(t.elapsed());
-        assert!(status.success());
+    // Mesa keeps compiled pipelines in a disk cache; the first number disables it (a machine
+    // that never ran the viewer), the second is every later start.
+    for (label, disable_cache) in [("no shader cache", true), ("warm Mesa shader cache", false)] {
+        let mut times = Vec::new();
+        for _ in 0..5 {
+            let mut cmd = Command::new(&bin);
+            cmd.args(["render", "--width", "512", "--height", "512", "-o"]).arg(&out);
+            if disable_cache {
+                cmd.env("MESA_SHADER_CACHE_DISABLE", "true");
+            }
+            let t = Instant::now();
+            let status = cmd.status().expect("run");
+            times.push(t.elapsed());
+            assert!(status.success());
+        }
+        let runs: Vec<f64> = times.iter().map(|d| ms(*d).round()).collect();
+        println!("cold start -> first 512x512 PNG ({label}): median {:.0} ms (runs: {runs:?})", ms(median(times)));
     }
-    println!("cold start -> first 512x512 PNG: median {:.0} ms (runs: {:?})", ms(median(times.clone())), times.iter().map(|d| ms(*d).round()).collect::<Vec<_>>());
 }
 
 fn many_materials(n: usize) -> Scene {
@@ -102,7 +112,6 @@ fn bench_edit() {
     let s = RenderSettings { width: 256, height: 256, ..Default::default() };
     let cam = smush_viewer::cli::camera_for(&scene, &smush_viewer::cli::render_args(256, 256));
     let gpu = r.upload_scene(&scene);
-    let pipelines = r.pipeline_count();
     // CPU cost of one edit: update the material and write its 16 bytes.
     let mut times = Vec::new();
     for i in 0..2000 {
@@ -115,6 +124,7 @@ fn bench_edit() {
     r.context().wait_idle();
     let per_edit = median(times);
     let idle = frame_times(&mut r, &scene, &cam, &s, 30, |_, _, _| {});
+    let pipelines = r.pipeline_count();
     let editing = frame_times(&mut r, &scene, &cam, &s, 30, |r, gpu, i| {
         let mut m = scene.materials[7].clone();
         m.vectors[13] = Some(Vec4::new((i % 10) as f32 / 10.0, 0.5, 0.5, 1.0));
@@ -123,7 +133,6 @@ fn bench_edit() {
     assert_eq!(pipelines, r.pipeline_count(), "edits must not build pipelines");
     println!("CustomVector edit, 200 materials: median {:.4} ms per edit", ms(per_edit));
     println!("frame 256x256, 200 materials: {:.1} ms idle, {:.1} ms with one CustomVector edit per frame", ms(idle), ms(editing));
-    let _ = Vec2::ZERO;
 }
 
 fn bench_batch() {

@@ -1,0 +1,30 @@
+//! Prints where process start-up time goes: device, renderer (shader modules + fullscreen
+//! pipelines), scene upload, first frame (model pipelines) and readback.
+//! `MESA_SHADER_CACHE_DISABLE=true cargo run --release --example startup_timing`
+use std::time::Instant;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let t = Instant::now();
+    let ctx = smush_viewer::gpu::GpuContext::new()?;
+    println!("device        {:>7.1} ms", t.elapsed().as_secs_f64() * 1e3);
+    let t = Instant::now();
+    let mut r = smush_viewer::render::Renderer::new(ctx)?;
+    println!("renderer      {:>7.1} ms", t.elapsed().as_secs_f64() * 1e3);
+    let t = Instant::now();
+    let scene = smush_viewer::load::demo::demo_scene();
+    let gpu = r.upload_scene(&scene);
+    println!("demo upload   {:>7.1} ms", t.elapsed().as_secs_f64() * 1e3);
+    let args = smush_viewer::cli::render_args(512, 512);
+    let cam = smush_viewer::cli::camera_for(&scene, &args);
+    let s = smush_viewer::scene::RenderSettings { width: 512, height: 512, ..Default::default() };
+    let t = Instant::now();
+    r.render_frame(&gpu, &cam, &s)?;
+    println!("first frame   {:>7.1} ms (encode + model pipelines)", t.elapsed().as_secs_f64() * 1e3);
+    let t = Instant::now();
+    let img = r.read_output()?;
+    println!("readback      {:>7.1} ms", t.elapsed().as_secs_f64() * 1e3);
+    let t = Instant::now();
+    img.save(std::env::temp_dir().join("startup_timing.png"))?;
+    println!("png           {:>7.1} ms", t.elapsed().as_secs_f64() * 1e3);
+    Ok(())
+}
