@@ -28,11 +28,21 @@ fn ms(d: Duration) -> f64 {
 
 fn renderer() -> Renderer {
     let ctx = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
-    println!("adapter: {} ({:?})", ctx.adapter_info.name, ctx.adapter_info.backend);
+    println!(
+        "adapter: {} ({:?})",
+        ctx.adapter_info.name, ctx.adapter_info.backend
+    );
     Renderer::new(ctx).unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn frame_times(r: &mut Renderer, scene: &Scene, cam: &Camera, s: &RenderSettings, frames: usize, mut each: impl FnMut(&Renderer, &smush_viewer::render::GpuScene, usize)) -> Duration {
+fn frame_times(
+    r: &mut Renderer,
+    scene: &Scene,
+    cam: &Camera,
+    s: &RenderSettings,
+    frames: usize,
+    mut each: impl FnMut(&Renderer, &smush_viewer::render::GpuScene, usize),
+) -> Duration {
     let gpu = r.upload_scene(scene);
     for _ in 0..3 {
         r.render_frame(&gpu, cam, s).expect("frame");
@@ -53,10 +63,17 @@ fn frame_times(r: &mut Renderer, scene: &Scene, cam: &Camera, s: &RenderSettings
 fn bench_frame() {
     let mut r = renderer();
     let scene = demo_scene();
-    let s = RenderSettings { width: 1920, height: 1080, ..Default::default() };
+    let s = RenderSettings {
+        width: 1920,
+        height: 1080,
+        ..Default::default()
+    };
     let cam = smush_viewer::cli::camera_for(&scene, &smush_viewer::cli::render_args(1920, 1080));
     let t = frame_times(&mut r, &scene, &cam, &s, 30, |_, _, _| {});
-    println!("frame 1920x1080 demo (shaded + bloom + LUT): median {:.1} ms", ms(t));
+    println!(
+        "frame 1920x1080 demo (shaded + bloom + LUT): median {:.1} ms",
+        ms(t)
+    );
 }
 
 fn binary() -> PathBuf {
@@ -64,7 +81,11 @@ fn binary() -> PathBuf {
     // target/release/deps/bench-xxxx → target/release/smush-viewer
     let dir = exe.parent().and_then(Path::parent).expect("target dir");
     let bin = dir.join("smush-viewer");
-    assert!(bin.exists(), "build the binary first: cargo build --release ({})", bin.display());
+    assert!(
+        bin.exists(),
+        "build the binary first: cargo build --release ({})",
+        bin.display()
+    );
     bin
 }
 
@@ -77,7 +98,8 @@ fn bench_cold() {
         let mut times = Vec::new();
         for _ in 0..5 {
             let mut cmd = Command::new(&bin);
-            cmd.args(["render", "--width", "512", "--height", "512", "-o"]).arg(&out);
+            cmd.args(["render", "--width", "512", "--height", "512", "-o"])
+                .arg(&out);
             if disable_cache {
                 cmd.env("MESA_SHADER_CACHE_DISABLE", "true");
             }
@@ -87,7 +109,10 @@ fn bench_cold() {
             assert!(status.success());
         }
         let runs: Vec<f64> = times.iter().map(|d| ms(*d).round()).collect();
-        println!("cold start -> first 512x512 PNG ({label}): median {:.0} ms (runs: {runs:?})", ms(median(times)));
+        println!(
+            "cold start -> first 512x512 PNG ({label}): median {:.0} ms (runs: {runs:?})",
+            ms(median(times))
+        );
     }
 }
 
@@ -96,7 +121,14 @@ fn many_materials(n: usize) -> Scene {
     let side = (n as f32).sqrt().ceil() as usize;
     for i in 0..n {
         let label = format!("m{i}");
-        let m = pbr_material(&mut scene, &label, known::PBR, RenderPass::Opaque, [150, 100, 80, 255], [(i % 2) as f32, 0.5, 1.0, 0.16]);
+        let m = pbr_material(
+            &mut scene,
+            &label,
+            known::PBR,
+            RenderPass::Opaque,
+            [150, 100, 80, 255],
+            [(i % 2) as f32, 0.5, 1.0, 0.16],
+        );
         scene.materials.push(m);
         let c = Vec3::new((i % side) as f32 * 2.2, (i / side) as f32 * 2.2, 0.0);
         let mut s = sphere(&label, c, 0.9, 12, 6);
@@ -109,7 +141,11 @@ fn many_materials(n: usize) -> Scene {
 fn bench_edit() {
     let mut r = renderer();
     let mut scene = many_materials(200);
-    let s = RenderSettings { width: 256, height: 256, ..Default::default() };
+    let s = RenderSettings {
+        width: 256,
+        height: 256,
+        ..Default::default()
+    };
     let cam = smush_viewer::cli::camera_for(&scene, &smush_viewer::cli::render_args(256, 256));
     let gpu = r.upload_scene(&scene);
     // CPU cost of one edit: update the material and write its 16 bytes.
@@ -130,8 +166,15 @@ fn bench_edit() {
         m.vectors[13] = Some(Vec4::new((i % 10) as f32 / 10.0, 0.5, 0.5, 1.0));
         r.write_vector(gpu, 7, &m, 13);
     });
-    assert_eq!(pipelines, r.pipeline_count(), "edits must not build pipelines");
-    println!("CustomVector edit, 200 materials: median {:.4} ms per edit", ms(per_edit));
+    assert_eq!(
+        pipelines,
+        r.pipeline_count(),
+        "edits must not build pipelines"
+    );
+    println!(
+        "CustomVector edit, 200 materials: median {:.4} ms per edit",
+        ms(per_edit)
+    );
     println!("frame 256x256, 200 materials: {:.1} ms idle, {:.1} ms with one CustomVector edit per frame", ms(idle), ms(editing));
 }
 
@@ -144,23 +187,42 @@ fn bench_batch() {
     std::fs::create_dir_all(&dir).expect("dir");
     let n = 100;
     let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-        .args(["run", "--release", "--quiet", "--example", "make_gltf_batch", "--"])
+        .args([
+            "run",
+            "--release",
+            "--quiet",
+            "--example",
+            "make_gltf_batch",
+            "--",
+        ])
         .arg(&dir)
         .arg(n.to_string())
         .status()
         .expect("make models");
     assert!(status.success());
     let t = Instant::now();
-    let status = Command::new(&bin).args(["render", "--width", "256", "--height", "256", "-o"]).arg(&out).arg(&dir).status().expect("run");
+    let status = Command::new(&bin)
+        .args(["render", "--width", "256", "--height", "256", "-o"])
+        .arg(&out)
+        .arg(&dir)
+        .status()
+        .expect("run");
     let elapsed = t.elapsed();
     assert!(status.success());
     let written = std::fs::read_dir(&out).map(|d| d.count()).unwrap_or(0);
     assert_eq!(written, n, "every PNG written");
-    println!("batch: {n} models at 256x256 in {:.2} s = {:.1} images/s (one process, all PNGs written)", elapsed.as_secs_f64(), n as f64 / elapsed.as_secs_f64());
+    println!(
+        "batch: {n} models at 256x256 in {:.2} s = {:.1} images/s (one process, all PNGs written)",
+        elapsed.as_secs_f64(),
+        n as f64 / elapsed.as_secs_f64()
+    );
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with('-')).collect();
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
     let want = |n: &str| args.is_empty() || args.iter().any(|a| a == n);
     if want("frame") {
         bench_frame();

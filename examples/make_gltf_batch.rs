@@ -3,28 +3,20 @@
 //! The benchmarks use it for batch throughput; it is also a quick way to get test input.
 use std::io::Write;
 
+/// Positions, map1 UVs and u16 indices of the library's demo sphere (unit radius).
 fn sphere(segments: u32, rings: u32) -> (Vec<[f32; 3]>, Vec<[f32; 2]>, Vec<u16>) {
-    let mut p = Vec::new();
-    let mut uv = Vec::new();
-    for r in 0..=rings {
-        let v = r as f32 / rings as f32;
-        let t = v * std::f32::consts::PI;
-        for s in 0..=segments {
-            let u = s as f32 / segments as f32;
-            let f = u * std::f32::consts::TAU;
-            p.push([t.sin() * f.sin(), t.cos(), t.sin() * f.cos()]);
-            uv.push([u, v]);
-        }
-    }
-    let mut idx = Vec::new();
-    let row = segments + 1;
-    for r in 0..rings {
-        for s in 0..segments {
-            let (a, b) = (r * row + s, (r + 1) * row + s);
-            idx.extend_from_slice(&[a as u16, b as u16, (a + 1) as u16, (a + 1) as u16, b as u16, (b + 1) as u16]);
-        }
-    }
-    (p, uv, idx)
+    let m = smush_viewer::load::demo::sphere("s", glam::Vec3::ZERO, 1.0, segments, rings);
+    let uv = m
+        .uv(smush_viewer::scene::UvSet::Map1)
+        .unwrap_or_default()
+        .iter()
+        .map(|u| u.to_array())
+        .collect();
+    (
+        m.positions.iter().map(|p| p.to_array()).collect(),
+        uv,
+        m.indices.iter().map(|&i| i as u16).collect(),
+    )
 }
 
 fn main() -> std::io::Result<()> {
@@ -35,18 +27,22 @@ fn main() -> std::io::Result<()> {
     let (p, uv, idx) = sphere(24, 12);
     let mut bin = Vec::new();
     for v in &p {
-        v.iter().for_each(|c| bin.extend_from_slice(&c.to_le_bytes()));
+        v.iter()
+            .for_each(|c| bin.extend_from_slice(&c.to_le_bytes()));
     }
     let normals_at = bin.len();
     for v in &p {
-        v.iter().for_each(|c| bin.extend_from_slice(&c.to_le_bytes()));
+        v.iter()
+            .for_each(|c| bin.extend_from_slice(&c.to_le_bytes()));
     }
     let uv_at = bin.len();
     for v in &uv {
-        v.iter().for_each(|c| bin.extend_from_slice(&c.to_le_bytes()));
+        v.iter()
+            .for_each(|c| bin.extend_from_slice(&c.to_le_bytes()));
     }
     let idx_at = bin.len();
-    idx.iter().for_each(|i| bin.extend_from_slice(&i.to_le_bytes()));
+    idx.iter()
+        .for_each(|i| bin.extend_from_slice(&i.to_le_bytes()));
     while bin.len() % 4 != 0 {
         bin.push(0);
     }

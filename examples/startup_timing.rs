@@ -16,10 +16,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("demo upload   {:>7.1} ms", t.elapsed().as_secs_f64() * 1e3);
     let args = smush_viewer::cli::render_args(512, 512);
     let cam = smush_viewer::cli::camera_for(&scene, &args);
-    let s = smush_viewer::scene::RenderSettings { width: 512, height: 512, ..Default::default() };
+    let s = smush_viewer::scene::RenderSettings {
+        width: 512,
+        height: 512,
+        ..Default::default()
+    };
     let t = Instant::now();
     r.render_frame(&gpu, &cam, &s)?;
-    println!("first frame   {:>7.1} ms (encode + model pipelines)", t.elapsed().as_secs_f64() * 1e3);
+    println!(
+        "first frame   {:>7.1} ms (encode + model pipelines)",
+        t.elapsed().as_secs_f64() * 1e3
+    );
     let t = Instant::now();
     let img = r.read_output()?;
     println!("readback      {:>7.1} ms", t.elapsed().as_secs_f64() * 1e3);

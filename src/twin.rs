@@ -27,7 +27,11 @@ pub fn sample_lut(lut: &TextureData, uvw: Vec3) -> Vec3 {
     let n = lut.width as usize;
     let texel = |x: usize, y: usize, z: usize| {
         let i = ((z * n + y) * n + x) * 4;
-        Vec3::new(lut.data[i] as f32, lut.data[i + 1] as f32, lut.data[i + 2] as f32) / 255.0
+        Vec3::new(
+            lut.data[i] as f32,
+            lut.data[i + 1] as f32,
+            lut.data[i + 2] as f32,
+        ) / 255.0
     };
     let coord = |c: f32| {
         let f = (c * n as f32 - 0.5).clamp(0.0, (n - 1) as f32);
@@ -55,6 +59,7 @@ pub fn post_processing(linear: Vec3, lut: &TextureData) -> Vec3 {
 
 /// The sRGB encode the output target applies, to 8 bits.
 pub fn encode_srgb8(linear: Vec3) -> [u8; 3] {
-    let e = |c: f32| (crate::scene::settings::linear_to_srgb(c.clamp(0.0, 1.0)) * 255.0).round() as u8;
+    let e =
+        |c: f32| (crate::scene::settings::linear_to_srgb(c.clamp(0.0, 1.0)) * 255.0).round() as u8;
     [e(linear.x), e(linear.y), e(linear.z)]
 }

@@ -7,7 +7,11 @@ pub use render_cmd::{camera_for, output_name, RenderArgs};
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "smush-viewer", version, about = "Viewer and material editor for Super Smash Bros. Ultimate models")]
+#[command(
+    name = "smush-viewer",
+    version,
+    about = "Viewer and material editor for Super Smash Bros. Ultimate models"
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,

@@ -68,7 +68,11 @@ pub const DEFAULT_FOV: f32 = 30.0;
 pub const DEFAULT_BACKGROUND: &str = "#333333";
 
 fn parse_vec3(s: &str) -> Result<Vec3, String> {
-    let v: Vec<f32> = s.split(',').map(|p| p.trim().parse::<f32>()).collect::<Result<_, _>>().map_err(|_| format!("'{s}': expected three numbers x,y,z"))?;
+    let v: Vec<f32> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f32>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("'{s}': expected three numbers x,y,z"))?;
     match v.as_slice() {
         [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok(Vec3::new(*x, *y, *z)),
         _ => Err(format!("'{s}': expected three numbers x,y,z")),
@@ -77,7 +81,9 @@ fn parse_vec3(s: &str) -> Result<Vec3, String> {
 
 /// The camera `render` uses for a scene with these arguments.
 pub fn camera_for(scene: &Scene, args: &RenderArgs) -> Camera {
-    let (lo, hi) = scene.bounds().unwrap_or((Vec3::splat(-1.0), Vec3::splat(1.0)));
+    let (lo, hi) = scene
+        .bounds()
+        .unwrap_or((Vec3::splat(-1.0), Vec3::splat(1.0)));
     let center = (lo + hi) * 0.5;
     let radius = ((hi - lo).length() * 0.5).max(1e-3);
     let target = args.target.unwrap_or(center);
@@ -118,7 +124,12 @@ fn load_input(path: &Path, args: &RenderArgs) -> crate::Result<Scene> {
     Ok(scene)
 }
 
-fn render_one(renderer: &mut Renderer, scene: &Scene, args: &RenderArgs, out: &Path) -> crate::Result<()> {
+fn render_one(
+    renderer: &mut Renderer,
+    scene: &Scene,
+    args: &RenderArgs,
+    out: &Path,
+) -> crate::Result<()> {
     let gpu = renderer.upload_scene(scene);
     for w in scene.warnings.iter().chain(gpu.warnings.iter()) {
         log::warn!("{w}");
@@ -192,7 +203,9 @@ pub fn run(args: RenderArgs) -> i32 {
 
     if !batch {
         let (_, path) = &inputs[0];
-        return match load_input(path, &args).and_then(|s| render_one(&mut renderer, &s, &args, &args.output)) {
+        return match load_input(path, &args)
+            .and_then(|s| render_one(&mut renderer, &s, &args, &args.output))
+        {
             Ok(()) => failed.min(1) as i32,
             Err(e) => {
                 eprintln!("error: {e}");
@@ -213,7 +226,9 @@ pub fn run(args: RenderArgs) -> i32 {
     for (root, path) in &inputs {
         let out = args.output.join(output_name(root.as_deref(), path));
         bar.set_message(path.display().to_string());
-        if let Err(e) = load_input(path, &args).and_then(|s| render_one(&mut renderer, &s, &args, &out)) {
+        if let Err(e) =
+            load_input(path, &args).and_then(|s| render_one(&mut renderer, &s, &args, &out))
+        {
             bar.suspend(|| eprintln!("error: {e}"));
             failed += 1;
         }
@@ -230,8 +245,13 @@ pub fn run(args: RenderArgs) -> i32 {
 
 /// `dir/sub/model.glb` under root `dir` → `sub_model.png`; a plain file → `model.png`.
 pub fn output_name(root: Option<&Path>, path: &Path) -> String {
-    let rel = root.and_then(|r| path.strip_prefix(r).ok()).unwrap_or_else(|| Path::new(path.file_name().unwrap_or_default()));
+    let rel = root
+        .and_then(|r| path.strip_prefix(r).ok())
+        .unwrap_or_else(|| Path::new(path.file_name().unwrap_or_default()));
     let stem = rel.with_extension("");
-    let parts: Vec<String> = stem.components().map(|c| c.as_os_str().to_string_lossy().into_owned()).collect();
+    let parts: Vec<String> = stem
+        .components()
+        .map(|c| c.as_os_str().to_string_lossy().into_owned())
+        .collect();
     format!("{}.png", parts.join("_"))
 }

@@ -27,10 +27,14 @@ impl GpuContext {
         desc.flags = wgpu::InstanceFlags::from_build_config().with_env();
         let instance = wgpu::Instance::new(desc);
         let adapters = instance.enumerate_adapters(backends).await;
-        let wanted = std::env::var("WGPU_ADAPTER_NAME").ok().map(|s| s.to_lowercase());
+        let wanted = std::env::var("WGPU_ADAPTER_NAME")
+            .ok()
+            .map(|s| s.to_lowercase());
         let names: Vec<String> = adapters.iter().map(|a| a.get_info().name).collect();
         let adapter = match &wanted {
-            Some(w) => adapters.into_iter().find(|a| a.get_info().name.to_lowercase().contains(w)),
+            Some(w) => adapters
+                .into_iter()
+                .find(|a| a.get_info().name.to_lowercase().contains(w)),
             None => {
                 // Prefer a real GPU, then anything (lavapipe reports DeviceType::Cpu).
                 let mut sorted = adapters;
@@ -46,8 +50,13 @@ impl GpuContext {
         };
         let Some(adapter) = adapter else {
             let detail = match (&wanted, names.is_empty()) {
-                (Some(w), false) => format!(" matching WGPU_ADAPTER_NAME='{w}' (found: {})", names.join(", ")),
-                (Some(w), true) => format!(" matching WGPU_ADAPTER_NAME='{w}' (backends {backends:?})"),
+                (Some(w), false) => format!(
+                    " matching WGPU_ADAPTER_NAME='{w}' (found: {})",
+                    names.join(", ")
+                ),
+                (Some(w), true) => {
+                    format!(" matching WGPU_ADAPTER_NAME='{w}' (backends {backends:?})")
+                }
                 (None, _) => format!(" (backends {backends:?})"),
             };
             return Err(Error::NoAdapter { detail });
@@ -75,12 +84,20 @@ impl GpuContext {
                 v.push(e.to_string());
             }
         }));
-        Ok(GpuContext { device, queue, adapter_info, errors })
+        Ok(GpuContext {
+            device,
+            queue,
+            adapter_info,
+            errors,
+        })
     }
 
     /// Takes the validation errors reported so far. Tests assert this is empty.
     pub fn take_errors(&self) -> Vec<String> {
-        self.errors.lock().map(|mut v| std::mem::take(&mut *v)).unwrap_or_default()
+        self.errors
+            .lock()
+            .map(|mut v| std::mem::take(&mut *v))
+            .unwrap_or_default()
     }
 
     /// Errors so far as a `Result`, for front ends that must fail on any.

@@ -60,11 +60,27 @@ pub fn interleave(mesh: &Mesh) -> (Vec<Vertex>, u32) {
     let vertices = (0..mesh.positions.len())
         .map(|i| Vertex {
             position: mesh.positions[i].to_array(),
-            normal: mesh.normals.as_ref().map(|n| n[i].to_array()).unwrap_or([0.0, 0.0, 1.0]),
-            tangent: mesh.tangents.as_ref().map(|t| t[i].to_array()).unwrap_or([1.0, 0.0, 0.0, 1.0]),
-            uvs: std::array::from_fn(|s| mesh.uvs[s].as_ref().map(|u| u[i].to_array()).unwrap_or([0.0; 2])),
+            normal: mesh
+                .normals
+                .as_ref()
+                .map(|n| n[i].to_array())
+                .unwrap_or([0.0, 0.0, 1.0]),
+            tangent: mesh
+                .tangents
+                .as_ref()
+                .map(|t| t[i].to_array())
+                .unwrap_or([1.0, 0.0, 0.0, 1.0]),
+            uvs: std::array::from_fn(|s| {
+                mesh.uvs[s]
+                    .as_ref()
+                    .map(|u| u[i].to_array())
+                    .unwrap_or([0.0; 2])
+            }),
             color_sets: std::array::from_fn(|c| {
-                mesh.color_sets[c].as_ref().map(|v| unorm8(v[i])).unwrap_or(neutral_color_set(c))
+                mesh.color_sets[c]
+                    .as_ref()
+                    .map(|v| unorm8(v[i]))
+                    .unwrap_or(neutral_color_set(c))
             }),
         })
         .collect();
@@ -120,7 +136,12 @@ pub struct GpuMesh {
 
 impl GpuMesh {
     /// Costly (needs a `Device`): creates the buffers and bind group.
-    pub fn new(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, mesh: &Mesh, material: Option<usize>) -> Self {
+    pub fn new(
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        mesh: &Mesh,
+        material: Option<usize>,
+    ) -> Self {
         use wgpu::util::DeviceExt;
         let (vertices, bits) = interleave(mesh);
         let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -141,9 +162,15 @@ impl GpuMesh {
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("mesh"),
             layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniforms.as_entire_binding() }],
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniforms.as_entire_binding(),
+            }],
         });
-        let center = mesh.world_bounds().map(|(lo, hi)| (lo + hi) * 0.5).unwrap_or_default();
+        let center = mesh
+            .world_bounds()
+            .map(|(lo, hi)| (lo + hi) * 0.5)
+            .unwrap_or_default();
         GpuMesh {
             name: mesh.name.clone(),
             vertex_buffer,

@@ -2,7 +2,9 @@
 //! picks another cached pipeline; creating one is costly (LLVM compile on lavapipe), so each
 //! key is built once per renderer.
 use super::{DEPTH_FORMAT, HDR_FORMAT};
-use crate::scene::material::{BlendFactor, BlendStateData, CullMode, FillMode, RasterizerStateData};
+use crate::scene::material::{
+    BlendFactor, BlendStateData, CullMode, FillMode, RasterizerStateData,
+};
 use std::collections::HashMap;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -16,7 +18,12 @@ pub struct PipelineKey {
 }
 
 impl PipelineKey {
-    pub fn new(blend: &BlendStateData, raster: &RasterizerStateData, depth_write: bool, line_supported: bool) -> Self {
+    pub fn new(
+        blend: &BlendStateData,
+        raster: &RasterizerStateData,
+        depth_write: bool,
+        line_supported: bool,
+    ) -> Self {
         PipelineKey {
             source_color: blend.source_color as u32,
             destination_color: blend.destination_color as u32,
@@ -73,17 +80,34 @@ pub struct ModelPipelines {
 impl ModelPipelines {
     /// Costly: compiles the model shader module.
     pub fn new(device: &wgpu::Device, layouts: [&wgpu::BindGroupLayout; 3]) -> Self {
-        let module = super::shaders::create_module(device, "model", &[super::shaders::COMMON, super::shaders::MODEL]);
+        let module = super::shaders::create_module(
+            device,
+            "model",
+            &[super::shaders::COMMON, super::shaders::MODEL],
+        );
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("model"),
             bind_group_layouts: &[Some(layouts[0]), Some(layouts[1]), Some(layouts[2])],
             immediate_size: 0,
         });
-        let line_supported = device.features().contains(wgpu::Features::POLYGON_MODE_LINE);
-        ModelPipelines { module, layout, cache: HashMap::new(), line_supported, created: 0 }
+        let line_supported = device
+            .features()
+            .contains(wgpu::Features::POLYGON_MODE_LINE);
+        ModelPipelines {
+            module,
+            layout,
+            cache: HashMap::new(),
+            line_supported,
+            created: 0,
+        }
     }
 
-    pub fn key(&self, blend: &BlendStateData, raster: &RasterizerStateData, depth_write: bool) -> PipelineKey {
+    pub fn key(
+        &self,
+        blend: &BlendStateData,
+        raster: &RasterizerStateData,
+        depth_write: bool,
+    ) -> PipelineKey {
         PipelineKey::new(blend, raster, depth_write, self.line_supported)
     }
 
@@ -99,12 +123,27 @@ impl ModelPipelines {
 
     /// Builds several keys at once on worker threads (lavapipe compiles each with LLVM).
     pub fn prepare(&mut self, device: &wgpu::Device, keys: &[PipelineKey]) {
-        let mut missing: Vec<PipelineKey> = keys.iter().copied().filter(|k| !self.cache.contains_key(k)).collect();
-        missing.sort_by_key(|k| (k.source_color, k.destination_color, k.cull, k.line, k.depth_write));
+        let mut missing: Vec<PipelineKey> = keys
+            .iter()
+            .copied()
+            .filter(|k| !self.cache.contains_key(k))
+            .collect();
+        missing.sort_by_key(|k| {
+            (
+                k.source_color,
+                k.destination_color,
+                k.cull,
+                k.line,
+                k.depth_write,
+            )
+        });
         missing.dedup();
         let this = &*self;
         let built: Vec<(PipelineKey, wgpu::RenderPipeline)> = std::thread::scope(|s| {
-            let handles: Vec<_> = missing.iter().map(|&k| s.spawn(move || (k, this.build(device, k)))).collect();
+            let handles: Vec<_> = missing
+                .iter()
+                .map(|&k| s.spawn(move || (k, this.build(device, k))))
+                .collect();
             handles.into_iter().filter_map(|h| h.join().ok()).collect()
         });
         for (k, p) in built {
@@ -114,7 +153,8 @@ impl ModelPipelines {
     }
 
     fn build(&self, device: &wgpu::Device, key: PipelineKey) -> wgpu::RenderPipeline {
-        let opaque = key.source_color == BlendFactor::One as u32 && key.destination_color == BlendFactor::Zero as u32;
+        let opaque = key.source_color == BlendFactor::One as u32
+            && key.destination_color == BlendFactor::Zero as u32;
         // Colour factors from BlendState0; alpha accumulates coverage (One, OneMinusSrcAlpha) so the
         // transparent background composites correctly (alpha factors are undocumented, material_facts.md 3).
         let blend = (!opaque).then(|| wgpu::BlendState {
@@ -147,7 +187,11 @@ impl ModelPipelines {
                 topology: wgpu::PrimitiveTopology::TriangleList,
                 front_face: wgpu::FrontFace::Ccw,
                 cull_mode: cull,
-                polygon_mode: if key.line { wgpu::PolygonMode::Line } else { wgpu::PolygonMode::Fill },
+                polygon_mode: if key.line {
+                    wgpu::PolygonMode::Line
+                } else {
+                    wgpu::PolygonMode::Fill
+                },
                 ..Default::default()
             },
             depth_stencil: Some(wgpu::DepthStencilState {

@@ -22,7 +22,11 @@ pub fn compose(pieces: &[(&str, &str)]) -> String {
 }
 
 /// Costly (needs a `Device`): parses and validates the WGSL and creates the module.
-pub fn create_module(device: &wgpu::Device, label: &str, pieces: &[(&str, &str)]) -> wgpu::ShaderModule {
+pub fn create_module(
+    device: &wgpu::Device,
+    label: &str,
+    pieces: &[(&str, &str)],
+) -> wgpu::ShaderModule {
     device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(label),
         source: wgpu::ShaderSource::Wgsl(compose(pieces).into()),

@@ -22,25 +22,48 @@ fn wgpu_format(f: TextureFormat) -> wgpu::TextureFormat {
 
 /// Costly (needs a `Device`): creates the texture and uploads every mip and layer.
 /// Returns an error string when the data length does not match the declared size.
-pub fn upload(device: &wgpu::Device, queue: &wgpu::Queue, data: &TextureData, label: &str) -> Result<GpuTexture, String> {
+pub fn upload(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    data: &TextureData,
+    label: &str,
+) -> Result<GpuTexture, String> {
     if data.width == 0 || data.height == 0 || data.mip_count == 0 || data.depth_or_layers == 0 {
-        return Err(format!("texture {label}: empty size {}x{}", data.width, data.height));
+        return Err(format!(
+            "texture {label}: empty size {}x{}",
+            data.width, data.height
+        ));
     }
     if data.data.len() < data.expected_len() {
-        return Err(format!("texture {label}: {} bytes, expected {}", data.data.len(), data.expected_len()));
+        return Err(format!(
+            "texture {label}: {} bytes, expected {}",
+            data.data.len(),
+            data.expected_len()
+        ));
     }
     if data.dimension == TextureDimension::Cube && data.depth_or_layers != 6 {
-        return Err(format!("texture {label}: a cube map needs 6 layers, has {}", data.depth_or_layers));
+        return Err(format!(
+            "texture {label}: a cube map needs 6 layers, has {}",
+            data.depth_or_layers
+        ));
     }
     let max_mips = 32 - data.width.max(data.height).leading_zeros();
     let mip_count = data.mip_count.min(max_mips);
     let format = wgpu_format(data.format);
     let texture = device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
-        size: wgpu::Extent3d { width: data.width, height: data.height, depth_or_array_layers: data.depth_or_layers },
+        size: wgpu::Extent3d {
+            width: data.width,
+            height: data.height,
+            depth_or_array_layers: data.depth_or_layers,
+        },
         mip_level_count: mip_count,
         sample_count: 1,
-        dimension: if data.dimension == TextureDimension::D3 { wgpu::TextureDimension::D3 } else { wgpu::TextureDimension::D2 },
+        dimension: if data.dimension == TextureDimension::D3 {
+            wgpu::TextureDimension::D3
+        } else {
+            wgpu::TextureDimension::D2
+        },
         format,
         usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
         view_formats: &[],
@@ -55,19 +78,35 @@ pub fn upload(device: &wgpu::Device, queue: &wgpu::Queue, data: &TextureData, la
         for mip in 0..data.mip_count {
             let w = (data.width >> mip).max(1);
             let h = (data.height >> mip).max(1);
-            let d = if is_3d { (data.depth_or_layers >> mip).max(1) } else { 1 };
+            let d = if is_3d {
+                (data.depth_or_layers >> mip).max(1)
+            } else {
+                1
+            };
             let len = w as usize * h as usize * d as usize * bpp;
             if mip < mip_count {
                 queue.write_texture(
                     wgpu::TexelCopyTextureInfo {
                         texture: &texture,
                         mip_level: mip,
-                        origin: wgpu::Origin3d { x: 0, y: 0, z: if is_3d { 0 } else { layer } },
+                        origin: wgpu::Origin3d {
+                            x: 0,
+                            y: 0,
+                            z: if is_3d { 0 } else { layer },
+                        },
                         aspect: wgpu::TextureAspect::All,
                     },
                     &data.data[offset..offset + len],
-                    wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(w * bpp as u32), rows_per_image: Some(h) },
-                    wgpu::Extent3d { width: w, height: h, depth_or_array_layers: d },
+                    wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(w * bpp as u32),
+                        rows_per_image: Some(h),
+                    },
+                    wgpu::Extent3d {
+                        width: w,
+                        height: h,
+                        depth_or_array_layers: d,
+                    },
                 );
             }
             offset += len;
@@ -81,7 +120,12 @@ pub fn upload(device: &wgpu::Device, queue: &wgpu::Queue, data: &TextureData, la
         }),
         ..Default::default()
     });
-    Ok(GpuTexture { texture, view, dimension: data.dimension, mip_count })
+    Ok(GpuTexture {
+        texture,
+        view,
+        dimension: data.dimension,
+        mip_count,
+    })
 }
 
 /// The textures every material can name without the model folder having them: the
@@ -93,8 +137,15 @@ pub struct DefaultTextures {
 
 impl DefaultTextures {
     /// Costly: uploads the stage cube (a 64×64, 7-mip specular cube from the assets).
-    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, stage_cube: &TextureData) -> Result<Self, String> {
-        Ok(DefaultTextures { solid: HashMap::new(), stage_cube: Arc::new(upload(device, queue, stage_cube, "#replace_cubemap")?) })
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        stage_cube: &TextureData,
+    ) -> Result<Self, String> {
+        Ok(DefaultTextures {
+            solid: HashMap::new(),
+            stage_cube: Arc::new(upload(device, queue, stage_cube, "#replace_cubemap")?),
+        })
     }
 
     /// Replaces the stage cube (e.g. `--cubemap`, a stage's reflection cube).
@@ -103,7 +154,12 @@ impl DefaultTextures {
     }
 
     /// A 1×1 texture of one colour, created on first use and shared after.
-    pub fn solid(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, rgba: [u8; 4]) -> Arc<GpuTexture> {
+    pub fn solid(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        rgba: [u8; 4],
+    ) -> Arc<GpuTexture> {
         self.solid
             .entry(rgba)
             .or_insert_with(|| {
@@ -131,12 +187,24 @@ impl DefaultTextures {
     ) -> (Arc<GpuTexture>, Option<String>) {
         let wanted = name.unwrap_or(slot.default_texture());
         let warning = match self.lookup(device, queue, scene, wanted) {
-            Some(t) if (t.dimension == TextureDimension::Cube) == slot.is_cube() => return (t, None),
-            Some(t) => format!("texture '{wanted}' in Texture{}: wrong dimension ({:?}); using the default", slot.index(), t.dimension),
-            None => format!("texture '{wanted}' in Texture{} not found; using the default", slot.index()),
+            Some(t) if (t.dimension == TextureDimension::Cube) == slot.is_cube() => {
+                return (t, None)
+            }
+            Some(t) => format!(
+                "texture '{wanted}' in Texture{}: wrong dimension ({:?}); using the default",
+                slot.index(),
+                t.dimension
+            ),
+            None => format!(
+                "texture '{wanted}' in Texture{} not found; using the default",
+                slot.index()
+            ),
         };
         let fallback = self.lookup(device, queue, scene, slot.default_texture());
-        (fallback.unwrap_or_else(|| self.solid(device, queue, [255; 4])), Some(warning))
+        (
+            fallback.unwrap_or_else(|| self.solid(device, queue, [255; 4])),
+            Some(warning),
+        )
     }
 
     fn lookup(
@@ -169,7 +237,11 @@ pub fn texture_key(name: &str) -> String {
 fn unreachable_texture(device: &wgpu::Device) -> Arc<GpuTexture> {
     let texture = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("fallback"),
-        size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: 1 },
+        size: wgpu::Extent3d {
+            width: 1,
+            height: 1,
+            depth_or_array_layers: 1,
+        },
         mip_level_count: 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
@@ -178,7 +250,12 @@ fn unreachable_texture(device: &wgpu::Device) -> Arc<GpuTexture> {
         view_formats: &[],
     });
     let view = texture.create_view(&Default::default());
-    Arc::new(GpuTexture { texture, view, dimension: TextureDimension::D2, mip_count: 1 })
+    Arc::new(GpuTexture {
+        texture,
+        view,
+        dimension: TextureDimension::D2,
+        mip_count: 1,
+    })
 }
 
 /// Samplers keyed by the fields that change the wgpu sampler; cheap to look up, costly once.
@@ -188,9 +265,20 @@ pub struct SamplerCache {
 }
 
 impl SamplerCache {
-    pub fn get(&mut self, device: &wgpu::Device, s: &ssbh_data::matl_data::SamplerData) -> Arc<wgpu::Sampler> {
+    pub fn get(
+        &mut self,
+        device: &wgpu::Device,
+        s: &ssbh_data::matl_data::SamplerData,
+    ) -> Arc<wgpu::Sampler> {
         use ssbh_data::matl_data::{MagFilter, MinFilter, WrapMode};
-        let key = (s.wraps as u32, s.wrapt as u32, s.wrapr as u32, s.min_filter as u32, s.mag_filter as u32, s.max_anisotropy as u32);
+        let key = (
+            s.wraps as u32,
+            s.wrapt as u32,
+            s.wrapr as u32,
+            s.min_filter as u32,
+            s.mag_filter as u32,
+            s.max_anisotropy as u32,
+        );
         self.samplers
             .entry(key)
             .or_insert_with(|| {
@@ -201,10 +289,22 @@ impl SamplerCache {
                     // ClampToBorder needs an optional feature; edge clamping is the closest portable mode.
                     WrapMode::ClampToBorder => wgpu::AddressMode::ClampToEdge,
                 };
-                let min = if s.min_filter == MinFilter::Nearest { wgpu::FilterMode::Nearest } else { wgpu::FilterMode::Linear };
-                let mag = if s.mag_filter == MagFilter::Nearest { wgpu::FilterMode::Nearest } else { wgpu::FilterMode::Linear };
+                let min = if s.min_filter == MinFilter::Nearest {
+                    wgpu::FilterMode::Nearest
+                } else {
+                    wgpu::FilterMode::Linear
+                };
+                let mag = if s.mag_filter == MagFilter::Nearest {
+                    wgpu::FilterMode::Nearest
+                } else {
+                    wgpu::FilterMode::Linear
+                };
                 // Anisotropy needs linear filtering everywhere (also an ssbh_editor rule).
-                let aniso = if min == wgpu::FilterMode::Linear && mag == wgpu::FilterMode::Linear { s.max_anisotropy as u16 } else { 1 };
+                let aniso = if min == wgpu::FilterMode::Linear && mag == wgpu::FilterMode::Linear {
+                    s.max_anisotropy as u16
+                } else {
+                    1
+                };
                 Arc::new(device.create_sampler(&wgpu::SamplerDescriptor {
                     label: Some("material sampler"),
                     address_mode_u: wrap(s.wraps),
@@ -212,7 +312,11 @@ impl SamplerCache {
                     address_mode_w: wrap(s.wrapr),
                     mag_filter: mag,
                     min_filter: min,
-                    mipmap_filter: if min == wgpu::FilterMode::Nearest { wgpu::MipmapFilterMode::Nearest } else { wgpu::MipmapFilterMode::Linear },
+                    mipmap_filter: if min == wgpu::FilterMode::Nearest {
+                        wgpu::MipmapFilterMode::Nearest
+                    } else {
+                        wgpu::MipmapFilterMode::Linear
+                    },
                     anisotropy_clamp: aniso.max(1),
                     ..Default::default()
                 }))

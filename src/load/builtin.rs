@@ -17,7 +17,14 @@ macro_rules! face {
     };
 }
 
-const STAGE_CUBE: [[&[u8]; 7]; 6] = [face!("0"), face!("1"), face!("2"), face!("3"), face!("4"), face!("5")];
+const STAGE_CUBE: [[&[u8]; 7]; 6] = [
+    face!("0"),
+    face!("1"),
+    face!("2"),
+    face!("3"),
+    face!("4"),
+    face!("5"),
+];
 
 /// The 64×64, 7-mip specular cube used for `#replace_cubemap` (faces +X −X +Y −Y +Z −Z).
 /// The PNGs are 8-bit exports and are read as sRGB.
@@ -30,7 +37,11 @@ pub fn stage_cube() -> Result<TextureData> {
                 .to_rgba8();
             let expected = 64u32 >> m;
             if img.width() != expected || img.height() != expected {
-                return Err(Error::Other(format!("built-in stage cube face {f} mip {m}: size {}x{}", img.width(), img.height())));
+                return Err(Error::Other(format!(
+                    "built-in stage cube face {f} mip {m}: size {}x{}",
+                    img.width(),
+                    img.height()
+                )));
             }
             data.extend_from_slice(img.as_raw());
         }

@@ -28,12 +28,26 @@ use std::path::Path;
 
 pub fn load(path: &Path) -> Result<Scene> {
     let bytes = std::fs::read(path).map_err(|e| Error::file(path, e))?;
-    let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| Error::file(path, format!("not a valid glTF: {e}")))?;
+    let gltf = gltf::Gltf::from_slice(&bytes)
+        .map_err(|e| Error::file(path, format!("not a valid glTF: {e}")))?;
     let base = path.parent();
     let buffers = gltf::import_buffers(&gltf.document, base, gltf.blob.clone())
         .map_err(|e| Error::file(path, format!("buffer data: {e}")))?;
-    let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or("model").to_string();
-    let mut loader = Loader { path, base, buffers: &buffers, images: HashMap::new(), scene: Scene { name, ..Default::default() } };
+    let name = path
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("model")
+        .to_string();
+    let mut loader = Loader {
+        path,
+        base,
+        buffers: &buffers,
+        images: HashMap::new(),
+        scene: Scene {
+            name,
+            ..Default::default()
+        },
+    };
     loader.load_materials(&gltf.document);
     loader.load_meshes(&gltf.document)?;
     Ok(loader.scene)
@@ -96,7 +110,9 @@ fn sampler_from(s: &gltf::texture::Sampler) -> SamplerData {
 impl<'a> Loader<'a> {
     fn warn(&mut self, msg: String) {
         log::warn!("{}: {msg}", self.path.display());
-        self.scene.warnings.push(format!("{}: {msg}", self.path.display()));
+        self.scene
+            .warnings
+            .push(format!("{}: {msg}", self.path.display()));
     }
 
     fn image(&mut self, texture: &gltf::Texture) -> Option<image::RgbaImage> {
@@ -108,7 +124,8 @@ impl<'a> Loader<'a> {
                     let buf = &self.buffers[view.buffer().index()];
                     let (start, end) = (view.offset(), view.offset() + view.length());
                     match buf.get(start..end) {
-                        Some(bytes) => image::load_from_memory(bytes).map_err(|e| format!("image {index}: {e}")),
+                        Some(bytes) => image::load_from_memory(bytes)
+                            .map_err(|e| format!("image {index}: {e}")),
                         None => Err(format!("image {index}: buffer view out of range")),
                     }
                 }
@@ -117,7 +134,8 @@ impl<'a> Loader<'a> {
                     if uri.starts_with("data:") {
                         Err(format!("image {index}: data URIs are not supported"))
                     } else {
-                        image::open(&file).map_err(|e| format!("texture file {}: {e}", file.display()))
+                        image::open(&file)
+                            .map_err(|e| format!("texture file {}: {e}", file.display()))
                     }
                 }
             };
@@ -150,8 +168,14 @@ impl<'a> Loader<'a> {
         let label = "gltf_default".to_string();
         if self.scene.material(&label).is_none() {
             // glTF's default material: white, metallic 1, roughness 1.
-            let mut m = Material::new(&label, ShaderLabel::new(known::PBR_EMISSIVE_UV, RenderPass::Opaque));
-            self.scene.add_texture("gltf_default_prm", TextureData::solid([255, 255, 255, unorm(0.16)], false));
+            let mut m = Material::new(
+                &label,
+                ShaderLabel::new(known::PBR_EMISSIVE_UV, RenderPass::Opaque),
+            );
+            self.scene.add_texture(
+                "gltf_default_prm",
+                TextureData::solid([255, 255, 255, unorm(0.16)], false),
+            );
             m = m
                 .with_texture(TextureSlot::Col, "/common/shader/sfxpbs/default_white")
                 .with_texture(TextureSlot::Prm, "gltf_default_prm");
@@ -166,19 +190,38 @@ impl<'a> Loader<'a> {
         let tag = format!("{index}");
         let pbr = m.pbr_metallic_roughness();
         let (program, pass, blend) = match m.alpha_mode() {
-            gltf::material::AlphaMode::Opaque => (known::PBR_EMISSIVE_UV, RenderPass::Opaque, blend_presets::opaque()),
+            gltf::material::AlphaMode::Opaque => (
+                known::PBR_EMISSIVE_UV,
+                RenderPass::Opaque,
+                blend_presets::opaque(),
+            ),
             gltf::material::AlphaMode::Mask => {
                 if (m.alpha_cutoff().unwrap_or(0.5) - 0.5).abs() > 1e-3 {
-                    self.warn(format!("material {label}: alpha cutoff {:?} differs from the game's fixed 0.5", m.alpha_cutoff()));
+                    self.warn(format!(
+                        "material {label}: alpha cutoff {:?} differs from the game's fixed 0.5",
+                        m.alpha_cutoff()
+                    ));
                 }
-                (known::PBR_EMISSIVE_DISCARD, RenderPass::Opaque, blend_presets::opaque())
+                (
+                    known::PBR_EMISSIVE_DISCARD,
+                    RenderPass::Opaque,
+                    blend_presets::opaque(),
+                )
             }
-            gltf::material::AlphaMode::Blend => (known::PBR_EMISSIVE_UV, RenderPass::Sort, blend_presets::straight_alpha()),
+            gltf::material::AlphaMode::Blend => (
+                known::PBR_EMISSIVE_UV,
+                RenderPass::Sort,
+                blend_presets::straight_alpha(),
+            ),
         };
         let mut mat = Material::new(&label, ShaderLabel::new(program, pass));
         mat.blend_state = Some(blend);
         mat.rasterizer_state = Some(RasterizerStateData {
-            cull_mode: if m.double_sided() { CullMode::Disabled } else { CullMode::Back },
+            cull_mode: if m.double_sided() {
+                CullMode::Disabled
+            } else {
+                CullMode::Back
+            },
             ..RasterizerStateData::default()
         });
 
@@ -194,13 +237,24 @@ impl<'a> Loader<'a> {
                     }
                 }
                 let name = self.add_image_texture(&format!("gltf_col{tag}"), img, true);
-                mat = mat.with_texture(TextureSlot::Col, &name).with_vector(cv::ALBEDO_TINT, Vec4::new(factor[0], factor[1], factor[2], 1.0));
+                mat = mat.with_texture(TextureSlot::Col, &name).with_vector(
+                    cv::ALBEDO_TINT,
+                    Vec4::new(factor[0], factor[1], factor[2], 1.0),
+                );
             }
             None => {
                 let name = format!("gltf_col{tag}");
-                let rgba = [encode_srgb(factor[0]), encode_srgb(factor[1]), encode_srgb(factor[2]), unorm(factor[3])];
-                self.scene.add_texture(&name, TextureData::solid(rgba, true));
-                mat = mat.with_texture(TextureSlot::Col, &name).with_vector(cv::ALBEDO_TINT, Vec4::ONE);
+                let rgba = [
+                    encode_srgb(factor[0]),
+                    encode_srgb(factor[1]),
+                    encode_srgb(factor[2]),
+                    unorm(factor[3]),
+                ];
+                self.scene
+                    .add_texture(&name, TextureData::solid(rgba, true));
+                mat = mat
+                    .with_texture(TextureSlot::Col, &name)
+                    .with_vector(cv::ALBEDO_TINT, Vec4::ONE);
             }
         }
         if let Some(info) = &base {
@@ -209,11 +263,19 @@ impl<'a> Loader<'a> {
                 let [sx, sy] = t.scale();
                 let [ox, oy] = t.offset();
                 if t.rotation().abs() > 1e-6 {
-                    self.warn(format!("material {label}: KHR_texture_transform rotation is not supported"));
+                    self.warn(format!(
+                        "material {label}: KHR_texture_transform rotation is not supported"
+                    ));
                 }
-                let (sx, sy) = (if sx.abs() < 1e-6 { 1.0 } else { sx }, if sy.abs() < 1e-6 { 1.0 } else { sy });
+                let (sx, sy) = (
+                    if sx.abs() < 1e-6 { 1.0 } else { sx },
+                    if sy.abs() < 1e-6 { 1.0 } else { sy },
+                );
                 // Inverts the game's u' = sx(u − tx), v' = 1 − sy(1 − v − ty) for u' = sx·u + ox, v' = sy·v + oy.
-                mat = mat.with_vector(cv::UV_TRANSFORM_MAP1, Vec4::new(sx, sy, -ox / sx, (oy - 1.0 + sy) / sy));
+                mat = mat.with_vector(
+                    cv::UV_TRANSFORM_MAP1,
+                    Vec4::new(sx, sy, -ox / sx, (oy - 1.0 + sy) / sy),
+                );
             }
         }
 
@@ -227,11 +289,17 @@ impl<'a> Loader<'a> {
                 0.16
             }
         };
-        let mr = pbr.metallic_roughness_texture().and_then(|i| self.image(&i.texture()));
+        let mr = pbr
+            .metallic_roughness_texture()
+            .and_then(|i| self.image(&i.texture()));
         let occlusion = m.occlusion_texture();
         let occ_strength = occlusion.as_ref().map(|o| o.strength()).unwrap_or(1.0);
         let occ = occlusion.and_then(|o| self.image(&o.texture()));
-        let (w, h) = [&mr, &occ].iter().filter_map(|i| i.as_ref().map(|i| (i.width(), i.height()))).max().unwrap_or((1, 1));
+        let (w, h) = [&mr, &occ]
+            .iter()
+            .filter_map(|i| i.as_ref().map(|i| (i.width(), i.height())))
+            .max()
+            .unwrap_or((1, 1));
         let resize = |img: &Option<image::RgbaImage>| {
             img.as_ref().map(|i| {
                 if i.dimensions() == (w, h) {
@@ -253,11 +321,15 @@ impl<'a> Loader<'a> {
                 }
                 None => (metal_f, rough_f),
             };
-            let ao = occ.as_ref().map(|t| 1.0 + occ_strength * (t.get_pixel(x, y)[0] as f32 / 255.0 - 1.0)).unwrap_or(1.0);
+            let ao = occ
+                .as_ref()
+                .map(|t| 1.0 + occ_strength * (t.get_pixel(x, y)[0] as f32 / 255.0 - 1.0))
+                .unwrap_or(1.0);
             prm.extend_from_slice(&[unorm(metal), unorm(rough), unorm(ao), unorm(specular)]);
         }
         let prm_name = format!("gltf_prm{tag}");
-        self.scene.add_texture(&prm_name, TextureData::from_rgba8(w, h, prm, false));
+        self.scene
+            .add_texture(&prm_name, TextureData::from_rgba8(w, h, prm, false));
         mat = mat.with_texture(TextureSlot::Prm, &prm_name);
         if let Some(info) = pbr.metallic_roughness_texture() {
             mat.samplers[TextureSlot::Prm.index()] = Some(sampler_from(&info.texture().sampler()));
@@ -288,10 +360,15 @@ impl<'a> Loader<'a> {
             }
         }
         mat = mat.with_vector(cv::EMISSION_COLOR, emission.extend(1.0));
-        let nor = mat.textures[TextureSlot::Nor.index()].clone().unwrap_or_else(|| TextureSlot::Nor.default_texture().to_string());
+        let nor = mat.textures[TextureSlot::Nor.index()]
+            .clone()
+            .unwrap_or_else(|| TextureSlot::Nor.default_texture().to_string());
         mat = mat
             .with_texture(TextureSlot::Nor, &nor)
-            .with_texture(TextureSlot::SpecularCube, crate::scene::params::REPLACE_CUBEMAP)
+            .with_texture(
+                TextureSlot::SpecularCube,
+                crate::scene::params::REPLACE_CUBEMAP,
+            )
             .with_vector(cv::ALPHA_FLOOR, Vec4::ZERO)
             .with_vector(cv::FINAL_COLOR, Vec4::ONE)
             .with_vector(cv::RIM_COLOR, Vec4::ZERO)
@@ -308,7 +385,8 @@ impl<'a> Loader<'a> {
             Some(s) => s.nodes().collect(),
             None => doc.nodes().collect(),
         };
-        let mut stack: Vec<(gltf::Node, Mat4)> = roots.into_iter().map(|n| (n, Mat4::IDENTITY)).collect();
+        let mut stack: Vec<(gltf::Node, Mat4)> =
+            roots.into_iter().map(|n| (n, Mat4::IDENTITY)).collect();
         let mut visited = 0usize;
         while let Some((node, parent)) = stack.pop() {
             visited += 1;
@@ -328,10 +406,18 @@ impl<'a> Loader<'a> {
         Ok(())
     }
 
-    fn load_primitive(&mut self, mesh: &gltf::Mesh, prim: &gltf::Primitive, world: Mat4) -> Result<()> {
+    fn load_primitive(
+        &mut self,
+        mesh: &gltf::Mesh,
+        prim: &gltf::Primitive,
+        world: Mat4,
+    ) -> Result<()> {
         let name = format!("{}_{}", mesh.name().unwrap_or("mesh"), prim.index());
         if prim.mode() != gltf::mesh::Mode::Triangles {
-            self.warn(format!("mesh {name}: primitive mode {:?} is not triangles; skipped", prim.mode()));
+            self.warn(format!(
+                "mesh {name}: primitive mode {:?} is not triangles; skipped",
+                prim.mode()
+            ));
             return Ok(());
         }
         let buffers = self.buffers;
@@ -350,11 +436,17 @@ impl<'a> Loader<'a> {
         };
         out.normals = reader.read_normals().map(|it| it.map(Vec3::from).collect());
         // glTF bitangent = (N × T)·w; the game's is −(N × T)·w, so the sign flips.
-        out.tangents = reader.read_tangents().map(|it| it.map(|t| Vec4::new(t[0], t[1], t[2], -t[3])).collect());
+        out.tangents = reader
+            .read_tangents()
+            .map(|it| it.map(|t| Vec4::new(t[0], t[1], t[2], -t[3])).collect());
         for (set, uv) in [(0, UvSet::Map1), (1, UvSet::UvSet)] {
-            out.uvs[uv as usize] = reader.read_tex_coords(set).map(|t| t.into_f32().map(Vec2::from).collect());
+            out.uvs[uv as usize] = reader
+                .read_tex_coords(set)
+                .map(|t| t.into_f32().map(Vec2::from).collect());
         }
-        out.color_sets[0] = reader.read_colors(0).map(|c| c.into_rgba_f32().map(|v| Vec4::from(v) * 0.5).collect());
+        out.color_sets[0] = reader
+            .read_colors(0)
+            .map(|c| c.into_rgba_f32().map(|v| Vec4::from(v) * 0.5).collect());
         if let Err(e) = out.validate() {
             return Err(Error::file(self.path, e));
         }
@@ -382,5 +474,8 @@ pub fn smooth_normals(positions: &[Vec3], indices: &[u32]) -> Vec<Vec3> {
             normals[i] += n;
         }
     }
-    normals.into_iter().map(|n| n.try_normalize().unwrap_or(Vec3::Z)).collect()
+    normals
+        .into_iter()
+        .map(|n| n.try_normalize().unwrap_or(Vec3::Z))
+        .collect()
 }

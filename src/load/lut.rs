@@ -35,7 +35,11 @@ pub fn identity() -> TextureData {
 /// image bytes are the 3D texture bytes in red-fastest order after reordering rows.
 pub fn from_strip(img: &image::RgbaImage) -> std::result::Result<TextureData, String> {
     if img.width() != SIZE * SIZE || img.height() != SIZE {
-        return Err(format!("a LUT strip must be 256×16 pixels, this one is {}×{}", img.width(), img.height()));
+        return Err(format!(
+            "a LUT strip must be 256×16 pixels, this one is {}×{}",
+            img.width(),
+            img.height()
+        ));
     }
     let mut data = Vec::with_capacity((SIZE * SIZE * SIZE * 4) as usize);
     for b in 0..SIZE {
@@ -64,13 +68,24 @@ pub fn parse_cube(text: &str) -> std::result::Result<TextureData, String> {
         let mut words = line.split_whitespace();
         let first = words.next().unwrap_or_default();
         let floats = |words: std::str::SplitWhitespace| -> std::result::Result<Vec<f32>, String> {
-            words.map(|w| w.parse::<f32>().map_err(|_| format!("line {}: '{w}' is not a number", n + 1))).collect()
+            words
+                .map(|w| {
+                    w.parse::<f32>()
+                        .map_err(|_| format!("line {}: '{w}' is not a number", n + 1))
+                })
+                .collect()
         };
         match first {
             "LUT_3D_SIZE" => {
-                size = words.next().and_then(|w| w.parse().ok()).ok_or(format!("line {}: bad LUT_3D_SIZE", n + 1))?;
+                size = words
+                    .next()
+                    .and_then(|w| w.parse().ok())
+                    .ok_or(format!("line {}: bad LUT_3D_SIZE", n + 1))?;
                 if !(2..=256).contains(&size) {
-                    return Err(format!("line {}: LUT_3D_SIZE {size} out of range 2..256", n + 1));
+                    return Err(format!(
+                        "line {}: LUT_3D_SIZE {size} out of range 2..256",
+                        n + 1
+                    ));
                 }
             }
             "LUT_1D_SIZE" => return Err("1D .cube LUTs are not supported; use a 3D LUT".into()),
@@ -79,11 +94,17 @@ pub fn parse_cube(text: &str) -> std::result::Result<TextureData, String> {
                 if v.len() != 3 {
                     return Err(format!("line {}: {first} needs 3 numbers", n + 1));
                 }
-                let dst = if first == "DOMAIN_MIN" { &mut min } else { &mut max };
+                let dst = if first == "DOMAIN_MIN" {
+                    &mut min
+                } else {
+                    &mut max
+                };
                 dst.copy_from_slice(&v);
             }
             _ => {
-                let mut v = vec![first.parse::<f32>().map_err(|_| format!("line {}: unknown keyword '{first}'", n + 1))?];
+                let mut v = vec![first
+                    .parse::<f32>()
+                    .map_err(|_| format!("line {}: unknown keyword '{first}'", n + 1))?];
                 v.extend(floats(words)?);
                 if v.len() != 3 {
                     return Err(format!("line {}: expected 3 numbers", n + 1));
@@ -99,14 +120,26 @@ pub fn parse_cube(text: &str) -> std::result::Result<TextureData, String> {
         return Err("no LUT_3D_SIZE line".into());
     }
     if values.len() != size * size * size {
-        return Err(format!("{} entries for LUT_3D_SIZE {size} (expected {})", values.len(), size * size * size));
+        return Err(format!(
+            "{} entries for LUT_3D_SIZE {size} (expected {})",
+            values.len(),
+            size * size * size
+        ));
     }
     let at = |r: usize, g: usize, b: usize| values[r + g * size + b * size * size];
     let sample = |x: f32, y: f32, z: f32| -> [f32; 3] {
         let s = (size - 1) as f32;
         let (fx, fy, fz) = (x * s, y * s, z * s);
-        let (x0, y0, z0) = (fx.floor() as usize, fy.floor() as usize, fz.floor() as usize);
-        let (x1, y1, z1) = ((x0 + 1).min(size - 1), (y0 + 1).min(size - 1), (z0 + 1).min(size - 1));
+        let (x0, y0, z0) = (
+            fx.floor() as usize,
+            fy.floor() as usize,
+            fz.floor() as usize,
+        );
+        let (x1, y1, z1) = (
+            (x0 + 1).min(size - 1),
+            (y0 + 1).min(size - 1),
+            (z0 + 1).min(size - 1),
+        );
         let (tx, ty, tz) = (fx - x0 as f32, fy - y0 as f32, fz - z0 as f32);
         let mut out = [0.0; 3];
         for (c, o) in out.iter_mut().enumerate() {
@@ -137,12 +170,17 @@ pub fn parse_cube(text: &str) -> std::result::Result<TextureData, String> {
 
 /// Loads `--lut FILE`: a 256×16 strip image or a `.cube` file.
 pub fn load(path: &Path) -> Result<TextureData> {
-    let is_cube = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("cube"));
+    let is_cube = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("cube"));
     if is_cube {
         let text = std::fs::read_to_string(path).map_err(|e| Error::file(path, e))?;
         parse_cube(&text).map_err(|e| Error::file(path, e))
     } else {
-        let img = image::open(path).map_err(|e| Error::file(path, e))?.to_rgba8();
+        let img = image::open(path)
+            .map_err(|e| Error::file(path, e))?
+            .to_rgba8();
         from_strip(&img).map_err(|e| Error::file(path, e))
     }
 }

@@ -39,7 +39,9 @@ pub fn from_entry(e: &MatlEntryData) -> Material {
     };
     for p in &e.vectors {
         match param_index(p.param_id) {
-            Some(('v', i)) if i < VECTOR_COUNT => m.vectors[i] = Some(Vec4::new(p.data.x, p.data.y, p.data.z, p.data.w)),
+            Some(('v', i)) if i < VECTOR_COUNT => {
+                m.vectors[i] = Some(Vec4::new(p.data.x, p.data.y, p.data.z, p.data.w))
+            }
             _ => extra.vectors.push(p.clone()),
         }
     }
@@ -88,7 +90,8 @@ pub fn from_entry(e: &MatlEntryData) -> Material {
 /// Reads an ssbh_data_json material file.
 pub fn read_json(path: &Path) -> Result<MatlData> {
     let text = std::fs::read_to_string(path).map_err(|e| Error::file(path, e))?;
-    serde_json::from_str(&text).map_err(|e| Error::file(path, format!("not an ssbh_data_json material file: {e}")))
+    serde_json::from_str(&text)
+        .map_err(|e| Error::file(path, format!("not an ssbh_data_json material file: {e}")))
 }
 
 /// `--materials FILE.json`: replaces the scene's materials by label. Labels not in the scene
@@ -104,7 +107,12 @@ pub fn apply_overrides(scene: &mut Scene, path: &Path) -> Result<usize> {
                 replaced += 1;
             }
             None => {
-                scene.warnings.push(format!("{}: material '{}' matches no material in {}", path.display(), m.label, scene.name));
+                scene.warnings.push(format!(
+                    "{}: material '{}' matches no material in {}",
+                    path.display(),
+                    m.label,
+                    scene.name
+                ));
                 scene.materials.push(m);
             }
         }

@@ -12,11 +12,20 @@ use std::path::Path;
 
 /// Loads one model from a path: `.gltf`/`.glb` files.
 pub fn load_model(path: &Path) -> Result<Scene> {
-    let ext = path.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase());
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase());
     match ext.as_deref() {
         Some("gltf") | Some("glb") => gltf::load(path),
-        _ if path.is_dir() => Err(Error::file(path, "model folders are not supported yet; pass .gltf or .glb files")),
-        _ => Err(Error::file(path, "unsupported file type (expected .gltf or .glb)")),
+        _ if path.is_dir() => Err(Error::file(
+            path,
+            "model folders are not supported yet; pass .gltf or .glb files",
+        )),
+        _ => Err(Error::file(
+            path,
+            "unsupported file type (expected .gltf or .glb)",
+        )),
     }
 }
 
@@ -30,7 +39,13 @@ pub fn find_models(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
             let p = entry.path();
             if p.is_dir() {
                 stack.push(p);
-            } else if matches!(p.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()).as_deref(), Some("gltf") | Some("glb")) {
+            } else if matches!(
+                p.extension()
+                    .and_then(|e| e.to_str())
+                    .map(|e| e.to_ascii_lowercase())
+                    .as_deref(),
+                Some("gltf") | Some("glb")
+            ) {
                 out.push(p);
             }
         }

@@ -8,15 +8,29 @@ use crate::shader_db::{ParamKind, ShaderDatabase};
 /// no-effect default (textures: the slot default), ones the program never reads are removed.
 /// A material whose program is not in the table is left as it is.
 pub fn fill_program_params(m: &mut Material) {
-    let Some(p) = ShaderDatabase::get().program(&m.shader.program) else { return };
+    let Some(p) = ShaderDatabase::get().program(&m.shader.program) else {
+        return;
+    };
     for i in 0..m.vectors.len() {
-        m.vectors[i] = if p.reads_vector(i) { Some(m.vectors[i].unwrap_or(vector_default(i))) } else { None };
+        m.vectors[i] = if p.reads_vector(i) {
+            Some(m.vectors[i].unwrap_or(vector_default(i)))
+        } else {
+            None
+        };
     }
     for i in 0..m.floats.len() {
-        m.floats[i] = if p.reads_float(i) { Some(m.floats[i].unwrap_or(float_default(i))) } else { None };
+        m.floats[i] = if p.reads_float(i) {
+            Some(m.floats[i].unwrap_or(float_default(i)))
+        } else {
+            None
+        };
     }
     for i in 0..m.booleans.len() {
-        m.booleans[i] = if p.reads_boolean(i) { Some(m.booleans[i].unwrap_or(boolean_default(i))) } else { None };
+        m.booleans[i] = if p.reads_boolean(i) {
+            Some(m.booleans[i].unwrap_or(boolean_default(i)))
+        } else {
+            None
+        };
     }
     for i in 0..m.textures.len() {
         if p.reads_texture(i) {
@@ -24,7 +38,9 @@ pub fn fill_program_params(m: &mut Material) {
                 m.textures[i] = slot_from_index(i).map(|s| s.default_texture().to_string());
             }
             if m.samplers[i].is_none() {
-                m.samplers[i] = Some(default_sampler(slot_from_index(i).is_some_and(|s| s.is_cube())));
+                m.samplers[i] = Some(default_sampler(
+                    slot_from_index(i).is_some_and(|s| s.is_cube()),
+                ));
             }
         } else {
             m.textures[i] = None;
@@ -34,15 +50,36 @@ pub fn fill_program_params(m: &mut Material) {
     if p.params.iter().any(|q| q.kind == ParamKind::BlendState) && m.blend_state.is_none() {
         m.blend_state = Some(Default::default());
     }
-    if p.params.iter().any(|q| q.kind == ParamKind::RasterizerState) && m.rasterizer_state.is_none() {
+    if p.params
+        .iter()
+        .any(|q| q.kind == ParamKind::RasterizerState)
+        && m.rasterizer_state.is_none()
+    {
         m.rasterizer_state = Some(Default::default());
     }
 }
 
 pub fn slot_from_index(i: usize) -> Option<TextureSlot> {
     use TextureSlot::*;
-    [Col, Col2, IrradianceCube, BakedAo, Nor, Emi, Prm, SpecularCube, DiffuseCube, BakeLit, Diffuse, Diffuse2, Diffuse3, ProjectionLight, Emi2, Shadow, InkNor]
-        .get(i)
-        .copied()
+    [
+        Col,
+        Col2,
+        IrradianceCube,
+        BakedAo,
+        Nor,
+        Emi,
+        Prm,
+        SpecularCube,
+        DiffuseCube,
+        BakeLit,
+        Diffuse,
+        Diffuse2,
+        Diffuse3,
+        ProjectionLight,
+        Emi2,
+        Shadow,
+        InkNor,
+    ]
+    .get(i)
+    .copied()
 }
-

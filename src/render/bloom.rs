@@ -24,19 +24,54 @@ pub struct BloomBindings {
 impl BloomPass {
     /// Costly: compiles three pipelines.
     pub fn new(device: &wgpu::Device) -> Self {
-        let module = crate::gpu::shaders::create_module(device, "bloom", &[crate::gpu::shaders::COMMON, crate::gpu::shaders::BLOOM]);
+        let module = crate::gpu::shaders::create_module(
+            device,
+            "bloom",
+            &[crate::gpu::shaders::COMMON, crate::gpu::shaders::BLOOM],
+        );
         let single_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("bloom step"),
-            entries: &[uniform_entry(0), texture_entry(1, Dim::D2), sampler_entry(2)],
+            entries: &[
+                uniform_entry(0),
+                texture_entry(1, Dim::D2),
+                sampler_entry(2),
+            ],
         });
         let combine_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("bloom combine"),
-            entries: &[sampler_entry(2), texture_entry(3, Dim::D2), texture_entry(4, Dim::D2), texture_entry(5, Dim::D2), texture_entry(6, Dim::D2)],
+            entries: &[
+                sampler_entry(2),
+                texture_entry(3, Dim::D2),
+                texture_entry(4, Dim::D2),
+                texture_entry(5, Dim::D2),
+                texture_entry(6, Dim::D2),
+            ],
         });
         BloomPass {
-            threshold: fullscreen::pipeline(device, "bloom threshold", &module, &single_layout, "fs_threshold", HDR_FORMAT),
-            blur: fullscreen::pipeline(device, "bloom blur", &module, &single_layout, "fs_blur", HDR_FORMAT),
-            combine: fullscreen::pipeline(device, "bloom combine", &module, &combine_layout, "fs_combine", HDR_FORMAT),
+            threshold: fullscreen::pipeline(
+                device,
+                "bloom threshold",
+                &module,
+                &single_layout,
+                "fs_threshold",
+                HDR_FORMAT,
+            ),
+            blur: fullscreen::pipeline(
+                device,
+                "bloom blur",
+                &module,
+                &single_layout,
+                "fs_blur",
+                HDR_FORMAT,
+            ),
+            combine: fullscreen::pipeline(
+                device,
+                "bloom combine",
+                &module,
+                &combine_layout,
+                "fs_combine",
+                HDR_FORMAT,
+            ),
             single_layout,
             combine_layout,
             sampler: fullscreen::linear_clamp_sampler(device),
@@ -61,9 +96,18 @@ impl BloomPass {
                 label: Some("bloom step"),
                 layout: &self.single_layout,
                 entries: &[
-                    wgpu::BindGroupEntry { binding: 0, resource: buffer.as_entire_binding() },
-                    wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&src.view) },
-                    wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(&self.sampler) },
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: buffer.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::TextureView(&src.view),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: wgpu::BindingResource::Sampler(&self.sampler),
+                    },
                 ],
             }));
             uniforms.push(buffer);
@@ -72,27 +116,80 @@ impl BloomPass {
             label: Some("bloom combine"),
             layout: &self.combine_layout,
             entries: &[
-                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(&self.sampler) },
-                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::TextureView(&chain[1].view) },
-                wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::TextureView(&chain[2].view) },
-                wgpu::BindGroupEntry { binding: 5, resource: wgpu::BindingResource::TextureView(&chain[3].view) },
-                wgpu::BindGroupEntry { binding: 6, resource: wgpu::BindingResource::TextureView(&chain[4].view) },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: wgpu::BindingResource::Sampler(&self.sampler),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 3,
+                    resource: wgpu::BindingResource::TextureView(&chain[1].view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 4,
+                    resource: wgpu::BindingResource::TextureView(&chain[2].view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 5,
+                    resource: wgpu::BindingResource::TextureView(&chain[3].view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 6,
+                    resource: wgpu::BindingResource::TextureView(&chain[4].view),
+                },
             ],
         });
-        BloomBindings { steps, combine, _uniforms: uniforms }
+        BloomBindings {
+            steps,
+            combine,
+            _uniforms: uniforms,
+        }
     }
 
     /// Records the bloom chain; the result lands in `chain[5]` (1/4 resolution).
-    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, bindings: &BloomBindings, chain: &[Target]) {
-        fullscreen::draw(encoder, "bloom threshold", &self.threshold, &bindings.steps[0], &chain[0].view);
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        bindings: &BloomBindings,
+        chain: &[Target],
+    ) {
+        fullscreen::draw(
+            encoder,
+            "bloom threshold",
+            &self.threshold,
+            &bindings.steps[0],
+            &chain[0].view,
+        );
         for level in 1..5 {
-            fullscreen::draw(encoder, "bloom blur", &self.blur, &bindings.steps[level], &chain[level].view);
+            fullscreen::draw(
+                encoder,
+                "bloom blur",
+                &self.blur,
+                &bindings.steps[level],
+                &chain[level].view,
+            );
         }
-        fullscreen::draw(encoder, "bloom combine", &self.combine, &bindings.combine, &chain[5].view);
+        fullscreen::draw(
+            encoder,
+            "bloom combine",
+            &self.combine,
+            &bindings.combine,
+            &chain[5].view,
+        );
     }
 
     /// Records only the threshold step (tests compare it with the CPU twin).
-    pub fn encode_threshold(&self, encoder: &mut wgpu::CommandEncoder, bindings: &BloomBindings, chain: &[Target]) {
-        fullscreen::draw(encoder, "bloom threshold", &self.threshold, &bindings.steps[0], &chain[0].view);
+    pub fn encode_threshold(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        bindings: &BloomBindings,
+        chain: &[Target],
+    ) {
+        fullscreen::draw(
+            encoder,
+            "bloom threshold",
+            &self.threshold,
+            &bindings.steps[0],
+            &chain[0].view,
+        );
     }
 }

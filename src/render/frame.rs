@@ -38,7 +38,12 @@ impl FrameUniforms {
             sh_red: SH_RED,
             sh_green: SH_GREEN,
             sh_blue: SH_BLUE,
-            flags: [render_flags::DIFFUSE | render_flags::SPECULAR | render_flags::EMISSION, settings.width, settings.height, 0],
+            flags: [
+                render_flags::DIFFUSE | render_flags::SPECULAR | render_flags::EMISSION,
+                settings.width,
+                settings.height,
+                0,
+            ],
         }
     }
 }

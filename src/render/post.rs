@@ -17,7 +17,10 @@ impl PostUniforms {
             Background::Transparent => [0.0; 4],
             Background::Color(c) => [c.x, c.y, c.z, 1.0],
         };
-        PostUniforms { background, flags: [bloom as u32, post_processing as u32, 0, 0] }
+        PostUniforms {
+            background,
+            flags: [bloom as u32, post_processing as u32, 0, 0],
+        }
     }
 }
 
@@ -31,10 +34,20 @@ pub struct PostPass {
 impl PostPass {
     /// Costly: compiles the pipeline.
     pub fn new(device: &wgpu::Device) -> Self {
-        let module = crate::gpu::shaders::create_module(device, "post", &[crate::gpu::shaders::COMMON, crate::gpu::shaders::POST]);
+        let module = crate::gpu::shaders::create_module(
+            device,
+            "post",
+            &[crate::gpu::shaders::COMMON, crate::gpu::shaders::POST],
+        );
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("post"),
-            entries: &[uniform_entry(0), texture_entry(1, Dim::D2), texture_entry(2, Dim::D2), texture_entry(3, Dim::D3), sampler_entry(4)],
+            entries: &[
+                uniform_entry(0),
+                texture_entry(1, Dim::D2),
+                texture_entry(2, Dim::D2),
+                texture_entry(3, Dim::D3),
+                sampler_entry(4),
+            ],
         });
         let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("post uniforms"),
@@ -43,7 +56,14 @@ impl PostPass {
             mapped_at_creation: false,
         });
         PostPass {
-            pipeline: fullscreen::pipeline(device, "post", &module, &layout, "fs_main", OUTPUT_FORMAT),
+            pipeline: fullscreen::pipeline(
+                device,
+                "post",
+                &module,
+                &layout,
+                "fs_main",
+                OUTPUT_FORMAT,
+            ),
             layout,
             sampler: fullscreen::linear_clamp_sampler(device),
             uniforms,
@@ -51,16 +71,37 @@ impl PostPass {
     }
 
     /// Costly: the bind group for one set of inputs (made per output size or LUT change).
-    pub fn bind(&self, device: &wgpu::Device, hdr: &wgpu::TextureView, bloom: &wgpu::TextureView, lut: &wgpu::TextureView) -> wgpu::BindGroup {
+    pub fn bind(
+        &self,
+        device: &wgpu::Device,
+        hdr: &wgpu::TextureView,
+        bloom: &wgpu::TextureView,
+        lut: &wgpu::TextureView,
+    ) -> wgpu::BindGroup {
         device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("post"),
             layout: &self.layout,
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: self.uniforms.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(hdr) },
-                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(bloom) },
-                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::TextureView(lut) },
-                wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::Sampler(&self.sampler) },
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: self.uniforms.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(hdr),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: wgpu::BindingResource::TextureView(bloom),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 3,
+                    resource: wgpu::BindingResource::TextureView(lut),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 4,
+                    resource: wgpu::BindingResource::Sampler(&self.sampler),
+                },
             ],
         })
     }
@@ -70,7 +111,12 @@ impl PostPass {
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(u));
     }
 
-    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, bind_group: &wgpu::BindGroup, output: &wgpu::TextureView) {
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        bind_group: &wgpu::BindGroup,
+        output: &wgpu::TextureView,
+    ) {
         fullscreen::draw(encoder, "post", &self.pipeline, bind_group, output);
     }
 }

@@ -4,9 +4,15 @@ use crate::error::{Error, Result};
 
 /// Costly: copies an RGBA8 or RGBA16F target into a mapped buffer and waits for the GPU.
 /// Returns tightly packed rows.
-pub fn read_target(device: &wgpu::Device, queue: &wgpu::Queue, target: &Target, bytes_per_pixel: u32) -> Result<Vec<u8>> {
+pub fn read_target(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    target: &Target,
+    bytes_per_pixel: u32,
+) -> Result<Vec<u8>> {
     let unpadded = target.width * bytes_per_pixel;
-    let padded = unpadded.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let padded =
+        unpadded.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
     let buffer = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("readback"),
         size: (padded * target.height) as u64,
@@ -15,12 +21,25 @@ pub fn read_target(device: &wgpu::Device, queue: &wgpu::Queue, target: &Target, 
     });
     let mut encoder = device.create_command_encoder(&Default::default());
     encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo { texture: &target.texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+        wgpu::TexelCopyTextureInfo {
+            texture: &target.texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
         wgpu::TexelCopyBufferInfo {
             buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(padded), rows_per_image: Some(target.height) },
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded),
+                rows_per_image: Some(target.height),
+            },
         },
-        wgpu::Extent3d { width: target.width, height: target.height, depth_or_array_layers: 1 },
+        wgpu::Extent3d {
+            width: target.width,
+            height: target.height,
+            depth_or_array_layers: 1,
+        },
     );
     queue.submit([encoder.finish()]);
     let slice = buffer.slice(..);
@@ -28,11 +47,15 @@ pub fn read_target(device: &wgpu::Device, queue: &wgpu::Queue, target: &Target, 
     slice.map_async(wgpu::MapMode::Read, move |r| {
         let _ = tx.send(r);
     });
-    device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| Error::Device(e.to_string()))?;
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| Error::Device(e.to_string()))?;
     rx.recv()
         .map_err(|e| Error::Device(e.to_string()))?
         .map_err(|e| Error::Device(format!("readback map failed: {e}")))?;
-    let data = slice.get_mapped_range().map_err(|e| Error::Device(format!("readback: {e}")))?;
+    let data = slice
+        .get_mapped_range()
+        .map_err(|e| Error::Device(format!("readback: {e}")))?;
     let mut out = Vec::with_capacity((unpadded * target.height) as usize);
     for row in data.chunks(padded as usize).take(target.height as usize) {
         out.extend_from_slice(&row[..unpadded as usize]);

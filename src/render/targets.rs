@@ -9,10 +9,21 @@ pub struct Target {
 }
 
 impl Target {
-    pub fn new(device: &wgpu::Device, label: &str, width: u32, height: u32, format: wgpu::TextureFormat, usage: wgpu::TextureUsages) -> Self {
+    pub fn new(
+        device: &wgpu::Device,
+        label: &str,
+        width: u32,
+        height: u32,
+        format: wgpu::TextureFormat,
+        usage: wgpu::TextureUsages,
+    ) -> Self {
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some(label),
-            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            size: wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
@@ -21,7 +32,12 @@ impl Target {
             view_formats: &[],
         });
         let view = texture.create_view(&Default::default());
-        Target { texture, view, width, height }
+        Target {
+            texture,
+            view,
+            width,
+            height,
+        }
     }
 }
 
@@ -43,11 +59,25 @@ impl FrameTargets {
         let mut bloom = Vec::new();
         for (i, d) in [4, 8, 16, 32, 64, 4].into_iter().enumerate() {
             let (w, h) = scaled(d);
-            bloom.push(Target::new(device, &format!("bloom{i}"), w, h, HDR_FORMAT, rt));
+            bloom.push(Target::new(
+                device,
+                &format!("bloom{i}"),
+                w,
+                h,
+                HDR_FORMAT,
+                rt,
+            ));
         }
         FrameTargets {
             hdr: Target::new(device, "hdr", width, height, HDR_FORMAT, rt),
-            depth: Target::new(device, "depth", width, height, DEPTH_FORMAT, U::RENDER_ATTACHMENT),
+            depth: Target::new(
+                device,
+                "depth",
+                width,
+                height,
+                DEPTH_FORMAT,
+                U::RENDER_ATTACHMENT,
+            ),
             output: Target::new(device, "output", width, height, OUTPUT_FORMAT, rt),
             bloom,
         }

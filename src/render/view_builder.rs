@@ -58,12 +58,22 @@ impl Renderer {
         // The fullscreen pipelines compile on a second thread while the model module parses.
         let (pipelines, fullscreen) = std::thread::scope(|s| {
             let fs = s.spawn(|| (BloomPass::new(device), PostPass::new(device)));
-            let model = ModelPipelines::new(device, [&frame_layout, &mesh_layout, &material_layout]);
+            let model =
+                ModelPipelines::new(device, [&frame_layout, &mesh_layout, &material_layout]);
             (model, fs.join())
         });
-        let (bloom, post) = fullscreen.map_err(|_| Error::Other("creating the post-processing pipelines failed".into()))?;
-        let defaults = DefaultTextures::new(device, &ctx.queue, &crate::load::builtin::stage_cube()?).map_err(Error::Other)?;
-        let lut = upload(device, &ctx.queue, &crate::load::lut::identity(), "identity lut").map_err(Error::Other)?;
+        let (bloom, post) = fullscreen
+            .map_err(|_| Error::Other("creating the post-processing pipelines failed".into()))?;
+        let defaults =
+            DefaultTextures::new(device, &ctx.queue, &crate::load::builtin::stage_cube()?)
+                .map_err(Error::Other)?;
+        let lut = upload(
+            device,
+            &ctx.queue,
+            &crate::load::lut::identity(),
+            "identity lut",
+        )
+        .map_err(Error::Other)?;
         let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("frame uniforms"),
             size: std::mem::size_of::<FrameUniforms>() as u64,
@@ -73,7 +83,10 @@ impl Renderer {
         let frame_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame"),
             layout: &frame_layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: frame_buffer.as_entire_binding() }],
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: frame_buffer.as_entire_binding(),
+            }],
         });
         Ok(Renderer {
             ctx,
@@ -109,7 +122,8 @@ impl Renderer {
 
     /// Costly: replaces `#replace_cubemap`. Scenes uploaded before keep the old cube.
     pub fn set_stage_cube(&mut self, cube: &TextureData) -> Result<()> {
-        let t = upload(&self.ctx.device, &self.ctx.queue, cube, "#replace_cubemap").map_err(Error::Other)?;
+        let t = upload(&self.ctx.device, &self.ctx.queue, cube, "#replace_cubemap")
+            .map_err(Error::Other)?;
         self.defaults.set_stage_cube(t);
         Ok(())
     }
@@ -131,7 +145,11 @@ impl Renderer {
         let mut material_state = Vec::new();
         for m in &scene.materials {
             let (gpu, state) = self.build_material(m, &textures);
-            warnings.extend(gpu.warnings.iter().map(|w| format!("material {}: {w}", m.label)));
+            warnings.extend(
+                gpu.warnings
+                    .iter()
+                    .map(|w| format!("material {}: {w}", m.label)),
+            );
             materials.push(gpu);
             material_state.push(state);
         }
@@ -141,17 +159,39 @@ impl Renderer {
                 warnings.push(e);
                 continue;
             }
-            let material = mesh.material.as_deref().and_then(|l| scene.material_index(l));
+            let material = mesh
+                .material
+                .as_deref()
+                .and_then(|l| scene.material_index(l));
             if material.is_none() {
                 // The game skips meshes without a material (guide, Materials).
-                warnings.push(format!("mesh {}: no material {:?}; not drawn", mesh.name, mesh.material.as_deref().unwrap_or("")));
+                warnings.push(format!(
+                    "mesh {}: no material {:?}; not drawn",
+                    mesh.name,
+                    mesh.material.as_deref().unwrap_or("")
+                ));
             }
-            meshes.push(GpuMesh::new(&self.ctx.device, &self.mesh_layout, mesh, material));
+            meshes.push(GpuMesh::new(
+                &self.ctx.device,
+                &self.mesh_layout,
+                mesh,
+                material,
+            ));
         }
-        GpuScene { meshes, materials, material_state, textures, warnings }
+        GpuScene {
+            meshes,
+            materials,
+            material_state,
+            textures,
+            warnings,
+        }
     }
 
-    fn build_material(&mut self, m: &Material, textures: &HashMap<String, Arc<GpuTexture>>) -> (GpuMaterial, (PipelineKey, RenderPass)) {
+    fn build_material(
+        &mut self,
+        m: &Material,
+        textures: &HashMap<String, Arc<GpuTexture>>,
+    ) -> (GpuMaterial, (PipelineKey, RenderPass)) {
         let device = &self.ctx.device;
         let queue = &self.ctx.queue;
         let mut warnings = Vec::new();
@@ -159,21 +199,40 @@ impl Renderer {
         let mut samplers = Vec::new();
         let mut spec_mips = 1;
         for slot in BOUND_SLOTS {
-            let (tex, warning) = self.defaults.resolve(device, queue, textures, m.textures[slot.index()].as_deref(), slot);
+            let (tex, warning) = self.defaults.resolve(
+                device,
+                queue,
+                textures,
+                m.textures[slot.index()].as_deref(),
+                slot,
+            );
             warnings.extend(warning);
             if slot == crate::scene::params::TextureSlot::SpecularCube {
                 spec_mips = tex.mip_count;
             }
             views.push(tex);
-            let sampler_data = m.samplers[slot.index()].clone().unwrap_or_else(|| default_sampler(slot.is_cube()));
+            let sampler_data = m.samplers[slot.index()]
+                .clone()
+                .unwrap_or_else(|| default_sampler(slot.is_cube()));
             samplers.push(self.samplers.get(device, &sampler_data));
         }
         let uniforms = MaterialUniforms::new(m, spec_mips);
-        let view_refs: [&wgpu::TextureView; BOUND_SLOTS.len()] = std::array::from_fn(|i| &views[i].view);
-        let sampler_refs: [&wgpu::Sampler; BOUND_SLOTS.len()] = std::array::from_fn(|i| samplers[i].as_ref());
-        let gpu = GpuMaterial::new(device, &self.material_layout, &uniforms, &view_refs, &sampler_refs, warnings);
+        let view_refs: [&wgpu::TextureView; BOUND_SLOTS.len()] =
+            std::array::from_fn(|i| &views[i].view);
+        let sampler_refs: [&wgpu::Sampler; BOUND_SLOTS.len()] =
+            std::array::from_fn(|i| samplers[i].as_ref());
+        let gpu = GpuMaterial::new(
+            device,
+            &self.material_layout,
+            &uniforms,
+            &view_refs,
+            &sampler_refs,
+            warnings,
+        );
         let pass = m.shader.render_pass();
-        let key = self.pipelines.key(&m.blend(), &m.rasterizer(), pass == RenderPass::Opaque);
+        let key = self
+            .pipelines
+            .key(&m.blend(), &m.rasterizer(), pass == RenderPass::Opaque);
         (gpu, (key, pass))
     }
 
@@ -195,24 +254,51 @@ impl Renderer {
         let device = &self.ctx.device;
         let targets = FrameTargets::new(device, width, height);
         let bloom = self.bloom.bindings(device, &targets.hdr, &targets.bloom);
-        let post = self.post.bind(device, &targets.hdr.view, &targets.bloom[5].view, &self.lut.view);
-        self.sized = Some(SizedTargets { targets, bloom, post });
+        let post = self.post.bind(
+            device,
+            &targets.hdr.view,
+            &targets.bloom[5].view,
+            &self.lut.view,
+        );
+        self.sized = Some(SizedTargets {
+            targets,
+            bloom,
+            post,
+        });
     }
 
     /// Records and submits one frame; the result stays in the output target. Pipelines a scene
     /// needs are built (in parallel) on first use.
-    pub fn render_frame(&mut self, scene: &GpuScene, camera: &Camera, settings: &RenderSettings) -> Result<()> {
+    pub fn render_frame(
+        &mut self,
+        scene: &GpuScene,
+        camera: &Camera,
+        settings: &RenderSettings,
+    ) -> Result<()> {
         let (w, h) = (settings.width.max(1), settings.height.max(1));
         let limit = self.ctx.device.limits().max_texture_dimension_2d;
         if w > limit || h > limit {
-            return Err(Error::Other(format!("image size {w}x{h} exceeds the device limit {limit}")));
+            return Err(Error::Other(format!(
+                "image size {w}x{h} exceeds the device limit {limit}"
+            )));
         }
         self.ensure_targets(w, h);
         let keys: Vec<PipelineKey> = scene.material_state.iter().map(|(k, _)| *k).collect();
         self.pipelines.prepare(&self.ctx.device, &keys);
         let queue = &self.ctx.queue;
-        queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&FrameUniforms::new(camera, settings)));
-        self.post.write_uniforms(queue, &PostUniforms::new(settings.background, settings.bloom, settings.post_processing));
+        queue.write_buffer(
+            &self.frame_buffer,
+            0,
+            bytemuck::bytes_of(&FrameUniforms::new(camera, settings)),
+        );
+        self.post.write_uniforms(
+            queue,
+            &PostUniforms::new(
+                settings.background,
+                settings.bloom,
+                settings.post_processing,
+            ),
+        );
 
         // Draw lists per pass. `_sort` is drawn back to front by mesh centre depth.
         let eye = camera.eye();
@@ -235,22 +321,33 @@ impl Renderer {
         };
         let targets = &sized.targets;
         let device = &self.ctx.device;
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("frame"),
+        });
         let main_passes = [RenderPass::Opaque, RenderPass::Far, RenderPass::Sort];
         self.encode_models(&mut encoder, scene, &lists, &main_passes, true);
         if settings.bloom {
-            self.bloom.encode(&mut encoder, &sized.bloom, &targets.bloom);
+            self.bloom
+                .encode(&mut encoder, &sized.bloom, &targets.bloom);
         }
         // `_near` after bloom: it never blooms (guide, Render Order).
         if !lists[RenderPass::Near as usize].is_empty() {
             self.encode_models(&mut encoder, scene, &lists, &[RenderPass::Near], false);
         }
-        self.post.encode(&mut encoder, &sized.post, &targets.output.view);
+        self.post
+            .encode(&mut encoder, &sized.post, &targets.output.view);
         queue.submit([encoder.finish()]);
         Ok(())
     }
 
-    fn encode_models(&self, encoder: &mut wgpu::CommandEncoder, scene: &GpuScene, lists: &[Vec<usize>; 4], passes: &[RenderPass], clear: bool) {
+    fn encode_models(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        scene: &GpuScene,
+        lists: &[Vec<usize>; 4],
+        passes: &[RenderPass],
+        clear: bool,
+    ) {
         let Some(sized) = &self.sized else { return };
         let t = &sized.targets;
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -260,14 +357,22 @@ impl Renderer {
                 depth_slice: None,
                 resolve_target: None,
                 ops: wgpu::Operations {
-                    load: if clear { wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT) } else { wgpu::LoadOp::Load },
+                    load: if clear {
+                        wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT)
+                    } else {
+                        wgpu::LoadOp::Load
+                    },
                     store: wgpu::StoreOp::Store,
                 },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: &t.depth.view,
                 depth_ops: Some(wgpu::Operations {
-                    load: if clear { wgpu::LoadOp::Clear(1.0) } else { wgpu::LoadOp::Load },
+                    load: if clear {
+                        wgpu::LoadOp::Clear(1.0)
+                    } else {
+                        wgpu::LoadOp::Load
+                    },
                     store: wgpu::StoreOp::Store,
                 }),
                 stencil_ops: None,
@@ -282,7 +387,9 @@ impl Renderer {
                 let mesh = &scene.meshes[i];
                 let Some(mi) = mesh.material else { continue };
                 let key = scene.material_state[mi].0;
-                let Some(pipeline) = self.pipelines.cached(key) else { continue };
+                let Some(pipeline) = self.pipelines.cached(key) else {
+                    continue;
+                };
                 pass.set_pipeline(pipeline);
                 pass.set_bind_group(1, &mesh.bind_group, &[]);
                 pass.set_bind_group(2, &scene.materials[mi].bind_group, &[]);
@@ -294,7 +401,12 @@ impl Renderer {
     }
 
     /// Renders and reads the final image back (sRGB RGBA8).
-    pub fn render(&mut self, scene: &GpuScene, camera: &Camera, settings: &RenderSettings) -> Result<image::RgbaImage> {
+    pub fn render(
+        &mut self,
+        scene: &GpuScene,
+        camera: &Camera,
+        settings: &RenderSettings,
+    ) -> Result<image::RgbaImage> {
         self.render_frame(scene, camera, settings)?;
         self.read_output()
     }
@@ -306,7 +418,8 @@ impl Renderer {
         };
         let t = &sized.targets.output;
         let bytes = readback::read_target(&self.ctx.device, &self.ctx.queue, t, 4)?;
-        image::RgbaImage::from_raw(t.width, t.height, bytes).ok_or_else(|| Error::Other("readback size mismatch".into()))
+        image::RgbaImage::from_raw(t.width, t.height, bytes)
+            .ok_or_else(|| Error::Other("readback size mismatch".into()))
     }
 
     /// Reads the last frame's HDR colour (premultiplied linear RGBA, after `_near`).
@@ -314,7 +427,12 @@ impl Renderer {
         let Some(sized) = &self.sized else {
             return Err(Error::Other("nothing rendered yet".into()));
         };
-        Ok(readback::decode_rgba16f(&readback::read_target(&self.ctx.device, &self.ctx.queue, &sized.targets.hdr, 8)?))
+        Ok(readback::decode_rgba16f(&readback::read_target(
+            &self.ctx.device,
+            &self.ctx.queue,
+            &sized.targets.hdr,
+            8,
+        )?))
     }
 
     /// Reads the combined bloom (1/4 resolution, linear).
@@ -323,55 +441,113 @@ impl Renderer {
             return Err(Error::Other("nothing rendered yet".into()));
         };
         let t = &sized.targets.bloom[5];
-        Ok((t.width, t.height, readback::decode_rgba16f(&readback::read_target(&self.ctx.device, &self.ctx.queue, t, 8)?)))
+        Ok((
+            t.width,
+            t.height,
+            readback::decode_rgba16f(&readback::read_target(
+                &self.ctx.device,
+                &self.ctx.queue,
+                t,
+                8,
+            )?),
+        ))
     }
 }
 
 impl Renderer {
     /// Runs bloom and post-processing over given HDR pixels (premultiplied linear RGBA, row
     /// major) instead of a rendered scene. Tests compare the result with the CPU twins.
-    pub fn post_process_pixels(&mut self, width: u32, height: u32, hdr: &[[f32; 4]], settings: &RenderSettings) -> Result<image::RgbaImage> {
+    pub fn post_process_pixels(
+        &mut self,
+        width: u32,
+        height: u32,
+        hdr: &[[f32; 4]],
+        settings: &RenderSettings,
+    ) -> Result<image::RgbaImage> {
         self.write_hdr(width, height, hdr)?;
         let Some(sized) = &self.sized else {
             return Err(Error::Other("render targets missing".into()));
         };
-        self.post.write_uniforms(&self.ctx.queue, &PostUniforms::new(settings.background, settings.bloom, settings.post_processing));
+        self.post.write_uniforms(
+            &self.ctx.queue,
+            &PostUniforms::new(
+                settings.background,
+                settings.bloom,
+                settings.post_processing,
+            ),
+        );
         let mut encoder = self.ctx.device.create_command_encoder(&Default::default());
         if settings.bloom {
-            self.bloom.encode(&mut encoder, &sized.bloom, &sized.targets.bloom);
+            self.bloom
+                .encode(&mut encoder, &sized.bloom, &sized.targets.bloom);
         }
-        self.post.encode(&mut encoder, &sized.post, &sized.targets.output.view);
+        self.post
+            .encode(&mut encoder, &sized.post, &sized.targets.output.view);
         self.ctx.queue.submit([encoder.finish()]);
         self.read_output()
     }
 
     /// Runs only the bloom threshold over given HDR pixels; returns the 1/4-size result.
-    pub fn bloom_threshold_pixels(&mut self, width: u32, height: u32, hdr: &[[f32; 4]]) -> Result<(u32, u32, Vec<[f32; 4]>)> {
+    pub fn bloom_threshold_pixels(
+        &mut self,
+        width: u32,
+        height: u32,
+        hdr: &[[f32; 4]],
+    ) -> Result<(u32, u32, Vec<[f32; 4]>)> {
         self.write_hdr(width, height, hdr)?;
         let Some(sized) = &self.sized else {
             return Err(Error::Other("render targets missing".into()));
         };
         let mut encoder = self.ctx.device.create_command_encoder(&Default::default());
-        self.bloom.encode_threshold(&mut encoder, &sized.bloom, &sized.targets.bloom);
+        self.bloom
+            .encode_threshold(&mut encoder, &sized.bloom, &sized.targets.bloom);
         self.ctx.queue.submit([encoder.finish()]);
         let t = &sized.targets.bloom[0];
-        Ok((t.width, t.height, readback::decode_rgba16f(&readback::read_target(&self.ctx.device, &self.ctx.queue, t, 8)?)))
+        Ok((
+            t.width,
+            t.height,
+            readback::decode_rgba16f(&readback::read_target(
+                &self.ctx.device,
+                &self.ctx.queue,
+                t,
+                8,
+            )?),
+        ))
     }
 
     fn write_hdr(&mut self, width: u32, height: u32, hdr: &[[f32; 4]]) -> Result<()> {
         if hdr.len() != (width * height) as usize {
-            return Err(Error::Other(format!("{} pixels for {width}x{height}", hdr.len())));
+            return Err(Error::Other(format!(
+                "{} pixels for {width}x{height}",
+                hdr.len()
+            )));
         }
         self.ensure_targets(width, height);
         let Some(sized) = &self.sized else {
             return Err(Error::Other("render targets missing".into()));
         };
-        let bytes: Vec<u8> = hdr.iter().flat_map(|p| p.iter().flat_map(|c| half::f16::from_f32(*c).to_le_bytes())).collect();
+        let bytes: Vec<u8> = hdr
+            .iter()
+            .flat_map(|p| p.iter().flat_map(|c| half::f16::from_f32(*c).to_le_bytes()))
+            .collect();
         self.ctx.queue.write_texture(
-            wgpu::TexelCopyTextureInfo { texture: &sized.targets.hdr.texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+            wgpu::TexelCopyTextureInfo {
+                texture: &sized.targets.hdr.texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
             &bytes,
-            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(width * 8), rows_per_image: Some(height) },
-            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(width * 8),
+                rows_per_image: Some(height),
+            },
+            wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
         );
         Ok(())
     }

@@ -23,15 +23,28 @@ pub struct Camera {
 
 impl Camera {
     pub fn eye(&self) -> Vec3 {
-        let (yaw, pitch) = (self.yaw_degrees.to_radians(), self.pitch_degrees.to_radians());
-        self.target + self.distance * Vec3::new(yaw.sin() * pitch.cos(), pitch.sin(), yaw.cos() * pitch.cos())
+        let (yaw, pitch) = (
+            self.yaw_degrees.to_radians(),
+            self.pitch_degrees.to_radians(),
+        );
+        self.target
+            + self.distance
+                * Vec3::new(
+                    yaw.sin() * pitch.cos(),
+                    pitch.sin(),
+                    yaw.cos() * pitch.cos(),
+                )
     }
 
     pub fn view(&self) -> Mat4 {
         let eye = self.eye();
         let forward = (self.target - eye).normalize_or_zero();
         // Looking straight up or down: pick a stable up vector.
-        let up = if forward.cross(Vec3::Y).length_squared() < 1e-8 { Vec3::Z } else { Vec3::Y };
+        let up = if forward.cross(Vec3::Y).length_squared() < 1e-8 {
+            Vec3::Z
+        } else {
+            Vec3::Y
+        };
         Mat4::look_at_rh(eye, self.target, up)
     }
 
@@ -52,12 +65,21 @@ impl Camera {
     }
 
     /// A camera that frames a bounding sphere at the given angles.
-    pub fn framing(center: Vec3, radius: f32, yaw: f32, pitch: f32, fov_y_degrees: f32, ortho: bool) -> Self {
+    pub fn framing(
+        center: Vec3,
+        radius: f32,
+        yaw: f32,
+        pitch: f32,
+        fov_y_degrees: f32,
+        ortho: bool,
+    ) -> Self {
         let radius = radius.max(1e-3);
         let half = (fov_y_degrees.to_radians() * 0.5).max(1e-3);
         let distance = radius / half.sin() * 1.05;
         let projection = if ortho {
-            Projection::Orthographic { half_height: radius * 1.05 }
+            Projection::Orthographic {
+                half_height: radius * 1.05,
+            }
         } else {
             Projection::Perspective { fov_y_degrees }
         };

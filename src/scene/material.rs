@@ -2,8 +2,8 @@
 use super::params::{BOOLEAN_COUNT, FLOAT_COUNT, TEXTURE_COUNT, VECTOR_COUNT};
 use glam::Vec4;
 pub use ssbh_data::matl_data::{
-    BlendFactor, BlendStateData, CullMode, FillMode, MagFilter, MaxAnisotropy, MinFilter, RasterizerStateData,
-    SamplerData, WrapMode,
+    BlendFactor, BlendStateData, CullMode, FillMode, MagFilter, MaxAnisotropy, MinFilter,
+    RasterizerStateData, SamplerData, WrapMode,
 };
 
 /// The render pass tag at the end of a shader label (guide, "Render Order").
@@ -16,7 +16,12 @@ pub enum RenderPass {
 }
 
 impl RenderPass {
-    pub const ALL: [RenderPass; 4] = [RenderPass::Opaque, RenderPass::Far, RenderPass::Sort, RenderPass::Near];
+    pub const ALL: [RenderPass; 4] = [
+        RenderPass::Opaque,
+        RenderPass::Far,
+        RenderPass::Sort,
+        RenderPass::Near,
+    ];
 
     pub fn tag(self) -> &'static str {
         match self {
@@ -40,17 +45,29 @@ pub struct ShaderLabel {
 
 impl ShaderLabel {
     pub fn new(program: &str, pass: RenderPass) -> Self {
-        ShaderLabel { program: program.to_string(), pass: Some(pass), unknown_suffix: String::new() }
+        ShaderLabel {
+            program: program.to_string(),
+            pass: Some(pass),
+            unknown_suffix: String::new(),
+        }
     }
 
     pub fn parse(label: &str) -> Self {
-        let split = label.char_indices().nth(24).map(|(i, _)| i).unwrap_or(label.len());
+        let split = label
+            .char_indices()
+            .nth(24)
+            .map(|(i, _)| i)
+            .unwrap_or(label.len());
         let (program, rest) = label.split_at(split);
         let pass = RenderPass::ALL.into_iter().find(|p| rest == p.tag());
         ShaderLabel {
             program: program.to_string(),
             pass,
-            unknown_suffix: if pass.is_some() { String::new() } else { rest.to_string() },
+            unknown_suffix: if pass.is_some() {
+                String::new()
+            } else {
+                rest.to_string()
+            },
         }
     }
 
@@ -105,7 +122,11 @@ impl Material {
 
     /// CustomVectorN as the shader reads it (zero when absent).
     pub fn vector(&self, index: usize) -> Vec4 {
-        self.vectors.get(index).copied().flatten().unwrap_or(Vec4::ZERO)
+        self.vectors
+            .get(index)
+            .copied()
+            .flatten()
+            .unwrap_or(Vec4::ZERO)
     }
 
     pub fn float(&self, index: usize) -> f32 {
@@ -150,8 +171,17 @@ impl Material {
 
 /// Repeat for 2D slots, clamp for cubes (cube slots should clamp, material_facts.md 2.1).
 pub fn default_sampler(cube: bool) -> SamplerData {
-    let wrap = if cube { WrapMode::ClampToEdge } else { WrapMode::Repeat };
-    SamplerData { wraps: wrap, wrapt: wrap, wrapr: wrap, ..SamplerData::default() }
+    let wrap = if cube {
+        WrapMode::ClampToEdge
+    } else {
+        WrapMode::Repeat
+    };
+    SamplerData {
+        wraps: wrap,
+        wrapt: wrap,
+        wrapr: wrap,
+        ..SamplerData::default()
+    }
 }
 
 /// The guide's alpha blending presets (Transparency, "Alpha Blending Presets").
@@ -159,7 +189,11 @@ pub mod blend_presets {
     use super::{BlendFactor, BlendStateData};
 
     fn preset(src: BlendFactor, dst: BlendFactor) -> BlendStateData {
-        BlendStateData { source_color: src, destination_color: dst, ..BlendStateData::default() }
+        BlendStateData {
+            source_color: src,
+            destination_color: dst,
+            ..BlendStateData::default()
+        }
     }
     pub fn opaque() -> BlendStateData {
         preset(BlendFactor::One, BlendFactor::Zero)

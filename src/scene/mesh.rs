@@ -12,7 +12,13 @@ pub enum UvSet {
 }
 
 impl UvSet {
-    pub const ALL: [UvSet; 5] = [UvSet::Map1, UvSet::UvSet, UvSet::UvSet1, UvSet::UvSet2, UvSet::Bake1];
+    pub const ALL: [UvSet; 5] = [
+        UvSet::Map1,
+        UvSet::UvSet,
+        UvSet::UvSet1,
+        UvSet::UvSet2,
+        UvSet::Bake1,
+    ];
     pub fn name(self) -> &'static str {
         match self {
             UvSet::Map1 => "map1",
@@ -76,7 +82,10 @@ impl Mesh {
     }
 
     pub fn world_bounds(&self) -> Option<(Vec3, Vec3)> {
-        let mut it = self.positions.iter().map(|p| self.transform.transform_point3(*p));
+        let mut it = self
+            .positions
+            .iter()
+            .map(|p| self.transform.transform_point3(*p));
         let first = it.next()?;
         Some(it.fold((first, first), |(lo, hi), p| (lo.min(p), hi.max(p))))
     }
@@ -86,7 +95,10 @@ impl Mesh {
     pub fn validate(&self) -> Result<(), String> {
         let n = self.positions.len();
         let check = |name: &str, len: Option<usize>| match len {
-            Some(l) if l != n => Err(format!("mesh {}: {name} has {l} values for {n} vertices", self.name)),
+            Some(l) if l != n => Err(format!(
+                "mesh {}: {name} has {l} values for {n} vertices",
+                self.name
+            )),
             _ => Ok(()),
         };
         check("Normal0", self.normals.as_ref().map(|v| v.len()))?;
@@ -98,10 +110,17 @@ impl Mesh {
             check(&format!("colorSet{}", i + 1), c.as_ref().map(|v| v.len()))?;
         }
         if self.indices.len() % 3 != 0 {
-            return Err(format!("mesh {}: index count {} is not a multiple of 3", self.name, self.indices.len()));
+            return Err(format!(
+                "mesh {}: index count {} is not a multiple of 3",
+                self.name,
+                self.indices.len()
+            ));
         }
         if let Some(bad) = self.indices.iter().find(|&&i| i as usize >= n) {
-            return Err(format!("mesh {}: index {bad} out of range for {n} vertices", self.name));
+            return Err(format!(
+                "mesh {}: index {bad} out of range for {n} vertices",
+                self.name
+            ));
         }
         Ok(())
     }
@@ -148,7 +167,11 @@ impl Mesh {
                     t = nrm.any_orthonormal_vector();
                 }
                 let t = t.normalize_or_zero();
-                let w = if nrm.cross(t).dot(bit[i]) < 0.0 { -1.0 } else { 1.0 };
+                let w = if nrm.cross(t).dot(bit[i]) < 0.0 {
+                    -1.0
+                } else {
+                    1.0
+                };
                 t.extend(w)
             })
             .collect();

@@ -80,7 +80,10 @@ impl TextureSlot {
 
     /// Whether the slot holds a cube map (Texture2/7/8).
     pub const fn is_cube(self) -> bool {
-        matches!(self, TextureSlot::IrradianceCube | TextureSlot::SpecularCube | TextureSlot::DiffuseCube)
+        matches!(
+            self,
+            TextureSlot::IrradianceCube | TextureSlot::SpecularCube | TextureSlot::DiffuseCube
+        )
     }
 
     /// Whether the slot holds colour data and should use an sRGB format (guide, "Recommended Formats").
@@ -109,7 +112,9 @@ impl TextureSlot {
             }
             TextureSlot::Nor => "/common/shader/sfxpbs/fighter/default_normal",
             TextureSlot::Prm => "/common/shader/sfxpbs/fighter/default_params",
-            TextureSlot::Emi | TextureSlot::Emi2 | TextureSlot::BakeLit => "/common/shader/sfxpbs/default_black",
+            TextureSlot::Emi | TextureSlot::Emi2 | TextureSlot::BakeLit => {
+                "/common/shader/sfxpbs/default_black"
+            }
             _ => "/common/shader/sfxpbs/default_white",
         }
     }
@@ -161,6 +166,8 @@ pub fn float_default(index: usize) -> f32 {
 }
 
 pub fn boolean_default(index: usize) -> bool {
-    matches!(index, cb::PRM_SPECULAR | cb::DIRECT_SPECULAR | cb::INDIRECT_SPECULAR)
+    matches!(
+        index,
+        cb::PRM_SPECULAR | cb::DIRECT_SPECULAR | cb::INDIRECT_SPECULAR
+    )
 }
-

@@ -16,11 +16,17 @@ impl Background {
         }
         let hex = s.strip_prefix('#').unwrap_or(s);
         if hex.len() != 6 || !hex.chars().all(|c| c.is_ascii_hexdigit()) {
-            return Err(format!("background '{s}' is neither 'transparent' nor '#rrggbb'"));
+            return Err(format!(
+                "background '{s}' is neither 'transparent' nor '#rrggbb'"
+            ));
         }
         let byte = |i: usize| u8::from_str_radix(&hex[i..i + 2], 16).unwrap_or(0);
         let c = Vec3::new(byte(0) as f32, byte(2) as f32, byte(4) as f32) / 255.0;
-        Ok(Background::Color(Vec3::new(srgb_to_linear(c.x), srgb_to_linear(c.y), srgb_to_linear(c.z))))
+        Ok(Background::Color(Vec3::new(
+            srgb_to_linear(c.x),
+            srgb_to_linear(c.y),
+            srgb_to_linear(c.z),
+        )))
     }
 }
 
@@ -53,7 +59,11 @@ pub struct Light {
 impl Default for Light {
     fn default() -> Self {
         let q = glam::Quat::from_xyzw(-0.453154, -0.365998, -0.211309, 0.784886).normalize();
-        Light { direction: (q * Vec3::Z).normalize(), color: Vec3::splat(4.0), intensity: 1.0 }
+        Light {
+            direction: (q * Vec3::Z).normalize(),
+            color: Vec3::splat(4.0),
+            intensity: 1.0,
+        }
     }
 }
 

@@ -49,7 +49,11 @@ impl TextureData {
             height: 1,
             depth_or_layers: 1,
             mip_count: 1,
-            format: if srgb { TextureFormat::Rgba8Srgb } else { TextureFormat::Rgba8Unorm },
+            format: if srgb {
+                TextureFormat::Rgba8Srgb
+            } else {
+                TextureFormat::Rgba8Unorm
+            },
             dimension: TextureDimension::D2,
             data: rgba.to_vec(),
         }
@@ -61,7 +65,11 @@ impl TextureData {
             height,
             depth_or_layers: 1,
             mip_count: 1,
-            format: if srgb { TextureFormat::Rgba8Srgb } else { TextureFormat::Rgba8Unorm },
+            format: if srgb {
+                TextureFormat::Rgba8Srgb
+            } else {
+                TextureFormat::Rgba8Unorm
+            },
             dimension: TextureDimension::D2,
             data,
         }

@@ -41,7 +41,10 @@ pub struct Program {
 
 impl Program {
     pub fn reads(&self, kind: ParamKind, index: usize) -> Option<u8> {
-        self.params.iter().find(|p| p.kind == kind && p.index as usize == index).map(|p| p.channels)
+        self.params
+            .iter()
+            .find(|p| p.kind == kind && p.index as usize == index)
+            .map(|p| p.channels)
     }
     pub fn reads_vector(&self, index: usize) -> bool {
         self.reads(ParamKind::Vector, index).is_some()
@@ -90,7 +93,11 @@ fn parse_param(p: &str) -> Option<ProgramParam> {
     ]
     .into_iter()
     .find_map(|(prefix, kind)| name.strip_prefix(prefix).map(|r| (kind, r)))?;
-    Some(ProgramParam { kind, index: rest.parse().ok()?, channels: channels(ch) })
+    Some(ProgramParam {
+        kind,
+        index: rest.parse().ok()?,
+        channels: channels(ch),
+    })
 }
 
 fn parse_line(line: &str) -> Option<Program> {
@@ -111,7 +118,10 @@ fn parse_line(line: &str) -> Option<Program> {
             None => (a, 0b1111),
         })
         .collect();
-    let params = list(parts.next()).iter().filter_map(|p| parse_param(p)).collect();
+    let params = list(parts.next())
+        .iter()
+        .filter_map(|p| parse_param(p))
+        .collect();
     Some(Program {
         name,
         discard: *flags.first()?,

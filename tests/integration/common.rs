@@ -3,7 +3,9 @@ use smush_viewer::gpu::GpuContext;
 use smush_viewer::load::demo::{pbr_material, quad};
 use smush_viewer::render::Renderer;
 use smush_viewer::scene::params::{cv, TextureSlot};
-use smush_viewer::scene::{Background, Camera, Material, Projection, RenderPass, RenderSettings, Scene};
+use smush_viewer::scene::{
+    Background, Camera, Material, Projection, RenderPass, RenderSettings, Scene,
+};
 use smush_viewer::shader_db::known;
 use std::sync::{Mutex, MutexGuard, OnceLock};
 
@@ -27,7 +29,12 @@ pub fn assert_no_gpu_errors(r: &Renderer) {
 }
 
 pub fn settings(w: u32, h: u32) -> RenderSettings {
-    RenderSettings { width: w, height: h, background: Background::Transparent, ..Default::default() }
+    RenderSettings {
+        width: w,
+        height: h,
+        background: Background::Transparent,
+        ..Default::default()
+    }
 }
 
 /// An orthographic camera on +Z looking at the origin, showing `half_height` units up and down.
@@ -44,7 +51,12 @@ pub fn front_ortho(half_height: f32) -> Camera {
 }
 
 /// Renders a scene and returns the HDR pixels (premultiplied linear RGBA).
-pub fn render_hdr(r: &mut Renderer, scene: &Scene, camera: &Camera, s: &RenderSettings) -> Vec<[f32; 4]> {
+pub fn render_hdr(
+    r: &mut Renderer,
+    scene: &Scene,
+    camera: &Camera,
+    s: &RenderSettings,
+) -> Vec<[f32; 4]> {
     let gpu = r.upload_scene(scene);
     r.render_frame(&gpu, camera, s).expect("render");
     let hdr = r.read_hdr().expect("read hdr");
@@ -54,8 +66,21 @@ pub fn render_hdr(r: &mut Renderer, scene: &Scene, camera: &Camera, s: &RenderSe
 
 /// An emission-only ("unlit") material: black albedo, no specular, emission = `color` × 1,
 /// so the shaded colour is exactly `color` (guide, Emi: CustomVector3 = 1 is shadeless).
-pub fn unlit_material(scene: &mut Scene, label: &str, pass: RenderPass, color: [u8; 3], alpha: u8) -> Material {
-    let mut m = pbr_material(scene, label, known::PBR_EMISSIVE_UV, pass, [0, 0, 0, alpha], [0.0, 1.0, 1.0, 0.0]);
+pub fn unlit_material(
+    scene: &mut Scene,
+    label: &str,
+    pass: RenderPass,
+    color: [u8; 3],
+    alpha: u8,
+) -> Material {
+    let mut m = pbr_material(
+        scene,
+        label,
+        known::PBR_EMISSIVE_UV,
+        pass,
+        [0, 0, 0, alpha],
+        [0.0, 1.0, 1.0, 0.0],
+    );
     let emi = smush_viewer::load::demo::col_texture(scene, [color[0], color[1], color[2], 255]);
     m.textures[TextureSlot::Emi.index()] = Some(emi);
     m.vectors[cv::EMISSION_COLOR] = Some(Vec4::ONE);

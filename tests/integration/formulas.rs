@@ -28,7 +28,11 @@ fn f16(v: Vec3) -> Vec3 {
 fn graded_lut() -> TextureData {
     let mut t = lut::identity();
     for px in t.data.chunks_exact_mut(4) {
-        let (r, g, b) = (px[0] as f32 / 255.0, px[1] as f32 / 255.0, px[2] as f32 / 255.0);
+        let (r, g, b) = (
+            px[0] as f32 / 255.0,
+            px[1] as f32 / 255.0,
+            px[2] as f32 / 255.0,
+        );
         px[0] = (r.sqrt() * 255.0).round() as u8;
         px[1] = ((0.1 + 0.8 * g) * 255.0).round() as u8;
         px[2] = (b * b * 255.0).round() as u8;
@@ -52,7 +56,11 @@ fn check_post(lut_data: &TextureData) {
         let got = img.get_pixel(i as u32, 0);
         for ch in 0..3 {
             let d = (got[ch] as i32 - expected[ch] as i32).abs();
-            assert!(d <= 1, "colour {c:?}: GPU {:?} vs twin {expected:?} (channel {ch} differs by {d}/255)", &got.0[..3]);
+            assert!(
+                d <= 1,
+                "colour {c:?}: GPU {:?} vs twin {expected:?} (channel {ch} differs by {d}/255)",
+                &got.0[..3]
+            );
         }
         assert_eq!(got[3], 255);
     }
@@ -72,14 +80,22 @@ fn post_processing_matches_twin_graded_lut() {
 fn post_processing_with_identity_lut_brightens_like_the_guide_says() {
     // The guide: a 180/255 albedo-like value appears almost white after post-processing.
     let l = lut::identity();
-    let grey = twin::post_processing(Vec3::splat(smush_viewer::scene::settings::srgb_to_linear(180.0 / 255.0)), &l);
+    let grey = twin::post_processing(
+        Vec3::splat(smush_viewer::scene::settings::srgb_to_linear(180.0 / 255.0)),
+        &l,
+    );
     assert!(grey.x > 0.85, "{grey:?}");
 }
 
 #[test]
 fn bloom_threshold_matches_twin() {
     let mut r = renderer();
-    let quadrants = [Vec3::new(0.3, 0.3, 0.3), Vec3::new(1.0, 0.5, 0.2), Vec3::new(2.0, 2.0, 2.0), Vec3::new(0.6, 0.9, 0.1)];
+    let quadrants = [
+        Vec3::new(0.3, 0.3, 0.3),
+        Vec3::new(1.0, 0.5, 0.2),
+        Vec3::new(2.0, 2.0, 2.0),
+        Vec3::new(0.6, 0.9, 0.1),
+    ];
     let (w, h) = (64u32, 64u32);
     let hdr: Vec<[f32; 4]> = (0..w * h)
         .map(|i| {
@@ -102,7 +118,10 @@ fn bloom_threshold_matches_twin() {
             let got = out[(y * bw + x) as usize];
             for ch in 0..3 {
                 let tol = (1.0 / 255.0f32).max(expected[ch].abs() * 2e-3);
-                assert!((got[ch] - expected[ch]).abs() <= tol, "{q:?} at ({x},{y}): GPU {got:?} vs twin {expected:?}");
+                assert!(
+                    (got[ch] - expected[ch]).abs() <= tol,
+                    "{q:?} at ({x},{y}): GPU {got:?} vs twin {expected:?}"
+                );
             }
         }
     }

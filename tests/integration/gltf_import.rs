@@ -11,7 +11,9 @@ fn b64(bytes: &[u8]) -> String {
     const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     let mut s = String::new();
     for c in bytes.chunks(3) {
-        let n = (c[0] as u32) << 16 | (*c.get(1).unwrap_or(&0) as u32) << 8 | *c.get(2).unwrap_or(&0) as u32;
+        let n = (c[0] as u32) << 16
+            | (*c.get(1).unwrap_or(&0) as u32) << 8
+            | *c.get(2).unwrap_or(&0) as u32;
         for i in 0..4 {
             if i <= c.len() {
                 s.push(T[(n >> (18 - 6 * i) & 63) as usize] as char);
@@ -28,11 +30,18 @@ fn b64(bytes: &[u8]) -> String {
 fn quad_buffer() -> (Vec<u8>, [(usize, usize); 5]) {
     let f = |v: &[f32]| v.iter().flat_map(|x| x.to_le_bytes()).collect::<Vec<u8>>();
     let parts = [
-        f(&[-1.0, -1.0, 0.0, 1.0, -1.0, 0.0, 1.0, 1.0, 0.0, -1.0, 1.0, 0.0]),
+        f(&[
+            -1.0, -1.0, 0.0, 1.0, -1.0, 0.0, 1.0, 1.0, 0.0, -1.0, 1.0, 0.0,
+        ]),
         f(&[0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0]),
         f(&[0.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0]),
-        f(&[1.0, 0.5, 0.25, 1.0, 1.0, 0.5, 0.25, 1.0, 1.0, 0.5, 0.25, 1.0, 1.0, 0.5, 0.25, 1.0]),
-        [0u16, 1, 2, 0, 2, 3].iter().flat_map(|x| x.to_le_bytes()).collect(),
+        f(&[
+            1.0, 0.5, 0.25, 1.0, 1.0, 0.5, 0.25, 1.0, 1.0, 0.5, 0.25, 1.0, 1.0, 0.5, 0.25, 1.0,
+        ]),
+        [0u16, 1, 2, 0, 2, 3]
+            .iter()
+            .flat_map(|x| x.to_le_bytes())
+            .collect(),
     ];
     let mut buf = Vec::new();
     let mut ranges = [(0, 0); 5];
@@ -43,8 +52,16 @@ fn quad_buffer() -> (Vec<u8>, [(usize, usize); 5]) {
     (buf, ranges)
 }
 
-fn gltf_json(buffer_uri: Option<&str>, buffer_len: usize, r: &[(usize, usize); 5], material: &str, images: &str) -> String {
-    let uri = buffer_uri.map(|u| format!(r#","uri":"{u}""#)).unwrap_or_default();
+fn gltf_json(
+    buffer_uri: Option<&str>,
+    buffer_len: usize,
+    r: &[(usize, usize); 5],
+    material: &str,
+    images: &str,
+) -> String {
+    let uri = buffer_uri
+        .map(|u| format!(r#","uri":"{u}""#))
+        .unwrap_or_default();
     format!(
         r#"{{"asset":{{"version":"2.0"}},"scene":0,"scenes":[{{"nodes":[0]}}],
 "nodes":[{{"mesh":0,"translation":[0,0,0]}}],
@@ -70,7 +87,9 @@ const BLEND_MATERIAL: &str = r#"{"name":"glassy","alphaMode":"BLEND","doubleSide
  "extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":4.0},"KHR_materials_ior":{"ior":1.4}}}"#;
 
 fn write_png(path: &Path, rgba: [u8; 4]) {
-    image::RgbaImage::from_pixel(4, 4, image::Rgba(rgba)).save(path).expect("png");
+    image::RgbaImage::from_pixel(4, 4, image::Rgba(rgba))
+        .save(path)
+        .expect("png");
 }
 
 fn write_gltf(dir: &Path, texture_file: &str) -> std::path::PathBuf {
@@ -126,36 +145,80 @@ fn gltf_attributes_and_material_mapping() {
     assert_eq!(mesh.indices, vec![0, 1, 2, 0, 2, 3]);
     assert!(mesh.uv(UvSet::Map1).is_some() && mesh.uv(UvSet::UvSet).is_none());
     let cs1 = mesh.color_sets[0].as_ref().expect("colorSet1");
-    assert!((cs1[0] - Vec4::new(0.5, 0.25, 0.125, 0.5)).abs().max_element() < 1e-6, "COLOR_0 is halved into colorSet1: {:?}", cs1[0]);
+    assert!(
+        (cs1[0] - Vec4::new(0.5, 0.25, 0.125, 0.5))
+            .abs()
+            .max_element()
+            < 1e-6,
+        "COLOR_0 is halved into colorSet1: {:?}",
+        cs1[0]
+    );
     let tangents = mesh.tangents.as_ref().expect("generated tangents");
-    assert!((tangents[0].truncate() - Vec3::X).length() < 1e-4, "tangent follows +u: {:?}", tangents[0]);
+    assert!(
+        (tangents[0].truncate() - Vec3::X).length() < 1e-4,
+        "tangent follows +u: {:?}",
+        tangents[0]
+    );
 
     let m = scene.material("glassy").expect("material by glTF name");
     assert_eq!(m.shader.program, known::PBR_EMISSIVE_UV);
     assert_eq!(m.shader.render_pass(), RenderPass::Sort);
-    let program = ShaderDatabase::get().program(&m.shader.program).expect("real program");
+    let program = ShaderDatabase::get()
+        .program(&m.shader.program)
+        .expect("real program");
     // Every parameter the program reads is filled, nothing else.
     for i in 0..64 {
-        assert_eq!(m.vectors[i].is_some(), program.reads_vector(i), "CustomVector{i}");
+        assert_eq!(
+            m.vectors[i].is_some(),
+            program.reads_vector(i),
+            "CustomVector{i}"
+        );
     }
     let blend = m.blend();
-    assert_eq!(blend.source_color as u32, ssbh_data::matl_data::BlendFactor::SourceAlpha as u32);
-    assert_eq!(m.rasterizer().cull_mode, ssbh_data::matl_data::CullMode::Disabled);
-    assert_eq!(m.vectors[cv::ALBEDO_TINT], Some(Vec4::new(0.5, 0.25, 1.0, 1.0)));
-    assert_eq!(m.vectors[cv::EMISSION_COLOR], Some(Vec4::new(4.0, 2.0, 0.0, 1.0)));
+    assert_eq!(
+        blend.source_color as u32,
+        ssbh_data::matl_data::BlendFactor::SourceAlpha as u32
+    );
+    assert_eq!(
+        m.rasterizer().cull_mode,
+        ssbh_data::matl_data::CullMode::Disabled
+    );
+    assert_eq!(
+        m.vectors[cv::ALBEDO_TINT],
+        Some(Vec4::new(0.5, 0.25, 1.0, 1.0))
+    );
+    assert_eq!(
+        m.vectors[cv::EMISSION_COLOR],
+        Some(Vec4::new(4.0, 2.0, 0.0, 1.0))
+    );
     // KHR_texture_transform: u' = 2u + 0.5 = 2(u − tx) → tx = −0.25; v' = 2v + 0.25 → ty = (0.25 − 1 + 2)/2.
-    assert_eq!(m.vectors[cv::UV_TRANSFORM_MAP1], Some(Vec4::new(2.0, 2.0, -0.25, 0.625)));
+    assert_eq!(
+        m.vectors[cv::UV_TRANSFORM_MAP1],
+        Some(Vec4::new(2.0, 2.0, -0.25, 0.625))
+    );
 
     // Col keeps the texture with the factor's alpha baked in; PRM is packed on the CPU.
-    let col = &scene.textures[m.textures[TextureSlot::Col.index()].as_ref().unwrap().as_str()];
+    let col = &scene.textures[m.textures[TextureSlot::Col.index()]
+        .as_ref()
+        .unwrap()
+        .as_str()];
     assert!(col.is_srgb());
     assert_eq!(&col.data[..4], &[200, 100, 50, 128]);
-    let prm = &scene.textures[m.textures[TextureSlot::Prm.index()].as_ref().unwrap().as_str()];
+    let prm = &scene.textures[m.textures[TextureSlot::Prm.index()]
+        .as_ref()
+        .unwrap()
+        .as_str()];
     assert!(!prm.is_srgb());
     let spec = smush_viewer::load::gltf::ior_to_prm_specular(1.4);
     assert!((spec - ((0.4f32 / 2.4).powi(2) / 0.2)).abs() < 1e-6);
-    assert_eq!(&prm.data[..4], &[64, 191, 255, (spec * 255.0).round() as u8]);
-    assert_eq!(m.textures[TextureSlot::Emi.index()].as_deref(), Some("/common/shader/sfxpbs/default_white"));
+    assert_eq!(
+        &prm.data[..4],
+        &[64, 191, 255, (spec * 255.0).round() as u8]
+    );
+    assert_eq!(
+        m.textures[TextureSlot::Emi.index()].as_deref(),
+        Some("/common/shader/sfxpbs/default_white")
+    );
 }
 
 #[test]
@@ -169,22 +232,41 @@ fn glb_loads_and_renders() {
     let mut r = renderer();
     let hdr = render_hdr(&mut r, &scene, &front_ortho(1.5), &settings(32, 32));
     let c = pixel(&hdr, 32, 16, 16);
-    assert!(c[3] > 0.99 && c[0] > c[1] && c[0] > c[2], "the red quad is drawn: {c:?}");
-    assert_eq!(pixel(&hdr, 32, 0, 0)[3], 0.0, "outside the quad stays empty");
+    assert!(
+        c[3] > 0.99 && c[0] > c[1] && c[0] > c[2],
+        "the red quad is drawn: {c:?}"
+    );
+    assert_eq!(
+        pixel(&hdr, 32, 0, 0)[3],
+        0.0,
+        "outside the quad stays empty"
+    );
 }
 
 #[test]
 fn mask_material_uses_an_alpha_tested_program() {
     let dir = temp_dir("mask");
     let path = dir.join("mask.glb");
-    write_glb(&path, r#"{"name":"cut","alphaMode":"MASK","pbrMetallicRoughness":{"baseColorFactor":[1,1,1,0.25]}}"#);
+    write_glb(
+        &path,
+        r#"{"name":"cut","alphaMode":"MASK","pbrMetallicRoughness":{"baseColorFactor":[1,1,1,0.25]}}"#,
+    );
     let scene = load::load_model(&path).expect("load");
     let m = scene.material("cut").expect("material");
     assert_eq!(m.shader.program, known::PBR_EMISSIVE_DISCARD);
-    assert!(ShaderDatabase::get().program(&m.shader.program).expect("program").discard);
+    assert!(
+        ShaderDatabase::get()
+            .program(&m.shader.program)
+            .expect("program")
+            .discard
+    );
     let mut r = renderer();
     let hdr = render_hdr(&mut r, &scene, &front_ortho(1.5), &settings(16, 16));
-    assert_eq!(pixel(&hdr, 16, 8, 8)[3], 0.0, "alpha 0.25 < 0.5 is discarded");
+    assert_eq!(
+        pixel(&hdr, 16, 8, 8)[3],
+        0.0,
+        "alpha 0.25 < 0.5 is discarded"
+    );
 }
 
 #[test]
@@ -196,25 +278,44 @@ fn truncated_glb_is_an_error_naming_the_file() {
     for cut in [0, 10, 30, bytes.len() / 2, bytes.len() - 4] {
         let bad = dir.join(format!("cut{cut}.glb"));
         std::fs::write(&bad, &bytes[..cut]).expect("write");
-        let err = load::load_model(&bad).expect_err("truncated file must fail").to_string();
-        assert!(err.contains(&format!("cut{cut}.glb")), "error does not name the file: {err}");
+        let err = load::load_model(&bad)
+            .expect_err("truncated file must fail")
+            .to_string();
+        assert!(
+            err.contains(&format!("cut{cut}.glb")),
+            "error does not name the file: {err}"
+        );
     }
 }
 
 #[test]
 fn missing_file_is_an_error_naming_it() {
-    let err = load::load_model(Path::new("/nonexistent/dir/model.gltf")).expect_err("missing").to_string();
+    let err = load::load_model(Path::new("/nonexistent/dir/model.gltf"))
+        .expect_err("missing")
+        .to_string();
     assert!(err.contains("/nonexistent/dir/model.gltf"), "{err}");
 }
 
 #[test]
 fn missing_texture_uses_the_default_and_names_the_file() {
     let dir = temp_dir("missing_tex");
-    let scene = load::load_model(&write_gltf(&dir, "not_here.png")).expect("a missing texture is not fatal");
-    assert!(scene.warnings.iter().any(|w| w.contains("not_here.png")), "{:?}", scene.warnings);
+    let scene = load::load_model(&write_gltf(&dir, "not_here.png"))
+        .expect("a missing texture is not fatal");
+    assert!(
+        scene.warnings.iter().any(|w| w.contains("not_here.png")),
+        "{:?}",
+        scene.warnings
+    );
     let m = scene.material("glassy").expect("material");
-    let col = &scene.textures[m.textures[TextureSlot::Col.index()].as_ref().unwrap().as_str()];
-    assert_eq!((col.width, col.height), (1, 1), "falls back to a solid base colour");
+    let col = &scene.textures[m.textures[TextureSlot::Col.index()]
+        .as_ref()
+        .unwrap()
+        .as_str()];
+    assert_eq!(
+        (col.width, col.height),
+        (1, 1),
+        "falls back to a solid base colour"
+    );
     let mut r = renderer();
     let _ = render_hdr(&mut r, &scene, &front_ortho(1.5), &settings(16, 16));
 }
@@ -236,6 +337,8 @@ fn material_override_json_replaces_by_label() {
     assert_eq!(m.shader.program, known::PBR);
     assert_eq!(m.vectors[13], Some(Vec4::new(0.1, 0.2, 0.3, 1.0)));
     std::fs::write(&mpath, "{ not json").expect("write");
-    let err = load::matl_json::apply_overrides(&mut scene, &mpath).expect_err("bad json").to_string();
+    let err = load::matl_json::apply_overrides(&mut scene, &mpath)
+        .expect_err("bad json")
+        .to_string();
     assert!(err.contains("mat.json"), "{err}");
 }

@@ -1,9 +1,9 @@
 //! Integration tests on a real device (Mesa lavapipe in CI). All GPU tests share one renderer
 //! (pipelines compile once); every test fails on any wgpu validation error.
+mod cli;
 mod common;
 mod formulas;
 mod gltf_import;
 mod golden;
 mod passes;
 mod shading;
-mod cli;

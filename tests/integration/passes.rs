@@ -12,17 +12,24 @@ fn max_bloom(pass: RenderPass) -> f32 {
     add_quad(&mut scene, m, Vec3::ZERO, Vec2::splat(0.5));
     let mut r = renderer();
     let gpu = r.upload_scene(&scene);
-    r.render_frame(&gpu, &front_ortho(1.0), &settings(64, 64)).expect("render");
+    r.render_frame(&gpu, &front_ortho(1.0), &settings(64, 64))
+        .expect("render");
     let (_, _, bloom) = r.read_bloom().expect("bloom");
     assert_no_gpu_errors(&r);
-    bloom.iter().map(|p| p[0].max(p[1]).max(p[2])).fold(0.0, f32::max)
+    bloom
+        .iter()
+        .map(|p| p[0].max(p[1]).max(p[2]))
+        .fold(0.0, f32::max)
 }
 
 #[test]
 fn near_pass_emission_contributes_no_bloom() {
     let opaque = max_bloom(RenderPass::Opaque);
     let near = max_bloom(RenderPass::Near);
-    assert!(opaque > 0.1, "an opaque emissive quad should bloom (max {opaque})");
+    assert!(
+        opaque > 0.1,
+        "an opaque emissive quad should bloom (max {opaque})"
+    );
     assert_eq!(near, 0.0, "a _near emissive quad bloomed (max {near})");
 }
 
@@ -33,13 +40,24 @@ fn sort_mesh_behind_an_opaque_mesh_is_hidden() {
     add_quad(&mut scene, red, Vec3::ZERO, Vec2::splat(0.5));
     let mut green = unlit_material(&mut scene, "green", RenderPass::Sort, [0, 255, 0], 255);
     green.blend_state = Some(blend_presets::straight_alpha());
-    add_quad(&mut scene, green, Vec3::new(0.0, 0.0, -1.0), Vec2::splat(0.9));
+    add_quad(
+        &mut scene,
+        green,
+        Vec3::new(0.0, 0.0, -1.0),
+        Vec2::splat(0.9),
+    );
     let mut r = renderer();
     let hdr = render_hdr(&mut r, &scene, &front_ortho(1.0), &settings(32, 32));
     let center = pixel(&hdr, 32, 16, 16);
-    assert!(center[0] > 0.9 && center[1] < 1e-3, "centre {center:?}: the _sort quad behind shows through");
+    assert!(
+        center[0] > 0.9 && center[1] < 1e-3,
+        "centre {center:?}: the _sort quad behind shows through"
+    );
     let edge = pixel(&hdr, 32, 2, 16);
-    assert!(edge[1] > 0.9 && edge[0] < 1e-3, "edge {edge:?}: the _sort quad should be visible around the opaque one");
+    assert!(
+        edge[1] > 0.9 && edge[0] < 1e-3,
+        "edge {edge:?}: the _sort quad should be visible around the opaque one"
+    );
 }
 
 #[test]
@@ -50,7 +68,10 @@ fn overlapping_sort_planes_composite_back_to_front_in_any_list_order() {
         let mut back = unlit_material(&mut scene, "back", RenderPass::Sort, [0, 0, 255], 128);
         front.blend_state = Some(blend_presets::straight_alpha());
         back.blend_state = Some(blend_presets::straight_alpha());
-        let quads = [(front, Vec3::new(0.0, 0.0, 0.5)), (back, Vec3::new(0.0, 0.0, 0.0))];
+        let quads = [
+            (front, Vec3::new(0.0, 0.0, 0.5)),
+            (back, Vec3::new(0.0, 0.0, 0.0)),
+        ];
         let order: Vec<usize> = if front_first { vec![0, 1] } else { vec![1, 0] };
         for i in order {
             add_quad(&mut scene, quads[i].0.clone(), quads[i].1, Vec2::splat(0.5));
@@ -62,13 +83,24 @@ fn overlapping_sort_planes_composite_back_to_front_in_any_list_order() {
     let b = render_hdr(&mut r, &build(false), &front_ortho(1.0), &settings(16, 16));
     let (pa, pb) = (pixel(&a, 16, 8, 8), pixel(&b, 16, 8, 8));
     for ch in 0..4 {
-        assert!((pa[ch] - pb[ch]).abs() < 1.0 / 255.0, "list order changed the result: {pa:?} vs {pb:?}");
+        assert!(
+            (pa[ch] - pb[ch]).abs() < 1.0 / 255.0,
+            "list order changed the result: {pa:?} vs {pb:?}"
+        );
     }
     // Back (blue) first, then front (red) over it, onto a transparent clear:
     // rgb = red·α + blue·α·(1 − α), alpha = α + α(1 − α).
     let alpha = 128.0 / 255.0;
-    let expected = [alpha, 0.0, alpha * (1.0 - alpha), alpha + alpha * (1.0 - alpha)];
+    let expected = [
+        alpha,
+        0.0,
+        alpha * (1.0 - alpha),
+        alpha + alpha * (1.0 - alpha),
+    ];
     for ch in 0..4 {
-        assert!((pa[ch] - expected[ch]).abs() < 3.0 / 255.0, "composite {pa:?}, expected {expected:?}");
+        assert!(
+            (pa[ch] - expected[ch]).abs() < 3.0 / 255.0,
+            "composite {pa:?}, expected {expected:?}"
+        );
     }
 }

@@ -1,9 +1,13 @@
 //! RoughnessToLod and the PRM specular path.
 use crate::common::*;
 use glam::{Vec2, Vec3, Vec4};
-use smush_viewer::load::demo::{demo_scene, grid_center, pbr_material, prm_texture, sphere, METALNESS, ROUGHNESS};
+use smush_viewer::load::demo::{
+    demo_scene, grid_center, pbr_material, prm_texture, sphere, METALNESS, ROUGHNESS,
+};
 use smush_viewer::scene::params::{cb, TextureSlot};
-use smush_viewer::scene::{Camera, Projection, RenderPass, Scene, TextureData, TextureDimension, TextureFormat};
+use smush_viewer::scene::{
+    Camera, Projection, RenderPass, Scene, TextureData, TextureDimension, TextureFormat,
+};
 use smush_viewer::shader_db::known;
 use smush_viewer::twin;
 
@@ -21,7 +25,15 @@ fn lod_probe_cube() -> TextureData {
             }
         }
     }
-    TextureData { width: 64, height: 64, depth_or_layers: 6, mip_count: 7, format: TextureFormat::Rgba16Float, dimension: TextureDimension::Cube, data }
+    TextureData {
+        width: 64,
+        height: 64,
+        depth_or_layers: 6,
+        mip_count: 7,
+        format: TextureFormat::Rgba16Float,
+        dimension: TextureDimension::Cube,
+        data,
+    }
 }
 
 #[test]
@@ -32,10 +44,22 @@ fn roughness_to_lod_matches_twin() {
     for (i, &r) in roughness.iter().enumerate() {
         // A white metal: F0 = 1, so the specular cube term is exactly the cube value; no diffuse
         // (metal), no direct specular (CustomBoolean3 off).
-        let mut m = pbr_material(&mut scene, &format!("probe{i}"), known::PBR, RenderPass::Opaque, [255, 255, 255, 255], [1.0, r, 1.0, 0.16]);
+        let mut m = pbr_material(
+            &mut scene,
+            &format!("probe{i}"),
+            known::PBR,
+            RenderPass::Opaque,
+            [255, 255, 255, 255],
+            [1.0, r, 1.0, 0.16],
+        );
         m.textures[TextureSlot::SpecularCube.index()] = Some("lod_probe".into());
         m.booleans[cb::DIRECT_SPECULAR] = Some(false);
-        add_quad(&mut scene, m, Vec3::new(-5.0 + 2.0 * i as f32, 0.0, 0.0), Vec2::splat(0.9));
+        add_quad(
+            &mut scene,
+            m,
+            Vec3::new(-5.0 + 2.0 * i as f32, 0.0, 0.0),
+            Vec2::splat(0.9),
+        );
     }
     let mut r = renderer();
     let (w, h) = (96, 16);
@@ -45,7 +69,11 @@ fn roughness_to_lod_matches_twin() {
         let x = (8 + 16 * i) as u32;
         let got = pixel(&hdr, w, x, 8);
         let expected = twin::roughness_to_lod(rough).clamp(0.0, 6.0) / 6.0;
-        assert!((got[0] - expected).abs() < 0.01, "roughness {rough}: GPU {} vs twin {expected}", got[0]);
+        assert!(
+            (got[0] - expected).abs() < 0.01,
+            "roughness {rough}: GPU {} vs twin {expected}",
+            got[0]
+        );
     }
     // The guide's curve: base mip near roughness 0, last mip at roughness 1.
     assert!(twin::roughness_to_lod(0.01) < 0.0);
@@ -63,7 +91,14 @@ struct Highlight {
 }
 
 /// Measures the highlight inside the screen disc of a sphere.
-fn highlight(hdr: &[[f32; 4]], w: u32, h: u32, cam: &Camera, center: Vec3, radius: f32) -> Highlight {
+fn highlight(
+    hdr: &[[f32; 4]],
+    w: u32,
+    h: u32,
+    cam: &Camera,
+    center: Vec3,
+    radius: f32,
+) -> Highlight {
     let vp = cam.view_projection(w as f32 / h as f32);
     let c = vp.project_point3(center);
     let e = vp.project_point3(center + Vec3::Y * radius);
@@ -71,11 +106,20 @@ fn highlight(hdr: &[[f32; 4]], w: u32, h: u32, cam: &Camera, center: Vec3, radiu
     let rad = ((e.y - c.y) * 0.5 * h as f32).abs() * 0.95;
     let inside: Vec<[f32; 4]> = (0..h)
         .flat_map(|y| (0..w).map(move |x| (x, y)))
-        .filter(|&(x, y)| (Vec2::new(x as f32 + 0.5, y as f32 + 0.5) - Vec2::new(cx, cy)).length() < rad)
+        .filter(|&(x, y)| {
+            (Vec2::new(x as f32 + 0.5, y as f32 + 0.5) - Vec2::new(cx, cy)).length() < rad
+        })
         .map(|(x, y)| pixel(hdr, w, x, y))
         .collect();
-    let peak = inside.iter().copied().max_by(|a, b| luminance(*a).total_cmp(&luminance(*b))).unwrap_or([0.0; 4]);
-    let area = inside.iter().filter(|p| luminance(**p) > 0.5 * luminance(peak)).count();
+    let peak = inside
+        .iter()
+        .copied()
+        .max_by(|a, b| luminance(*a).total_cmp(&luminance(*b)))
+        .unwrap_or([0.0; 4]);
+    let area = inside
+        .iter()
+        .filter(|p| luminance(**p) > 0.5 * luminance(peak))
+        .count();
     Highlight { peak, area }
 }
 
@@ -85,7 +129,9 @@ fn demo_camera() -> Camera {
         yaw_degrees: 0.0,
         pitch_degrees: 0.0,
         distance: 30.0,
-        projection: Projection::Perspective { fov_y_degrees: 30.0 },
+        projection: Projection::Perspective {
+            fov_y_degrees: 30.0,
+        },
         near: 1.0,
         far: 100.0,
     }
@@ -102,23 +148,56 @@ fn prm_specular_properties_on_the_demo_scene() {
     let hdr = render_hdr(&mut r, &scene, &cam, &s);
     let metal = METALNESS.len() - 1;
     let smooth = highlight(&hdr, w, h, &cam, grid_center(metal, 0), 0.9);
-    let rough = highlight(&hdr, w, h, &cam, grid_center(metal, ROUGHNESS.len() - 1), 0.9);
+    let rough = highlight(
+        &hdr,
+        w,
+        h,
+        &cam,
+        grid_center(metal, ROUGHNESS.len() - 1),
+        0.9,
+    );
     // Guide, PRM → Roughness: rougher = larger and darker highlight.
-    assert!(luminance(smooth.peak) > 2.0 * luminance(rough.peak), "smooth {:?} vs rough {:?}", smooth.peak, rough.peak);
-    assert!(smooth.area * 2 < rough.area, "smooth area {} vs rough area {}", smooth.area, rough.area);
+    assert!(
+        luminance(smooth.peak) > 2.0 * luminance(rough.peak),
+        "smooth {:?} vs rough {:?}",
+        smooth.peak,
+        rough.peak
+    );
+    assert!(
+        smooth.area * 2 < rough.area,
+        "smooth area {} vs rough area {}",
+        smooth.area,
+        rough.area
+    );
     // Guide, PRM → Metalness: metals tint the highlight with the albedo (180,120,80), non-metals
     // have a white highlight.
     let dielectric = highlight(&hdr, w, h, &cam, grid_center(0, 0), 0.9);
     let tint = |p: [f32; 4]| p[0] / p[2].max(1e-4);
-    assert!(tint(smooth.peak) > 3.0, "metal highlight {:?} is not tinted", smooth.peak);
-    assert!(tint(dielectric.peak) < 0.5 * tint(smooth.peak), "dielectric {:?} vs metal {:?}", dielectric.peak, smooth.peak);
+    assert!(
+        tint(smooth.peak) > 3.0,
+        "metal highlight {:?} is not tinted",
+        smooth.peak
+    );
+    assert!(
+        tint(dielectric.peak) < 0.5 * tint(smooth.peak),
+        "dielectric {:?} vs metal {:?}",
+        dielectric.peak,
+        smooth.peak
+    );
 }
 
 #[test]
 fn specular_zero_on_a_non_metal_removes_the_highlight() {
     let render = |spec: f32, specular_on: bool| {
         let mut scene = Scene::default();
-        let mut m = pbr_material(&mut scene, "s", known::PBR, RenderPass::Opaque, [120, 120, 120, 255], [0.0, 0.2, 1.0, spec]);
+        let mut m = pbr_material(
+            &mut scene,
+            "s",
+            known::PBR,
+            RenderPass::Opaque,
+            [120, 120, 120, 255],
+            [0.0, 0.2, 1.0, spec],
+        );
         let prm = prm_texture(&mut scene, 0.0, 0.2, 1.0, spec);
         m.textures[TextureSlot::Prm.index()] = Some(prm);
         if !specular_on {
@@ -138,9 +217,18 @@ fn specular_zero_on_a_non_metal_removes_the_highlight() {
     let without = render(0.0, true);
     let none = render(0.5, false);
     // The highlight pixel: where specular 0.5 adds the most.
-    let (i, gain) = with.iter().zip(&none).map(|(a, b)| luminance(*a) - luminance(*b)).enumerate().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap_or((0, 0.0));
+    let (i, gain) = with
+        .iter()
+        .zip(&none)
+        .map(|(a, b)| luminance(*a) - luminance(*b))
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap_or((0, 0.0));
     assert!(gain > 0.05, "specular 0.5 shows no highlight (gain {gain})");
     let remaining = luminance(without[i]) - luminance(none[i]);
-    assert!(remaining.abs() < 0.02 * gain.max(1e-3) + 1e-3, "specular 0 still adds {remaining} at the highlight (0.5 added {gain})");
+    assert!(
+        remaining.abs() < 0.02 * gain.max(1e-3) + 1e-3,
+        "specular 0 still adds {remaining} at the highlight (0.5 added {gain})"
+    );
     let _ = Vec4::ZERO;
 }
