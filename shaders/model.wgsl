@@ -1,71 +1,29 @@
-// The game's material model for model meshes. Formulas name the guide section they implement
-// (../shared/seed guide) or the reference-notes section (material_facts.md) where the guide is silent.
+// Model meshes: vertex stage and the shaded fragment (the guide's material model), plus the
+// debug views. Formula functions live in material_model.wgsl.
 
-struct FrameUniforms {
-    view_projection: mat4x4<f32>,
-    // xyz = camera position.
-    eye: vec4<f32>,
-    // xyz = direction toward the light.
-    light_direction: vec4<f32>,
-    // rgb = light colour × intensity.
-    light_color: vec4<f32>,
-    // Ambient spherical harmonics per channel: amb_c = dot(vec4(N, 1), sh_c) (material_facts.md 6.2).
-    sh_red: vec4<f32>,
-    sh_green: vec4<f32>,
-    sh_blue: vec4<f32>,
-    // x = render flags (see RENDER_*), y = viewport width, z = viewport height.
-    flags: vec4<u32>,
-};
+const TRANSITION_NONE: u32 = 0u;
+const TRANSITION_INK: u32 = 1u;
+const TRANSITION_METAL_BOX: u32 = 2u;
+const TRANSITION_GOLD: u32 = 3u;
+const TRANSITION_DITTO: u32 = 4u;
 
-struct MeshUniforms {
-    model: mat4x4<f32>,
-    // Inverse transpose of the model matrix (for normals and tangents).
-    normal_matrix: mat4x4<f32>,
-    // x = bit set of the attributes the mesh has (ATTR_*).
-    attributes: vec4<u32>,
-};
-
-// One block per material, holding every parameter (CustomVector0–63, CustomFloat0–19,
-// CustomBoolean0–19). Values are the effective ones: the material's value, zero when the program
-// requires it and the material lacks it, the no-effect default when the program never reads it.
-struct MaterialUniforms {
-    custom_vector: array<vec4<f32>, 64>,
-    custom_float: array<vec4<f32>, 5>,
-    custom_boolean: array<vec4<u32>, 5>,
-    // x = program flags (PROGRAM_*), y = textures the program reads (bit N = TextureN),
-    // z = attributes the program requires (ATTR_*), w = specular cube mip count.
-    flags: vec4<u32>,
-};
-
-const PROGRAM_DISCARD: u32 = 1u;
-const PROGRAM_PREMULTIPLIED: u32 = 2u;
-const PROGRAM_RECEIVES_SHADOW: u32 = 4u;
-const PROGRAM_SH: u32 = 8u;
-const PROGRAM_LIGHTING: u32 = 16u;
-const PROGRAM_ANISOTROPIC_ROTATION: u32 = 32u;
-const PROGRAM_UNKNOWN: u32 = 64u;
-const PROGRAM_SKIN: u32 = 128u;
-const PROGRAM_ANISOTROPIC: u32 = 256u;
-const PROGRAM_UV_TRANSFORM: u32 = 512u;
-const PROGRAM_CONSTANT_PRM: u32 = 1024u;
-
-const RENDER_DIFFUSE: u32 = 1u;
-const RENDER_SPECULAR: u32 = 2u;
-const RENDER_EMISSION: u32 = 4u;
-
-@group(0) @binding(0) var<uniform> frame: FrameUniforms;
-@group(1) @binding(0) var<uniform> mesh: MeshUniforms;
-@group(2) @binding(0) var<uniform> material: MaterialUniforms;
-@group(2) @binding(1) var texture0: texture_2d<f32>;
-@group(2) @binding(2) var texture4: texture_2d<f32>;
-@group(2) @binding(3) var texture5: texture_2d<f32>;
-@group(2) @binding(4) var texture6: texture_2d<f32>;
-@group(2) @binding(5) var texture7: texture_cube<f32>;
-@group(2) @binding(6) var sampler0: sampler;
-@group(2) @binding(7) var sampler4: sampler;
-@group(2) @binding(8) var sampler5: sampler;
-@group(2) @binding(9) var sampler6: sampler;
-@group(2) @binding(10) var sampler7: sampler;
+const DEBUG_SHADED: u32 = 0u;
+const DEBUG_BASIC: u32 = 1u;
+const DEBUG_NORMALS: u32 = 2u;
+const DEBUG_BITANGENTS: u32 = 3u;
+const DEBUG_UNLIT: u32 = 4u;
+const DEBUG_ALBEDO: u32 = 5u;
+const DEBUG_POSITION0: u32 = 6u;
+const DEBUG_NORMAL0: u32 = 7u;
+const DEBUG_TANGENT0: u32 = 8u;
+const DEBUG_COMPLEXITY: u32 = 9u;
+// 16 + N: TextureN as sampled (N = 0..16).
+const DEBUG_TEXTURE: u32 = 16u;
+// 40 + N: UV set N (map1, uvSet, uvSet1, uvSet2, bake1) as a test pattern.
+const DEBUG_UV: u32 = 40u;
+// 48 + N: colorSet(N+1) scaled; 56 + N: raw.
+const DEBUG_COLOR_SET: u32 = 48u;
+const DEBUG_COLOR_SET_RAW: u32 = 56u;
 
 struct VertexIn {
     @location(0) position: vec3<f32>,
@@ -77,6 +35,12 @@ struct VertexIn {
     @location(6) uv_set2: vec2<f32>,
     @location(7) bake1: vec2<f32>,
     @location(8) color_set1: vec4<f32>,
+    @location(9) color_set2: vec4<f32>,
+    @location(10) color_set3: vec4<f32>,
+    @location(11) color_set4: vec4<f32>,
+    @location(12) color_set5: vec4<f32>,
+    @location(13) color_set6: vec4<f32>,
+    @location(14) color_set7: vec4<f32>,
 };
 
 struct VertexOut {
@@ -84,95 +48,45 @@ struct VertexOut {
     @location(0) world_position: vec3<f32>,
     @location(1) normal: vec3<f32>,
     @location(2) tangent: vec4<f32>,
-    @location(3) map1: vec2<f32>,
-    @location(4) color_set1: vec4<f32>,
+    // map1, uvSet
+    @location(3) uv01: vec4<f32>,
+    // uvSet1, uvSet2
+    @location(4) uv23: vec4<f32>,
+    // bake1, unused
+    @location(5) uv4: vec4<f32>,
+    @location(6) object_position: vec3<f32>,
+    @location(7) color_set1: vec4<f32>,
+    @location(8) color_set2: vec4<f32>,
+    @location(9) color_set3: vec4<f32>,
+    @location(10) color_set4: vec4<f32>,
+    @location(11) color_set5: vec4<f32>,
+    @location(12) color_set6: vec4<f32>,
+    @location(13) color_set7: vec4<f32>,
 };
-
-fn cv(i: u32) -> vec4<f32> {
-    return material.custom_vector[i];
-}
-
-fn cf(i: u32) -> f32 {
-    return material.custom_float[i / 4u][i % 4u];
-}
-
-fn cb(i: u32) -> bool {
-    return material.custom_boolean[i / 4u][i % 4u] != 0u;
-}
-
-fn program_has(flag: u32) -> bool {
-    return (material.flags.x & flag) != 0u;
-}
-
-fn reads_texture(slot: u32) -> bool {
-    return (material.flags.y & (1u << slot)) != 0u;
-}
-
-// material_facts.md 4.3: u' = sx·(u − tx), v' = 1 − sy·(1 − v − ty).
-fn transform_uv(uv: vec2<f32>, t: vec4<f32>) -> vec2<f32> {
-    return vec2<f32>(t.x * (uv.x - t.z), 1.0 - t.y * (1.0 - uv.y - t.w));
-}
 
 @vertex
 fn vs_main(in: VertexIn) -> VertexOut {
     var out: VertexOut;
     let world = mesh.model * vec4<f32>(in.position, 1.0);
     out.world_position = world.xyz;
+    out.object_position = in.position;
     out.clip = frame.view_projection * world;
+    // CustomFloat16: depth offset used for sorting, as the reference viewer applies it
+    // (material_facts.md 1.2).
+    out.clip.z = out.clip.z - cf(16u) / max(out.clip.w, 1e-5);
     out.normal = (mesh.normal_matrix * vec4<f32>(in.normal, 0.0)).xyz;
     out.tangent = vec4<f32>((mesh.model * vec4<f32>(in.tangent.xyz, 0.0)).xyz, in.tangent.w);
-    out.map1 = in.map1;
+    out.uv01 = vec4<f32>(in.map1, in.uv_set);
+    out.uv23 = vec4<f32>(in.uv_set1, in.uv_set2);
+    out.uv4 = vec4<f32>(in.bake1, 0.0, 0.0);
     out.color_set1 = in.color_set1;
+    out.color_set2 = in.color_set2;
+    out.color_set3 = in.color_set3;
+    out.color_set4 = in.color_set4;
+    out.color_set5 = in.color_set5;
+    out.color_set6 = in.color_set6;
+    out.color_set7 = in.color_set7;
     return out;
-}
-
-// Guide, Specular Cube → RoughnessToLod.
-fn roughness_to_lod(roughness: f32) -> f32 {
-    let r = max(roughness, 0.01);
-    let r2 = r * r;
-    return log2((1.0 / r2) * 2.0 - 2.0) * -0.4545 + 4.0;
-}
-
-// Guide, NOR: tangent-space normal from the red/green channels (OpenGL Y+). The guide's
-// `1 - x² + y²` is a typo; the unit-length z is sqrt(1 − x² − y²).
-fn nor_normal(nor: vec2<f32>, n: vec3<f32>, t: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
-    let x = 2.0 * nor.x - 1.0;
-    let y = 2.0 * nor.y - 1.0;
-    let z = sqrt(max(1.0 - x * x - y * y, 0.0));
-    return normalize(x * t + y * b + z * n);
-}
-
-// Guide, PRM → Specular: f0 = 0.2 · specular for non-metals, albedo for metals.
-fn specular_f0(albedo: vec3<f32>, specular: f32, metalness: f32) -> vec3<f32> {
-    return mix(vec3<f32>(specular * 0.2), albedo, metalness);
-}
-
-fn fresnel_schlick(cos_theta: f32, f0: vec3<f32>) -> vec3<f32> {
-    return f0 + (vec3<f32>(1.0) - f0) * pow(1.0 - clamp(cos_theta, 0.0, 1.0), 5.0);
-}
-
-// GGX with the guide's squared roughness (PRM → Converting Roughness): alpha = max(r, 0.01)².
-fn ggx_distribution(n_dot_h: f32, alpha: f32) -> f32 {
-    let a2 = alpha * alpha;
-    let d = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
-    return a2 / (PI * d * d);
-}
-
-// Anisotropic GGX (material_facts.md 6.3, CustomFloat10 = anisotropy).
-fn ggx_anisotropic(n_dot_h: f32, t_dot_h: f32, b_dot_h: f32, roughness: f32, anisotropy: f32) -> f32 {
-    let r = max(roughness, 0.01);
-    let ax = max(r * r * (1.0 + anisotropy), 0.0001);
-    let ay = max(r * r / (1.0 + anisotropy), 0.0001);
-    let d = (t_dot_h * t_dot_h) / (ax * ax) + (b_dot_h * b_dot_h) / (ay * ay) + n_dot_h * n_dot_h;
-    return 1.0 / (PI * ax * ay * d * d);
-}
-
-// Smith–Schlick visibility with k = alpha / 2, divided by 4·N·L·N·V.
-fn smith_visibility(n_dot_l: f32, n_dot_v: f32, alpha: f32) -> f32 {
-    let k = alpha * 0.5;
-    let gl = n_dot_l / (n_dot_l * (1.0 - k) + k);
-    let gv = n_dot_v / (n_dot_v * (1.0 - k) + k);
-    return gl * gv / max(4.0 * n_dot_l * n_dot_v, 1e-4);
 }
 
 fn sh_ambient(n: vec3<f32>) -> vec3<f32> {
@@ -189,6 +103,63 @@ fn checkerboard(position: vec2<f32>, color: vec3<f32>) -> vec4<f32> {
     return vec4<f32>(0.0, 0.0, 0.0, 1.0);
 }
 
+// A colour set as the shader uses it: scaled (unless scaling is off), neutral when the mesh
+// lacks it or vertex colour is off.
+fn color_set(which: u32, raw: vec4<f32>) -> vec4<f32> {
+    let neutral = select(vec4<f32>(0.0), vec4<f32>(1.0), which == 1u || which == 2u || which == 3u);
+    let present = (mesh.attributes.x & (ATTR_COLOR_SET1 << (which - 1u))) != 0u;
+    if (!present || !render_has(RENDER_VERTEX_COLOR)) {
+        return neutral;
+    }
+    if (render_has(RENDER_VERTEX_COLOR_SCALE)) {
+        return scale_color_set(which, raw);
+    }
+    return raw;
+}
+
+fn uv_pattern(uv: vec2<f32>) -> vec4<f32> {
+    let cell = vec2<i32>(floor(uv * 8.0));
+    let check = f32((cell.x + cell.y) & 1);
+    return vec4<f32>(fract(uv.x), fract(uv.y), 0.25 + 0.5 * check, 1.0);
+}
+
+fn channel_mask(color: vec4<f32>) -> vec4<f32> {
+    let m = frame.flags.w;
+    if (m == 15u || m == 0u) {
+        return color;
+    }
+    // One channel: show it as grey. Several: keep those, zero the rest.
+    if (m == 1u || m == 2u || m == 4u || m == 8u) {
+        let c = dot(color, vec4<f32>(f32(m & 1u), f32((m >> 1u) & 1u), f32((m >> 2u) & 1u), f32((m >> 3u) & 1u)));
+        return vec4<f32>(c, c, c, 1.0);
+    }
+    return vec4<f32>(color.rgb * vec3<f32>(f32(m & 1u), f32((m >> 1u) & 1u), f32((m >> 2u) & 1u)), select(1.0, color.a, (m & 8u) != 0u));
+}
+
+struct Transition {
+    albedo: vec3<f32>,
+    // metalness, roughness, specular; negative = unchanged
+    prm: vec3<f32>,
+};
+
+fn transition_material(kind: u32) -> Transition {
+    // Guide + material_facts.md 8 (reference-viewer values where the guide has ???).
+    switch kind {
+        case 1u: {
+            return Transition(vec3<f32>(0.758027, 0.115859, 0.04), vec3<f32>(0.0, 0.2, 0.16));
+        }
+        case 2u: {
+            return Transition(vec3<f32>(0.257), vec3<f32>(1.0, 0.3, 0.0));
+        }
+        case 3u: {
+            return Transition(vec3<f32>(0.382, 0.304, 0.023), vec3<f32>(1.0, 0.3, 0.0));
+        }
+        default: {
+            return Transition(vec3<f32>(0.1694, 0.0924, 0.2002), vec3<f32>(1.0, 0.75, 0.16));
+        }
+    }
+}
+
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     if (program_has(PROGRAM_UNKNOWN)) {
@@ -197,30 +168,74 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     if ((material.flags.z & ~mesh.attributes.x) != 0u) {
         return checkerboard(in.clip.xy, vec3<f32>(1.0, 1.0, 0.0));
     }
+    let seconds = frame.eye.w;
 
-    var uv = in.map1;
+    // UV sets with their transforms (material_facts.md 4.3).
+    var uv0 = in.uv01.xy;
     if (program_has(PROGRAM_UV_TRANSFORM)) {
-        uv = transform_uv(uv, cv(6u));
+        uv0 = transform_uv(uv0, scrolled(cv(6u), cb(5u), seconds));
     }
-
-    let col = textureSample(texture0, sampler0, uv);
-    let nor = textureSample(texture4, sampler4, uv);
-    let emi = textureSample(texture5, sampler5, uv);
-    var prm = textureSample(texture6, sampler6, uv);
-    if (program_has(PROGRAM_CONSTANT_PRM)) {
-        prm = cv(47u);
+    if (program_has(PROGRAM_SPRITE_SHEET)) {
+        uv0 = sprite_sheet_uv(uv0, cv(18u), cb(9u), floor(seconds * 60.0));
     }
+    var uv1 = in.uv01.zw;
+    if (program_has(PROGRAM_UV_TRANSFORM2)) {
+        uv1 = transform_uv(uv1, scrolled(cv(31u), cb(6u), seconds));
+    }
+    var uv2 = in.uv23.xy;
+    var uv3 = in.uv23.zw;
+    if (program_has(PROGRAM_UV_TRANSFORM3)) {
+        // The reference viewer reuses CustomVector32 for uvSet2.
+        uv2 = transform_uv(uv2, scrolled(cv(32u), cb(7u), seconds));
+        uv3 = transform_uv(uv3, scrolled(cv(32u), cb(7u), seconds));
+    }
+    let bake = in.uv4.xy;
 
-    // Frame: normal map, then the view and light vectors.
+    let cs1 = color_set(1u, in.color_set1);
+    let cs2 = color_set(2u, in.color_set2);
+    let cs3 = color_set(3u, in.color_set3);
+    let cs5 = color_set(5u, in.color_set5);
+
+    // Frame: geometric normal, tangent, the game's flipped bitangent (material_facts.md 4.1).
     var n = normalize(in.normal);
     if (!front) {
         n = -n;
     }
-    let t = normalize(in.tangent.xyz - n * dot(n, in.tangent.xyz));
-    // The game flips the generated bitangent (material_facts.md 4.1).
-    let b = -cross(n, t) * in.tangent.w;
+    var t = normalize(in.tangent.xyz - n * dot(n, in.tangent.xyz));
+    var b = -cross(n, t) * in.tangent.w;
+
+    // Textures. Channels a program never reads take neutral values.
+    var col = read_channels(0u, textureSample(texture0, sampler0, uv0), vec4<f32>(1.0));
+    let col2 = read_channels(1u, textureSample(texture1, sampler1, uv1), vec4<f32>(0.0));
+    var nor = read_channels(4u, textureSample(texture4, sampler4, uv0), vec4<f32>(0.5, 0.5, 1.0, 1.0));
+    if (program_has(PROGRAM_DUAL_NORMAL)) {
+        let nor2 = textureSample(texture4, sampler4, transform_uv(in.uv01.xy, cv(34u)));
+        nor = vec4<f32>(combine_dual_nor(nor.xy, nor2.xy), nor.zw);
+    }
+    let emi = read_channels(5u, textureSample(texture5, sampler5, uv0), vec4<f32>(0.0, 0.0, 0.0, 1.0));
+    let emi2 = read_channels(14u, textureSample(texture14, sampler14, uv1), vec4<f32>(0.0));
+    var prm = read_channels(6u, textureSample(texture6, sampler6, uv0), vec4<f32>(0.0, 1.0, 1.0, 0.16));
+    if (program_has(PROGRAM_CONSTANT_PRM)) {
+        // CustomVector47: only the components the program reads replace the texture.
+        let bits = material.channels.w;
+        let mask = vec4<f32>(f32(bits & 1u), f32((bits >> 1u) & 1u), f32((bits >> 2u) & 1u), f32((bits >> 3u) & 1u));
+        prm = mix(prm, cv(47u), mask);
+    }
+    let baked_ao = read_channels(3u, textureSample(texture3, sampler3, bake), vec4<f32>(1.0));
+    let baked_light = read_channels(9u, textureSample(texture9, sampler9, bake), vec4<f32>(0.0, 0.0, 0.0, 1.0));
+    let diffuse1 = read_channels(10u, textureSample(texture10, sampler10, uv0), vec4<f32>(0.0));
+    let diffuse2 = read_channels(11u, textureSample(texture11, sampler11, uv1), vec4<f32>(0.0));
+    let diffuse3 = read_channels(12u, textureSample(texture12, sampler12, uv2), vec4<f32>(0.0));
+
     if (reads_texture(4u)) {
-        n = nor_normal(nor.xy, n, t, b);
+        let tn = nor_tangent_normal(nor.xy);
+        n = normalize(tn.x * t + tn.y * b + tn.z * n);
+    }
+    // Hair with rotation (anisotropic_rotation programs): PRM alpha rotates the tangent.
+    if (program_has(PROGRAM_ANISOTROPIC_ROTATION)) {
+        let p = 2.0 * prm.a - 1.0;
+        t = normalize(p * t + sqrt(max(1.0 - p * p, 0.0)) * b);
+        b = normalize(cross(n, t));
     }
     let v = normalize(frame.eye.xyz - in.world_position);
     let l = normalize(frame.light_direction.xyz);
@@ -229,43 +244,96 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     let n_dot_l = max(n_dot_l_signed, 0.0);
     let n_dot_v = max(dot(n, v), 1e-4);
     let n_dot_h = max(dot(n, h), 0.0);
+    // The game's cube lookup: reflect(V, N) with Y flipped (material_facts.md 6.3).
+    var r = reflect(v, n);
+    r.y = -r.y;
 
-    // PRM (guide, PRM): metalness, roughness, ambient occlusion, specular.
+    // Albedo layers (guide, colorSet5 → Texture Blend): Texture1 over Texture0 by colorSet5.a
+    // (×3) when the program reads colorSet5, else by its own alpha; diffuse layers likewise
+    // (Texture10 masked by colorSet5 red).
+    let uses_cs5 = requires_attribute(ATTR_COLOR_SET1 << 4u);
+    if (reads_texture(1u)) {
+        let f = select(col2.a, cs5.a, uses_cs5);
+        col = vec4<f32>(blend_layer(col.rgb, col2.rgb, f, cb(11u)), col.a);
+    }
+    if (reads_texture(10u)) {
+        col = vec4<f32>(blend_layer(col.rgb, diffuse1.rgb, select(diffuse1.a, cs5.r, uses_cs5), cb(11u)), col.a);
+    }
+    if (reads_texture(11u)) {
+        col = vec4<f32>(blend_layer(col.rgb, diffuse2.rgb, diffuse2.a, cb(11u)), col.a);
+    }
+    if (reads_texture(12u)) {
+        col = vec4<f32>(blend_layer(col.rgb, diffuse3.rgb, diffuse3.a, cb(11u)), col.a);
+    }
+    if (reads_texture(8u)) {
+        // Diffuse cube (guide, Diffuse Cube): replaces the albedo colour.
+        col = vec4<f32>(textureSampleLevel(texture8, sampler8, r, 0.0).rgb, col.a);
+    }
+
+    // PRM (guide, PRM).
     var metalness = prm.r;
-    let roughness = max(prm.g, 0.01);
+    var roughness = prm.g;
     let ao = prm.b;
     var specular = prm.a;
     if (!cb(1u)) {
-        // CustomBoolean1 off: the constant 0.16.
         specular = 0.16;
     }
-
-    // Albedo with the CustomVector13 tint (guide, Model Brightness).
     var albedo = col.rgb * cv(13u).rgb;
 
-    // Skin (guide, Skin Materials): PRM red is the mask, metalness is 0.
+    // Material transitions: blend the inputs, not the shaded colours (guide, Material Transitions).
+    let kind = frame.flags.z;
+    if (kind != TRANSITION_NONE) {
+        var f = transition_factor(nor.b, frame.params.x);
+        if (kind == TRANSITION_DITTO) {
+            // Ditto does not use the NOR blue step.
+            f = frame.params.x;
+        }
+        let tm = transition_material(kind);
+        albedo = mix(albedo, tm.albedo, f);
+        metalness = mix(metalness, tm.prm.x, f);
+        roughness = mix(roughness, tm.prm.y, f);
+        specular = mix(specular, tm.prm.z, f);
+    }
+    roughness = max(roughness, 0.01);
+
+    // Skin (guide, Skin Materials).
     var sss_blend = 0.0;
-    var diffuse_shading = n_dot_l;
+    var wrap = 0.0;
     if (program_has(PROGRAM_SKIN)) {
         sss_blend = cv(30u).x * metalness;
+        wrap = cv(30u).y;
         metalness = 0.0;
-        let skin_shading = clamp(n_dot_l_signed * cv(30u).y * 0.5 + 0.5, 0.0, 1.0);
-        diffuse_shading = mix(n_dot_l, skin_shading, sss_blend);
     }
     let albedo_final = mix(albedo, cv(11u).rgb, sss_blend);
 
-    // Diffuse: direct light and SH ambient (material_facts.md 6.2). The reference viewer's
-    // second 1/π keeps the guide's observation that a 0.7 albedo reads as white on stage.
+    // Shadow: the variance shadow map is not bound yet, surfaces are lit.
+    let shadow = 1.0;
+
+    // Diffuse (material_facts.md 6.2).
     var direct = vec3<f32>(0.0);
     if (program_has(PROGRAM_LIGHTING)) {
-        direct = frame.light_color.rgb * albedo_final * diffuse_shading / PI;
+        direct = diffuse_direct(frame.light_color.rgb, albedo_final, skin_shading(n_dot_l_signed, sss_blend, wrap)) * shadow;
     }
-    var ambient = vec3<f32>(ao);
+    var ambient_light = vec3<f32>(1.0);
     if (program_has(PROGRAM_SH)) {
-        ambient = ambient * sh_ambient(n);
+        ambient_light = sh_ambient(n);
     }
-    ambient = ambient * albedo_final;
-    var diffuse = (direct + ambient) * (1.0 - metalness) / PI;
+    if (reads_texture(2u)) {
+        // Irradiance cube (Texture2) in place of the SH ambient.
+        ambient_light = textureSampleLevel(texture2, sampler2, vec3<f32>(n.x, -n.y, n.z), 0.0).rgb;
+    }
+    var ambient = ambient_light * ao * baked_ao.rgb;
+    if (reads_texture(9u)) {
+        // Baked lighting: RGB × 8 adds to ambient (not reduced by PRM AO), alpha masks direct.
+        direct = direct * baked_light.a;
+        ambient = ambient + baked_light.rgb * 8.0;
+    }
+    ambient = ambient * albedo_final / PI;
+    var diffuse = (direct + ambient) * (1.0 - metalness);
+    if (requires_attribute(ATTR_COLOR_SET1 << 1u)) {
+        // colorSet2: baked vertex light.
+        diffuse = diffuse * cs2.rgb;
+    }
 
     // Specular (guide, PRM and Specular Cube).
     let f0 = specular_f0(albedo_final, specular, metalness);
@@ -279,51 +347,135 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
                 d = ggx_anisotropic(n_dot_h, dot(t, h), dot(b, h), roughness, cf(10u));
             }
             let f = fresnel_schlick(dot(h, v), f0);
-            spec = spec + d * smith_visibility(n_dot_l, n_dot_v, alpha_r) * f * n_dot_l * frame.light_color.rgb;
+            spec = spec + d * smith_visibility(n_dot_l, n_dot_v, alpha_r) * f * n_dot_l * frame.light_color.rgb * shadow;
         }
         if (cb(4u) && reads_texture(7u)) {
-            // The game's cube lookup: reflect(V, N) with Y flipped (material_facts.md 6.3).
-            var r = reflect(v, n);
-            r.y = -r.y;
             let max_lod = f32(material.flags.w) - 1.0;
             let lod = clamp(roughness_to_lod(roughness), 0.0, max_lod);
-            let env = textureSampleLevel(texture7, sampler7, r, lod).rgb;
-            spec = spec + env * fresnel_schlick(n_dot_v, f0);
+            spec = spec + textureSampleLevel(texture7, sampler7, r, lod).rgb * fresnel_schlick(n_dot_v, f0);
         }
-        spec = spec * ao;
-        if (reads_texture(4u)) {
-            // NOR alpha is the cavity map: occludes specular, not ambient diffuse.
-            spec = spec * cavity;
-        }
+        // AO and the NOR cavity occlude specular (guide, PRM and NOR).
+        spec = spec * ao * cavity;
     }
 
-    // Emission (guide, Emi): Texture5 × CustomVector3, not affected by lighting.
-    var emission = vec3<f32>(0.0);
+    // Emission (guide, Emi): Texture5 (+ Texture14 layer) × CustomVector3, unlit.
+    var emission = vec4<f32>(0.0, 0.0, 0.0, 1.0);
     if (reads_texture(5u)) {
-        emission = emi.rgb * cv(3u).rgb;
+        emission = emi;
+        if (reads_texture(14u)) {
+            emission = vec4<f32>(blend_layer(emi.rgb, emi2.rgb, select(emi2.a, cs5.a, uses_cs5), false), emi.a);
+        }
+        emission = emission * cv(3u);
     }
 
-    let flags = frame.flags.x;
     var color = vec3<f32>(0.0);
-    if ((flags & RENDER_DIFFUSE) != 0u) {
+    if (render_has(RENDER_DIFFUSE)) {
         color = color + diffuse;
     }
-    if ((flags & RENDER_SPECULAR) != 0u) {
+    if (render_has(RENDER_SPECULAR)) {
         color = color + spec;
     }
-    if ((flags & RENDER_EMISSION) != 0u) {
-        color = color + emission;
+    if (render_has(RENDER_EMISSION)) {
+        color = color + emission.rgb;
     }
-    color = color * cv(8u).rgb;
+    if (program_has(PROGRAM_RIM) && render_has(RENDER_RIM)) {
+        let rim = rim_light(cv(14u), albedo_final, cf(8u), sh_ambient(n), n_dot_v, n_dot_l, shadow * cavity);
+        color = mix(color, rim.rgb, rim.a);
+    }
+    color = color * cv(8u).rgb * cs1.rgb * cs3.rgb;
 
-    // Alpha (guide, Transparency → Alpha Testing): floor by CustomVector0.x, test at 0.5.
-    var alpha = max(col.a, cv(0u).x);
+    // Alpha (guide, Transparency; material_facts.md 6.6).
+    var alpha = col.a * emission.a;
+    if (program_has(PROGRAM_ALPHA_FLOOR)) {
+        alpha = max(alpha, cv(0u).x);
+    }
     if (program_has(PROGRAM_DISCARD) && alpha < 0.5) {
         discard;
     }
-    alpha = clamp(alpha * cv(8u).a, 0.0, 1.0);
+    alpha = alpha * cv(8u).a * cs1.a * cs3.a;
+    if (program_has(PROGRAM_ANGLE_FADE)) {
+        alpha = angle_fade_alpha(n_dot_v, cf(19u), f0.x);
+    }
+    alpha = clamp(alpha, 0.0, 1.0);
     if (program_has(PROGRAM_PREMULTIPLIED)) {
         color = color * alpha;
     }
-    return vec4<f32>(color, alpha);
+    if (program_has(PROGRAM_ALPHA_OVERRIDE) && cb(2u)) {
+        alpha = 0.0;
+    }
+
+    let mode = frame.flags.y;
+    if (mode == DEBUG_SHADED) {
+        return channel_mask(vec4<f32>(color, alpha));
+    }
+    var out = vec4<f32>(0.0, 0.0, 0.0, 1.0);
+    switch mode {
+        case 1u: {
+            // Basic: white Lambert + ambient, no textures.
+            out = vec4<f32>(vec3<f32>(0.2 + 0.8 * n_dot_l), 1.0);
+        }
+        case 2u: {
+            out = vec4<f32>(n * 0.5 + 0.5, 1.0);
+        }
+        case 3u: {
+            out = vec4<f32>(b * 0.5 + 0.5, 1.0);
+        }
+        case 4u: {
+            out = vec4<f32>(albedo_final + emission.rgb, 1.0);
+        }
+        case 5u: {
+            out = vec4<f32>(albedo_final, 1.0);
+        }
+        case 6u: {
+            out = vec4<f32>(in.object_position * 0.5 + 0.5, 1.0);
+        }
+        case 7u: {
+            out = vec4<f32>(normalize(in.normal) * 0.5 + 0.5, 1.0);
+        }
+        case 8u: {
+            out = vec4<f32>(normalize(in.tangent.xyz) * 0.5 + 0.5, 1.0);
+        }
+        case 9u: {
+            let c = material.info.x;
+            out = vec4<f32>(clamp(vec3<f32>(2.0 * c, 2.0 - 2.0 * c, 0.0), vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
+        }
+        case 16u: { out = col; }
+        case 17u: { out = col2; }
+        case 18u: { out = textureSampleLevel(texture2, sampler2, r, 0.0); }
+        case 19u: { out = baked_ao; }
+        case 20u: { out = nor; }
+        case 21u: { out = emi; }
+        case 22u: { out = prm; }
+        case 23u: { out = textureSampleLevel(texture7, sampler7, r, 0.0); }
+        case 24u: { out = textureSampleLevel(texture8, sampler8, r, 0.0); }
+        case 25u: { out = baked_light; }
+        case 26u: { out = diffuse1; }
+        case 27u: { out = diffuse2; }
+        case 28u: { out = diffuse3; }
+        case 29u: { out = textureSampleLevel(texture13, sampler13, uv0, 0.0); }
+        case 30u: { out = emi2; }
+        case 32u: { out = textureSampleLevel(texture16, sampler16, uv0, 0.0); }
+        case 40u: { out = uv_pattern(in.uv01.xy); }
+        case 41u: { out = uv_pattern(in.uv01.zw); }
+        case 42u: { out = uv_pattern(in.uv23.xy); }
+        case 43u: { out = uv_pattern(in.uv23.zw); }
+        case 44u: { out = uv_pattern(in.uv4.xy); }
+        case 48u: { out = cs1; }
+        case 49u: { out = cs2; }
+        case 50u: { out = cs3; }
+        case 51u: { out = color_set(4u, in.color_set4); }
+        case 52u: { out = cs5; }
+        case 53u: { out = color_set(6u, in.color_set6); }
+        case 54u: { out = color_set(7u, in.color_set7); }
+        case 56u: { out = in.color_set1; }
+        case 57u: { out = in.color_set2; }
+        case 58u: { out = in.color_set3; }
+        case 59u: { out = in.color_set4; }
+        case 60u: { out = in.color_set5; }
+        case 61u: { out = in.color_set6; }
+        case 62u: { out = in.color_set7; }
+        default: { out = vec4<f32>(color, alpha); }
+    }
+    // Debug views are opaque so every channel (alpha too, through the mask) is visible.
+    return vec4<f32>(channel_mask(out).rgb, 1.0);
 }

@@ -71,7 +71,7 @@ impl GpuContext {
             .request_device(&wgpu::DeviceDescriptor {
                 label: Some("smush_viewer"),
                 required_features: features,
-                required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
+                required_limits: required_limits(&adapter.limits()),
                 ..Default::default()
             })
             .await
@@ -114,4 +114,13 @@ impl GpuContext {
     pub fn wait_idle(&self) {
         let _ = self.device.poll(wgpu::PollType::wait_indefinitely());
     }
+}
+
+/// The default limits raised where the material model needs more: 16 material textures and
+/// samplers plus the frame's (shadow map), and the largest texture the adapter allows.
+fn required_limits(adapter: &wgpu::Limits) -> wgpu::Limits {
+    let mut l = wgpu::Limits::default().using_resolution(adapter.clone());
+    l.max_sampled_textures_per_shader_stage = adapter.max_sampled_textures_per_shader_stage.clamp(16, 32);
+    l.max_samplers_per_shader_stage = adapter.max_samplers_per_shader_stage.clamp(16, 32);
+    l
 }

@@ -17,10 +17,10 @@ pub struct Vertex {
     pub color_sets: [[u8; 4]; 7],
 }
 
-pub const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 9] = wgpu::vertex_attr_array![
+pub const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 15] = wgpu::vertex_attr_array![
     0 => Float32x3, 1 => Float32x3, 2 => Float32x4,
     3 => Float32x2, 4 => Float32x2, 5 => Float32x2, 6 => Float32x2, 7 => Float32x2,
-    8 => Unorm8x4,
+    8 => Unorm8x4, 9 => Unorm8x4, 10 => Unorm8x4, 11 => Unorm8x4, 12 => Unorm8x4, 13 => Unorm8x4, 14 => Unorm8x4,
 ];
 
 pub fn vertex_layout() -> wgpu::VertexBufferLayout<'static> {

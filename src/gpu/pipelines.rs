@@ -83,7 +83,7 @@ impl ModelPipelines {
         let module = super::shaders::create_module(
             device,
             "model",
-            &[super::shaders::COMMON, super::shaders::MODEL],
+            super::shaders::MODEL_MODULE,
         );
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("model"),

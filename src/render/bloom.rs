@@ -27,7 +27,7 @@ impl BloomPass {
         let module = crate::gpu::shaders::create_module(
             device,
             "bloom",
-            &[crate::gpu::shaders::COMMON, crate::gpu::shaders::BLOOM],
+            crate::gpu::shaders::BLOOM_MODULE,
         );
         let single_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("bloom step"),

@@ -1,13 +1,6 @@
 //! The per-frame uniform block (group 0).
 use crate::scene::{Camera, RenderSettings};
 
-/// Bits of `FrameUniforms::flags[0]`, mirrored in shaders/model.wgsl (RENDER_*).
-pub mod render_flags {
-    pub const DIFFUSE: u32 = 1;
-    pub const SPECULAR: u32 = 2;
-    pub const EMISSION: u32 = 4;
-}
-
 /// The reference viewer's L1 SH ambient coefficients (material_facts.md 6.2).
 pub const SH_RED: [f32; 4] = [0.14186, 0.04903, -0.082, 1.11054];
 pub const SH_GREEN: [f32; 4] = [0.14717, 0.03699, -0.08283, 1.11036];
@@ -24,6 +17,7 @@ pub struct FrameUniforms {
     pub sh_green: [f32; 4],
     pub sh_blue: [f32; 4],
     pub flags: [u32; 4],
+    pub params: [f32; 4],
 }
 
 impl FrameUniforms {
@@ -32,18 +26,19 @@ impl FrameUniforms {
         let light = settings.light;
         FrameUniforms {
             view_projection: camera.view_projection(aspect).to_cols_array_2d(),
-            eye: camera.eye().extend(1.0).to_array(),
+            eye: camera.eye().extend(settings.time_seconds).to_array(),
             light_direction: light.direction.normalize_or_zero().extend(0.0).to_array(),
             light_color: (light.color * light.intensity).extend(1.0).to_array(),
             sh_red: SH_RED,
             sh_green: SH_GREEN,
             sh_blue: SH_BLUE,
             flags: [
-                render_flags::DIFFUSE | render_flags::SPECULAR | render_flags::EMISSION,
-                settings.width,
-                settings.height,
-                0,
+                settings.toggles.bits(),
+                settings.debug_mode.code(),
+                settings.transition.map(|(t, _)| t.code()).unwrap_or(0),
+                settings.channel_mask as u32,
             ],
+            params: [settings.transition.map(|(_, x)| x.clamp(0.0, 1.0)).unwrap_or(0.0), 0.0, 0.0, 0.0],
         }
     }
 }

@@ -37,7 +37,7 @@ impl PostPass {
         let module = crate::gpu::shaders::create_module(
             device,
             "post",
-            &[crate::gpu::shaders::COMMON, crate::gpu::shaders::POST],
+            crate::gpu::shaders::POST_MODULE,
         );
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("post"),

@@ -283,6 +283,10 @@ impl Renderer {
             )));
         }
         self.ensure_targets(w, h);
+        // Debug views show raw values: no bloom, no grading.
+        let shaded = settings.debug_mode == crate::scene::DebugMode::Shaded;
+        let bloom = settings.bloom && shaded;
+        let post_processing = settings.post_processing && shaded;
         let keys: Vec<PipelineKey> = scene.material_state.iter().map(|(k, _)| *k).collect();
         self.pipelines.prepare(&self.ctx.device, &keys);
         let queue = &self.ctx.queue;
@@ -293,11 +297,7 @@ impl Renderer {
         );
         self.post.write_uniforms(
             queue,
-            &PostUniforms::new(
-                settings.background,
-                settings.bloom,
-                settings.post_processing,
-            ),
+            &PostUniforms::new(settings.background, bloom, post_processing),
         );
 
         // Draw lists per pass. `_sort` is drawn back to front by mesh centre depth.
@@ -326,7 +326,7 @@ impl Renderer {
         });
         let main_passes = [RenderPass::Opaque, RenderPass::Far, RenderPass::Sort];
         self.encode_models(&mut encoder, scene, &lists, &main_passes, true);
-        if settings.bloom {
+        if bloom {
             self.bloom
                 .encode(&mut encoder, &sized.bloom, &targets.bloom);
         }

@@ -1,5 +1,6 @@
 //! Plain CPU scene data: no wgpu here. Loaders produce it, `gpu` uploads it, the editor edits it.
 pub mod camera;
+pub mod debug;
 pub mod material;
 pub mod mesh;
 pub mod params;
@@ -7,6 +8,7 @@ pub mod settings;
 pub mod texture;
 
 pub use camera::{Camera, Projection};
+pub use debug::{DebugMode, Toggles, Transition};
 pub use material::{Material, RenderPass, ShaderLabel};
 pub use mesh::{ColorSet, Mesh, UvSet};
 pub use settings::{Background, Light, RenderSettings};

@@ -76,6 +76,14 @@ pub struct RenderSettings {
     /// Colour grading (the guide's post-processing function). Off = raw linear HDR to sRGB.
     pub post_processing: bool,
     pub light: Light,
+    pub debug_mode: super::DebugMode,
+    /// R = 1, G = 2, B = 4, A = 8; 15 shows everything.
+    pub channel_mask: u8,
+    /// A material transition and its threshold 0..1.
+    pub transition: Option<(super::Transition, f32)>,
+    pub toggles: super::Toggles,
+    /// Elapsed seconds, for UV scrolling and sprite sheets.
+    pub time_seconds: f32,
 }
 
 impl Default for RenderSettings {
@@ -87,6 +95,11 @@ impl Default for RenderSettings {
             bloom: true,
             post_processing: true,
             light: Light::default(),
+            debug_mode: Default::default(),
+            channel_mask: 15,
+            transition: None,
+            toggles: Default::default(),
+            time_seconds: 0.0,
         }
     }
 }

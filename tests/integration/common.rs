@@ -14,7 +14,10 @@ pub fn renderer() -> MutexGuard<'static, Renderer> {
     static R: OnceLock<Mutex<Renderer>> = OnceLock::new();
     let m = R.get_or_init(|| {
         let ctx = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
-        Mutex::new(Renderer::new(ctx).unwrap_or_else(|e| panic!("{e}")))
+        let r = Renderer::new(ctx).unwrap_or_else(|e| panic!("{e}"));
+        let errors = r.context().take_errors();
+        assert!(errors.is_empty(), "creating the renderer reported wgpu errors: {errors:#?}");
+        Mutex::new(r)
     });
     let guard = m.lock().unwrap_or_else(|p| p.into_inner());
     // Errors left by a test that panicked belong to that test, not this one.

@@ -1,0 +1,174 @@
+//! Debug views and other render toggles (`render --debug-mode NAME`, the viewer's settings).
+
+/// What the model shader outputs. Codes match `DEBUG_*` in shaders/model.wgsl.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum DebugMode {
+    #[default]
+    Shaded,
+    Basic,
+    Normals,
+    Bitangents,
+    Unlit,
+    Albedo,
+    Position0,
+    Normal0,
+    Tangent0,
+    ShaderComplexity,
+    /// TextureN as sampled (0..=16).
+    Texture(u8),
+    /// A UV set drawn as a test pattern: 0 map1, 1 uvSet, 2 uvSet1, 3 uvSet2, 4 bake1.
+    Uv(u8),
+    /// colorSet1..7 with the game's scale.
+    ColorSet(u8),
+    /// colorSet1..7 raw.
+    ColorSetRaw(u8),
+}
+
+const UV_NAMES: [&str; 5] = ["map1", "uvset", "uvset1", "uvset2", "bake1"];
+
+impl DebugMode {
+    pub fn code(self) -> u32 {
+        match self {
+            DebugMode::Shaded => 0,
+            DebugMode::Basic => 1,
+            DebugMode::Normals => 2,
+            DebugMode::Bitangents => 3,
+            DebugMode::Unlit => 4,
+            DebugMode::Albedo => 5,
+            DebugMode::Position0 => 6,
+            DebugMode::Normal0 => 7,
+            DebugMode::Tangent0 => 8,
+            DebugMode::ShaderComplexity => 9,
+            DebugMode::Texture(n) => 16 + n.min(16) as u32,
+            DebugMode::Uv(n) => 40 + n.min(4) as u32,
+            DebugMode::ColorSet(n) => 48 + n.clamp(1, 7) as u32 - 1,
+            DebugMode::ColorSetRaw(n) => 56 + n.clamp(1, 7) as u32 - 1,
+        }
+    }
+
+    /// Every mode, for listings, golden images and the viewer's menu.
+    pub fn all() -> Vec<DebugMode> {
+        let mut v = vec![
+            DebugMode::Shaded,
+            DebugMode::Basic,
+            DebugMode::Normals,
+            DebugMode::Bitangents,
+            DebugMode::Unlit,
+            DebugMode::Albedo,
+            DebugMode::Position0,
+            DebugMode::Normal0,
+            DebugMode::Tangent0,
+            DebugMode::ShaderComplexity,
+        ];
+        v.extend((0..=16).filter(|&n| n != 15).map(DebugMode::Texture));
+        v.extend((0..5).map(DebugMode::Uv));
+        v.extend((1..=7).map(DebugMode::ColorSet));
+        v.extend((1..=7).map(DebugMode::ColorSetRaw));
+        v
+    }
+
+    pub fn name(self) -> String {
+        match self {
+            DebugMode::Shaded => "shaded".into(),
+            DebugMode::Basic => "basic".into(),
+            DebugMode::Normals => "normals".into(),
+            DebugMode::Bitangents => "bitangents".into(),
+            DebugMode::Unlit => "unlit".into(),
+            DebugMode::Albedo => "albedo".into(),
+            DebugMode::Position0 => "position0".into(),
+            DebugMode::Normal0 => "normal0".into(),
+            DebugMode::Tangent0 => "tangent0".into(),
+            DebugMode::ShaderComplexity => "complexity".into(),
+            DebugMode::Texture(n) => format!("texture{n}"),
+            DebugMode::Uv(n) => UV_NAMES[n.min(4) as usize].into(),
+            DebugMode::ColorSet(n) => format!("colorset{n}"),
+            DebugMode::ColorSetRaw(n) => format!("colorset{n}_raw"),
+        }
+    }
+
+    /// Parses a mode name (case-insensitive), as listed by [`DebugMode::all`].
+    pub fn parse(s: &str) -> Result<Self, String> {
+        let lower = s.to_ascii_lowercase();
+        DebugMode::all().into_iter().find(|m| m.name() == lower).ok_or_else(|| {
+            let names: Vec<String> = DebugMode::all().iter().map(|m| m.name()).collect();
+            format!("unknown debug mode '{s}'; one of: {}", names.join(", "))
+        })
+    }
+}
+
+/// A material transition (guide, Material Transitions).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Transition {
+    Ink,
+    MetalBox,
+    Gold,
+    Ditto,
+}
+
+impl Transition {
+    pub fn code(self) -> u32 {
+        match self {
+            Transition::Ink => 1,
+            Transition::MetalBox => 2,
+            Transition::Gold => 3,
+            Transition::Ditto => 4,
+        }
+    }
+
+    pub fn parse(s: &str) -> Result<Self, String> {
+        match s.to_ascii_lowercase().replace(['-', '_', ' '], "").as_str() {
+            "ink" => Ok(Transition::Ink),
+            "metalbox" | "metal" => Ok(Transition::MetalBox),
+            "gold" => Ok(Transition::Gold),
+            "ditto" => Ok(Transition::Ditto),
+            _ => Err(format!("unknown transition '{s}'; one of ink, metal-box, gold, ditto")),
+        }
+    }
+}
+
+/// Parses a channel mask like `r`, `rgb`, `a` into bits (R = 1, G = 2, B = 4, A = 8).
+pub fn parse_channel_mask(s: &str) -> Result<u8, String> {
+    let mut m = 0;
+    for c in s.to_ascii_lowercase().chars() {
+        m |= match c {
+            'r' => 1,
+            'g' => 2,
+            'b' => 4,
+            'a' => 8,
+            _ => return Err(format!("channel mask '{s}': use letters r, g, b, a")),
+        };
+    }
+    if m == 0 {
+        return Err("empty channel mask".into());
+    }
+    Ok(m)
+}
+
+/// Render toggles (all on by default).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Toggles {
+    pub diffuse: bool,
+    pub specular: bool,
+    pub emission: bool,
+    pub rim: bool,
+    pub vertex_color: bool,
+    /// Off shows raw colour-set values (the guide's "Vertex Color" advice).
+    pub vertex_color_scale: bool,
+    pub shadows: bool,
+}
+
+impl Default for Toggles {
+    fn default() -> Self {
+        Toggles { diffuse: true, specular: true, emission: true, rim: true, vertex_color: true, vertex_color_scale: true, shadows: true }
+    }
+}
+
+impl Toggles {
+    /// Bits of `RENDER_*` in shaders/model_bindings.wgsl.
+    pub fn bits(self) -> u32 {
+        [self.diffuse, self.specular, self.emission, self.rim, self.vertex_color, self.vertex_color_scale, self.shadows]
+            .iter()
+            .enumerate()
+            .fold(0, |m, (i, on)| if *on { m | (1 << i) } else { m })
+    }
+}
