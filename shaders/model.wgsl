@@ -314,7 +314,8 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     if (program_has(PROGRAM_LIGHTING)) {
         direct = diffuse_direct(frame.light_color.rgb, albedo_final, skin_shading(n_dot_l_signed, sss_blend, wrap)) * shadow;
     }
-    var ambient_light = vec3<f32>(1.0);
+    // Programs without SH ambient get none (their ambient comes from baked maps, if any).
+    var ambient_light = vec3<f32>(0.0);
     if (program_has(PROGRAM_SH)) {
         ambient_light = sh_ambient(n);
     }
@@ -331,7 +332,7 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     ambient = ambient * albedo_final / PI;
     var diffuse = (direct + ambient) * (1.0 - metalness);
     if (requires_attribute(ATTR_COLOR_SET1 << 1u)) {
-        // colorSet2: baked vertex light.
+        // colorSet2: baked vertex light (rgb² × 7).
         diffuse = diffuse * cs2.rgb;
     }
 
@@ -382,7 +383,10 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
         let rim = rim_light(cv(14u), albedo_final, cf(8u), sh_ambient(n), n_dot_v, n_dot_l, shadow * cavity);
         color = mix(color, rim.rgb, rim.a);
     }
-    color = color * cv(8u).rgb * cs1.rgb * cs3.rgb;
+    // colorSet1/3 multiply colour and alpha, only for programs that read them.
+    let vc1 = select(vec4<f32>(1.0), cs1, requires_attribute(ATTR_COLOR_SET1));
+    let vc3 = select(vec4<f32>(1.0), cs3, requires_attribute(ATTR_COLOR_SET1 << 2u));
+    color = color * cv(8u).rgb * vc1.rgb * vc3.rgb;
 
     // Alpha (guide, Transparency; material_facts.md 6.6).
     var alpha = col.a * emission.a;
@@ -392,7 +396,7 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     if (program_has(PROGRAM_DISCARD) && alpha < 0.5) {
         discard;
     }
-    alpha = alpha * cv(8u).a * cs1.a * cs3.a;
+    alpha = alpha * cv(8u).a * vc1.a * vc3.a;
     if (program_has(PROGRAM_ANGLE_FADE)) {
         alpha = angle_fade_alpha(n_dot_v, cf(19u), f0.x);
     }

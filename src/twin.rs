@@ -63,3 +63,131 @@ pub fn encode_srgb8(linear: Vec3) -> [u8; 3] {
         |c: f32| (crate::scene::settings::linear_to_srgb(c.clamp(0.0, 1.0)) * 255.0).round() as u8;
     [e(linear.x), e(linear.y), e(linear.z)]
 }
+
+// ---- material model (shaders/material_model.wgsl), same names ----
+
+use glam::{Vec2, Vec4};
+
+pub fn transform_uv(uv: Vec2, t: Vec4) -> Vec2 {
+    Vec2::new(t.x * (uv.x - t.z), 1.0 - t.y * (1.0 - uv.y - t.w))
+}
+
+pub fn scrolled(t: Vec4, scroll: bool, seconds: f32) -> Vec4 {
+    if scroll {
+        Vec4::new(t.x, t.y, t.z * seconds, t.w * seconds)
+    } else {
+        t
+    }
+}
+
+pub fn sprite_sheet_uv(uv: Vec2, sheet: Vec4, select_mode: bool, frame_index: f32) -> Vec2 {
+    let cols = sheet.x.round().max(1.0);
+    let rows = sheet.y.round().max(1.0);
+    let fps = sheet.z.round().max(1.0);
+    let count = sheet.w.round().max(1.0);
+    let mut out = uv;
+    let index = if select_mode {
+        out /= Vec2::new(cols, rows);
+        (fps - 1.0) % count
+    } else {
+        (frame_index / fps).floor() % count
+    };
+    out.x += (index % cols) / cols;
+    out.y += (index / cols).floor() / rows;
+    out
+}
+
+/// The game's colour-set scales (colorSet1..7).
+pub fn scale_color_set(which: u32, raw: Vec4) -> Vec4 {
+    match which {
+        1 | 3 | 4 => raw * 2.0,
+        2 => (raw.truncate() * raw.truncate() * 7.0).extend(raw.w),
+        5 => raw * 3.0,
+        _ => raw,
+    }
+}
+
+pub fn blend_layer(base: Vec3, layer: Vec3, factor: f32, additive: bool) -> Vec3 {
+    if additive {
+        base + layer * factor
+    } else {
+        base.lerp(layer, factor.clamp(0.0, 1.0))
+    }
+}
+
+pub fn nor_tangent_normal(nor: Vec2) -> Vec3 {
+    let x = 2.0 * nor.x - 1.0;
+    let y = 2.0 * nor.y - 1.0;
+    Vec3::new(x, y, (1.0 - x * x - y * y).max(0.0).sqrt())
+}
+
+pub fn combine_dual_nor(nor1: Vec2, nor2: Vec2) -> Vec2 {
+    nor1 + nor2 - Vec2::ONE
+}
+
+pub fn fresnel_schlick(cos_theta: f32, f0: Vec3) -> Vec3 {
+    f0 + (Vec3::ONE - f0) * (1.0 - cos_theta.clamp(0.0, 1.0)).powi(5)
+}
+
+pub fn ggx_distribution(n_dot_h: f32, alpha: f32) -> f32 {
+    let a2 = alpha * alpha;
+    let d = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+    a2 / (std::f32::consts::PI * d * d)
+}
+
+pub fn smith_visibility(n_dot_l: f32, n_dot_v: f32, alpha: f32) -> f32 {
+    let k = alpha * 0.5;
+    let gl = n_dot_l / (n_dot_l * (1.0 - k) + k);
+    let gv = n_dot_v / (n_dot_v * (1.0 - k) + k);
+    gl * gv / (4.0 * n_dot_l * n_dot_v).max(1e-4)
+}
+
+pub fn skin_shading(n_dot_l: f32, sss_blend: f32, wrap: f32) -> f32 {
+    let skin = (n_dot_l * wrap * 0.5 + 0.5).clamp(0.0, 1.0);
+    n_dot_l.max(0.0) + (skin - n_dot_l.max(0.0)) * sss_blend
+}
+
+pub fn diffuse_direct(light: Vec3, albedo: Vec3, shading: f32) -> Vec3 {
+    light * albedo * shading / (std::f32::consts::PI * std::f32::consts::PI)
+}
+
+/// (rim colour, blend weight).
+pub fn rim_light(
+    rim: Vec4,
+    albedo: Vec3,
+    tint: f32,
+    ambient: Vec3,
+    n_dot_v: f32,
+    n_dot_l: f32,
+    occlusion: f32,
+) -> (Vec3, f32) {
+    let color =
+        rim.truncate() * ambient * Vec3::ONE.lerp(albedo, tint).clamp(Vec3::ZERO, Vec3::ONE);
+    let w = (1.0 - n_dot_v.clamp(0.0, 1.0)).powi(5) * rim.w * 0.6 * occlusion * n_dot_l.max(0.0);
+    (color, w.clamp(0.0, 1.0))
+}
+
+pub fn angle_fade_alpha(n_dot_v: f32, cf19: f32, f0: f32) -> f32 {
+    let n = cf19 + 1.0;
+    let f0_ior = ((1.0 - n) / (1.0 + n)).powi(2);
+    (f0_ior + (1.0 - f0_ior) * (1.0 - n_dot_v.clamp(0.0, 1.0)).powi(5)).max(f0)
+}
+
+pub fn transition_factor(nor_b: f32, threshold: f32) -> f32 {
+    if nor_b >= 1.0 - threshold {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+/// The SH ambient of shaders/model.wgsl `sh_ambient` with the frame's coefficients.
+pub fn sh_ambient(n: Vec3) -> Vec3 {
+    use crate::render::frame::{SH_BLUE, SH_GREEN, SH_RED};
+    let v = n.extend(1.0);
+    Vec3::new(
+        v.dot(Vec4::from(SH_RED)),
+        v.dot(Vec4::from(SH_GREEN)),
+        v.dot(Vec4::from(SH_BLUE)),
+    )
+}

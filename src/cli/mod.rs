@@ -2,7 +2,7 @@
 //! rendered), 2 no usable GPU adapter or bad arguments.
 mod render_cmd;
 
-pub use render_cmd::{camera_for, output_name, RenderArgs};
+pub use render_cmd::{camera_for, output_name, settings_for, RenderArgs, ShadingArgs};
 
 use clap::{Parser, Subcommand};
 

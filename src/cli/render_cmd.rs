@@ -3,7 +3,7 @@ use crate::error::Error;
 use crate::gpu::GpuContext;
 use crate::load;
 use crate::render::Renderer;
-use crate::scene::{Background, Camera, Projection, RenderSettings, Scene};
+use crate::scene::{Background, Camera, DebugMode, Projection, RenderSettings, Scene, Transition};
 use clap::Args;
 use glam::Vec3;
 use std::path::{Path, PathBuf};
@@ -42,6 +42,68 @@ pub struct RenderArgs {
     /// Material overrides in ssbh_data_json format, replacing materials by label.
     #[arg(long)]
     pub materials: Option<PathBuf>,
+    #[command(flatten)]
+    pub shading: ShadingArgs,
+}
+
+/// Render settings shared by `render` and `view`.
+#[derive(Args, Debug, Clone, Default)]
+pub struct ShadingArgs {
+    /// Debug view: shaded, basic, normals, bitangents, unlit, albedo, position0, normal0,
+    /// tangent0, complexity, texture0..texture16, map1, uvset, uvset1, uvset2, bake1,
+    /// colorset1..7 (scaled) or colorset1_raw..colorset7_raw. Debug views skip bloom and grading.
+    #[arg(long, value_parser = DebugMode::parse, default_value = "shaded")]
+    pub debug_mode: DebugMode,
+    /// Show only these channels (e.g. `r`, `a`, `rgb`); one channel shows as grey.
+    #[arg(long, value_parser = crate::scene::debug::parse_channel_mask)]
+    pub channels: Option<u8>,
+    /// Material transition KIND:THRESHOLD, KIND one of ink, metal-box, gold, ditto; threshold 0..1.
+    #[arg(long, value_parser = parse_transition)]
+    pub transition: Option<(Transition, f32)>,
+    #[arg(long)]
+    pub no_diffuse: bool,
+    #[arg(long)]
+    pub no_specular: bool,
+    #[arg(long)]
+    pub no_emission: bool,
+    #[arg(long)]
+    pub no_rim: bool,
+    /// Ignore vertex colour (colour sets read as neutral).
+    #[arg(long)]
+    pub no_vertex_color: bool,
+    /// Show raw colour-set values instead of the game's scaled ones.
+    #[arg(long)]
+    pub no_vertex_color_scale: bool,
+    /// Skip colour grading (the guide's post-processing function).
+    #[arg(long)]
+    pub no_post: bool,
+}
+
+fn parse_transition(s: &str) -> Result<(Transition, f32), String> {
+    let (kind, threshold) = s.split_once(':').unwrap_or((s, "1"));
+    let t: f32 = threshold
+        .parse()
+        .map_err(|_| format!("transition threshold '{threshold}' is not a number"))?;
+    if !(0.0..=1.0).contains(&t) {
+        return Err(format!("transition threshold {t} is outside 0..1"));
+    }
+    Ok((Transition::parse(kind)?, t))
+}
+
+impl ShadingArgs {
+    pub fn apply(&self, s: &mut RenderSettings) {
+        s.debug_mode = self.debug_mode;
+        s.channel_mask = self.channels.unwrap_or(15);
+        s.transition = self.transition;
+        s.post_processing = !self.no_post;
+        let t = &mut s.toggles;
+        t.diffuse = !self.no_diffuse;
+        t.specular = !self.no_specular;
+        t.emission = !self.no_emission;
+        t.rim = !self.no_rim;
+        t.vertex_color = !self.no_vertex_color;
+        t.vertex_color_scale = !self.no_vertex_color_scale;
+    }
 }
 
 impl RenderArgs {
@@ -60,6 +122,7 @@ impl RenderArgs {
             no_bloom: false,
             lut: None,
             materials: None,
+            shading: ShadingArgs::default(),
         }
     }
 }
@@ -106,14 +169,16 @@ pub fn camera_for(scene: &Scene, args: &RenderArgs) -> Camera {
     cam
 }
 
-fn settings_for(args: &RenderArgs) -> RenderSettings {
-    RenderSettings {
+pub fn settings_for(args: &RenderArgs) -> RenderSettings {
+    let mut s = RenderSettings {
         width: args.width.max(1),
         height: args.height.max(1),
         background: args.background,
         bloom: !args.no_bloom,
         ..Default::default()
-    }
+    };
+    args.shading.apply(&mut s);
+    s
 }
 
 fn load_input(path: &Path, args: &RenderArgs) -> crate::Result<Scene> {

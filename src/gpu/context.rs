@@ -120,7 +120,8 @@ impl GpuContext {
 /// samplers plus the frame's (shadow map), and the largest texture the adapter allows.
 fn required_limits(adapter: &wgpu::Limits) -> wgpu::Limits {
     let mut l = wgpu::Limits::default().using_resolution(adapter.clone());
-    l.max_sampled_textures_per_shader_stage = adapter.max_sampled_textures_per_shader_stage.clamp(16, 32);
+    l.max_sampled_textures_per_shader_stage =
+        adapter.max_sampled_textures_per_shader_stage.clamp(16, 32);
     l.max_samplers_per_shader_stage = adapter.max_samplers_per_shader_stage.clamp(16, 32);
     l
 }

@@ -80,11 +80,7 @@ pub struct ModelPipelines {
 impl ModelPipelines {
     /// Costly: compiles the model shader module.
     pub fn new(device: &wgpu::Device, layouts: [&wgpu::BindGroupLayout; 3]) -> Self {
-        let module = super::shaders::create_module(
-            device,
-            "model",
-            super::shaders::MODEL_MODULE,
-        );
+        let module = super::shaders::create_module(device, "model", super::shaders::MODEL_MODULE);
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("model"),
             bind_group_layouts: &[Some(layouts[0]), Some(layouts[1]), Some(layouts[2])],

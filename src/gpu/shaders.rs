@@ -3,8 +3,14 @@
 
 /// (file name, source) of each piece.
 pub const COMMON: (&str, &str) = ("common.wgsl", include_str!("../../shaders/common.wgsl"));
-pub const MODEL_BINDINGS: (&str, &str) = ("model_bindings.wgsl", include_str!("../../shaders/model_bindings.wgsl"));
-pub const MATERIAL_MODEL: (&str, &str) = ("material_model.wgsl", include_str!("../../shaders/material_model.wgsl"));
+pub const MODEL_BINDINGS: (&str, &str) = (
+    "model_bindings.wgsl",
+    include_str!("../../shaders/model_bindings.wgsl"),
+);
+pub const MATERIAL_MODEL: (&str, &str) = (
+    "material_model.wgsl",
+    include_str!("../../shaders/material_model.wgsl"),
+);
 pub const MODEL: (&str, &str) = ("model.wgsl", include_str!("../../shaders/model.wgsl"));
 pub const BLOOM: (&str, &str) = ("bloom.wgsl", include_str!("../../shaders/bloom.wgsl"));
 pub const POST: (&str, &str) = ("post.wgsl", include_str!("../../shaders/post.wgsl"));

@@ -24,11 +24,8 @@ pub struct BloomBindings {
 impl BloomPass {
     /// Costly: compiles three pipelines.
     pub fn new(device: &wgpu::Device) -> Self {
-        let module = crate::gpu::shaders::create_module(
-            device,
-            "bloom",
-            crate::gpu::shaders::BLOOM_MODULE,
-        );
+        let module =
+            crate::gpu::shaders::create_module(device, "bloom", crate::gpu::shaders::BLOOM_MODULE);
         let single_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("bloom step"),
             entries: &[

@@ -38,7 +38,15 @@ impl FrameUniforms {
                 settings.transition.map(|(t, _)| t.code()).unwrap_or(0),
                 settings.channel_mask as u32,
             ],
-            params: [settings.transition.map(|(_, x)| x.clamp(0.0, 1.0)).unwrap_or(0.0), 0.0, 0.0, 0.0],
+            params: [
+                settings
+                    .transition
+                    .map(|(_, x)| x.clamp(0.0, 1.0))
+                    .unwrap_or(0.0),
+                0.0,
+                0.0,
+                0.0,
+            ],
         }
     }
 }

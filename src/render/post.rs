@@ -34,11 +34,8 @@ pub struct PostPass {
 impl PostPass {
     /// Costly: compiles the pipeline.
     pub fn new(device: &wgpu::Device) -> Self {
-        let module = crate::gpu::shaders::create_module(
-            device,
-            "post",
-            crate::gpu::shaders::POST_MODULE,
-        );
+        let module =
+            crate::gpu::shaders::create_module(device, "post", crate::gpu::shaders::POST_MODULE);
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("post"),
             entries: &[

@@ -89,10 +89,13 @@ impl DebugMode {
     /// Parses a mode name (case-insensitive), as listed by [`DebugMode::all`].
     pub fn parse(s: &str) -> Result<Self, String> {
         let lower = s.to_ascii_lowercase();
-        DebugMode::all().into_iter().find(|m| m.name() == lower).ok_or_else(|| {
-            let names: Vec<String> = DebugMode::all().iter().map(|m| m.name()).collect();
-            format!("unknown debug mode '{s}'; one of: {}", names.join(", "))
-        })
+        DebugMode::all()
+            .into_iter()
+            .find(|m| m.name() == lower)
+            .ok_or_else(|| {
+                let names: Vec<String> = DebugMode::all().iter().map(|m| m.name()).collect();
+                format!("unknown debug mode '{s}'; one of: {}", names.join(", "))
+            })
     }
 }
 
@@ -121,7 +124,9 @@ impl Transition {
             "metalbox" | "metal" => Ok(Transition::MetalBox),
             "gold" => Ok(Transition::Gold),
             "ditto" => Ok(Transition::Ditto),
-            _ => Err(format!("unknown transition '{s}'; one of ink, metal-box, gold, ditto")),
+            _ => Err(format!(
+                "unknown transition '{s}'; one of ink, metal-box, gold, ditto"
+            )),
         }
     }
 }
@@ -159,16 +164,32 @@ pub struct Toggles {
 
 impl Default for Toggles {
     fn default() -> Self {
-        Toggles { diffuse: true, specular: true, emission: true, rim: true, vertex_color: true, vertex_color_scale: true, shadows: true }
+        Toggles {
+            diffuse: true,
+            specular: true,
+            emission: true,
+            rim: true,
+            vertex_color: true,
+            vertex_color_scale: true,
+            shadows: true,
+        }
     }
 }
 
 impl Toggles {
     /// Bits of `RENDER_*` in shaders/model_bindings.wgsl.
     pub fn bits(self) -> u32 {
-        [self.diffuse, self.specular, self.emission, self.rim, self.vertex_color, self.vertex_color_scale, self.shadows]
-            .iter()
-            .enumerate()
-            .fold(0, |m, (i, on)| if *on { m | (1 << i) } else { m })
+        [
+            self.diffuse,
+            self.specular,
+            self.emission,
+            self.rim,
+            self.vertex_color,
+            self.vertex_color_scale,
+            self.shadows,
+        ]
+        .iter()
+        .enumerate()
+        .fold(0, |m, (i, on)| if *on { m | (1 << i) } else { m })
     }
 }

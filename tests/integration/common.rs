@@ -16,7 +16,10 @@ pub fn renderer() -> MutexGuard<'static, Renderer> {
         let ctx = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
         let r = Renderer::new(ctx).unwrap_or_else(|e| panic!("{e}"));
         let errors = r.context().take_errors();
-        assert!(errors.is_empty(), "creating the renderer reported wgpu errors: {errors:#?}");
+        assert!(
+            errors.is_empty(),
+            "creating the renderer reported wgpu errors: {errors:#?}"
+        );
         Mutex::new(r)
     });
     let guard = m.lock().unwrap_or_else(|p| p.into_inner());

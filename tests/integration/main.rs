@@ -5,5 +5,6 @@ mod common;
 mod formulas;
 mod gltf_import;
 mod golden;
+mod material_model;
 mod passes;
 mod shading;

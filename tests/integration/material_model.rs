@@ -1,0 +1,681 @@
+//! Every material-model formula on the GPU against its CPU twin (src/twin.rs): tiny scenes of a
+//! camera-facing quad under a known light, pixels read back from the HDR target.
+use crate::common::*;
+use glam::{Vec2, Vec3, Vec4};
+use smush_viewer::load::demo::{col_texture, quad};
+use smush_viewer::load::program_params::fill_program_params;
+use smush_viewer::scene::material::{MagFilter, MinFilter, SamplerData, WrapMode};
+use smush_viewer::scene::params::{cb, cf, cv, TextureSlot};
+use smush_viewer::scene::settings::srgb_to_linear;
+use smush_viewer::scene::{
+    DebugMode, Material, Mesh, RenderPass, RenderSettings, Scene, ShaderLabel, TextureData,
+    TextureDimension, TextureFormat, Transition,
+};
+use smush_viewer::twin;
+
+const W: u32 = 16;
+
+/// A 1×1 Rgba16Float texture: exact values, no sRGB or 8-bit rounding.
+fn float_texture(scene: &mut Scene, name: &str, v: [f32; 4]) -> String {
+    let data = v
+        .iter()
+        .flat_map(|c| half::f16::from_f32(*c).to_le_bytes())
+        .collect();
+    scene.add_texture(
+        name,
+        TextureData {
+            width: 1,
+            height: 1,
+            depth_or_layers: 1,
+            mip_count: 1,
+            format: TextureFormat::Rgba16Float,
+            dimension: TextureDimension::D2,
+            data,
+        },
+    );
+    name.to_string()
+}
+
+/// A 64×64 unorm gradient: r = x / 63, g = y / 63.
+fn gradient_texture(scene: &mut Scene) -> String {
+    let mut data = Vec::new();
+    for y in 0..64u32 {
+        for x in 0..64u32 {
+            data.extend_from_slice(&[(x * 255 / 63) as u8, (y * 255 / 63) as u8, 0, 255]);
+        }
+    }
+    scene.add_texture("gradient", TextureData::from_rgba8(64, 64, data, false));
+    "gradient".into()
+}
+
+fn nearest_repeat() -> SamplerData {
+    SamplerData {
+        wraps: WrapMode::Repeat,
+        wrapt: WrapMode::Repeat,
+        wrapr: WrapMode::Repeat,
+        min_filter: MinFilter::Nearest,
+        mag_filter: MagFilter::Nearest,
+        ..SamplerData::default()
+    }
+}
+
+fn material(program: &str, pass: RenderPass) -> Material {
+    let mut m = Material::new("m", ShaderLabel::new(program, pass));
+    fill_program_params(&mut m);
+    m
+}
+
+/// A quad filling the ortho(1) view, normals optionally tilted (flat quad, bent normals).
+fn full_quad(normal: Option<Vec3>) -> Mesh {
+    let mut q = quad("m", Vec3::ZERO, Vec2::ONE);
+    if let Some(n) = normal {
+        q.normals = Some(vec![n.normalize(); 4]);
+        q.tangents = None;
+        q.generate_tangents();
+    }
+    q.material = Some("m".into());
+    q
+}
+
+fn render(scene: &Scene, s: &RenderSettings) -> Vec<[f32; 4]> {
+    let mut r = renderer();
+    render_hdr(&mut r, scene, &front_ortho(1.0), s)
+}
+
+fn settings_with(f: impl FnOnce(&mut RenderSettings)) -> RenderSettings {
+    let mut s = settings(W, W);
+    s.bloom = false;
+    f(&mut s);
+    s
+}
+
+/// uv of a pixel centre on the full quad (top-left = (0, 0)).
+fn pixel_uv(x: u32, y: u32) -> Vec2 {
+    Vec2::new((x as f32 + 0.5) / W as f32, (y as f32 + 0.5) / W as f32)
+}
+
+/// The world position and view vector of a pixel centre (camera at z = 10).
+fn pixel_view(x: u32, y: u32) -> Vec3 {
+    let uv = pixel_uv(x, y);
+    let p = Vec3::new(uv.x * 2.0 - 1.0, 1.0 - uv.y * 2.0, 0.0);
+    (Vec3::new(0.0, 0.0, 10.0) - p).normalize()
+}
+
+fn close(a: [f32; 4], b: Vec4, tol: f32, what: &str) {
+    for c in 0..4 {
+        assert!(
+            (a[c] - b[c]).abs() <= tol.max(b[c].abs() * 4e-3),
+            "{what}: GPU {a:?} vs twin {b:?}"
+        );
+    }
+}
+
+/// Texel value of the gradient under nearest/repeat sampling, or `None` near a texel edge.
+fn gradient_at(uv: Vec2) -> Option<Vec2> {
+    let t = (uv - uv.floor()) * 64.0;
+    if (t.x - t.x.round()).abs() < 0.05 || (t.y - t.y.round()).abs() < 0.05 {
+        return None;
+    }
+    let texel = t.floor().min(Vec2::splat(63.0));
+    Some(Vec2::new(
+        (texel.x * 255.0 / 63.0).floor() / 255.0,
+        (texel.y * 255.0 / 63.0).floor() / 255.0,
+    ))
+}
+
+/// An emission-only program reading CustomVector6 and CustomBoolean5 (scroll).
+const EMISSION_UV_SCROLL: &str = "SFX_PBS_0000000800000100";
+/// An emission-only program reading CustomVector6, CustomVector18 and CustomBoolean9.
+const EMISSION_SPRITE: &str = "SFX_PBS_0000000000000500";
+
+fn emission_uv_scene(program: &str, edit: impl FnOnce(&mut Material)) -> Scene {
+    let mut scene = Scene::default();
+    let g = gradient_texture(&mut scene);
+    let mut m = material(program, RenderPass::Opaque).with_texture(TextureSlot::Emi, &g);
+    m.samplers[TextureSlot::Emi.index()] = Some(nearest_repeat());
+    m.vectors[cv::EMISSION_COLOR] = Some(Vec4::ONE);
+    edit(&mut m);
+    scene.materials.push(m);
+    scene.meshes.push(full_quad(None));
+    scene
+}
+
+fn check_uv(hdr: &[[f32; 4]], uv_of: impl Fn(Vec2) -> Vec2, what: &str) {
+    let mut checked = 0;
+    for y in 0..W {
+        for x in 0..W {
+            let Some(expected) = gradient_at(uv_of(pixel_uv(x, y))) else {
+                continue;
+            };
+            let got = pixel(hdr, W, x, y);
+            assert!(
+                (got[0] - expected.x).abs() < 3e-3 && (got[1] - expected.y).abs() < 3e-3,
+                "{what} at ({x},{y}): GPU {got:?}, twin {expected:?}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(
+        checked > 100,
+        "{what}: only {checked} pixels away from texel edges"
+    );
+}
+
+#[test]
+fn uv_transform_and_scrolling_match_twin() {
+    let t = Vec4::new(2.0, 0.5, 0.1, 0.2);
+    let scene = emission_uv_scene(EMISSION_UV_SCROLL, |m| {
+        m.vectors[cv::UV_TRANSFORM_MAP1] = Some(t)
+    });
+    check_uv(
+        &render(&scene, &settings_with(|_| {})),
+        |uv| twin::transform_uv(uv, t),
+        "CustomVector6",
+    );
+    let scene = emission_uv_scene(EMISSION_UV_SCROLL, |m| {
+        m.vectors[cv::UV_TRANSFORM_MAP1] = Some(t);
+        m.booleans[5] = Some(true);
+    });
+    let hdr = render(&scene, &settings_with(|s| s.time_seconds = 1.5));
+    check_uv(
+        &hdr,
+        |uv| twin::transform_uv(uv, twin::scrolled(t, true, 1.5)),
+        "CustomBoolean5 scroll",
+    );
+}
+
+#[test]
+fn sprite_sheet_matches_twin() {
+    let sheet = Vec4::new(4.0, 3.0, 3.0, 12.0);
+    for select in [true, false] {
+        // A slight map1 transform keeps pixel centres off texel edges.
+        let t = Vec4::new(0.9, 0.9, 0.01, 0.0);
+        let scene = emission_uv_scene(EMISSION_SPRITE, |m| {
+            m.vectors[18] = Some(sheet);
+            m.booleans[9] = Some(select);
+            m.vectors[cv::UV_TRANSFORM_MAP1] = Some(t);
+        });
+        let seconds = 0.25; // frame 15 → sprite floor(15 / 3) mod 12 = 5 when animating
+        let hdr = render(&scene, &settings_with(|s| s.time_seconds = seconds));
+        check_uv(
+            &hdr,
+            |uv| {
+                twin::sprite_sheet_uv(
+                    twin::transform_uv(uv, t),
+                    sheet,
+                    select,
+                    (seconds * 60.0f32).floor(),
+                )
+            },
+            &format!("sprite sheet (CustomBoolean9 = {select})"),
+        );
+    }
+}
+
+#[test]
+fn color_sets_scaled_and_raw_match_twin() {
+    let raw: [Vec4; 7] =
+        std::array::from_fn(|i| Vec4::new(0.1 + 0.1 * i as f32, 0.5, 0.25, 0.2 + 0.05 * i as f32));
+    let mut scene = Scene::default();
+    scene.materials.push(material(
+        smush_viewer::shader_db::known::PBR,
+        RenderPass::Opaque,
+    ));
+    let mut q = full_quad(None);
+    for (i, v) in raw.iter().enumerate() {
+        q.color_sets[i] = Some(vec![*v; 4]);
+    }
+    scene.meshes.push(q);
+    // The GPU reads the stored bytes.
+    let stored =
+        |v: Vec4| Vec4::from_array(v.to_array().map(|c| (c * 255.0 + 0.5).floor() / 255.0));
+    for set in 1..=7u8 {
+        let hdr = render(
+            &scene,
+            &settings_with(|s| s.debug_mode = DebugMode::ColorSet(set)),
+        );
+        let e = twin::scale_color_set(set as u32, stored(raw[set as usize - 1]));
+        close(
+            pixel(&hdr, W, 8, 8),
+            e.truncate().extend(1.0),
+            2e-3,
+            &format!("colorSet{set} scaled"),
+        );
+        let hdr = render(
+            &scene,
+            &settings_with(|s| s.debug_mode = DebugMode::ColorSetRaw(set)),
+        );
+        close(
+            pixel(&hdr, W, 8, 8),
+            stored(raw[set as usize - 1]).truncate().extend(1.0),
+            2e-3,
+            &format!("colorSet{set} raw"),
+        );
+    }
+    // The toggle that turns scaling off shows the raw values in the scaled view too.
+    let hdr = render(
+        &scene,
+        &settings_with(|s| {
+            s.debug_mode = DebugMode::ColorSet(1);
+            s.toggles.vertex_color_scale = false;
+        }),
+    );
+    close(
+        pixel(&hdr, W, 8, 8),
+        stored(raw[0]).truncate().extend(1.0),
+        2e-3,
+        "colorSet1 with scaling off",
+    );
+    assert_eq!(
+        twin::scale_color_set(2, Vec4::new(0.5, 0.5, 0.5, 0.3)),
+        Vec4::new(1.75, 1.75, 1.75, 0.3)
+    );
+}
+
+/// Light toward (0, sin a, cos a) with colour 4: N·L on a +Z quad is cos a.
+fn light_at(s: &mut RenderSettings, degrees: f32) {
+    let a = degrees.to_radians();
+    s.light.direction = Vec3::new(0.0, a.sin(), a.cos());
+    s.light.color = Vec3::splat(4.0);
+    s.light.intensity = 1.0;
+}
+
+#[test]
+fn skin_diffuse_matches_twin() {
+    let mut scene = Scene::default();
+    let col = col_texture(&mut scene, [180, 140, 120, 255]);
+    // PRM: SSS mask 1, rough 1, AO 0 (no ambient, no specular), specular 0.
+    let prm = float_texture(&mut scene, "prm", [1.0, 1.0, 0.0, 0.0]);
+    let nor = float_texture(&mut scene, "nor", [0.5, 0.5, 1.0, 1.0]);
+    let mut m = material(smush_viewer::shader_db::known::SKIN, RenderPass::Opaque)
+        .with_texture(TextureSlot::Col, &col)
+        .with_texture(TextureSlot::Prm, &prm)
+        .with_texture(TextureSlot::Nor, &nor);
+    let (cv30, cv11, cv13) = (
+        Vec4::new(0.7, 2.0, 0.0, 0.0),
+        Vec4::new(0.5, 0.1, 0.05, 1.0),
+        Vec4::new(0.9, 1.0, 0.8, 1.0),
+    );
+    m.vectors[cv::SKIN_PARAMS] = Some(cv30);
+    m.vectors[cv::SKIN_COLOR] = Some(cv11);
+    m.vectors[cv::ALBEDO_TINT] = Some(cv13);
+    m.vectors[cv::RIM_COLOR] = Some(Vec4::ZERO);
+    scene.materials.push(m);
+    scene.meshes.push(full_quad(None));
+    let albedo = Vec3::new(
+        srgb_to_linear(180.0 / 255.0),
+        srgb_to_linear(140.0 / 255.0),
+        srgb_to_linear(120.0 / 255.0),
+    ) * cv13.truncate();
+    let blend = cv30.x * 1.0;
+    let albedo_final = albedo.lerp(cv11.truncate(), blend);
+    for degrees in [0.0f32, 50.0, 120.0] {
+        let hdr = render(&scene, &settings_with(|s| light_at(s, degrees)));
+        let n_dot_l = degrees.to_radians().cos();
+        let e = twin::diffuse_direct(
+            Vec3::splat(4.0),
+            albedo_final,
+            twin::skin_shading(n_dot_l, blend, cv30.y),
+        );
+        close(
+            pixel(&hdr, W, 8, 8),
+            e.extend(1.0),
+            2e-3,
+            &format!("skin at {degrees}°"),
+        );
+    }
+    // Wrapped skin lighting reaches past the terminator, plain Lambert does not.
+    assert!(twin::skin_shading(-0.3, 1.0, 2.0) > 0.0 && twin::skin_shading(-0.3, 0.0, 2.0) == 0.0);
+}
+
+#[test]
+fn rim_light_matches_twin() {
+    let mut scene = Scene::default();
+    let col = col_texture(&mut scene, [150, 100, 50, 255]);
+    let prm = float_texture(&mut scene, "prm", [0.0, 1.0, 0.0, 0.0]);
+    let nor = float_texture(&mut scene, "nor", [0.5, 0.5, 1.0, 1.0]);
+    let rim = Vec4::new(1.0, 0.8, 0.6, 1.0);
+    let mut m = material(smush_viewer::shader_db::known::PBR, RenderPass::Opaque)
+        .with_texture(TextureSlot::Col, &col)
+        .with_texture(TextureSlot::Prm, &prm)
+        .with_texture(TextureSlot::Nor, &nor);
+    m.vectors[cv::RIM_COLOR] = Some(rim);
+    m.floats[cf::RIM_ALBEDO_TINT] = Some(0.4);
+    scene.materials.push(m);
+    let n = Vec3::new(0.0, 0.95, 0.31).normalize();
+    scene.meshes.push(full_quad(Some(n)));
+    let s = settings_with(|s| {
+        s.light.direction = Vec3::new(0.0, 1.0, 0.2).normalize();
+        s.light.color = Vec3::splat(4.0);
+    });
+    let hdr = render(&scene, &s);
+    let albedo = Vec3::new(
+        srgb_to_linear(150.0 / 255.0),
+        srgb_to_linear(100.0 / 255.0),
+        srgb_to_linear(50.0 / 255.0),
+    );
+    for (x, y) in [(8, 8), (3, 12)] {
+        let v = pixel_view(x, y);
+        let n_dot_l = n.dot(s.light.direction);
+        let direct = twin::diffuse_direct(Vec3::splat(4.0), albedo, n_dot_l);
+        let (rim_color, w) = twin::rim_light(
+            rim,
+            albedo,
+            0.4,
+            twin::sh_ambient(n),
+            n.dot(v),
+            n_dot_l,
+            1.0,
+        );
+        assert!(w > 0.05, "the test needs a visible rim (w = {w})");
+        close(
+            pixel(&hdr, W, x, y),
+            direct.lerp(rim_color, w).extend(1.0),
+            3e-3,
+            "rim light",
+        );
+    }
+}
+
+#[test]
+fn angle_fade_alpha_matches_twin() {
+    const PROGRAM: &str = "SFX_PBS_0000000000010219"; // CustomFloat19, colorSet1
+    for n_dot_v_target in [0.2f32, 0.6] {
+        let mut scene = Scene::default();
+        let prm = float_texture(&mut scene, "prm", [0.0, 0.5, 1.0, 0.5]);
+        let nor = float_texture(&mut scene, "nor", [0.5, 0.5, 1.0, 1.0]);
+        let mut m = material(PROGRAM, RenderPass::Opaque)
+            .with_texture(TextureSlot::Prm, &prm)
+            .with_texture(TextureSlot::Nor, &nor);
+        m.floats[19] = Some(0.5);
+        scene.materials.push(m);
+        let n = Vec3::new(
+            0.0,
+            (1.0 - n_dot_v_target * n_dot_v_target).sqrt(),
+            n_dot_v_target,
+        );
+        let mut q = full_quad(Some(n));
+        q.color_sets[0] = Some(vec![Vec4::splat(0.5); 4]);
+        scene.meshes.push(q);
+        let hdr = render(&scene, &settings_with(|_| {}));
+        let v = pixel_view(8, 8);
+        let expected =
+            twin::angle_fade_alpha(n.dot(v), 0.5, twin::specular_f0(Vec3::ONE, 0.5, 0.0).x);
+        let got = pixel(&hdr, W, 8, 8)[3];
+        assert!(
+            (got - expected).abs() < 3e-3,
+            "N·V {n_dot_v_target}: GPU alpha {got}, twin {expected}"
+        );
+    }
+}
+
+#[test]
+fn alpha_test_with_custom_vector0_floor() {
+    for (floor, drawn) in [(0.0f32, false), (0.6, true)] {
+        let mut scene = Scene::default();
+        let col = col_texture(&mut scene, [255, 255, 255, 102]); // alpha 0.4
+        let mut m = material(
+            smush_viewer::shader_db::known::PBR_EMISSIVE_DISCARD,
+            RenderPass::Opaque,
+        )
+        .with_texture(TextureSlot::Col, &col);
+        m.vectors[cv::ALPHA_FLOOR] = Some(Vec4::new(floor, 0.0, 0.0, 0.0));
+        scene.materials.push(m);
+        scene.meshes.push(full_quad(None));
+        let a = pixel(&render(&scene, &settings_with(|_| {})), W, 8, 8)[3];
+        if drawn {
+            assert!(
+                (a - floor).abs() < 2e-3,
+                "alpha max(0.4, {floor}) expected, got {a}"
+            );
+        } else {
+            assert_eq!(a, 0.0, "alpha 0.4 < 0.5 must be discarded");
+        }
+    }
+}
+
+#[test]
+fn premultiplied_programs_and_alpha_override() {
+    const PROGRAM: &str = "SFX_PBS_0000000000018249"; // premultiplied, CustomBoolean2
+    let run = |alpha: u8, override_alpha: bool| {
+        let mut scene = Scene::default();
+        let col = col_texture(&mut scene, [200, 150, 100, alpha]);
+        let mut m = material(PROGRAM, RenderPass::Opaque).with_texture(TextureSlot::Col, &col);
+        m.booleans[2] = Some(override_alpha);
+        scene.materials.push(m);
+        scene.meshes.push(full_quad(None));
+        pixel(&render(&scene, &settings_with(|_| {})), W, 8, 8)
+    };
+    let full = run(255, false);
+    let half = run(128, false);
+    let a = 128.0 / 255.0;
+    assert!((half[3] - a).abs() < 2e-3, "{half:?}");
+    for c in 0..3 {
+        assert!(
+            (half[c] - full[c] * a).abs() < 3e-3,
+            "rgb is multiplied by alpha: {half:?} vs {full:?}"
+        );
+    }
+    assert_eq!(run(255, true)[3], 0.0, "CustomBoolean2 writes alpha 0");
+}
+
+#[test]
+fn material_transitions_step_on_nor_blue() {
+    let mut scene = Scene::default();
+    let col = col_texture(&mut scene, [100, 100, 100, 255]);
+    let nor = float_texture(&mut scene, "nor", [0.5, 0.5, 0.3, 1.0]);
+    let m = material(smush_viewer::shader_db::known::PBR, RenderPass::Opaque)
+        .with_texture(TextureSlot::Col, &col)
+        .with_texture(TextureSlot::Nor, &nor);
+    scene.materials.push(m);
+    scene.meshes.push(full_quad(None));
+    let base = Vec3::splat(srgb_to_linear(100.0 / 255.0));
+    let ink = Vec3::new(0.758027, 0.115859, 0.04);
+    let ditto = Vec3::new(0.1694, 0.0924, 0.2002);
+    for (kind, threshold, expected) in [
+        (
+            Transition::Ink,
+            0.6,
+            base.lerp(ink, twin::transition_factor(0.3, 0.6)),
+        ),
+        (
+            Transition::Ink,
+            0.8,
+            base.lerp(ink, twin::transition_factor(0.3, 0.8)),
+        ),
+        (Transition::Gold, 0.8, Vec3::new(0.382, 0.304, 0.023)),
+        (Transition::Ditto, 0.25, base.lerp(ditto, 0.25)),
+    ] {
+        let hdr = render(
+            &scene,
+            &settings_with(|s| {
+                s.debug_mode = DebugMode::Albedo;
+                s.transition = Some((kind, threshold));
+            }),
+        );
+        close(
+            pixel(&hdr, W, 8, 8),
+            expected.extend(1.0),
+            2e-3,
+            &format!("{kind:?} at {threshold}"),
+        );
+    }
+    assert_eq!(twin::transition_factor(0.3, 0.6), 0.0);
+    assert_eq!(twin::transition_factor(0.3, 0.8), 1.0);
+}
+
+#[test]
+fn layer_blending_matches_twin() {
+    // Texture1 over Texture0 by its own alpha (program without colorSet5), mix or add (CB11).
+    const LAYERED: &str = "SFX_PBS_010000000800824f";
+    for additive in [false, true] {
+        let mut scene = Scene::default();
+        let c0 = float_texture(&mut scene, "c0", [0.2, 0.3, 0.4, 1.0]);
+        let c1 = float_texture(&mut scene, "c1", [0.8, 0.1, 0.0, 0.25]);
+        let prm = float_texture(&mut scene, "prm", [0.0, 1.0, 1.0, 0.0]);
+        let mut m = material(LAYERED, RenderPass::Opaque)
+            .with_texture(TextureSlot::Col, &c0)
+            .with_texture(TextureSlot::Col2, &c1)
+            .with_texture(TextureSlot::Prm, &prm);
+        m.booleans[11] = Some(additive);
+        scene.materials.push(m);
+        let mut q = full_quad(None);
+        q.uvs[smush_viewer::scene::UvSet::UvSet as usize] = q.uvs[0].clone();
+        scene.meshes.push(q);
+        let hdr = render(&scene, &settings_with(|s| s.debug_mode = DebugMode::Albedo));
+        let e = twin::blend_layer(
+            Vec3::new(0.2, 0.3, 0.4),
+            Vec3::new(0.8, 0.1, 0.0),
+            0.25,
+            additive,
+        );
+        close(
+            pixel(&hdr, W, 8, 8),
+            e.extend(1.0),
+            2e-3,
+            &format!("layer (additive {additive})"),
+        );
+    }
+    // With colorSet5 in the program, its alpha × 3 is the factor.
+    const CS5: &str = "SFX_PBS_0000000000000084";
+    let mut scene = Scene::default();
+    let c0 = float_texture(&mut scene, "c0", [0.2, 0.3, 0.4, 1.0]);
+    let c1 = float_texture(&mut scene, "c1", [0.8, 0.1, 0.0, 1.0]);
+    let m = material(CS5, RenderPass::Opaque)
+        .with_texture(TextureSlot::Col, &c0)
+        .with_texture(TextureSlot::Col2, &c1);
+    scene.materials.push(m);
+    let mut q = full_quad(None);
+    for set in [
+        smush_viewer::scene::UvSet::UvSet,
+        smush_viewer::scene::UvSet::Bake1,
+    ] {
+        q.uvs[set as usize] = q.uvs[0].clone();
+    }
+    q.color_sets[4] = Some(vec![Vec4::new(0.0, 0.0, 0.0, 0.2); 4]);
+    scene.meshes.push(q);
+    let hdr = render(&scene, &settings_with(|s| s.debug_mode = DebugMode::Albedo));
+    let factor = (0.2f32 * 255.0 + 0.5).floor() / 255.0 * 3.0;
+    let e = twin::blend_layer(
+        Vec3::new(0.2, 0.3, 0.4),
+        Vec3::new(0.8, 0.1, 0.0),
+        factor,
+        false,
+    );
+    close(pixel(&hdr, W, 8, 8), e.extend(1.0), 2e-3, "colorSet5 layer");
+}
+
+#[test]
+fn baked_lighting_texture9() {
+    const BAKED: &str = "SFX_PBS_0000000000000080"; // Texture0 + Texture9, no lights
+    let mut scene = Scene::default();
+    let c0 = float_texture(&mut scene, "c0", [0.5, 0.4, 0.3, 1.0]);
+    let t9 = float_texture(&mut scene, "t9", [0.1, 0.05, 0.2, 1.0]);
+    let mut m = material(BAKED, RenderPass::Opaque)
+        .with_texture(TextureSlot::Col, &c0)
+        .with_texture(TextureSlot::BakeLit, &t9);
+    m.vectors[cv::FINAL_COLOR] = Some(Vec4::new(1.0, 0.5, 1.0, 1.0));
+    scene.materials.push(m);
+    let mut q = full_quad(None);
+    q.uvs[smush_viewer::scene::UvSet::Bake1 as usize] = q.uvs[0].clone();
+    scene.meshes.push(q);
+    let hdr = render(&scene, &settings_with(|_| {}));
+    // Ambient = Texture9.rgb × 8 (guide), times albedo / π, times CustomVector8.
+    let e = Vec3::new(0.1, 0.05, 0.2) * 8.0 * Vec3::new(0.5, 0.4, 0.3) / std::f32::consts::PI
+        * Vec3::new(1.0, 0.5, 1.0);
+    close(pixel(&hdr, W, 8, 8), e.extend(1.0), 2e-3, "baked light");
+}
+
+#[test]
+fn constant_prm_overrides_only_the_components_the_program_reads() {
+    const PROGRAM: &str = "SFX_PBS_0000000001002248"; // CustomVector47.xyw
+    let mut scene = Scene::default();
+    let mut m = material(PROGRAM, RenderPass::Opaque);
+    m.vectors[cv::CONSTANT_PRM] = Some(Vec4::new(0.25, 0.5, 0.125, 0.75));
+    scene.materials.push(m);
+    scene.meshes.push(full_quad(None));
+    let hdr = render(
+        &scene,
+        &settings_with(|s| s.debug_mode = DebugMode::Texture(6)),
+    );
+    // z is not read: AO keeps the neutral 1.
+    close(
+        pixel(&hdr, W, 8, 8),
+        Vec4::new(0.25, 0.5, 1.0, 1.0),
+        2e-3,
+        "CustomVector47 as PRM",
+    );
+}
+
+#[test]
+fn nor_and_dual_normal_match_twin() {
+    let run = |program: &str| {
+        let mut scene = Scene::default();
+        let nor = float_texture(&mut scene, "nor", [0.6, 0.5, 1.0, 1.0]);
+        let m = material(program, RenderPass::Opaque).with_texture(TextureSlot::Nor, &nor);
+        scene.materials.push(m);
+        let mut q = full_quad(None);
+        q.uvs[smush_viewer::scene::UvSet::UvSet as usize] = q.uvs[0].clone();
+        scene.meshes.push(q);
+        pixel(
+            &render(
+                &scene,
+                &settings_with(|s| s.debug_mode = DebugMode::Normals),
+            ),
+            W,
+            8,
+            8,
+        )
+    };
+    // Quad frame: N = +Z, T = +X, the game's bitangent = +Y (top of the texture).
+    let frame = |tn: Vec3| {
+        (Vec3::X * tn.x + Vec3::Y * tn.y + Vec3::Z * tn.z).normalize() * 0.5 + Vec3::splat(0.5)
+    };
+    let single = twin::nor_tangent_normal(Vec2::new(0.6, 0.5));
+    close(
+        run(smush_viewer::shader_db::known::PBR),
+        frame(single).extend(1.0),
+        2e-3,
+        "NOR normal",
+    );
+    let dual = twin::nor_tangent_normal(twin::combine_dual_nor(
+        Vec2::new(0.6, 0.5),
+        Vec2::new(0.6, 0.5),
+    ));
+    close(
+        run("SFX_PBS_0000201001002a49"),
+        frame(dual).extend(1.0),
+        2e-3,
+        "dual NOR normal (CustomVector34)",
+    );
+}
+
+#[test]
+fn error_checkerboards() {
+    let checker = |program: &str, with_uv_set: bool| {
+        let mut scene = Scene::default();
+        scene.materials.push(material(program, RenderPass::Opaque));
+        let mut q = full_quad(None);
+        if with_uv_set {
+            q.uvs[smush_viewer::scene::UvSet::UvSet as usize] = q.uvs[0].clone();
+        }
+        scene.meshes.push(q);
+        let mut r = renderer();
+        let s = settings_with(|s| {
+            s.width = 32;
+            s.height = 32;
+        });
+        render_hdr(&mut r, &scene, &front_ortho(1.0), &s)
+    };
+    // Unknown program: red/black 8-pixel checks.
+    let red = checker("SFX_PBS_ffffffffffffffff", false);
+    assert_eq!(red[0], [1.0, 0.0, 0.0, 1.0]);
+    assert_eq!(red[8], [0.0, 0.0, 0.0, 1.0]);
+    assert_eq!(red[8 * 32 + 8], [1.0, 0.0, 0.0, 1.0]);
+    // A program requiring uvSet on a mesh without it: yellow/black.
+    let yellow = checker("SFX_PBS_010000000800824f", false);
+    assert_eq!(yellow[0], [1.0, 1.0, 0.0, 1.0]);
+    assert_eq!(yellow[8], [0.0, 0.0, 0.0, 1.0]);
+    let fine = checker("SFX_PBS_010000000800824f", true);
+    assert_ne!(fine[0], [1.0, 1.0, 0.0, 1.0]);
+}
