@@ -191,3 +191,17 @@ pub fn sh_ambient(n: Vec3) -> Vec3 {
         v.dot(Vec4::from(SH_BLUE)),
     )
 }
+
+pub fn ggx_anisotropic(
+    n_dot_h: f32,
+    t_dot_h: f32,
+    b_dot_h: f32,
+    roughness: f32,
+    anisotropy: f32,
+) -> f32 {
+    let r = roughness.max(0.01);
+    let ax = (r * r * (1.0 + anisotropy)).max(0.0001);
+    let ay = (r * r / (1.0 + anisotropy)).max(0.0001);
+    let d = (t_dot_h * t_dot_h) / (ax * ax) + (b_dot_h * b_dot_h) / (ay * ay) + n_dot_h * n_dot_h;
+    1.0 / (std::f32::consts::PI * ax * ay * d * d)
+}

@@ -162,6 +162,16 @@ impl ShaderDatabase {
         self.programs.is_empty()
     }
 
+    /// The first program (in name order) matching a predicate.
+    pub fn find(&self, f: impl Fn(&Program) -> bool) -> Option<&Program> {
+        let mut names: Vec<&String> = self.programs.keys().collect();
+        names.sort();
+        names
+            .into_iter()
+            .filter_map(|n| self.programs.get(n))
+            .find(|p| f(p))
+    }
+
     /// Looks a program up by a shader label or base name (first 24 characters, tag ignored).
     pub fn program(&self, label: &str) -> Option<&Program> {
         let base = label.get(..24).unwrap_or(label);

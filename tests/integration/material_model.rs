@@ -679,3 +679,140 @@ fn error_checkerboards() {
     let fine = checker("SFX_PBS_010000000800824f", true);
     assert_ne!(fine[0], [1.0, 1.0, 0.0, 1.0]);
 }
+
+fn solid_cube(scene: &mut Scene, name: &str, v: [f32; 4]) -> String {
+    let texel: Vec<u8> = v
+        .iter()
+        .flat_map(|c| half::f16::from_f32(*c).to_le_bytes())
+        .collect();
+    let data = (0..6).flat_map(|_| texel.clone()).collect();
+    scene.add_texture(
+        name,
+        TextureData {
+            width: 1,
+            height: 1,
+            depth_or_layers: 6,
+            mip_count: 1,
+            format: TextureFormat::Rgba16Float,
+            dimension: TextureDimension::Cube,
+            data,
+        },
+    );
+    name.to_string()
+}
+
+#[test]
+fn diffuse_cube_replaces_albedo_and_irradiance_cube_lights_ambient() {
+    // Texture8 (diffuse cube) replaces the albedo colour.
+    const DIFFUSE_CUBE: &str = "SFX_PBS_0000000000000088";
+    let db = smush_viewer::shader_db::ShaderDatabase::get();
+    let program = db
+        .program(DIFFUSE_CUBE)
+        .map(|p| p.reads_texture(8))
+        .unwrap_or(false);
+    let dc_program = if program {
+        DIFFUSE_CUBE.to_string()
+    } else {
+        // Any program reading Texture8 with only map1.
+        smush_viewer::shader_db::ShaderDatabase::get()
+            .find(|p| p.reads_texture(8) && p.attributes.iter().all(|(a, _)| a == "map1"))
+            .expect("a Texture8 program")
+            .name
+            .clone()
+    };
+    let mut scene = Scene::default();
+    let cube = solid_cube(&mut scene, "dcube", [0.3, 0.6, 0.1, 1.0]);
+    let m = material(&dc_program, RenderPass::Opaque).with_texture(TextureSlot::DiffuseCube, &cube);
+    scene.materials.push(m);
+    scene.meshes.push(full_quad(None));
+    let hdr = render(&scene, &settings_with(|s| s.debug_mode = DebugMode::Albedo));
+    let tint = smush_viewer::gpu::material::effective_vector(
+        &scene.materials[0],
+        db.program(&dc_program),
+        cv::ALBEDO_TINT,
+    )
+    .truncate();
+    close(
+        pixel(&hdr, W, 8, 8),
+        (Vec3::new(0.3, 0.6, 0.1) * tint).extend(1.0),
+        2e-3,
+        "diffuse cube albedo",
+    );
+
+    // Texture2 (irradiance cube) is the ambient light: colour = T2 × AO × albedo / π.
+    const IRRADIANCE: &str = "SFX_PBS_0000000000048249";
+    let mut scene = Scene::default();
+    let cube = solid_cube(&mut scene, "icube", [0.5, 0.25, 1.0, 1.0]);
+    let col = float_texture(&mut scene, "col", [0.6, 0.6, 0.6, 1.0]);
+    let prm = float_texture(&mut scene, "prm", [0.0, 1.0, 1.0, 0.0]);
+    let m = material(IRRADIANCE, RenderPass::Opaque)
+        .with_texture(TextureSlot::IrradianceCube, &cube)
+        .with_texture(TextureSlot::Col, &col)
+        .with_texture(TextureSlot::Prm, &prm);
+    scene.materials.push(m);
+    scene.meshes.push(full_quad(None));
+    let hdr = render(&scene, &settings_with(|s| s.light.intensity = 0.0));
+    let e = Vec3::new(0.5, 0.25, 1.0) * 0.6 / std::f32::consts::PI;
+    close(
+        pixel(&hdr, W, 8, 8),
+        e.extend(1.0),
+        2e-3,
+        "irradiance ambient",
+    );
+}
+
+#[test]
+fn anisotropic_specular_matches_twin_and_rotates_with_prm_alpha() {
+    let run = |program: &str, prm_a: f32, aniso: f32| {
+        let mut scene = Scene::default();
+        let col = float_texture(&mut scene, "col", [0.0, 0.0, 0.0, 1.0]);
+        let prm = float_texture(&mut scene, "prm", [0.0, 0.4, 1.0, prm_a]);
+        let nor = float_texture(&mut scene, "nor", [0.5, 0.5, 1.0, 1.0]);
+        let mut m = material(program, RenderPass::Opaque)
+            .with_texture(TextureSlot::Col, &col)
+            .with_texture(TextureSlot::Prm, &prm)
+            .with_texture(TextureSlot::Nor, &nor);
+        m.floats[cf::ANISOTROPY] = Some(aniso);
+        m.booleans[cb::INDIRECT_SPECULAR] = Some(false);
+        m.vectors[cv::RIM_COLOR] = Some(Vec4::ZERO);
+        scene.materials.push(m);
+        scene.meshes.push(full_quad(None));
+        let s = settings_with(|s| {
+            s.light.direction = Vec3::new(0.3, 0.2, 1.0).normalize();
+            s.light.color = Vec3::splat(4.0);
+        });
+        (render(&scene, &s), s.light.direction)
+    };
+    let (hdr, l) = run(smush_viewer::shader_db::known::HAIR, 0.5, 0.8);
+    let (x, y) = (8, 8);
+    let v = pixel_view(x, y);
+    let (n, t, b) = (Vec3::Z, Vec3::X, Vec3::Y);
+    let h = (v + l).normalize();
+    let f0 = twin::specular_f0(Vec3::ZERO, 0.5, 0.0);
+    let alpha = 0.4f32 * 0.4;
+    let d = twin::ggx_anisotropic(n.dot(h), t.dot(h), b.dot(h), 0.4, 0.8);
+    let e = d
+        * twin::smith_visibility(n.dot(l), n.dot(v), alpha)
+        * twin::fresnel_schlick(h.dot(v), f0)
+        * n.dot(l)
+        * 4.0;
+    close(pixel(&hdr, W, x, y), e.extend(1.0), 3e-3, "anisotropic GGX");
+    // On an anisotropic_rotation program PRM alpha rotates the tangent (p = 2·PRM.a − 1):
+    // 0.75 and 1.0 must light the quad differently.
+    const ROTATING: &str = "SFX_PBS_2500000000000000";
+    let rotating = smush_viewer::shader_db::ShaderDatabase::get()
+        .find(|p| {
+            p.anisotropic_rotation
+                && p.reads_float(cf::ANISOTROPY)
+                && p.attributes.iter().all(|(a, _)| a == "map1")
+        })
+        .map(|p| p.name.clone())
+        .unwrap_or(ROTATING.to_string());
+    let (quarter, _) = run(&rotating, 0.75, 0.8);
+    let (half, _) = run(&rotating, 1.0, 0.8);
+    let lum = |p: [f32; 4]| p[0] + p[1] + p[2];
+    assert!(
+        (0..W * W).any(|i| (lum(quarter[i as usize]) - lum(half[i as usize])).abs() > 1e-3),
+        "PRM alpha does not rotate the highlight"
+    );
+}
