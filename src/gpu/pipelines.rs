@@ -15,6 +15,10 @@ pub struct PipelineKey {
     pub line: bool,
     /// Opaque writes depth; `_far`/`_sort`/`_near` test against it without writing.
     pub depth_write: bool,
+    /// BlendState0 alpha-to-coverage (needs `samples` > 1).
+    pub alpha_to_coverage: bool,
+    /// MSAA sample count of the frame the pipeline draws into.
+    pub samples: u32,
 }
 
 impl PipelineKey {
@@ -23,6 +27,7 @@ impl PipelineKey {
         raster: &RasterizerStateData,
         depth_write: bool,
         line_supported: bool,
+        samples: u32,
     ) -> Self {
         PipelineKey {
             source_color: blend.source_color as u32,
@@ -30,6 +35,8 @@ impl PipelineKey {
             cull: raster.cull_mode as u32,
             line: raster.fill_mode == FillMode::Line && line_supported,
             depth_write,
+            alpha_to_coverage: blend.alpha_sample_to_coverage && samples > 1,
+            samples,
         }
     }
 }
@@ -103,8 +110,9 @@ impl ModelPipelines {
         blend: &BlendStateData,
         raster: &RasterizerStateData,
         depth_write: bool,
+        samples: u32,
     ) -> PipelineKey {
-        PipelineKey::new(blend, raster, depth_write, self.line_supported)
+        PipelineKey::new(blend, raster, depth_write, self.line_supported, samples)
     }
 
     /// Costly the first time a key is seen (pipeline compile), cheap after.
@@ -197,7 +205,11 @@ impl ModelPipelines {
                 stencil: Default::default(),
                 bias: Default::default(),
             }),
-            multisample: Default::default(),
+            multisample: wgpu::MultisampleState {
+                count: key.samples,
+                mask: !0,
+                alpha_to_coverage_enabled: key.alpha_to_coverage,
+            },
             fragment: Some(wgpu::FragmentState {
                 module: &self.module,
                 entry_point: Some("fs_main"),

@@ -9,6 +9,38 @@ pub struct Target {
 }
 
 impl Target {
+    /// A multisampled render attachment (MSAA colour or depth).
+    pub fn multisampled(
+        device: &wgpu::Device,
+        label: &str,
+        width: u32,
+        height: u32,
+        format: wgpu::TextureFormat,
+        samples: u32,
+    ) -> Self {
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: samples,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&Default::default());
+        Target {
+            texture,
+            view,
+            width,
+            height,
+        }
+    }
+
     pub fn new(
         device: &wgpu::Device,
         label: &str,
@@ -48,11 +80,15 @@ pub struct FrameTargets {
     pub output: Target,
     /// 1/4 (threshold), 1/8, 1/16, 1/32, 1/64 (blur levels), and 1/4 again (combined).
     pub bloom: Vec<Target>,
+    /// MSAA colour and depth when the scene needs alpha-to-coverage; model passes resolve
+    /// into `hdr`.
+    pub msaa: Option<(Target, Target)>,
+    pub samples: u32,
 }
 
 impl FrameTargets {
     /// Costly (needs a `Device`).
-    pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Self {
+    pub fn new(device: &wgpu::Device, width: u32, height: u32, samples: u32) -> Self {
         use wgpu::TextureUsages as U;
         let rt = U::RENDER_ATTACHMENT | U::TEXTURE_BINDING | U::COPY_SRC | U::COPY_DST;
         let scaled = |d: u32| ((width / d).max(1), (height / d).max(1));
@@ -80,6 +116,20 @@ impl FrameTargets {
             ),
             output: Target::new(device, "output", width, height, OUTPUT_FORMAT, rt),
             bloom,
+            msaa: (samples > 1).then(|| {
+                (
+                    Target::multisampled(device, "hdr msaa", width, height, HDR_FORMAT, samples),
+                    Target::multisampled(
+                        device,
+                        "depth msaa",
+                        width,
+                        height,
+                        DEPTH_FORMAT,
+                        samples,
+                    ),
+                )
+            }),
+            samples,
         }
     }
 }

@@ -23,6 +23,8 @@ pub struct GpuScene {
     /// Per material: the pipeline key and the pass it draws in.
     pub material_state: Vec<(PipelineKey, RenderPass)>,
     pub textures: HashMap<String, Arc<GpuTexture>>,
+    /// 4 when a material uses alpha-to-coverage (it needs MSAA), else 1.
+    pub sample_count: u32,
     /// Problems found while uploading (bad textures, meshes without material), for the user.
     pub warnings: Vec<String>,
 }
@@ -143,8 +145,18 @@ impl Renderer {
         }
         let mut materials = Vec::new();
         let mut material_state = Vec::new();
+        // Alpha-to-coverage needs MSAA: the whole frame gets 4 samples when one material uses it.
+        let sample_count = if scene
+            .materials
+            .iter()
+            .any(|m| m.blend().alpha_sample_to_coverage)
+        {
+            4
+        } else {
+            1
+        };
         for m in &scene.materials {
-            let (gpu, state) = self.build_material(m, &textures);
+            let (gpu, state) = self.build_material(m, &textures, sample_count);
             warnings.extend(
                 gpu.warnings
                     .iter()
@@ -183,6 +195,7 @@ impl Renderer {
             materials,
             material_state,
             textures,
+            sample_count,
             warnings,
         }
     }
@@ -191,6 +204,7 @@ impl Renderer {
         &mut self,
         m: &Material,
         textures: &HashMap<String, Arc<GpuTexture>>,
+        samples: u32,
     ) -> (GpuMaterial, (PipelineKey, RenderPass)) {
         let device = &self.ctx.device;
         let queue = &self.ctx.queue;
@@ -230,9 +244,12 @@ impl Renderer {
             warnings,
         );
         let pass = m.shader.render_pass();
-        let key = self
-            .pipelines
-            .key(&m.blend(), &m.rasterizer(), pass == RenderPass::Opaque);
+        let key = self.pipelines.key(
+            &m.blend(),
+            &m.rasterizer(),
+            pass == RenderPass::Opaque,
+            samples,
+        );
         (gpu, (key, pass))
     }
 
@@ -245,14 +262,17 @@ impl Renderer {
         }
     }
 
-    fn ensure_targets(&mut self, width: u32, height: u32) {
+    fn ensure_targets(&mut self, width: u32, height: u32, samples: u32) {
         if let Some(s) = &self.sized {
-            if s.targets.hdr.width == width && s.targets.hdr.height == height {
+            if s.targets.hdr.width == width
+                && s.targets.hdr.height == height
+                && s.targets.samples == samples
+            {
                 return;
             }
         }
         let device = &self.ctx.device;
-        let targets = FrameTargets::new(device, width, height);
+        let targets = FrameTargets::new(device, width, height, samples);
         let bloom = self.bloom.bindings(device, &targets.hdr, &targets.bloom);
         let post = self.post.bind(
             device,
@@ -282,7 +302,7 @@ impl Renderer {
                 "image size {w}x{h} exceeds the device limit {limit}"
             )));
         }
-        self.ensure_targets(w, h);
+        self.ensure_targets(w, h, scene.sample_count);
         // Debug views show raw values: no bloom, no grading.
         let shaded = settings.debug_mode == crate::scene::DebugMode::Shaded;
         let bloom = settings.bloom && shaded;
@@ -350,12 +370,17 @@ impl Renderer {
     ) {
         let Some(sized) = &self.sized else { return };
         let t = &sized.targets;
+        // With MSAA, draw into the multisampled targets and resolve into the HDR target.
+        let (color, resolve, depth) = match &t.msaa {
+            Some((c, d)) => (&c.view, Some(&t.hdr.view), &d.view),
+            None => (&t.hdr.view, None, &t.depth.view),
+        };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("models"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &t.hdr.view,
+                view: color,
                 depth_slice: None,
-                resolve_target: None,
+                resolve_target: resolve,
                 ops: wgpu::Operations {
                     load: if clear {
                         wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT)
@@ -366,7 +391,7 @@ impl Renderer {
                 },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &t.depth.view,
+                view: depth,
                 depth_ops: Some(wgpu::Operations {
                     load: if clear {
                         wgpu::LoadOp::Clear(1.0)
@@ -522,7 +547,8 @@ impl Renderer {
                 hdr.len()
             )));
         }
-        self.ensure_targets(width, height);
+        let samples = self.sized.as_ref().map(|s| s.targets.samples).unwrap_or(1);
+        self.ensure_targets(width, height, samples);
         let Some(sized) = &self.sized else {
             return Err(Error::Other("render targets missing".into()));
         };

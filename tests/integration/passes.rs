@@ -104,3 +104,59 @@ fn overlapping_sort_planes_composite_back_to_front_in_any_list_order() {
         );
     }
 }
+
+#[test]
+fn alpha_to_coverage_dithers_by_alpha_in_any_order() {
+    let build = |a2c: bool, front_first: bool| {
+        let mut scene = Scene::default();
+        let back = unlit_material(&mut scene, "back", RenderPass::Opaque, [0, 0, 255], 255);
+        let mut front = unlit_material(&mut scene, "front", RenderPass::Opaque, [255, 0, 0], 128);
+        front.blend_state = Some(ssbh_data::matl_data::BlendStateData {
+            alpha_sample_to_coverage: a2c,
+            ..blend_presets::opaque()
+        });
+        let quads = [(front, Vec3::new(0.0, 0.0, 0.5)), (back, Vec3::ZERO)];
+        for i in if front_first { [0, 1] } else { [1, 0] } {
+            add_quad(&mut scene, quads[i].0.clone(), quads[i].1, Vec2::splat(0.8));
+        }
+        scene
+    };
+    let mut r = renderer();
+    let a = render_hdr(
+        &mut r,
+        &build(true, true),
+        &front_ortho(1.0),
+        &settings(16, 16),
+    );
+    let b = render_hdr(
+        &mut r,
+        &build(true, false),
+        &front_ortho(1.0),
+        &settings(16, 16),
+    );
+    let p = pixel(&a, 16, 8, 8);
+    // 4× MSAA: alpha ≈ 0.5 covers some of the 4 samples (how many is the driver's choice;
+    // lavapipe takes 3), the resolve averages them: a mix, never all front or all back.
+    assert!(
+        (0.2..=0.8).contains(&p[0]) && (p[0] + p[2] - 1.0).abs() < 1e-2,
+        "a2c pixel {p:?} is not a coverage mix"
+    );
+    let q = pixel(&b, 16, 8, 8);
+    for c in 0..4 {
+        assert!(
+            (p[c] - q[c]).abs() < 1e-3,
+            "alpha-to-coverage depends on draw order: {p:?} vs {q:?}"
+        );
+    }
+    let plain = render_hdr(
+        &mut r,
+        &build(false, true),
+        &front_ortho(1.0),
+        &settings(16, 16),
+    );
+    let p = pixel(&plain, 16, 8, 8);
+    assert!(
+        p[0] > 0.99 && p[2] < 1e-3,
+        "without a2c the opaque front quad covers: {p:?}"
+    );
+}
