@@ -2,6 +2,13 @@
 use crate::error::{Error, Result};
 use std::sync::{Arc, Mutex};
 
+/// The optional features the renderer asks for (those the adapter has). Shader validation
+/// without a device (`validate-shaders`) assumes all of them.
+pub const REQUESTED_FEATURES: wgpu::Features = wgpu::Features::TEXTURE_COMPRESSION_BC
+    .union(wgpu::Features::POLYGON_MODE_LINE)
+    .union(wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES)
+    .union(wgpu::Features::FLOAT32_FILTERABLE);
+
 /// Device, queue and the errors wgpu reported outside an error scope.
 ///
 /// Creating a `GpuContext` is costly (instance + adapter + device, 0.1–0.3 s on lavapipe);
@@ -10,6 +17,9 @@ pub struct GpuContext {
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
     pub adapter_info: wgpu::AdapterInfo,
+    /// The adapter's downlevel flags; with `device.features()` they give the naga capabilities
+    /// wgpu validates shaders with ([`GpuContext::shader_capabilities`]).
+    pub downlevel: wgpu::DownlevelFlags,
     errors: Arc<Mutex<Vec<String>>>,
 }
 
@@ -62,11 +72,8 @@ impl GpuContext {
             return Err(Error::NoAdapter { detail });
         };
         let adapter_info = adapter.get_info();
-        let features = adapter.features()
-            & (wgpu::Features::TEXTURE_COMPRESSION_BC
-                | wgpu::Features::POLYGON_MODE_LINE
-                | wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES
-                | wgpu::Features::FLOAT32_FILTERABLE);
+        let features = adapter.features() & REQUESTED_FEATURES;
+        let downlevel = adapter.get_downlevel_capabilities().flags;
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
                 label: Some("smush_viewer"),
@@ -88,8 +95,14 @@ impl GpuContext {
             device,
             queue,
             adapter_info,
+            downlevel,
             errors,
         })
+    }
+
+    /// Cheap: the naga capabilities wgpu validates this device's shaders with.
+    pub fn shader_capabilities(&self) -> naga::valid::Capabilities {
+        wgpu_naga_bridge::features_to_naga_capabilities(self.device.features(), self.downlevel)
     }
 
     /// Takes the validation errors reported so far. Tests assert this is empty.

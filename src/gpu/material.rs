@@ -157,8 +157,9 @@ impl MaterialUniforms {
     }
 }
 
-/// Costly (needs a `Device`): the material bind group layout.
-pub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+/// Cheap: the entries of the material bind group layout (group 2). The shader binding test
+/// checks these against shaders/model.wgsl.
+pub fn bind_group_layout_entries() -> Vec<wgpu::BindGroupLayoutEntry> {
     let mut entries = vec![wgpu::BindGroupLayoutEntry {
         binding: 0,
         visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
@@ -193,9 +194,14 @@ pub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
             count: None,
         });
     }
+    entries
+}
+
+/// Costly (needs a `Device`): the material bind group layout.
+pub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
     device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some("material"),
-        entries: &entries,
+        entries: &bind_group_layout_entries(),
     })
 }
 

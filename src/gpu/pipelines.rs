@@ -51,20 +51,27 @@ fn factor(f: u32) -> wgpu::BlendFactor {
     }
 }
 
+/// Cheap: the entries of the frame bind group layout (group 0); `uniform_size` is the size
+/// of the frame uniform block (`render::frame::FrameUniforms`). The shader binding test checks
+/// these against the WGSL.
+pub fn frame_layout_entries(uniform_size: u64) -> Vec<wgpu::BindGroupLayoutEntry> {
+    vec![wgpu::BindGroupLayoutEntry {
+        binding: 0,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: wgpu::BufferSize::new(uniform_size),
+        },
+        count: None,
+    }]
+}
+
 /// Costly (needs a `Device`): the frame bind group layout (group 0).
-pub fn frame_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+pub fn frame_layout(device: &wgpu::Device, uniform_size: u64) -> wgpu::BindGroupLayout {
     device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some("frame"),
-        entries: &[wgpu::BindGroupLayoutEntry {
-            binding: 0,
-            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        }],
+        entries: &frame_layout_entries(uniform_size),
     })
 }
 
@@ -219,6 +226,18 @@ impl ModelPipelines {
 }
 
 impl ModelPipelines {
+    /// Cheap: the same layouts with another shader module and an empty cache (shader hot
+    /// reload). Building its pipelines is costly, as for [`ModelPipelines::new`].
+    pub fn with_module(&self, module: wgpu::ShaderModule) -> Self {
+        ModelPipelines {
+            module,
+            layout: self.layout.clone(),
+            cache: HashMap::new(),
+            line_supported: self.line_supported,
+            created: self.created,
+        }
+    }
+
     /// Cheap: a pipeline built earlier by [`ModelPipelines::prepare`] or [`ModelPipelines::get`].
     pub fn cached(&self, key: PipelineKey) -> Option<&wgpu::RenderPipeline> {
         self.cache.get(&key)

@@ -1,5 +1,6 @@
 //! The built-in WGSL, composed from `shaders/`: each module is `common.wgsl` followed by its own
 //! file (plain concatenation keeps line numbers easy to map back).
+use crate::validate::shaders::ShaderSet;
 
 /// (file name, source) of each piece.
 pub const COMMON: (&str, &str) = ("common.wgsl", include_str!("../../shaders/common.wgsl"));
@@ -9,6 +10,19 @@ pub const POST: (&str, &str) = ("post.wgsl", include_str!("../../shaders/post.wg
 
 /// The modules the renderer builds, each as the list of pieces it is made of.
 pub const MODULES: [&[(&str, &str)]; 3] = [&[COMMON, MODEL], &[COMMON, BLOOM], &[COMMON, POST]];
+
+/// The module names, in [`MODULES`] order (hot reload and `validate-shaders` use them).
+pub const MODULE_NAMES: [&str; 3] = ["model", "bloom", "post"];
+
+/// Cheap: the built-in shaders as a [`ShaderSet`] (for validation and hot reload).
+pub fn builtin_set() -> ShaderSet {
+    let named: Vec<(&str, &[(&str, &str)])> = MODULE_NAMES
+        .iter()
+        .zip(MODULES.iter())
+        .map(|(n, m)| (*n, *m))
+        .collect();
+    ShaderSet::from_parts(&named)
+}
 
 pub fn compose(pieces: &[(&str, &str)]) -> String {
     let mut s = String::new();
@@ -31,4 +45,30 @@ pub fn create_module(
         label: Some(label),
         source: wgpu::ShaderSource::Wgsl(compose(pieces).into()),
     })
+}
+
+/// Error scopes for validation, internal (backend compile) and out-of-memory errors, so a
+/// shader wgpu refuses becomes an error instead of reaching the uncaptured-error handler.
+/// Error scopes belong to the calling thread: create what they should catch on this thread.
+pub fn push_scopes(device: &wgpu::Device) -> [wgpu::ErrorScopeGuard; 3] {
+    [
+        device.push_error_scope(wgpu::ErrorFilter::OutOfMemory),
+        device.push_error_scope(wgpu::ErrorFilter::Internal),
+        device.push_error_scope(wgpu::ErrorFilter::Validation),
+    ]
+}
+
+/// Pops [`push_scopes`] (innermost first); the errors they caught, joined.
+pub fn pop_scopes(scopes: [wgpu::ErrorScopeGuard; 3]) -> Result<(), String> {
+    let mut errors = Vec::new();
+    for scope in scopes.into_iter().rev() {
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            errors.push(e.to_string());
+        }
+    }
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(errors.join("\n"))
+    }
 }

@@ -21,6 +21,36 @@ pub struct BloomBindings {
     _uniforms: Vec<wgpu::Buffer>,
 }
 
+/// The bloom uniform block: xy = 1 / source size.
+type BloomUniforms = [f32; 4];
+
+/// Cheap: the layout of the threshold and blur steps (one source level).
+pub fn step_layout_entries() -> Vec<wgpu::BindGroupLayoutEntry> {
+    vec![
+        uniform_entry(0, std::mem::size_of::<BloomUniforms>() as u64),
+        texture_entry(1, Dim::D2),
+        sampler_entry(2),
+    ]
+}
+
+/// Cheap: the layout of the combine step (four blur levels).
+pub fn combine_layout_entries() -> Vec<wgpu::BindGroupLayoutEntry> {
+    vec![
+        sampler_entry(2),
+        texture_entry(3, Dim::D2),
+        texture_entry(4, Dim::D2),
+        texture_entry(5, Dim::D2),
+        texture_entry(6, Dim::D2),
+    ]
+}
+
+/// The (entry point, uses the combine layout) of each bloom pipeline.
+pub const PIPELINES: [(&str, bool); 3] = [
+    ("fs_threshold", false),
+    ("fs_blur", false),
+    ("fs_combine", true),
+];
+
 impl BloomPass {
     /// Costly: compiles three pipelines.
     pub fn new(device: &wgpu::Device) -> Self {
@@ -31,50 +61,61 @@ impl BloomPass {
         );
         let single_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("bloom step"),
-            entries: &[
-                uniform_entry(0),
-                texture_entry(1, Dim::D2),
-                sampler_entry(2),
-            ],
+            entries: &step_layout_entries(),
         });
         let combine_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("bloom combine"),
-            entries: &[
-                sampler_entry(2),
-                texture_entry(3, Dim::D2),
-                texture_entry(4, Dim::D2),
-                texture_entry(5, Dim::D2),
-                texture_entry(6, Dim::D2),
-            ],
+            entries: &combine_layout_entries(),
         });
-        BloomPass {
-            threshold: fullscreen::pipeline(
-                device,
-                "bloom threshold",
-                &module,
-                &single_layout,
-                "fs_threshold",
-                HDR_FORMAT,
-            ),
-            blur: fullscreen::pipeline(
-                device,
-                "bloom blur",
-                &module,
-                &single_layout,
-                "fs_blur",
-                HDR_FORMAT,
-            ),
-            combine: fullscreen::pipeline(
-                device,
-                "bloom combine",
-                &module,
-                &combine_layout,
-                "fs_combine",
-                HDR_FORMAT,
-            ),
+        Self::build(
+            device,
+            &module,
             single_layout,
             combine_layout,
-            sampler: fullscreen::linear_clamp_sampler(device),
+            fullscreen::linear_clamp_sampler(device),
+        )
+    }
+
+    /// Costly: the three pipelines from another module (shader hot reload). The layouts stay,
+    /// so bind groups made by [`BloomPass::bindings`] remain valid.
+    pub fn with_module(&self, device: &wgpu::Device, module: &wgpu::ShaderModule) -> Self {
+        Self::build(
+            device,
+            module,
+            self.single_layout.clone(),
+            self.combine_layout.clone(),
+            self.sampler.clone(),
+        )
+    }
+
+    fn build(
+        device: &wgpu::Device,
+        module: &wgpu::ShaderModule,
+        single_layout: wgpu::BindGroupLayout,
+        combine_layout: wgpu::BindGroupLayout,
+        sampler: wgpu::Sampler,
+    ) -> Self {
+        let [threshold, blur, combine] = PIPELINES.map(|(entry, combined)| {
+            fullscreen::pipeline(
+                device,
+                entry,
+                module,
+                if combined {
+                    &combine_layout
+                } else {
+                    &single_layout
+                },
+                entry,
+                HDR_FORMAT,
+            )
+        });
+        BloomPass {
+            threshold,
+            blur,
+            combine,
+            single_layout,
+            combine_layout,
+            sampler,
         }
     }
 

@@ -3,6 +3,7 @@
 pub mod bloom;
 pub mod frame;
 pub mod fullscreen;
+pub mod interfaces;
 pub mod post;
 pub mod readback;
 pub mod targets;

@@ -31,6 +31,17 @@ pub struct PostPass {
     pub uniforms: wgpu::Buffer,
 }
 
+/// Cheap: the post-processing bind group layout.
+pub fn post_layout_entries() -> Vec<wgpu::BindGroupLayoutEntry> {
+    vec![
+        uniform_entry(0, std::mem::size_of::<PostUniforms>() as u64),
+        texture_entry(1, Dim::D2),
+        texture_entry(2, Dim::D2),
+        texture_entry(3, Dim::D3),
+        sampler_entry(4),
+    ]
+}
+
 impl PostPass {
     /// Costly: compiles the pipeline.
     pub fn new(device: &wgpu::Device) -> Self {
@@ -41,13 +52,7 @@ impl PostPass {
         );
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("post"),
-            entries: &[
-                uniform_entry(0),
-                texture_entry(1, Dim::D2),
-                texture_entry(2, Dim::D2),
-                texture_entry(3, Dim::D3),
-                sampler_entry(4),
-            ],
+            entries: &post_layout_entries(),
         });
         let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("post uniforms"),
@@ -55,17 +60,40 @@ impl PostPass {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
+        let sampler = fullscreen::linear_clamp_sampler(device);
+        Self::build(device, &module, layout, sampler, uniforms)
+    }
+
+    /// Costly: the pipeline from another module (shader hot reload); layout, sampler and
+    /// uniform buffer stay, so existing bind groups remain valid.
+    pub fn with_module(&self, device: &wgpu::Device, module: &wgpu::ShaderModule) -> Self {
+        Self::build(
+            device,
+            module,
+            self.layout.clone(),
+            self.sampler.clone(),
+            self.uniforms.clone(),
+        )
+    }
+
+    fn build(
+        device: &wgpu::Device,
+        module: &wgpu::ShaderModule,
+        layout: wgpu::BindGroupLayout,
+        sampler: wgpu::Sampler,
+        uniforms: wgpu::Buffer,
+    ) -> Self {
         PostPass {
             pipeline: fullscreen::pipeline(
                 device,
                 "post",
-                &module,
+                module,
                 &layout,
                 "fs_main",
                 OUTPUT_FORMAT,
             ),
             layout,
-            sampler: fullscreen::linear_clamp_sampler(device),
+            sampler,
             uniforms,
         }
     }

@@ -16,6 +16,8 @@ use crate::scene::{Camera, Material, RenderPass, RenderSettings, Scene, TextureD
 use std::collections::HashMap;
 use std::sync::Arc;
 
+mod shader_reload;
+
 /// A scene on the GPU.
 pub struct GpuScene {
     pub meshes: Vec<GpuMesh>,
@@ -52,7 +54,7 @@ impl Renderer {
     /// Costly: compiles the shader modules and the fullscreen pipelines, uploads the defaults.
     pub fn new(ctx: GpuContext) -> Result<Self> {
         let device = &ctx.device;
-        let frame_layout = frame_layout(device);
+        let frame_layout = frame_layout(device, std::mem::size_of::<FrameUniforms>() as u64);
         let mesh_layout = crate::gpu::mesh::bind_group_layout(device);
         let material_layout = crate::gpu::material::bind_group_layout(device);
         // The fullscreen pipelines compile on a second thread while the model module parses.

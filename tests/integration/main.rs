@@ -6,4 +6,5 @@ mod formulas;
 mod gltf_import;
 mod golden;
 mod passes;
+mod shader_validation;
 mod shading;

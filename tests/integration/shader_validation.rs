@@ -1,0 +1,367 @@
+//! naga validation of the WGSL (syntax and type errors located in the right piece file and
+//! line, all four back ends), the binding check against the Rust layouts, `validate-shaders`
+//! as a user runs it, and shader hot reload on the shared renderer.
+use crate::common::{
+    add_quad, assert_no_gpu_errors, front_ortho, pixel, renderer, settings, temp_dir,
+    unlit_material,
+};
+use glam::{Vec2, Vec3};
+use smush_viewer::gpu::hot_reload::ShaderWatcher;
+use smush_viewer::gpu::shaders::builtin_set;
+use smush_viewer::render::interfaces::pipeline_interfaces;
+use smush_viewer::scene::{RenderPass, Scene};
+use smush_viewer::validate::shaders::default_capabilities;
+use smush_viewer::validate::{validate_set, Checks, Report, ShaderSet, Stage};
+use std::path::{Path, PathBuf};
+
+fn full_checks(pipelines: &[smush_viewer::validate::bindings::PipelineInterface]) -> Checks<'_> {
+    Checks {
+        backends: true,
+        pipelines,
+        strict_bindings: true,
+    }
+}
+
+/// A copy of the built-in shaders in a temp folder.
+fn shader_copy(name: &str) -> PathBuf {
+    let dir = temp_dir(name);
+    for p in &builtin_set().pieces {
+        std::fs::write(dir.join(&p.name), &p.source).unwrap();
+    }
+    dir
+}
+
+/// Inserts `line` after the first line containing `after`; returns its 1-based line number.
+fn plant(file: &Path, after: &str, line: &str) -> u32 {
+    let src = std::fs::read_to_string(file).unwrap();
+    let mut lines: Vec<&str> = src.lines().collect();
+    let at = lines.iter().position(|l| l.contains(after)).unwrap() + 1;
+    lines.insert(at, line);
+    std::fs::write(file, lines.join("\n") + "\n").unwrap();
+    at as u32 + 1
+}
+
+fn validate_dir(dir: &Path) -> Report {
+    let set = ShaderSet::from_dir(dir, &builtin_set()).unwrap();
+    let interfaces = pipeline_interfaces();
+    validate_set(&set, default_capabilities(), &full_checks(&interfaces))
+}
+
+#[test]
+fn builtin_shaders_validate_and_write_spirv_msl_hlsl_glsl_for_every_entry_point() {
+    let interfaces = pipeline_interfaces();
+    let report = validate_set(
+        &builtin_set(),
+        default_capabilities(),
+        &full_checks(&interfaces),
+    );
+    let errors: Vec<String> = report.errors().map(|e| e.to_string()).collect();
+    assert!(report.ok, "{}", errors.join("\n"));
+    for name in ["model", "bloom", "post"] {
+        let m = report.module(name).unwrap();
+        assert!(m.entry_points.iter().any(|e| e == "vs_main"), "{name}");
+        assert_eq!(m.backends.len(), m.entry_points.len() * 4, "{name}");
+        assert!(m.backends.iter().all(|b| b.ok), "{name}");
+    }
+    assert_eq!(report.module("bloom").unwrap().entry_points.len(), 4);
+    // common.wgsl is validated on its own as an include piece.
+    assert!(report.module("common.wgsl").unwrap().include);
+}
+
+#[test]
+fn every_wgsl_binding_matches_the_rust_bind_group_layouts() {
+    // The same reflection the report runs, over the renderer's real layout entries; strict:
+    // every layout entry is declared, every declared binding is used, every buffer has a size.
+    let interfaces = pipeline_interfaces();
+    let report = validate_set(
+        &builtin_set(),
+        default_capabilities(),
+        &full_checks(&interfaces),
+    );
+    let bindings: Vec<String> = report
+        .errors()
+        .filter(|e| e.stage == Stage::Bindings)
+        .map(|e| e.to_string())
+        .collect();
+    assert!(bindings.is_empty(), "{}", bindings.join("\n"));
+    // The layout entries really are compared: the model pipeline has all three groups, and the
+    // material group holds the uniform block plus a texture and a sampler per bound slot.
+    let model = interfaces.iter().find(|p| p.label == "model").unwrap();
+    assert_eq!(model.groups.len(), 3);
+    assert_eq!(
+        model.groups[2].len(),
+        1 + 2 * smush_viewer::gpu::material::BOUND_SLOTS.len()
+    );
+}
+
+/// The binding check fails when the Rust side drifts from the WGSL.
+#[test]
+fn binding_check_reports_a_wrong_dimension_size_or_missing_binding() {
+    let mut interfaces = pipeline_interfaces();
+    let model = interfaces.iter_mut().find(|p| p.label == "model").unwrap();
+    // texture0 (group 2, binding 1) as a cube; the frame block 16 bytes too large.
+    for e in model.groups[2].iter_mut() {
+        if e.binding == 1 {
+            if let wgpu::BindingType::Texture { view_dimension, .. } = &mut e.ty {
+                *view_dimension = wgpu::TextureViewDimension::Cube;
+            }
+        }
+    }
+    if let wgpu::BindingType::Buffer {
+        min_binding_size, ..
+    } = &mut model.groups[0][0].ty
+    {
+        *min_binding_size = wgpu::BufferSize::new(min_binding_size.unwrap().get() + 16);
+    }
+    // The post layout loses its LUT binding.
+    let post = interfaces.iter_mut().find(|p| p.label == "post").unwrap();
+    post.groups[0].retain(|e| e.binding != 3);
+    let report = validate_set(
+        &builtin_set(),
+        default_capabilities(),
+        &full_checks(&interfaces),
+    );
+    let msgs: Vec<&str> = report
+        .errors()
+        .filter(|e| e.stage == Stage::Bindings)
+        .map(|e| e.message.as_str())
+        .collect();
+    assert!(
+        msgs.iter()
+            .any(|m| m.contains("@group(2) @binding(1) var texture0") && m.contains("Cube")),
+        "{msgs:#?}"
+    );
+    assert!(
+        msgs.iter()
+            .any(|m| m.contains("@group(0) @binding(0) var frame") && m.contains("bytes")),
+        "{msgs:#?}"
+    );
+    assert!(
+        msgs.iter()
+            .any(|m| m.contains("@group(0) @binding(3) var lut") && m.contains("no binding 3")),
+        "{msgs:#?}"
+    );
+    // Located at the declaration in model.wgsl, with naga's snippet.
+    let d = report
+        .errors()
+        .find(|e| e.message.contains("var texture0"))
+        .unwrap();
+    assert!(d.file.ends_with("model.wgsl"), "{}", d.file);
+    assert!(d.snippet.contains("var texture0"), "{}", d.snippet);
+}
+
+#[test]
+fn planted_syntax_error_is_reported_in_its_file_and_line() {
+    let dir = shader_copy("syntax_error");
+    let line = plant(&dir.join("bloom.wgsl"), "fn fs_blur", "    let broken = ;");
+    let report = validate_dir(&dir);
+    assert!(!report.ok);
+    let errors: Vec<_> = report.errors().collect();
+    assert_eq!(errors.len(), 1, "{errors:#?}");
+    let e = errors[0];
+    assert_eq!(e.stage, Stage::Parse);
+    assert_eq!(e.module, "bloom");
+    assert_eq!(e.file, dir.join("bloom.wgsl").display().to_string());
+    assert_eq!(e.line, Some(line));
+    assert!(
+        e.snippet
+            .contains(&format!("{}:{line}:", dir.join("bloom.wgsl").display())),
+        "{}",
+        e.snippet
+    );
+    assert!(e.snippet.contains("let broken = ;"), "{}", e.snippet);
+    // The other modules still validated and wrote their back ends.
+    assert!(report.module("model").unwrap().errors.is_empty());
+    assert_eq!(report.module("post").unwrap().backends.len(), 8);
+}
+
+#[test]
+fn planted_type_error_is_reported_in_its_file_and_line() {
+    let dir = shader_copy("type_error");
+    let line = plant(
+        &dir.join("model.wgsl"),
+        "fn fs_main(",
+        "    let wrong: f32 = vec3<f32>(1.0);",
+    );
+    let report = validate_dir(&dir);
+    let errors: Vec<_> = report.errors().collect();
+    assert_eq!(errors.len(), 1, "{errors:#?}");
+    let e = errors[0];
+    assert_eq!(e.module, "model");
+    assert!(e.file.ends_with("model.wgsl"), "{}", e.file);
+    // Line in model.wgsl, not in the composed common + model source.
+    assert_eq!(e.line, Some(line));
+    // naga points at the binding whose type is wrong.
+    assert_eq!(e.column, Some(9), "{e:?}");
+    assert!(e.message.contains("vec3<f32>"), "{}", e.message);
+}
+
+#[test]
+fn error_in_an_include_piece_is_reported_once_in_that_piece() {
+    let dir = shader_copy("include_error");
+    let line = plant(
+        &dir.join("common.wgsl"),
+        "fn max3(",
+        "    let wrong: u32 = 1.5;",
+    );
+    let report = validate_dir(&dir);
+    let errors: Vec<_> = report.errors().collect();
+    assert_eq!(errors.len(), 1, "{errors:#?}");
+    assert!(errors[0].file.ends_with("common.wgsl"));
+    assert_eq!(errors[0].line, Some(line));
+    for m in ["model", "bloom", "post"] {
+        assert!(report.module(m).unwrap().skipped.is_some(), "{m}");
+    }
+}
+
+#[test]
+fn validate_shaders_command_exits_0_on_builtin_and_1_with_json_errors() {
+    let bin = env!("CARGO_BIN_EXE_smush-viewer");
+    let ok = std::process::Command::new(bin)
+        .arg("validate-shaders")
+        .output()
+        .unwrap();
+    assert_eq!(
+        ok.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    assert!(String::from_utf8_lossy(&ok.stdout).contains("all shaders valid"));
+
+    let dir = shader_copy("cli_error");
+    let line = plant(
+        &dir.join("post.wgsl"),
+        "fn fs_main(",
+        "    let x = undefined_name;",
+    );
+    let out = std::process::Command::new(bin)
+        .arg("validate-shaders")
+        .arg(&dir)
+        .arg("--json")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["ok"], false);
+    let post = json["modules"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["name"] == "post")
+        .unwrap();
+    let e = &post["errors"][0];
+    assert_eq!(e["file"], dir.join("post.wgsl").display().to_string());
+    assert_eq!(e["line"], line);
+    assert_eq!(e["stage"], "parse");
+    assert!(e["snippet"].as_str().unwrap().contains("undefined_name"));
+
+    let missing = std::process::Command::new(bin)
+        .args(["validate-shaders", "/no/such/shader/dir"])
+        .output()
+        .unwrap();
+    assert_eq!(missing.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("/no/such/shader/dir"));
+}
+
+/// Reloads the built-in shaders when dropped, so a failing test leaves the shared renderer
+/// as the other tests expect it.
+struct RestoreBuiltin<'a>(&'a mut smush_viewer::render::Renderer);
+
+impl Drop for RestoreBuiltin<'_> {
+    fn drop(&mut self) {
+        let _ = self.0.reload_shaders(&builtin_set());
+    }
+}
+
+#[test]
+fn hot_reload_keeps_the_last_good_shader_on_error_and_switches_when_fixed() {
+    let mut guard = renderer();
+    let r = RestoreBuiltin(&mut guard);
+    let mut scene = Scene::default();
+    let m = unlit_material(&mut scene, "unlit", RenderPass::Opaque, [200, 60, 10], 255);
+    add_quad(&mut scene, m, Vec3::ZERO, Vec2::splat(2.0));
+    let (cam, s) = (front_ortho(1.0), settings(16, 16));
+    let render = |r: &mut smush_viewer::render::Renderer| {
+        let gpu = r.upload_scene(&scene);
+        r.render_frame(&gpu, &cam, &s).unwrap();
+        let hdr = r.read_hdr().unwrap();
+        pixel(&hdr, 16, 8, 8)
+    };
+    let good = render(r.0);
+    assert!(good[0] > good[2] + 0.3, "{good:?}");
+
+    // Broken: a syntax error in model.wgsl. The error names the file and line; the next frame
+    // draws exactly what the last good shader drew.
+    let dir = shader_copy("reload");
+    let model = dir.join("model.wgsl");
+    let builtin_model = std::fs::read_to_string(&model).unwrap();
+    let line = plant(&model, "fn fs_main(", "    let broken = ;");
+    let err = r.0.reload_shaders_from_dir(&dir).unwrap_err();
+    assert_eq!(err.0.len(), 1, "{err}");
+    assert_eq!(err.0[0].file, model.display().to_string());
+    assert_eq!(err.0[0].line, Some(line));
+    assert!(err.to_string().contains("let broken = ;"), "{err}");
+    assert_eq!(render(r.0), good);
+
+    // Valid WGSL whose binding does not exist in the Rust layout: rejected before wgpu sees it.
+    std::fs::write(
+        &model,
+        builtin_model.replace(
+            "@group(2) @binding(1) var texture0",
+            "@group(2) @binding(40) var texture0",
+        ),
+    )
+    .unwrap();
+    let err = r.0.reload_shaders_from_dir(&dir).unwrap_err();
+    assert!(err.0.iter().all(|d| d.stage == Stage::Bindings), "{err}");
+    assert!(err.to_string().contains("binding 40"), "{err}");
+    assert_eq!(render(r.0), good);
+
+    // Fixed: the fragment output swaps red and blue; the next frame uses it.
+    std::fs::write(
+        &model,
+        builtin_model.replace(
+            "return vec4<f32>(color, alpha);",
+            "return vec4<f32>(color.bgr, alpha);",
+        ),
+    )
+    .unwrap();
+    r.0.reload_shaders_from_dir(&dir).unwrap();
+    let swapped = render(r.0);
+    let want = [good[2], good[1], good[0], good[3]];
+    for c in 0..4 {
+        assert!(
+            (swapped[c] - want[c]).abs() < 1e-3,
+            "{swapped:?} vs {want:?}"
+        );
+    }
+
+    // Back to the built-in shaders: the original image again.
+    r.0.reload_shaders(&builtin_set()).unwrap();
+    assert_eq!(render(r.0), good);
+    assert_no_gpu_errors(r.0);
+}
+
+#[test]
+fn shader_watcher_reports_a_wgsl_change_once_and_ignores_other_files() {
+    let dir = temp_dir("watcher");
+    let mut w = ShaderWatcher::new(&dir).unwrap();
+    assert!(!w.poll());
+    let wait = |w: &mut ShaderWatcher| {
+        let start = std::time::Instant::now();
+        while start.elapsed() < std::time::Duration::from_secs(3) {
+            if w.poll() {
+                return true;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        false
+    };
+    std::fs::write(dir.join("notes.txt"), "x").unwrap();
+    assert!(!wait(&mut w), "a .txt change triggered a reload");
+    std::fs::write(dir.join("model.wgsl"), "// edited").unwrap();
+    assert!(wait(&mut w));
+    assert!(!w.poll(), "one change is reported once");
+    assert!(ShaderWatcher::new(&dir.join("missing")).is_err());
+}
