@@ -318,6 +318,22 @@ fn hot_reload_keeps_the_last_good_shader_on_error_and_switches_when_fixed() {
     assert!(err.to_string().contains("binding 40"), "{err}");
     assert_eq!(render(r.0), good);
 
+    // Valid for naga and the binding check, refused by wgpu at pipeline creation (a vertex
+    // input no vertex buffer provides): caught in the error scope, reported, nothing changes.
+    std::fs::write(
+        &model,
+        builtin_model.replacen(
+            "struct VertexIn {",
+            "struct VertexIn {\n    @location(30) not_in_any_buffer: vec4<f32>,",
+            1,
+        ),
+    )
+    .unwrap();
+    let err = r.0.reload_shaders_from_dir(&dir).unwrap_err();
+    assert_eq!(err.0[0].stage, Stage::Device, "{err}");
+    assert_eq!(render(r.0), good);
+    assert_no_gpu_errors(r.0);
+
     // Fixed: the fragment output swaps red and blue; the next frame uses it.
     std::fs::write(
         &model,
