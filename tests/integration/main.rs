@@ -7,4 +7,5 @@ mod gltf_import;
 mod golden;
 mod material_model;
 mod passes;
+mod shader_validation;
 mod shading;
