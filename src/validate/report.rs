@@ -121,21 +121,34 @@ fn check_module(
     report
 }
 
-/// Cheap (CPU only): validates every include piece on its own (so an error in one is reported
-/// once), then every module that does not use a broken include.
+/// Cheap (CPU only): validates every include piece with the pieces it builds on (the ones a
+/// module puts before it), once, so an error in one is reported once; then every module that
+/// does not use a broken include.
 pub fn validate_set(set: &ShaderSet, caps: naga::valid::Capabilities, checks: &Checks) -> Report {
     let mut modules = Vec::new();
-    let mut broken = Vec::new();
-    for i in set.includes() {
-        let spec = ModuleSpec {
-            name: set.pieces[i].name.clone(),
-            pieces: vec![i],
-        };
-        let r = check_module(set, &spec, caps, checks, true);
-        if !r.errors.is_empty() {
-            broken.push(i);
+    let mut broken: Vec<usize> = Vec::new();
+    let mut checked: Vec<usize> = Vec::new();
+    for module in &set.modules {
+        for k in 0..module.pieces.len().saturating_sub(1) {
+            let i = module.pieces[k];
+            if checked.contains(&i) {
+                continue;
+            }
+            checked.push(i);
+            // An include after a broken one is not checked again (its error is already reported).
+            if module.pieces[..k].iter().any(|p| broken.contains(p)) {
+                continue;
+            }
+            let spec = ModuleSpec {
+                name: set.pieces[i].name.clone(),
+                pieces: module.pieces[..=k].to_vec(),
+            };
+            let r = check_module(set, &spec, caps, checks, true);
+            if !r.errors.is_empty() {
+                broken.push(i);
+            }
+            modules.push(r);
         }
-        modules.push(r);
     }
     for spec in &set.modules {
         let bad: Vec<String> = spec

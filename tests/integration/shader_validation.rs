@@ -138,12 +138,12 @@ fn binding_check_reports_a_wrong_dimension_size_or_missing_binding() {
             .any(|m| m.contains("@group(0) @binding(3) var lut") && m.contains("no binding 3")),
         "{msgs:#?}"
     );
-    // Located at the declaration in model.wgsl, with naga's snippet.
+    // Located at the declaration in model_bindings.wgsl, with naga's snippet.
     let d = report
         .errors()
         .find(|e| e.message.contains("var texture0"))
         .unwrap();
-    assert!(d.file.ends_with("model.wgsl"), "{}", d.file);
+    assert!(d.file.ends_with("model_bindings.wgsl"), "{}", d.file);
     assert!(d.snippet.contains("var texture0"), "{}", d.snippet);
 }
 
@@ -302,15 +302,19 @@ fn hot_reload_keeps_the_last_good_shader_on_error_and_switches_when_fixed() {
     assert_eq!(render(r.0), good);
 
     // Valid WGSL whose binding does not exist in the Rust layout: rejected before wgpu sees it.
+    std::fs::write(&model, &builtin_model).unwrap();
+    let bindings = dir.join("model_bindings.wgsl");
+    let builtin_bindings = std::fs::read_to_string(&bindings).unwrap();
     std::fs::write(
-        &model,
-        builtin_model.replace(
+        &bindings,
+        builtin_bindings.replace(
             "@group(2) @binding(1) var texture0",
             "@group(2) @binding(40) var texture0",
         ),
     )
     .unwrap();
     let err = r.0.reload_shaders_from_dir(&dir).unwrap_err();
+    std::fs::write(&bindings, &builtin_bindings).unwrap();
     assert!(err.0.iter().all(|d| d.stage == Stage::Bindings), "{err}");
     assert!(err.to_string().contains("binding 40"), "{err}");
     assert_eq!(render(r.0), good);
@@ -332,14 +336,15 @@ fn hot_reload_keeps_the_last_good_shader_on_error_and_switches_when_fixed() {
     assert_no_gpu_errors(r.0);
 
     // Fixed: the fragment output swaps red and blue; the next frame uses it.
-    std::fs::write(
-        &model,
-        builtin_model.replace(
-            "return vec4<f32>(color, alpha);",
-            "return vec4<f32>(color.bgr, alpha);",
-        ),
-    )
-    .unwrap();
+    let fixed = builtin_model.replace(
+        "return channel_mask(vec4<f32>(color, alpha));",
+        "return channel_mask(vec4<f32>(color.bgr, alpha));",
+    );
+    assert_ne!(
+        fixed, builtin_model,
+        "the shaded return statement moved: update this test"
+    );
+    std::fs::write(&model, fixed).unwrap();
     r.0.reload_shaders_from_dir(&dir).unwrap();
     let swapped = render(r.0);
     let want = [good[2], good[1], good[0], good[3]];

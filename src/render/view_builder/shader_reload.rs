@@ -69,7 +69,7 @@ impl Renderer {
         let mut model = self.pipelines.with_module(shader_modules[0].clone());
         // One pipeline built here, on this thread, so wgpu's verdict on the vertex interface
         // lands in the scope; the other keys differ only in fixed-function state.
-        let probe = model.key(&Default::default(), &Default::default(), true);
+        let probe = model.key(&Default::default(), &Default::default(), true, 1);
         model.get(device, probe);
         let bloom = self.bloom.with_module(device, &shader_modules[1]);
         let post = self.post.with_module(device, &shader_modules[2]);
