@@ -3,6 +3,7 @@
 //! Data flows down: `load` (files) → `scene` (CPU data) → `gpu` (upload) → `render` (frames)
 //! → front ends (`cli`). `shader_db` (the game's program table) and `twin` (CPU references of
 //! the shader formulas) are read by all of them.
+pub mod app;
 pub mod cli;
 pub mod error;
 pub mod gpu;

@@ -1,6 +1,7 @@
 //! The command line (clap). Exit codes: 0 success, 1 some input failed (the rest were still
 //! rendered), 2 no usable GPU adapter or bad arguments.
 mod render_cmd;
+mod view_cmd;
 
 pub use render_cmd::{camera_for, output_name, RenderArgs};
 
@@ -21,6 +22,8 @@ pub struct Cli {
 pub enum Command {
     /// Render models (or the built-in demo scene) to PNG files, headless.
     Render(render_cmd::RenderArgs),
+    /// Open the interactive viewer and live material editor.
+    View(view_cmd::ViewArgs),
 }
 
 pub fn main() -> i32 {
@@ -35,6 +38,7 @@ pub fn main() -> i32 {
     };
     match cli.command {
         Command::Render(args) => render_cmd::run(args),
+        Command::View(args) => view_cmd::run(args),
     }
 }
 

@@ -92,6 +92,29 @@ impl GpuContext {
         })
     }
 
+    /// Wraps a device another owner created (eframe's wgpu backend in `view`), so the viewport
+    /// is drawn by the same renderer as `render`. Cheap; installs the error capture on `device`.
+    pub fn from_existing(
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+        adapter_info: wgpu::AdapterInfo,
+    ) -> Self {
+        let errors = Arc::new(Mutex::new(Vec::new()));
+        let sink = errors.clone();
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            log::error!("wgpu: {e}");
+            if let Ok(mut v) = sink.lock() {
+                v.push(e.to_string());
+            }
+        }));
+        GpuContext {
+            device,
+            queue,
+            adapter_info,
+            errors,
+        }
+    }
+
     /// Takes the validation errors reported so far. Tests assert this is empty.
     pub fn take_errors(&self) -> Vec<String> {
         self.errors

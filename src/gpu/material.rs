@@ -216,18 +216,32 @@ impl GpuMaterial {
         samplers: &[&wgpu::Sampler; BOUND_SLOTS.len()],
         warnings: Vec<String>,
     ) -> Self {
-        use wgpu::util::DeviceExt;
-        let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("material uniforms"),
-            contents: bytemuck::bytes_of(uniforms),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        });
+        let buffer = crate::gpu::counters::buffer_init(
+            device,
+            &wgpu::util::BufferInitDescriptor {
+                label: Some("material uniforms"),
+                contents: bytemuck::bytes_of(uniforms),
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            },
+        );
         let bind_group = Self::bind(device, layout, &buffer, views, samplers);
         GpuMaterial {
             buffer,
             bind_group,
             warnings,
         }
+    }
+
+    /// Costly (needs a `Device`): a new bind group over the same uniform buffer, after a
+    /// texture or sampler edit of this material. No buffer is created.
+    pub fn rebind(
+        &mut self,
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        views: &[&wgpu::TextureView; BOUND_SLOTS.len()],
+        samplers: &[&wgpu::Sampler; BOUND_SLOTS.len()],
+    ) {
+        self.bind_group = Self::bind(device, layout, &self.buffer, views, samplers);
     }
 
     fn bind(
@@ -253,11 +267,14 @@ impl GpuMaterial {
                 resource: wgpu::BindingResource::Sampler(s),
             });
         }
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("material"),
-            layout,
-            entries: &entries,
-        })
+        crate::gpu::counters::bind_group(
+            device,
+            &wgpu::BindGroupDescriptor {
+                label: Some("material"),
+                layout,
+                entries: &entries,
+            },
+        )
     }
 
     /// Cheap (only a `Queue`): writes CustomVector`index` (16 bytes).

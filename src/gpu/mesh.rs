@@ -142,31 +142,42 @@ impl GpuMesh {
         mesh: &Mesh,
         material: Option<usize>,
     ) -> Self {
-        use wgpu::util::DeviceExt;
         let (vertices, bits) = interleave(mesh);
-        let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some(&mesh.name),
-            contents: bytemuck::cast_slice(&vertices),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let index_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some(&mesh.name),
-            contents: bytemuck::cast_slice(&mesh.indices),
-            usage: wgpu::BufferUsages::INDEX,
-        });
-        let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("mesh uniforms"),
-            contents: bytemuck::bytes_of(&MeshUniforms::new(mesh.transform, bits)),
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("mesh"),
-            layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniforms.as_entire_binding(),
-            }],
-        });
+        let vertex_buffer = crate::gpu::counters::buffer_init(
+            device,
+            &wgpu::util::BufferInitDescriptor {
+                label: Some(&mesh.name),
+                contents: bytemuck::cast_slice(&vertices),
+                usage: wgpu::BufferUsages::VERTEX,
+            },
+        );
+        let index_buffer = crate::gpu::counters::buffer_init(
+            device,
+            &wgpu::util::BufferInitDescriptor {
+                label: Some(&mesh.name),
+                contents: bytemuck::cast_slice(&mesh.indices),
+                usage: wgpu::BufferUsages::INDEX,
+            },
+        );
+        let uniforms = crate::gpu::counters::buffer_init(
+            device,
+            &wgpu::util::BufferInitDescriptor {
+                label: Some("mesh uniforms"),
+                contents: bytemuck::bytes_of(&MeshUniforms::new(mesh.transform, bits)),
+                usage: wgpu::BufferUsages::UNIFORM,
+            },
+        );
+        let bind_group = crate::gpu::counters::bind_group(
+            device,
+            &wgpu::BindGroupDescriptor {
+                label: Some("mesh"),
+                layout,
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniforms.as_entire_binding(),
+                }],
+            },
+        );
         let center = mesh
             .world_bounds()
             .map(|(lo, hi)| (lo + hi) * 0.5)

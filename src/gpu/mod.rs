@@ -2,6 +2,7 @@
 //! material and a pipeline cache. Calls that need the `Device` are marked costly in their docs;
 //! those that only need the `Queue` are cheap.
 pub mod context;
+pub mod counters;
 pub mod material;
 pub mod mesh;
 pub mod pipelines;

@@ -80,64 +80,72 @@ impl BloomPass {
 
     /// Costly: bind groups for a target set (made once per output size).
     pub fn bindings(&self, device: &wgpu::Device, hdr: &Target, chain: &[Target]) -> BloomBindings {
-        use wgpu::util::DeviceExt;
         let mut steps = Vec::new();
         let mut uniforms = Vec::new();
         // Step 0 reads the HDR scene into chain[0]; step i reads chain[i-1] into chain[i].
         let sources: Vec<&Target> = std::iter::once(hdr).chain(chain[..4].iter()).collect();
         for src in sources {
             let texel = [1.0 / src.width as f32, 1.0 / src.height as f32, 0.0, 0.0];
-            let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("bloom uniforms"),
-                contents: bytemuck::cast_slice(&texel),
-                usage: wgpu::BufferUsages::UNIFORM,
-            });
-            steps.push(device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("bloom step"),
-                layout: &self.single_layout,
+            let buffer = crate::gpu::counters::buffer_init(
+                device,
+                &wgpu::util::BufferInitDescriptor {
+                    label: Some("bloom uniforms"),
+                    contents: bytemuck::cast_slice(&texel),
+                    usage: wgpu::BufferUsages::UNIFORM,
+                },
+            );
+            steps.push(crate::gpu::counters::bind_group(
+                device,
+                &wgpu::BindGroupDescriptor {
+                    label: Some("bloom step"),
+                    layout: &self.single_layout,
+                    entries: &[
+                        wgpu::BindGroupEntry {
+                            binding: 0,
+                            resource: buffer.as_entire_binding(),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 1,
+                            resource: wgpu::BindingResource::TextureView(&src.view),
+                        },
+                        wgpu::BindGroupEntry {
+                            binding: 2,
+                            resource: wgpu::BindingResource::Sampler(&self.sampler),
+                        },
+                    ],
+                },
+            ));
+            uniforms.push(buffer);
+        }
+        let combine = crate::gpu::counters::bind_group(
+            device,
+            &wgpu::BindGroupDescriptor {
+                label: Some("bloom combine"),
+                layout: &self.combine_layout,
                 entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: buffer.as_entire_binding(),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: wgpu::BindingResource::TextureView(&src.view),
-                    },
                     wgpu::BindGroupEntry {
                         binding: 2,
                         resource: wgpu::BindingResource::Sampler(&self.sampler),
                     },
+                    wgpu::BindGroupEntry {
+                        binding: 3,
+                        resource: wgpu::BindingResource::TextureView(&chain[1].view),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 4,
+                        resource: wgpu::BindingResource::TextureView(&chain[2].view),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 5,
+                        resource: wgpu::BindingResource::TextureView(&chain[3].view),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 6,
+                        resource: wgpu::BindingResource::TextureView(&chain[4].view),
+                    },
                 ],
-            }));
-            uniforms.push(buffer);
-        }
-        let combine = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("bloom combine"),
-            layout: &self.combine_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: wgpu::BindingResource::Sampler(&self.sampler),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 3,
-                    resource: wgpu::BindingResource::TextureView(&chain[1].view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 4,
-                    resource: wgpu::BindingResource::TextureView(&chain[2].view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 5,
-                    resource: wgpu::BindingResource::TextureView(&chain[3].view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 6,
-                    resource: wgpu::BindingResource::TextureView(&chain[4].view),
-                },
-            ],
-        });
+            },
+        );
         BloomBindings {
             steps,
             combine,

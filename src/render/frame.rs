@@ -39,7 +39,14 @@ impl FrameUniforms {
             sh_green: SH_GREEN,
             sh_blue: SH_BLUE,
             flags: [
-                render_flags::DIFFUSE | render_flags::SPECULAR | render_flags::EMISSION,
+                [
+                    (settings.diffuse, render_flags::DIFFUSE),
+                    (settings.specular, render_flags::SPECULAR),
+                    (settings.emission, render_flags::EMISSION),
+                ]
+                .iter()
+                .filter(|(on, _)| *on)
+                .fold(0, |f, (_, bit)| f | bit),
                 settings.width,
                 settings.height,
                 0,

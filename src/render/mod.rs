@@ -1,6 +1,7 @@
 //! One frame = ordered passes: `_opaque` → `_far` → `_sort` (back to front) → bloom → `_near`
 //! → colour grading, then readback. [`Renderer`] (view_builder.rs) runs a frame.
 pub mod bloom;
+pub mod edit;
 pub mod frame;
 pub mod fullscreen;
 pub mod post;

@@ -27,25 +27,25 @@ pub struct GpuScene {
     pub warnings: Vec<String>,
 }
 
-struct SizedTargets {
-    targets: FrameTargets,
+pub(super) struct SizedTargets {
+    pub(super) targets: FrameTargets,
     bloom: BloomBindings,
     post: wgpu::BindGroup,
 }
 
 pub struct Renderer {
-    ctx: GpuContext,
-    mesh_layout: wgpu::BindGroupLayout,
-    material_layout: wgpu::BindGroupLayout,
-    pipelines: ModelPipelines,
+    pub(super) ctx: GpuContext,
+    pub(super) mesh_layout: wgpu::BindGroupLayout,
+    pub(super) material_layout: wgpu::BindGroupLayout,
+    pub(super) pipelines: ModelPipelines,
     bloom: BloomPass,
     post: PostPass,
-    defaults: DefaultTextures,
-    samplers: SamplerCache,
+    pub(super) defaults: DefaultTextures,
+    pub(super) samplers: SamplerCache,
     lut: GpuTexture,
     frame_buffer: wgpu::Buffer,
     frame_bind_group: wgpu::BindGroup,
-    sized: Option<SizedTargets>,
+    pub(super) sized: Option<SizedTargets>,
 }
 
 impl Renderer {
@@ -74,20 +74,26 @@ impl Renderer {
             "identity lut",
         )
         .map_err(Error::Other)?;
-        let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("frame uniforms"),
-            size: std::mem::size_of::<FrameUniforms>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let frame_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("frame"),
-            layout: &frame_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: frame_buffer.as_entire_binding(),
-            }],
-        });
+        let frame_buffer = crate::gpu::counters::buffer(
+            device,
+            &wgpu::BufferDescriptor {
+                label: Some("frame uniforms"),
+                size: std::mem::size_of::<FrameUniforms>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            },
+        );
+        let frame_bind_group = crate::gpu::counters::bind_group(
+            device,
+            &wgpu::BindGroupDescriptor {
+                label: Some("frame"),
+                layout: &frame_layout,
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: frame_buffer.as_entire_binding(),
+                }],
+            },
+        );
         Ok(Renderer {
             ctx,
             mesh_layout,
@@ -187,7 +193,7 @@ impl Renderer {
         }
     }
 
-    fn build_material(
+    pub(super) fn build_material(
         &mut self,
         m: &Material,
         textures: &HashMap<String, Arc<GpuTexture>>,

@@ -2,6 +2,7 @@
 pub mod camera;
 pub mod material;
 pub mod mesh;
+pub mod param_docs;
 pub mod params;
 pub mod settings;
 pub mod texture;

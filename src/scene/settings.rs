@@ -76,6 +76,10 @@ pub struct RenderSettings {
     /// Colour grading (the guide's post-processing function). Off = raw linear HDR to sRGB.
     pub post_processing: bool,
     pub light: Light,
+    /// Shading layers drawn (the viewer's render-settings toggles); all on by default.
+    pub diffuse: bool,
+    pub specular: bool,
+    pub emission: bool,
 }
 
 impl Default for RenderSettings {
@@ -87,6 +91,9 @@ impl Default for RenderSettings {
             bloom: true,
             post_processing: true,
             light: Light::default(),
+            diffuse: true,
+            specular: true,
+            emission: true,
         }
     }
 }

@@ -1,0 +1,148 @@
+//! The menu bar: File (open by dialog, recent, save, screenshot), Edit (undo/redo), View.
+use super::camera::ViewPreset;
+use super::state::{Prompt, Viewer};
+use crate::render::Renderer;
+
+pub fn menu_bar(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
+    egui::Panel::top("menu").show(ui, |ui| {
+        egui::MenuBar::new().ui(ui, |ui| {
+            ui.menu_button("File", |ui| {
+                if ui.button("Open file…").clicked() {
+                    if let Some(files) = rfd::FileDialog::new()
+                        .add_filter("glTF", &["gltf", "glb"])
+                        .pick_files()
+                    {
+                        for f in files {
+                            v.open(&f);
+                        }
+                    }
+                }
+                if ui.button("Open folder…").clicked() {
+                    if let Some(d) = rfd::FileDialog::new().pick_folder() {
+                        v.open(&d);
+                    }
+                }
+                ui.menu_button("Recent", |ui| {
+                    if v.recent.is_empty() {
+                        ui.weak("(none)");
+                    }
+                    for r in v.recent.clone() {
+                        if ui.button(r.display().to_string()).clicked() {
+                            v.open(&r);
+                        }
+                    }
+                });
+                ui.separator();
+                if ui
+                    .add(egui::Button::new("Save").shortcut_text("Ctrl+S"))
+                    .clicked()
+                {
+                    let r = v.save(v.active).map(|_| ());
+                    v.report(r);
+                }
+                if ui
+                    .add(egui::Button::new("Save all").shortcut_text("Ctrl+Shift+S"))
+                    .clicked()
+                {
+                    let r = v.save_all();
+                    v.report(r);
+                }
+                ui.separator();
+                if ui.button("Screenshot of the viewport…").clicked() {
+                    if let Some(p) = rfd::FileDialog::new()
+                        .add_filter("PNG", &["png"])
+                        .set_file_name("screenshot.png")
+                        .save_file()
+                    {
+                        let r = super::viewport::screenshot(v, renderer, &p);
+                        v.report(r);
+                    }
+                }
+                ui.horizontal(|ui| {
+                    ui.add(
+                        egui::DragValue::new(&mut v.options.shot_width)
+                            .range(1..=8192)
+                            .suffix(" px"),
+                    );
+                    ui.label("×");
+                    ui.add(
+                        egui::DragValue::new(&mut v.options.shot_height)
+                            .range(1..=8192)
+                            .suffix(" px"),
+                    );
+                    ui.checkbox(&mut v.options.shot_transparent, "transparent");
+                });
+                ui.separator();
+                if ui.button("Quit").clicked() {
+                    if v.any_modified() {
+                        v.prompt = Some(Prompt::Close);
+                    } else {
+                        ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+                    }
+                }
+            });
+            ui.menu_button("Edit", |ui| {
+                if ui
+                    .add_enabled(
+                        v.history.can_undo(),
+                        egui::Button::new("Undo").shortcut_text("Ctrl+Z"),
+                    )
+                    .clicked()
+                {
+                    v.undo(renderer);
+                }
+                if ui
+                    .add_enabled(
+                        v.history.can_redo(),
+                        egui::Button::new("Redo").shortcut_text("Ctrl+Shift+Z"),
+                    )
+                    .clicked()
+                {
+                    v.redo(renderer);
+                }
+            });
+            ui.menu_button("View", |ui| {
+                if ui
+                    .add(egui::Button::new("Frame all").shortcut_text("F"))
+                    .clicked()
+                {
+                    v.camera.frame_all();
+                }
+                for (name, p) in [
+                    ("Front", ViewPreset::Front),
+                    ("Side", ViewPreset::Side),
+                    ("Back", ViewPreset::Back),
+                ] {
+                    if ui.button(name).clicked() {
+                        v.camera.preset(p);
+                    }
+                }
+                ui.checkbox(&mut v.camera.ortho, "Orthographic");
+                v.redraw = true;
+            });
+            if v.docs.len() > 1 {
+                let titles: Vec<String> = v.docs.iter().map(|d| d.title()).collect();
+                let before = v.active;
+                egui::ComboBox::from_id_salt("document")
+                    .selected_text(titles.get(v.active).cloned().unwrap_or_default())
+                    .show_ui(ui, |ui| {
+                        for (i, t) in titles.iter().enumerate() {
+                            ui.selectable_value(&mut v.active, i, t);
+                        }
+                    });
+                if v.active != before {
+                    v.camera.set_bounds(v.docs[v.active].scene.bounds());
+                    v.panel.selected = None;
+                    v.redraw = true;
+                }
+            }
+            if let Some(d) = v.doc() {
+                ui.label(format!(
+                    "{}{}",
+                    d.title(),
+                    if d.is_modified() { " — modified" } else { "" }
+                ));
+            }
+        });
+    });
+}

@@ -1,0 +1,457 @@
+//! The viewer's state and its frame: menus, panels, viewport, shortcuts, loading, reloading
+//! and the unsaved-changes prompt. Free of eframe so tests drive it with egui_kittest.
+use super::camera::OrbitCamera;
+use super::document::{load_scene, Document};
+use super::history::History;
+use super::material_panel::MaterialPanel;
+use super::save::{JsonSaver, MaterialSaver};
+use super::settings_panel::ViewOptions;
+use super::watch::FileWatcher;
+use crate::render::Renderer;
+use crate::scene::{Material, Scene};
+use std::path::{Path, PathBuf};
+use std::sync::mpsc::{channel, Receiver};
+
+/// Shows the renderer's output in egui. eframe registers it as a native texture; a test
+/// harness without a window returns `None` and reads the renderer's output instead.
+pub trait ViewportHost {
+    fn texture(&mut self, renderer: &Renderer) -> Option<egui::TextureId>;
+}
+
+/// No window: the viewport is still rendered, only not shown.
+pub struct NoHost;
+
+impl ViewportHost for NoHost {
+    fn texture(&mut self, _: &Renderer) -> Option<egui::TextureId> {
+        None
+    }
+}
+
+/// A question the user must answer before something happens.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Prompt {
+    /// The window was asked to close with unsaved changes.
+    Close,
+    /// A file of document `doc` changed on disk while it has unsaved edits.
+    Reload { doc: usize, file: PathBuf },
+}
+
+pub struct Viewer {
+    pub docs: Vec<Document>,
+    pub active: usize,
+    pub camera: OrbitCamera,
+    pub options: ViewOptions,
+    pub panel: MaterialPanel,
+    pub history: History,
+    pub recent: Vec<PathBuf>,
+    pub status: String,
+    pub prompt: Option<Prompt>,
+    /// Set once the user agreed to close (or nothing was unsaved).
+    pub close_confirmed: bool,
+    /// Frames the viewport has rendered.
+    pub frames_rendered: u64,
+    /// The viewport needs a new frame (camera, edit, size, settings).
+    pub redraw: bool,
+    pub saver: Box<dyn MaterialSaver>,
+    loading: Vec<(PathBuf, Receiver<crate::Result<Scene>>)>,
+    watcher: Option<FileWatcher>,
+    /// Files this process just wrote, with when: their change events are not reloads.
+    written: Vec<(PathBuf, std::time::Instant)>,
+    last_size: (u32, u32),
+}
+
+impl Viewer {
+    /// With no inputs, the built-in demo scene; otherwise each input loads in the background.
+    pub fn new(renderer: &mut Renderer, inputs: &[PathBuf]) -> Self {
+        let mut v = Viewer::empty();
+        if inputs.is_empty() {
+            v.add_document(renderer, None, crate::load::demo::demo_scene());
+        }
+        for p in inputs {
+            v.open(p);
+        }
+        v
+    }
+
+    /// A viewer of one scene already in memory (tests, benchmarks).
+    pub fn with_scene(renderer: &mut Renderer, scene: Scene) -> Self {
+        let mut v = Viewer::empty();
+        v.add_document(renderer, None, scene);
+        v
+    }
+
+    fn empty() -> Self {
+        Viewer {
+            docs: Vec::new(),
+            active: 0,
+            camera: OrbitCamera::default(),
+            options: ViewOptions::default(),
+            panel: MaterialPanel::default(),
+            history: History::default(),
+            recent: super::recent::load(),
+            status: String::new(),
+            prompt: None,
+            close_confirmed: false,
+            frames_rendered: 0,
+            redraw: true,
+            saver: Box::new(JsonSaver),
+            loading: Vec::new(),
+            watcher: FileWatcher::new().ok(),
+            written: Vec::new(),
+            last_size: (0, 0),
+        }
+    }
+
+    pub fn doc(&self) -> Option<&Document> {
+        self.docs.get(self.active)
+    }
+
+    /// Starts loading a model on a worker thread; the window keeps drawing meanwhile.
+    pub fn open(&mut self, path: &Path) {
+        let (tx, rx) = channel();
+        let p = path.to_path_buf();
+        std::thread::spawn(move || {
+            let _ = tx.send(load_scene(&p));
+        });
+        self.status = format!("loading {} …", path.display());
+        self.loading.push((path.to_path_buf(), rx));
+        self.recent.retain(|r| r != path);
+        self.recent.insert(0, path.to_path_buf());
+        self.recent.truncate(10);
+        super::recent::save(&self.recent);
+    }
+
+    pub fn is_loading(&self) -> bool {
+        !self.loading.is_empty()
+    }
+
+    fn add_document(&mut self, renderer: &mut Renderer, path: Option<PathBuf>, scene: Scene) {
+        let warnings = scene.warnings.len();
+        let doc = Document::new(path.clone(), scene, renderer);
+        let warnings = warnings + doc.gpu.warnings.len();
+        self.status = format!(
+            "opened {}{}",
+            doc.title(),
+            if warnings > 0 {
+                format!(" ({warnings} warnings)")
+            } else {
+                String::new()
+            }
+        );
+        if let (Some(w), Some(p)) = (self.watcher.as_mut(), &path) {
+            if let Err(e) = w.watch(p) {
+                log::warn!("not watching {}: {e}", p.display());
+            }
+        }
+        // Reopening a path replaces its document.
+        let existing = path
+            .as_ref()
+            .and_then(|p| self.docs.iter().position(|d| d.path.as_ref() == Some(p)));
+        let index = match existing {
+            Some(i) => {
+                self.docs[i] = doc;
+                self.history.forget_doc(i);
+                i
+            }
+            None => {
+                self.docs.push(doc);
+                self.docs.len() - 1
+            }
+        };
+        if existing.is_none() || index == self.active {
+            self.active = index;
+            self.camera.set_bounds(self.docs[index].scene.bounds());
+            self.panel.selected = None;
+        }
+        self.redraw = true;
+    }
+
+    fn poll_loading(&mut self, renderer: &mut Renderer) {
+        let mut done = Vec::new();
+        for (i, (_, rx)) in self.loading.iter().enumerate() {
+            if let Ok(r) = rx.try_recv() {
+                done.push((i, r));
+            }
+        }
+        for (i, r) in done.into_iter().rev() {
+            let (path, _) = self.loading.remove(i);
+            match r {
+                Ok(scene) => self.add_document(renderer, Some(path), scene),
+                Err(e) => self.status = format!("could not open: {e}"),
+            }
+        }
+    }
+
+    fn poll_watcher(&mut self) {
+        let Some(w) = &self.watcher else { return };
+        let now = std::time::Instant::now();
+        self.written
+            .retain(|(_, t)| now.duration_since(*t).as_secs_f32() < 2.0);
+        for file in w.changed() {
+            if self.written.iter().any(|(p, _)| p == &file) {
+                continue;
+            }
+            let Some(doc) = self.docs.iter().position(|d| {
+                d.path
+                    .as_deref()
+                    .is_some_and(|p| super::watch::belongs_to(p, &file))
+            }) else {
+                continue;
+            };
+            if self.docs[doc].is_modified() {
+                self.prompt = Some(Prompt::Reload { doc, file });
+            } else {
+                self.reload(doc);
+            }
+        }
+    }
+
+    /// Loads document `doc` again from disk (its edits are dropped).
+    pub fn reload(&mut self, doc: usize) {
+        if let Some(p) = self.docs.get(doc).and_then(|d| d.path.clone()) {
+            self.open(&p);
+        }
+    }
+
+    /// Applies a material change to the scene and, cheaply, to the GPU.
+    pub fn set_material(
+        &mut self,
+        renderer: &mut Renderer,
+        doc: usize,
+        index: usize,
+        new: Material,
+    ) {
+        let Some(d) = self.docs.get_mut(doc) else {
+            return;
+        };
+        let Some(old) = d.scene.materials.get(index).cloned() else {
+            return;
+        };
+        renderer.apply_material_edit(&mut d.gpu, index, &old, &new);
+        d.scene.materials[index] = new;
+        self.redraw = true;
+    }
+
+    /// An edit from the panel: applied and recorded (coalesced by `key` while dragging).
+    pub fn edit_material(
+        &mut self,
+        renderer: &mut Renderer,
+        index: usize,
+        new: Material,
+        key: &str,
+    ) {
+        let doc = self.active;
+        let Some(old) = self
+            .docs
+            .get(doc)
+            .and_then(|d| d.scene.materials.get(index))
+            .cloned()
+        else {
+            return;
+        };
+        if old == new {
+            return;
+        }
+        self.history.record(doc, index, old, new.clone(), key);
+        self.set_material(renderer, doc, index, new);
+    }
+
+    pub fn undo(&mut self, renderer: &mut Renderer) {
+        if let Some(c) = self.history.undo() {
+            self.set_material(renderer, c.doc, c.material, c.to);
+        }
+    }
+
+    pub fn redo(&mut self, renderer: &mut Renderer) {
+        if let Some(c) = self.history.redo() {
+            self.set_material(renderer, c.doc, c.material, c.to);
+        }
+    }
+
+    pub fn save(&mut self, doc: usize) -> crate::Result<PathBuf> {
+        let Some(d) = self.docs.get_mut(doc) else {
+            return Err(crate::Error::Other("no document".into()));
+        };
+        let path = self.saver.save(d.path.as_deref(), &d.scene.materials)?;
+        d.saved = d.scene.materials.clone();
+        self.written.push((path.clone(), std::time::Instant::now()));
+        self.status = format!("saved {}", path.display());
+        Ok(path)
+    }
+
+    pub fn save_all(&mut self) -> crate::Result<()> {
+        for i in 0..self.docs.len() {
+            if self.docs[i].is_modified() {
+                self.save(i)?;
+            }
+        }
+        Ok(())
+    }
+
+    pub fn any_modified(&self) -> bool {
+        self.docs.iter().any(Document::is_modified)
+    }
+
+    /// One frame of the whole window.
+    pub fn ui(&mut self, ui: &mut egui::Ui, renderer: &mut Renderer, host: &mut dyn ViewportHost) {
+        self.poll_loading(renderer);
+        self.poll_watcher();
+        self.shortcuts(ui, renderer);
+        self.handle_dropped_files(ui);
+        self.handle_close_request(ui);
+        super::menu::menu_bar(self, ui, renderer);
+        egui::Panel::bottom("status").show(ui, |ui| {
+            ui.horizontal(|ui| {
+                if self.is_loading() {
+                    ui.spinner();
+                }
+                ui.label(&self.status);
+            });
+        });
+        egui::Panel::right("render settings")
+            .default_size(260.0)
+            .show(ui, |ui| {
+                if super::settings_panel::ui(self, ui, renderer) {
+                    self.redraw = true;
+                }
+            });
+        egui::Panel::left("materials")
+            .default_size(380.0)
+            .show(ui, |ui| {
+                super::material_panel::ui(self, ui, renderer);
+            });
+        egui::CentralPanel::default().show(ui, |ui| {
+            super::viewport::ui(self, ui, renderer, host);
+        });
+        self.prompts(ui, renderer);
+        if !ui.ctx().input(|i| i.pointer.any_down()) {
+            self.history.seal();
+        }
+        if self.is_loading() {
+            ui.ctx()
+                .request_repaint_after(std::time::Duration::from_millis(50));
+        }
+    }
+
+    fn shortcuts(&mut self, ui: &egui::Ui, renderer: &mut Renderer) {
+        use egui::{Key, Modifiers};
+        let typing = ui.ctx().egui_wants_keyboard_input();
+        let (redo, undo, save_all, save, frame) = ui.ctx().input_mut(|i| {
+            (
+                i.consume_key(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z)
+                    || i.consume_key(Modifiers::COMMAND, Key::Y),
+                i.consume_key(Modifiers::COMMAND, Key::Z),
+                i.consume_key(Modifiers::COMMAND | Modifiers::SHIFT, Key::S),
+                i.consume_key(Modifiers::COMMAND, Key::S),
+                !typing && i.consume_key(Modifiers::NONE, Key::F),
+            )
+        });
+        if redo {
+            self.redo(renderer);
+        } else if undo {
+            self.undo(renderer);
+        }
+        if save_all {
+            let r = self.save_all();
+            self.report(r);
+        } else if save {
+            let r = self.save(self.active).map(|_| ());
+            self.report(r);
+        }
+        if frame {
+            self.camera.frame_all();
+            self.redraw = true;
+        }
+    }
+
+    pub fn report(&mut self, r: crate::Result<()>) {
+        if let Err(e) = r {
+            self.status = format!("error: {e}");
+        }
+    }
+
+    fn handle_dropped_files(&mut self, ui: &egui::Ui) {
+        let dropped: Vec<PathBuf> = ui.ctx().input(|i| {
+            i.raw
+                .dropped_files
+                .iter()
+                .map(|f| f.path().to_path_buf())
+                .filter(|p| !p.as_os_str().is_empty())
+                .collect()
+        });
+        for p in dropped {
+            self.open(&p);
+        }
+    }
+
+    fn handle_close_request(&mut self, ui: &egui::Ui) {
+        if ui.ctx().input(|i| i.viewport().close_requested())
+            && !self.close_confirmed
+            && self.any_modified()
+        {
+            ui.ctx()
+                .send_viewport_cmd(egui::ViewportCommand::CancelClose);
+            self.prompt = Some(Prompt::Close);
+        }
+    }
+
+    fn prompts(&mut self, ui: &egui::Ui, renderer: &mut Renderer) {
+        let Some(prompt) = self.prompt.clone() else {
+            return;
+        };
+        let ctx = ui.ctx().clone();
+        egui::Modal::new(egui::Id::unique("smush_viewer prompt")).show(&ctx, |ui| match &prompt {
+            Prompt::Close => {
+                ui.heading("Unsaved changes");
+                for d in self.docs.iter().filter(|d| d.is_modified()) {
+                    ui.label(format!("• {}", d.title()));
+                }
+                ui.horizontal(|ui| {
+                    if ui.button("Save all and close").clicked() {
+                        let r = self.save_all();
+                        let ok = r.is_ok();
+                        self.report(r);
+                        if ok {
+                            self.close_confirmed = true;
+                            self.prompt = None;
+                            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                        }
+                    }
+                    if ui.button("Close without saving").clicked() {
+                        self.close_confirmed = true;
+                        self.prompt = None;
+                        ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                    }
+                    if ui.button("Cancel").clicked() {
+                        self.prompt = None;
+                    }
+                });
+            }
+            Prompt::Reload { doc, file } => {
+                ui.heading("File changed on disk");
+                ui.label(format!(
+                    "{} changed, but {} has unsaved edits.",
+                    file.display(),
+                    self.docs.get(*doc).map(|d| d.title()).unwrap_or_default()
+                ));
+                ui.horizontal(|ui| {
+                    if ui.button("Reload (drop my edits)").clicked() {
+                        self.prompt = None;
+                        self.reload(*doc);
+                    }
+                    if ui.button("Keep my edits").clicked() {
+                        self.prompt = None;
+                    }
+                });
+            }
+        });
+        let _ = renderer;
+    }
+
+    /// The viewport's pixel size changed since the last frame.
+    pub(super) fn note_size(&mut self, size: (u32, u32)) -> bool {
+        let changed = size != self.last_size;
+        self.last_size = size;
+        changed
+    }
+}

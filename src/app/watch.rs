@@ -1,0 +1,87 @@
+//! Reload from disk: watches the folders of the open models (notify) and reports which open
+//! document a changed file belongs to (the model itself, its materials JSON, or any file in
+//! its folder such as a texture).
+use notify::{RecursiveMode, Watcher};
+use std::path::{Path, PathBuf};
+use std::sync::mpsc::{channel, Receiver};
+
+pub struct FileWatcher {
+    watcher: notify::RecommendedWatcher,
+    events: Receiver<notify::Result<notify::Event>>,
+    folders: Vec<PathBuf>,
+}
+
+impl FileWatcher {
+    pub fn new() -> notify::Result<Self> {
+        let (tx, events) = channel();
+        let watcher = notify::recommended_watcher(move |e| {
+            let _ = tx.send(e);
+        })?;
+        Ok(FileWatcher {
+            watcher,
+            events,
+            folders: Vec::new(),
+        })
+    }
+
+    /// Watches the folder holding `model` (or the folder itself), once.
+    pub fn watch(&mut self, model: &Path) -> notify::Result<()> {
+        let folder = if model.is_dir() {
+            model.to_path_buf()
+        } else {
+            model.parent().map(Path::to_path_buf).unwrap_or_default()
+        };
+        let folder = if folder.as_os_str().is_empty() {
+            PathBuf::from(".")
+        } else {
+            folder
+        };
+        if self.folders.contains(&folder) {
+            return Ok(());
+        }
+        self.watcher.watch(&folder, RecursiveMode::NonRecursive)?;
+        self.folders.push(folder);
+        Ok(())
+    }
+
+    /// Files changed since the last call (created, modified or renamed into place).
+    pub fn changed(&self) -> Vec<PathBuf> {
+        let mut out = Vec::new();
+        while let Ok(e) = self.events.try_recv() {
+            let Ok(e) = e else { continue };
+            if matches!(
+                e.kind,
+                notify::EventKind::Modify(_) | notify::EventKind::Create(_)
+            ) {
+                for p in e.paths {
+                    // Our own temp files and backups are not edits.
+                    let name = p
+                        .file_name()
+                        .map(|n| n.to_string_lossy().to_string())
+                        .unwrap_or_default();
+                    if !name.starts_with('.') && !name.ends_with(".bak") && !out.contains(&p) {
+                        out.push(p);
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+/// Whether a changed file belongs to the document opened from `model`.
+pub fn belongs_to(model: &Path, changed: &Path) -> bool {
+    let folder = if model.is_dir() {
+        Some(model)
+    } else {
+        model.parent()
+    };
+    let same = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => a == b,
+    };
+    match (folder, changed.parent()) {
+        (Some(f), Some(c)) => same(f, c),
+        _ => false,
+    }
+}
