@@ -212,7 +212,9 @@ fn editor(ui: &mut egui::Ui, m: &mut Material, folder_textures: &[String], chang
                 for p in RenderPass::ALL {
                     ui.selectable_value(&mut pass, p, p.tag());
                 }
-            });
+            })
+            .response
+            .accessible_name("Render pass");
         if pass != m.shader.render_pass() {
             m.shader.pass = Some(pass);
             changed.0 = Some("pass".into());
@@ -514,7 +516,9 @@ fn texture_row(
                     ui.selectable_value(&mut current, Some(d.to_string()), d);
                 }
                 ui.selectable_value(&mut current, None, "(none)");
-            });
+            })
+            .response
+            .accessible_name(name.clone());
         if current != m.textures[i] {
             if current.is_some() && m.samplers[i].is_none() {
                 m.samplers[i] = Some(crate::scene::material::default_sampler(

@@ -129,7 +129,9 @@ pub fn menu_bar(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
                         for (i, t) in titles.iter().enumerate() {
                             ui.selectable_value(&mut v.active, i, t);
                         }
-                    });
+                    })
+                    .response
+                    .accessible_name("Document");
                 if v.active != before {
                     v.camera.set_bounds(v.docs[v.active].scene.bounds());
                     v.panel.selected = None;

@@ -157,10 +157,11 @@ impl Renderer {
         tex.mip_count
     }
 
-    /// Cheap: the final image of the last frame (`Rgba8UnormSrgb`, has `TEXTURE_BINDING`), for
-    /// a window to show without a copy. `None` before the first frame.
+    /// Cheap: the final image of the last frame for a window to show without a copy: the
+    /// `Rgba8UnormSrgb` output viewed as `Rgba8Unorm` (egui shows gamma-encoded textures).
+    /// A new view after a resize or LUT change; `None` before the first frame.
     pub fn output_view(&self) -> Option<&wgpu::TextureView> {
-        self.sized.as_ref().map(|s| &s.targets.output.view)
+        self.sized.as_ref().map(|s| &s.targets.output_display)
     }
 
     /// Cheap: the size of the last frame's output.

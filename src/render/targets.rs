@@ -17,6 +17,19 @@ impl Target {
         format: wgpu::TextureFormat,
         usage: wgpu::TextureUsages,
     ) -> Self {
+        Self::with_view_formats(device, label, width, height, format, usage, &[])
+    }
+
+    /// Costly (needs a `Device`): as [`Target::new`], also viewable in `view_formats`.
+    pub fn with_view_formats(
+        device: &wgpu::Device,
+        label: &str,
+        width: u32,
+        height: u32,
+        format: wgpu::TextureFormat,
+        usage: wgpu::TextureUsages,
+        view_formats: &[wgpu::TextureFormat],
+    ) -> Self {
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some(label),
             size: wgpu::Extent3d {
@@ -29,7 +42,7 @@ impl Target {
             dimension: wgpu::TextureDimension::D2,
             format,
             usage,
-            view_formats: &[],
+            view_formats,
         });
         let view = texture.create_view(&Default::default());
         Target {
@@ -46,6 +59,9 @@ pub struct FrameTargets {
     pub hdr: Target,
     pub depth: Target,
     pub output: Target,
+    /// The output viewed as plain `Rgba8Unorm`: the sRGB-encoded bytes read as they are, which
+    /// is what egui expects of a texture it shows (the viewer's viewport).
+    pub output_display: wgpu::TextureView,
     /// 1/4 (threshold), 1/8, 1/16, 1/32, 1/64 (blur levels), and 1/4 again (combined).
     pub bloom: Vec<Target>,
 }
@@ -68,6 +84,19 @@ impl FrameTargets {
                 rt,
             ));
         }
+        let output = Target::with_view_formats(
+            device,
+            "output",
+            width,
+            height,
+            OUTPUT_FORMAT,
+            rt,
+            &[wgpu::TextureFormat::Rgba8Unorm],
+        );
+        let output_display = output.texture.create_view(&wgpu::TextureViewDescriptor {
+            format: Some(wgpu::TextureFormat::Rgba8Unorm),
+            ..Default::default()
+        });
         FrameTargets {
             hdr: Target::new(device, "hdr", width, height, HDR_FORMAT, rt),
             depth: Target::new(
@@ -78,7 +107,8 @@ impl FrameTargets {
                 DEPTH_FORMAT,
                 U::RENDER_ATTACHMENT,
             ),
-            output: Target::new(device, "output", width, height, OUTPUT_FORMAT, rt),
+            output,
+            output_display,
             bloom,
         }
     }

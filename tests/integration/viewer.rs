@@ -1,0 +1,257 @@
+//! The viewer driven like a user (egui_kittest) on the shared lavapipe renderer, and the real
+//! binary under Xvfb.
+use crate::common::*;
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+use glam::{Vec2, Vec3, Vec4};
+use smush_viewer::app::{NoHost, Viewer};
+use smush_viewer::gpu::counters;
+use smush_viewer::render::Renderer;
+use smush_viewer::scene::params::cv;
+use smush_viewer::scene::{Background, RenderPass, Scene};
+
+/// One emission-only quad filling the view: its colour is Texture5 × CustomVector3 exactly.
+fn glow_scene() -> Scene {
+    let mut scene = Scene::default();
+    let mut m = unlit_material(&mut scene, "glow", RenderPass::Opaque, [200, 200, 200], 255);
+    m.vectors[cv::EMISSION_COLOR] = Some(Vec4::new(0.25, 0.25, 0.25, 1.0));
+    add_quad(&mut scene, m, Vec3::ZERO, Vec2::splat(4.0));
+    scene
+}
+
+fn center_pixel(r: &Renderer) -> [u8; 4] {
+    let img = r.read_output().expect("read viewport");
+    img.get_pixel(img.width() / 2, img.height() / 2).0
+}
+
+type State = (Viewer, std::sync::MutexGuard<'static, Renderer>);
+
+fn cv3(h: &Harness<'_, State>) -> Vec4 {
+    h.state().0.docs[0].scene.materials[0].vector(cv::EMISSION_COLOR)
+}
+
+fn gpu_counts(h: &Harness<'_, State>) -> (usize, counters::Counts) {
+    (h.state().1.pipeline_count(), counters::counts())
+}
+
+#[test]
+fn panel_edits_are_live_cheap_and_undoable() {
+    std::env::set_var("SMUSH_VIEWER_NO_STATE", "1");
+    let mut guard = renderer();
+    let mut viewer = Viewer::with_scene(&mut guard, glow_scene());
+    viewer.options.settings.bloom = false;
+    viewer.options.settings.background = Background::Transparent;
+    let mut h = Harness::builder()
+        .with_size([1100.0, 800.0])
+        .build_ui_state(
+            |ui, s: &mut State| s.0.ui(ui, &mut s.1, &mut NoHost),
+            (viewer, guard),
+        );
+    h.run();
+    let before_px = center_pixel(&h.state().1);
+    assert!(h.state().0.frames_rendered >= 1);
+
+    h.get_by_label_contains("glow").click();
+    h.run();
+    let base = gpu_counts(&h);
+
+    // Drag CustomVector3.x to the right: one coalesced undo step, value up, red up.
+    let start = h.get_by_label("CustomVector3.x").rect().center();
+    h.drag_at(start);
+    h.step();
+    for dx in [10.0, 20.0, 30.0, 40.0] {
+        h.hover_at(start + egui::vec2(dx, 0.0));
+        h.step();
+    }
+    h.drop_at(start + egui::vec2(40.0, 0.0));
+    h.run();
+    let v = cv3(&h);
+    assert!(v.x > 0.45, "CustomVector3.x after the drag: {v}");
+    assert_eq!((v.y, v.z), (0.25, 0.25), "only X was dragged");
+    assert_eq!(h.state().0.history.undo_len(), 1, "a drag is one undo step");
+    assert_eq!(
+        gpu_counts(&h),
+        base,
+        "a CustomVector drag created a pipeline, bind group or buffer"
+    );
+    let dragged_px = center_pixel(&h.state().1);
+    // 200/255 sRGB texel × CV3: red grows with X, green and blue stay.
+    assert!(
+        dragged_px[0] > before_px[0] + 20,
+        "{before_px:?} → {dragged_px:?}"
+    );
+    assert!(
+        dragged_px[1].abs_diff(before_px[1]) <= 1,
+        "{before_px:?} → {dragged_px:?}"
+    );
+    let base = gpu_counts(&h);
+
+    // Type a CustomFloat, toggle a CustomBoolean.
+    let f = h.get_by_label("CustomFloat8");
+    f.focus();
+    h.run();
+    h.get_by_label("CustomFloat8").type_text("0.75");
+    h.key_press(egui::Key::Enter);
+    h.run();
+    let m = h.state().0.docs[0].scene.materials[0].clone();
+    assert_eq!(m.floats[8], Some(0.75), "typed CustomFloat8");
+    let b4 = m.booleans[4];
+    h.get_by_label("CustomBoolean4").click();
+    h.run();
+    assert_eq!(
+        h.state().0.docs[0].scene.materials[0].booleans[4],
+        b4.map(|b| !b)
+    );
+    assert!(h.state().0.docs[0].is_modified());
+
+    // Undo three times (boolean, float, vector), then redo the vector.
+    for _ in 0..3 {
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+        h.run();
+    }
+    let m = h.state().0.docs[0].scene.materials[0].clone();
+    assert_eq!(m.booleans[4], b4);
+    assert_ne!(m.floats[8], Some(0.75));
+    assert_eq!(cv3(&h), Vec4::new(0.25, 0.25, 0.25, 1.0));
+    assert!(
+        !h.state().0.docs[0].is_modified(),
+        "undo back to the saved state"
+    );
+    assert_eq!(
+        gpu_counts(&h),
+        base,
+        "float/bool edits or undo created GPU objects"
+    );
+    let undone_px = center_pixel(&h.state().1);
+    assert_eq!(undone_px, before_px, "undo restores the pixels");
+    let base = gpu_counts(&h);
+    h.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::Z,
+    );
+    h.run();
+    assert_eq!(cv3(&h), v, "redo");
+    assert_eq!(gpu_counts(&h), base);
+    assert_eq!(
+        center_pixel(&h.state().1),
+        dragged_px,
+        "redo restores the pixels"
+    );
+    assert_no_gpu_errors(&h.state().1);
+}
+
+#[test]
+fn a_texture_edit_rebinds_one_material_and_a_blend_edit_creates_no_buffers() {
+    let mut r = renderer();
+    let mut scene = glow_scene();
+    let mut other = unlit_material(&mut scene, "other", RenderPass::Opaque, [10, 200, 10], 255);
+    other.label = "other".into();
+    add_quad(
+        &mut scene,
+        other,
+        Vec3::new(0.0, 0.0, -1.0),
+        Vec2::splat(0.5),
+    );
+    let mut gpu = r.upload_scene(&scene);
+    let old = scene.materials[0].clone();
+    let mut new = old.clone();
+    new.textures[smush_viewer::scene::params::TextureSlot::Emi.index()] =
+        Some("/common/shader/sfxpbs/default_black".into());
+    let before = counters::counts();
+    let cost = r.apply_material_edit(&mut gpu, 0, &old, &new);
+    let after = counters::counts();
+    assert!(cost.rebound && !cost.pipeline_changed);
+    assert_eq!(
+        after.bind_groups,
+        before.bind_groups + 1,
+        "one bind group, this material's"
+    );
+    assert_eq!(
+        after.buffers, before.buffers,
+        "no buffer for a texture edit"
+    );
+    let s = settings(32, 32);
+    let cam = front_ortho(1.0);
+    let px = r.render(&gpu, &cam, &s).unwrap().get_pixel(16, 16).0;
+    assert!(px[0] < 3 && px[1] < 3, "emission now black: {px:?}");
+    let mut blended = new.clone();
+    blended.blend_state = Some(smush_viewer::scene::material::blend_presets::additive());
+    let before = counters::counts();
+    let cost = r.apply_material_edit(&mut gpu, 0, &new, &blended);
+    assert!(cost.pipeline_changed && !cost.rebound);
+    assert_eq!(counters::counts(), before);
+    r.render_frame(&gpu, &cam, &s).unwrap();
+    assert_no_gpu_errors(&r);
+}
+
+/// Runs the real binary in a virtual X server and checks the window screenshot shows the panel
+/// (text on the left) and a non-empty viewport (many colours in the middle).
+#[test]
+fn the_real_window_screenshots_panel_and_viewport_under_xvfb() {
+    let ci = std::env::var_os("CI").is_some();
+    let xvfb = std::process::Command::new("xvfb-run")
+        .arg("--help")
+        .output();
+    if xvfb.is_err() {
+        assert!(
+            !ci,
+            "CI is set but xvfb-run is missing: scripts/ensure-vulkan.sh installs xvfb"
+        );
+        eprintln!(
+            "SKIPPED: xvfb-run not found, so no X server can be started (apt-get install xvfb)"
+        );
+        return;
+    }
+    let dir = temp_dir("xvfb");
+    let out = dir.join("window.png");
+    let o = std::process::Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1024x768x24"])
+        .arg(env!("CARGO_BIN_EXE_smush-viewer"))
+        .args([
+            "view",
+            "--after-frames",
+            "3",
+            "--width",
+            "900",
+            "--height",
+            "600",
+            "--screenshot",
+        ])
+        .arg(&out)
+        .env("SMUSH_VIEWER_NO_STATE", "1")
+        .env("XDG_CONFIG_HOME", &dir)
+        .output()
+        .expect("run xvfb-run");
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    if !o.status.success() && !ci && stderr.contains("xvfb-run: error") {
+        eprintln!("SKIPPED: Xvfb could not start: {stderr}");
+        return;
+    }
+    assert!(o.status.success(), "view --screenshot failed: {stderr}");
+    let img = image::open(&out).expect("screenshot PNG").to_rgba8();
+    assert_eq!((img.width(), img.height()), (900, 600), "the whole window");
+    // The material panel (left): light text on a dark panel.
+    let text = (0..300)
+        .flat_map(|x| (40..240).map(move |y| (x, y)))
+        .filter(|&(x, y)| {
+            let p = img.get_pixel(x, y).0;
+            p[0] as u32 + p[1] as u32 + p[2] as u32 > 450
+        })
+        .count();
+    assert!(text > 200, "no panel text found ({text} light pixels)");
+    // The viewport (centre): the demo spheres, saturated warm pixels on a grey background.
+    let (cx, cy) = (img.width() / 2, img.height() / 2);
+    let warm = (cx - 60..cx + 60)
+        .flat_map(|x| (cy - 150..cy + 150).map(move |y| (x, y)))
+        .filter(|&(x, y)| {
+            let p = img.get_pixel(x, y).0;
+            p[0] as i32 - p[2] as i32 > 40
+        })
+        .count();
+    assert!(warm > 1500, "viewport looks empty ({warm} sphere pixels)");
+    let bg = img.get_pixel(cx, 45).0;
+    assert!(
+        (bg[0] as i32 - 51).abs() <= 3,
+        "viewport background should be #333333, got {bg:?}"
+    );
+}
