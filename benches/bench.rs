@@ -5,6 +5,8 @@
 //! - `cold`: process start → first 512×512 PNG of the demo (`smush-viewer render`), median of 5.
 //! - `edit`: one CustomVector edit with 200 materials (CPU time of the call: one queue write),
 //!   and 256×256 frame time with and without an edit every frame.
+//! - `viewer`: the viewer's whole frame (egui panels + viewport) with 200 materials, one
+//!   CustomVector edited through the panel's path every frame vs none.
 //! - `batch`: 100 small glTF models (a few hundred triangles each) rendered at 256×256 by one
 //!   `smush-viewer render DIR -o OUT` process: images per second, every PNG checked.
 use glam::{Vec3, Vec4};
@@ -218,6 +220,66 @@ fn bench_batch() {
     );
 }
 
+/// The viewer's whole frame (egui layout of every panel + the viewport render, GPU waited) with
+/// 200 materials, the selected material's CustomVector13 edited through the panel's path
+/// (`Viewer::edit_material`: history + diff + one queue write) every frame, vs no edits.
+fn bench_viewer() {
+    use smush_viewer::app::{NoHost, Viewer};
+    std::env::set_var("SMUSH_VIEWER_NO_STATE", "1");
+    let mut r = renderer();
+    let mut viewer = Viewer::with_scene(&mut r, many_materials(200));
+    viewer.panel.selected = Some(7);
+    let ctx = egui::Context::default();
+    let input = || egui::RawInput {
+        screen_rect: Some(egui::Rect::from_min_size(
+            egui::Pos2::ZERO,
+            egui::vec2(1280.0, 720.0),
+        )),
+        ..Default::default()
+    };
+    let mut run = |viewer: &mut Viewer, r: &mut Renderer, edit: bool, frames: usize| {
+        let mut times = Vec::new();
+        for i in 0..frames + 3 {
+            let t = Instant::now();
+            if edit {
+                let mut m = viewer.docs[0].scene.materials[7].clone();
+                m.vectors[13] = Some(Vec4::new((i % 10) as f32 / 10.0, 0.5, 0.5, 1.0));
+                viewer.edit_material(r, 7, m, "cv13.x");
+            }
+            viewer.redraw = true;
+            let mut out = ctx.run_ui(input(), |ui| viewer.ui(ui, r, &mut NoHost));
+            // Layout and tessellation are measured; painting belongs to the window.
+            let _ = ctx.tessellate(std::mem::take(&mut out.shapes), out.pixels_per_point);
+            out.textures_delta.clear();
+            r.context().wait_idle();
+            if i >= 3 {
+                times.push(t.elapsed());
+            }
+        }
+        median(times)
+    };
+    let idle = run(&mut viewer, &mut r, false, 30);
+    let pipelines = r.pipeline_count();
+    let counts = smush_viewer::gpu::counters::counts();
+    let editing = run(&mut viewer, &mut r, true, 30);
+    assert_eq!(
+        pipelines,
+        r.pipeline_count(),
+        "edits must not build pipelines"
+    );
+    assert_eq!(
+        counts,
+        smush_viewer::gpu::counters::counts(),
+        "edits must not create buffers or bind groups"
+    );
+    assert!(r.context().take_errors().is_empty());
+    println!(
+        "viewer frame (panels + viewport), 200 materials: {:.1} ms without edits, {:.1} ms with one CustomVector edit per frame",
+        ms(idle),
+        ms(editing)
+    );
+}
+
 fn main() {
     let args: Vec<String> = std::env::args()
         .skip(1)
@@ -235,5 +297,8 @@ fn main() {
     }
     if want("batch") {
         bench_batch();
+    }
+    if want("viewer") {
+        bench_viewer();
     }
 }
