@@ -237,7 +237,7 @@ fn bench_viewer() {
         )),
         ..Default::default()
     };
-    let mut run = |viewer: &mut Viewer, r: &mut Renderer, edit: bool, frames: usize| {
+    let run = |viewer: &mut Viewer, r: &mut Renderer, edit: bool, frames: usize| {
         let mut times = Vec::new();
         for i in 0..frames + 3 {
             let t = Instant::now();
