@@ -2,6 +2,7 @@
 //! rendered), 2 no usable GPU adapter or bad arguments.
 mod render_cmd;
 mod validate_cmd;
+mod view_cmd;
 
 pub use render_cmd::{camera_for, output_name, settings_for, RenderArgs, ShadingArgs};
 
@@ -24,6 +25,8 @@ pub enum Command {
     Render(render_cmd::RenderArgs),
     /// Validate WGSL shaders with naga (all back ends, bindings); exit code 1 on any error.
     ValidateShaders(validate_cmd::ValidateArgs),
+    /// Open the interactive viewer and live material editor.
+    View(view_cmd::ViewArgs),
 }
 
 pub fn main() -> i32 {
@@ -39,6 +42,7 @@ pub fn main() -> i32 {
     match cli.command {
         Command::Render(args) => render_cmd::run(args),
         Command::ValidateShaders(args) => validate_cmd::run(args),
+        Command::View(args) => view_cmd::run(args),
     }
 }
 

@@ -9,3 +9,4 @@ mod material_model;
 mod passes;
 mod shader_validation;
 mod shading;
+mod viewer;

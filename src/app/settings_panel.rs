@@ -1,0 +1,170 @@
+//! The render settings panel: debug mode, channel mask, shading toggles, transitions, LUT,
+//! background and light, all stored in the same `RenderSettings` that `render` uses.
+use super::state::Viewer;
+use crate::render::Renderer;
+use crate::scene::{Background, DebugMode, RenderSettings, Transition};
+use glam::Vec3;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ViewOptions {
+    /// Debug mode, channel mask, toggles and transition live here, as `render` uses them.
+    pub settings: RenderSettings,
+    /// The transition picked in the panel and its threshold (applied when "Transition" is on).
+    pub transition_on: bool,
+    pub transition_kind: Transition,
+    pub transition_threshold: f32,
+    /// Light direction as yaw/pitch degrees (converted into `settings.light.direction`).
+    pub light_yaw: f32,
+    pub light_pitch: f32,
+    pub lut_path: Option<std::path::PathBuf>,
+    /// Screenshot size and background.
+    pub shot_width: u32,
+    pub shot_height: u32,
+    pub shot_transparent: bool,
+}
+
+impl Default for ViewOptions {
+    fn default() -> Self {
+        let settings = RenderSettings::default();
+        let d = -settings.light.direction;
+        ViewOptions {
+            light_yaw: d.x.atan2(d.z).to_degrees(),
+            light_pitch: d.y.clamp(-1.0, 1.0).asin().to_degrees(),
+            settings,
+            transition_on: false,
+            transition_kind: Transition::Ink,
+            transition_threshold: 0.0,
+            lut_path: None,
+            shot_width: 1920,
+            shot_height: 1080,
+            shot_transparent: false,
+        }
+    }
+}
+
+/// Returns whether anything changed that needs a new frame.
+pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
+    let before = v.options.clone();
+    let o = &mut v.options;
+    ui.heading("Render settings");
+    egui::ComboBox::from_label("Debug mode")
+        .selected_text(o.settings.debug_mode.name())
+        .show_ui(ui, |ui| {
+            for m in DebugMode::all() {
+                ui.selectable_value(&mut o.settings.debug_mode, m, m.name());
+            }
+        });
+    ui.horizontal(|ui| {
+        ui.label("Channels");
+        for (bit, n) in [(1u8, "R"), (2, "G"), (4, "B"), (8, "A")] {
+            let mut on = o.settings.channel_mask & bit != 0;
+            if ui.checkbox(&mut on, n).changed() {
+                o.settings.channel_mask = if on {
+                    o.settings.channel_mask | bit
+                } else {
+                    o.settings.channel_mask & !bit
+                };
+                if o.settings.channel_mask == 0 {
+                    o.settings.channel_mask = 15;
+                }
+            }
+        }
+    });
+    let t = &mut o.settings.toggles;
+    ui.checkbox(&mut t.diffuse, "Diffuse");
+    ui.checkbox(&mut t.specular, "Specular");
+    ui.checkbox(&mut t.emission, "Emission");
+    ui.checkbox(&mut t.rim, "Rim light");
+    ui.checkbox(&mut t.vertex_color, "Vertex colour");
+    ui.checkbox(&mut t.vertex_color_scale, "Vertex colour scaling");
+    ui.add_enabled_ui(false, |ui| ui.checkbox(&mut t.shadows, "Shadows"))
+        .response
+        .on_disabled_hover_text("The variance shadow map is not wired into the model shader yet.");
+    ui.checkbox(&mut o.settings.bloom, "Bloom");
+    ui.checkbox(
+        &mut o.settings.post_processing,
+        "Colour grading (post-processing)",
+    );
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut o.transition_on, "Transition");
+        egui::ComboBox::from_label("Kind")
+            .selected_text(format!("{:?}", o.transition_kind))
+            .show_ui(ui, |ui| {
+                for k in [
+                    Transition::Ink,
+                    Transition::MetalBox,
+                    Transition::Gold,
+                    Transition::Ditto,
+                ] {
+                    ui.selectable_value(&mut o.transition_kind, k, format!("{k:?}"));
+                }
+            });
+    });
+    ui.add(egui::Slider::new(&mut o.transition_threshold, 0.0..=1.0).text("Threshold"));
+    o.settings.transition = o
+        .transition_on
+        .then_some((o.transition_kind, o.transition_threshold));
+    ui.separator();
+    ui.horizontal(|ui| {
+        ui.label("LUT");
+        ui.weak(
+            o.lut_path
+                .as_ref()
+                .map(|p| p.display().to_string())
+                .unwrap_or_else(|| "identity".into()),
+        );
+    });
+    let mut lut_action = None;
+    ui.horizontal(|ui| {
+        if ui.button("Load LUT…").clicked() {
+            lut_action = rfd::FileDialog::new()
+                .add_filter("LUT", &["png", "cube"])
+                .pick_file()
+                .map(Some);
+        }
+        if ui.button("Identity").clicked() {
+            lut_action = Some(None);
+        }
+    });
+    ui.horizontal(|ui| {
+        ui.label("Background");
+        let mut transparent = o.settings.background == Background::Transparent;
+        ui.checkbox(&mut transparent, "transparent");
+        let mut rgb = match o.settings.background {
+            Background::Color(c) => c.to_array(),
+            Background::Transparent => [0.033; 3],
+        };
+        let r = ui.color_edit_button_rgb(&mut rgb);
+        o.settings.background = if transparent && !r.changed() {
+            Background::Transparent
+        } else {
+            Background::Color(Vec3::from_array(rgb))
+        };
+    });
+    ui.label("Light");
+    ui.add(egui::Slider::new(&mut o.light_yaw, -180.0..=180.0).text("yaw°"));
+    ui.add(egui::Slider::new(&mut o.light_pitch, -89.0..=89.0).text("pitch°"));
+    ui.add(egui::Slider::new(&mut o.settings.light.intensity, 0.0..=4.0).text("intensity"));
+    let (y, p) = (o.light_yaw.to_radians(), o.light_pitch.to_radians());
+    // The light travels from the light toward the scene: minus the direction it is seen in.
+    o.settings.light.direction = -Vec3::new(y.sin() * p.cos(), p.sin(), y.cos() * p.cos());
+    ui.separator();
+    ui.label("Camera");
+    let cam = &mut v.camera;
+    let cam_before = cam.clone();
+    ui.checkbox(&mut cam.ortho, "Orthographic");
+    ui.add(egui::Slider::new(&mut cam.fov, 10.0..=120.0).text("field of view°"));
+    let camera_changed = *cam != cam_before;
+    if let Some(choice) = lut_action {
+        let r = match &choice {
+            Some(p) => crate::load::lut::load(p).and_then(|t| renderer.set_lut(&t)),
+            None => renderer.set_lut(&crate::load::lut::identity()),
+        };
+        match r {
+            Ok(()) => v.options.lut_path = choice,
+            Err(e) => v.status = format!("error: {e}"),
+        }
+        return true;
+    }
+    v.options != before || camera_changed
+}
