@@ -15,6 +15,7 @@ pub mod presets;
 mod recent;
 pub mod save;
 pub mod settings_panel;
+pub mod shader_reload;
 pub mod state;
 pub mod viewport;
 pub mod watch;
@@ -34,6 +35,8 @@ pub struct ViewOptions {
     pub screenshot: Option<(PathBuf, u64)>,
     pub width: f32,
     pub height: f32,
+    /// `--shader-dir`: WGSL files to use and watch.
+    pub shader_dir: Option<PathBuf>,
 }
 
 /// Shows the renderer's output target through egui_wgpu's native-texture registration. The
@@ -172,7 +175,13 @@ pub fn run(options: ViewOptions) -> i32 {
                 rs.adapter.get_info(),
             );
             let mut renderer = Renderer::new(ctx).map_err(|e| e.to_string())?;
-            let viewer = Viewer::new(&mut renderer, &options.inputs);
+            let mut viewer = Viewer::new(&mut renderer, &options.inputs);
+            if let Some(dir) = &options.shader_dir {
+                match shader_reload::ShaderReload::new(dir, &mut renderer) {
+                    Ok(r) => viewer.shader_reload = Some(r),
+                    Err(e) => viewer.status = format!("shader folder: {e}"),
+                }
+            }
             Ok(Box::new(ViewerApp {
                 viewer,
                 renderer,

@@ -53,6 +53,8 @@ pub struct Viewer {
     /// The viewport needs a new frame (camera, edit, size, settings).
     pub redraw: bool,
     pub saver: Box<dyn MaterialSaver>,
+    /// `--shader-dir` hot reload, when asked for.
+    pub shader_reload: Option<super::shader_reload::ShaderReload>,
     loading: Vec<(PathBuf, Receiver<crate::Result<Scene>>)>,
     watcher: Option<FileWatcher>,
     /// Files this process just wrote, with when: their change events are not reloads.
@@ -95,6 +97,7 @@ impl Viewer {
             frames_rendered: 0,
             redraw: true,
             saver: Box::new(JsonSaver),
+            shader_reload: None,
             loading: Vec::new(),
             watcher: FileWatcher::new().ok(),
             written: Vec::new(),
@@ -296,6 +299,12 @@ impl Viewer {
     pub fn ui(&mut self, ui: &mut egui::Ui, renderer: &mut Renderer, host: &mut dyn ViewportHost) {
         self.poll_loading(renderer);
         self.poll_watcher();
+        if let Some(r) = &mut self.shader_reload {
+            if r.poll(renderer) {
+                self.redraw = true;
+            }
+            r.ui(ui.ctx());
+        }
         self.shortcuts(ui, renderer);
         self.handle_dropped_files(ui);
         self.handle_close_request(ui);

@@ -16,6 +16,10 @@ pub struct ViewArgs {
     pub width: f32,
     #[arg(long, default_value_t = 800.0)]
     pub height: f32,
+    /// Use the WGSL files in DIR (same names as shaders/; missing ones stay built in) and reload
+    /// them when they change. A broken shader keeps the last good one and shows the error.
+    #[arg(long)]
+    pub shader_dir: Option<PathBuf>,
 }
 
 pub fn run(args: ViewArgs) -> i32 {
@@ -24,5 +28,6 @@ pub fn run(args: ViewArgs) -> i32 {
         screenshot: args.screenshot.map(|p| (p, args.after_frames)),
         width: args.width,
         height: args.height,
+        shader_dir: args.shader_dir,
     })
 }

@@ -255,3 +255,42 @@ fn the_real_window_screenshots_panel_and_viewport_under_xvfb() {
         "viewport background should be #333333, got {bg:?}"
     );
 }
+
+#[test]
+fn view_shader_dir_reloads_broken_then_fixed_shaders() {
+    use smush_viewer::app::shader_reload::ShaderReload;
+    let dir = crate::common::temp_dir("view_shader_dir");
+    let model = dir.join("model.wgsl");
+    let builtin = smush_viewer::gpu::shaders::MODEL.1;
+    std::fs::write(&model, builtin).expect("write");
+    let mut r = crate::common::renderer();
+    let mut reload = ShaderReload::new(&dir, &mut r).expect("watch");
+    assert!(reload.error.is_none(), "{:?}", reload.error);
+    // Polls until a reload happened (switched, or failed with an error).
+    let wait = |reload: &mut ShaderReload, r: &mut smush_viewer::render::Renderer| {
+        reload.error = None;
+        let start = std::time::Instant::now();
+        while start.elapsed() < std::time::Duration::from_secs(10) {
+            let changed = reload.poll(r);
+            if changed || reload.error.is_some() {
+                return changed;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        false
+    };
+    std::fs::write(&model, builtin.replace("fn fs_main(", "fn fs_main(broken")).expect("write");
+    assert!(
+        !wait(&mut reload, &mut r),
+        "a broken shader must not switch pipelines"
+    );
+    let e = reload.error.clone().expect("the error is shown");
+    assert!(e.contains("model.wgsl"), "{e}");
+    std::fs::write(&model, builtin).expect("write");
+    assert!(wait(&mut reload, &mut r), "the fixed shader is picked up");
+    assert!(reload.error.is_none());
+    // Back to the built-in shaders for the other tests.
+    r.reload_shaders(&smush_viewer::gpu::shaders::builtin_set())
+        .expect("builtin");
+    crate::common::assert_no_gpu_errors(&r);
+}
