@@ -63,3 +63,6 @@ pub fn encode_srgb8(linear: Vec3) -> [u8; 3] {
         |c: f32| (crate::scene::settings::linear_to_srgb(c.clamp(0.0, 1.0)) * 255.0).round() as u8;
     [e(linear.x), e(linear.y), e(linear.z)]
 }
+
+pub mod prefilter;
+pub mod shadow;

@@ -6,6 +6,20 @@ pub const COMMON: (&str, &str) = ("common.wgsl", include_str!("../../shaders/com
 pub const MODEL: (&str, &str) = ("model.wgsl", include_str!("../../shaders/model.wgsl"));
 pub const BLOOM: (&str, &str) = ("bloom.wgsl", include_str!("../../shaders/bloom.wgsl"));
 pub const POST: (&str, &str) = ("post.wgsl", include_str!("../../shaders/post.wgsl"));
+pub const PREFILTER: (&str, &str) = (
+    "prefilter.wgsl",
+    include_str!("../../shaders/prefilter.wgsl"),
+);
+/// The variance shadow lookup, an include piece for shading modules (group 3 bindings).
+pub const SHADOW_COMMON: (&str, &str) = (
+    "shadow_common.wgsl",
+    include_str!("../../shaders/shadow_common.wgsl"),
+);
+pub const SHADOW: (&str, &str) = ("shadow.wgsl", include_str!("../../shaders/shadow.wgsl"));
+pub const SHADOW_PROBE: (&str, &str) = (
+    "shadow_probe.wgsl",
+    include_str!("../../shaders/shadow_probe.wgsl"),
+);
 
 /// The modules the renderer builds, each as the list of pieces it is made of.
 pub const MODULES: [&[(&str, &str)]; 3] = [&[COMMON, MODEL], &[COMMON, BLOOM], &[COMMON, POST]];

@@ -1,6 +1,7 @@
 //! Loaders: files on disk → `scene` data. Errors name the file and the reason.
 pub mod builtin;
 pub mod demo;
+pub mod environment;
 pub mod gltf;
 pub mod lut;
 pub mod matl_json;

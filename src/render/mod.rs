@@ -4,7 +4,10 @@ pub mod bloom;
 pub mod frame;
 pub mod fullscreen;
 pub mod post;
+pub mod prefilter;
 pub mod readback;
+pub mod shadow;
+pub mod shadow_probe;
 pub mod targets;
 pub mod view_builder;
 

@@ -75,3 +75,25 @@ pub fn decode_rgba16f(bytes: &[u8]) -> Vec<[f32; 4]> {
         })
         .collect()
 }
+
+/// Costly: maps a `MAP_READ` buffer whose copy was already submitted, waits for the GPU and
+/// returns its bytes.
+pub fn map_buffer(device: &wgpu::Device, buffer: &wgpu::Buffer) -> Result<Vec<u8>> {
+    let slice = buffer.slice(..);
+    let (tx, rx) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| Error::Device(e.to_string()))?;
+    rx.recv()
+        .map_err(|e| Error::Device(e.to_string()))?
+        .map_err(|e| Error::Device(format!("readback map failed: {e}")))?;
+    let data = slice
+        .get_mapped_range()
+        .map_err(|e| Error::Device(format!("readback: {e}")))?
+        .to_vec();
+    buffer.unmap();
+    Ok(data)
+}

@@ -25,6 +25,9 @@ pub struct GpuScene {
     pub textures: HashMap<String, Arc<GpuTexture>>,
     /// Problems found while uploading (bad textures, meshes without material), for the user.
     pub warnings: Vec<String>,
+    /// World bounds of the drawn meshes (those with a material); `None` when nothing is drawn.
+    /// The shadow pass fits its light box to it.
+    pub bounds: Option<(glam::Vec3, glam::Vec3)>,
 }
 
 struct SizedTargets {
@@ -128,6 +131,18 @@ impl Renderer {
         Ok(())
     }
 
+    /// Cheap: replaces `#replace_cubemap` with a texture already on the GPU, e.g. the cube
+    /// [`super::prefilter::Prefilter`] made. Scenes uploaded before keep the old cube.
+    pub fn set_stage_cube_texture(&mut self, cube: GpuTexture) {
+        self.defaults.set_stage_cube(cube);
+    }
+
+    /// The mesh bind group layout (group 1), for passes that draw a [`GpuScene`]'s meshes with
+    /// their own pipelines (the shadow pass).
+    pub fn mesh_layout(&self) -> &wgpu::BindGroupLayout {
+        &self.mesh_layout
+    }
+
     /// Costly: uploads meshes, textures and one uniform block + bind group per material.
     /// Bad textures are reported in `warnings` and replaced by the slot default.
     pub fn upload_scene(&mut self, scene: &Scene) -> GpuScene {
@@ -154,6 +169,7 @@ impl Renderer {
             material_state.push(state);
         }
         let mut meshes = Vec::new();
+        let mut bounds: Option<(glam::Vec3, glam::Vec3)> = None;
         for mesh in &scene.meshes {
             if let Err(e) = mesh.validate() {
                 warnings.push(e);
@@ -171,6 +187,9 @@ impl Renderer {
                     mesh.material.as_deref().unwrap_or("")
                 ));
             }
+            if let (Some(_), Some((lo, hi))) = (material, mesh.world_bounds()) {
+                bounds = Some(bounds.map_or((lo, hi), |(a, b)| (a.min(lo), b.max(hi))));
+            }
             meshes.push(GpuMesh::new(
                 &self.ctx.device,
                 &self.mesh_layout,
@@ -184,6 +203,7 @@ impl Renderer {
             material_state,
             textures,
             warnings,
+            bounds,
         }
     }
 

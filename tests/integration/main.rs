@@ -7,3 +7,4 @@ mod gltf_import;
 mod golden;
 mod passes;
 mod shading;
+mod shadow;

@@ -1,0 +1,358 @@
+//! The variance shadow map (material_facts.md 6.7; shaders/shadow.wgsl and the lookup in
+//! shaders/shadow_common.wgsl): every drawn mesh's depth from the light into a
+//! [`DEPTH_SIZE`]² Depth32Float, then (E[d], E[d²]) of each 2×2 block into a [`MOMENTS_SIZE`]²
+//! Rg16Float that shading samples with a linear filter.
+//!
+//! The light's box is orthographic, fitted to the 8 corners of the scene bounds seen along the
+//! light direction. Choices where the facts are silent: every mesh with a material casts (the
+//! game's per-mesh `shadow caster` flag lives in model.xmb, not loaded here), both faces are
+//! drawn (single-sided cloth still casts), no alpha test in the depth pass.
+use super::readback;
+use super::targets::Target;
+use super::GpuScene;
+use crate::error::{Error, Result};
+use crate::scene::Light;
+use glam::{Mat4, Vec3};
+
+pub const DEPTH_SIZE: u32 = 1024;
+pub const MOMENTS_SIZE: u32 = 512;
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// The game's moments format; filterable, unlike Rg32Float.
+pub const MOMENTS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg16Float;
+
+/// Mirrors `ShadowUniforms` in shaders/shadow_common.wgsl (80 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct ShadowUniforms {
+    pub light_view_projection: [[f32; 4]; 4],
+    /// x = 1 when a map was rendered, y = 1 / [`MOMENTS_SIZE`].
+    pub params: [f32; 4],
+}
+
+/// World → light clip space for `bounds` (world AABB) lit from `toward_light` (the direction
+/// from the scene toward the light, as `RenderSettings::light.direction` is used by the model
+/// shader's N·L). Depth 0 is nearest the light, 1 the far side of the box.
+pub fn light_view_projection(bounds: (Vec3, Vec3), toward_light: Vec3) -> Mat4 {
+    let (lo, hi) = bounds;
+    let dir = toward_light.try_normalize().unwrap_or(Vec3::Y);
+    let center = (lo + hi) * 0.5;
+    let radius = ((hi - lo).length() * 0.5).max(1e-3);
+    let up = if dir.y.abs() > 0.99 { Vec3::Z } else { Vec3::Y };
+    let view = Mat4::look_at_rh(center + dir * radius * 2.0, center, up);
+    let mut min = Vec3::splat(f32::MAX);
+    let mut max = Vec3::splat(f32::MIN);
+    for i in 0..8 {
+        let corner = Vec3::new(
+            if i & 1 == 0 { lo.x } else { hi.x },
+            if i & 2 == 0 { lo.y } else { hi.y },
+            if i & 4 == 0 { lo.z } else { hi.z },
+        );
+        let p = view.transform_point3(corner);
+        min = min.min(p);
+        max = max.max(p);
+    }
+    // A small margin so geometry on the box faces is not clipped; view space looks down −z.
+    let m = radius * 0.01 + 1e-4;
+    let proj = Mat4::orthographic_rh(
+        min.x - m,
+        max.x + m,
+        min.y - m,
+        max.y + m,
+        -max.z - m,
+        -min.z + m,
+    );
+    proj * view
+}
+
+impl ShadowUniforms {
+    /// `bounds: None` (an empty scene) turns the lookup off: everything is lit.
+    pub fn new(bounds: Option<(Vec3, Vec3)>, toward_light: Vec3) -> Self {
+        match bounds {
+            Some(b) => ShadowUniforms {
+                light_view_projection: light_view_projection(b, toward_light).to_cols_array_2d(),
+                params: [1.0, 1.0 / MOMENTS_SIZE as f32, 0.0, 0.0],
+            },
+            None => ShadowUniforms {
+                light_view_projection: Mat4::IDENTITY.to_cols_array_2d(),
+                params: [0.0, 1.0 / MOMENTS_SIZE as f32, 0.0, 0.0],
+            },
+        }
+    }
+}
+
+/// The depth and moments pipelines, the two maps and the bind group shading uses.
+pub struct ShadowPass {
+    depth_pipeline: wgpu::RenderPipeline,
+    moments_pipeline: wgpu::RenderPipeline,
+    uniforms: wgpu::Buffer,
+    depth: Target,
+    moments: Target,
+    depth_bind_group: wgpu::BindGroup,
+    moments_bind_group: wgpu::BindGroup,
+    lookup_layout: wgpu::BindGroupLayout,
+    lookup_bind_group: wgpu::BindGroup,
+}
+
+impl ShadowPass {
+    /// The group 3 layout entries shading modules use with shaders/shadow_common.wgsl:
+    /// 0 = `ShadowUniforms` (uniform), 1 = moments (2D float, filterable), 2 = filtering sampler.
+    pub fn lookup_layout_entries() -> [wgpu::BindGroupLayoutEntry; 3] {
+        let vis = wgpu::ShaderStages::VERTEX_FRAGMENT | wgpu::ShaderStages::COMPUTE;
+        [
+            wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: vis,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: wgpu::BufferSize::new(
+                        std::mem::size_of::<ShadowUniforms>() as u64
+                    ),
+                },
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: 1,
+                visibility: vis,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: 2,
+                visibility: vis,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                count: None,
+            },
+        ]
+    }
+
+    /// Costly (needs a `Device`): two pipelines, the 1024² depth and 512² moments targets (5 MiB).
+    /// `mesh_layout` must be the layout the scene's mesh bind groups were made with
+    /// ([`super::Renderer::mesh_layout`]).
+    pub fn new(device: &wgpu::Device, mesh_layout: &wgpu::BindGroupLayout) -> Self {
+        use crate::gpu::shaders::{create_module, COMMON, SHADOW, SHADOW_COMMON};
+        let module = create_module(device, "shadow", &[COMMON, SHADOW_COMMON, SHADOW]);
+        let depth_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("shadow depth"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let moments_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("shadow moments"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 1,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Depth,
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            }],
+        });
+        let lookup_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("shadow lookup"),
+            entries: &Self::lookup_layout_entries(),
+        });
+        let depth_pipeline_layout =
+            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("shadow depth"),
+                bind_group_layouts: &[Some(&depth_layout), Some(mesh_layout)],
+                immediate_size: 0,
+            });
+        let depth_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("shadow depth"),
+            layout: Some(&depth_pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_depth"),
+                compilation_options: Default::default(),
+                buffers: &[Some(crate::gpu::mesh::vertex_layout())],
+            },
+            primitive: wgpu::PrimitiveState {
+                cull_mode: None,
+                ..Default::default()
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: Default::default(),
+            fragment: None,
+            multiview_mask: None,
+            cache: None,
+        });
+        let moments_pipeline = super::fullscreen::pipeline(
+            device,
+            "shadow moments",
+            &module,
+            &moments_layout,
+            "fs_moments",
+            MOMENTS_FORMAT,
+        );
+        use wgpu::TextureUsages as U;
+        let depth = Target::new(
+            device,
+            "shadow depth",
+            DEPTH_SIZE,
+            DEPTH_SIZE,
+            DEPTH_FORMAT,
+            U::RENDER_ATTACHMENT | U::TEXTURE_BINDING,
+        );
+        let moments = Target::new(
+            device,
+            "shadow moments",
+            MOMENTS_SIZE,
+            MOMENTS_SIZE,
+            MOMENTS_FORMAT,
+            U::RENDER_ATTACHMENT | U::TEXTURE_BINDING | U::COPY_SRC,
+        );
+        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("shadow uniforms"),
+            size: std::mem::size_of::<ShadowUniforms>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let depth_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("shadow depth"),
+            layout: &depth_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniforms.as_entire_binding(),
+            }],
+        });
+        let moments_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("shadow moments"),
+            layout: &moments_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 1,
+                resource: wgpu::BindingResource::TextureView(&depth.view),
+            }],
+        });
+        let sampler = super::fullscreen::linear_clamp_sampler(device);
+        let lookup_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("shadow lookup"),
+            layout: &lookup_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniforms.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&moments.view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: wgpu::BindingResource::Sampler(&sampler),
+                },
+            ],
+        });
+        ShadowPass {
+            depth_pipeline,
+            moments_pipeline,
+            uniforms,
+            depth,
+            moments,
+            depth_bind_group,
+            moments_bind_group,
+            lookup_layout,
+            lookup_bind_group,
+        }
+    }
+
+    /// Cheap (a `Queue` write of 80 bytes, then recording): fits the light box to the scene,
+    /// draws every mesh with a material into the depth map and records the moments pass.
+    /// Submit `encoder` before (or with) the passes that sample [`Self::lookup_bind_group`].
+    pub fn encode(
+        &self,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        scene: &GpuScene,
+        light: &Light,
+    ) {
+        let uniforms = ShadowUniforms::new(scene.bounds, light.direction);
+        queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("shadow depth"),
+                color_attachments: &[],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &self.depth.view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(&self.depth_pipeline);
+            pass.set_bind_group(0, &self.depth_bind_group, &[]);
+            for mesh in scene.meshes.iter().filter(|m| m.material.is_some()) {
+                pass.set_bind_group(1, &mesh.bind_group, &[]);
+                pass.set_vertex_buffer(0, mesh.vertex_buffer.slice(..));
+                pass.set_index_buffer(mesh.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+            }
+        }
+        super::fullscreen::draw(
+            encoder,
+            "shadow moments",
+            &self.moments_pipeline,
+            &self.moments_bind_group,
+            &self.moments.view,
+        );
+    }
+
+    /// The moments map (Rg16Float, [`MOMENTS_SIZE`]²).
+    pub fn moments_view(&self) -> &wgpu::TextureView {
+        &self.moments.view
+    }
+
+    /// Layout of [`Self::lookup_bind_group`] (entries: [`Self::lookup_layout_entries`]).
+    pub fn lookup_layout(&self) -> &wgpu::BindGroupLayout {
+        &self.lookup_layout
+    }
+
+    /// Group 3 for modules including shaders/shadow_common.wgsl: uniforms, moments, sampler.
+    pub fn lookup_bind_group(&self) -> &wgpu::BindGroup {
+        &self.lookup_bind_group
+    }
+
+    /// Costly: reads the moments back, row-major (m1, m2) pairs. For tests and tools.
+    pub fn read_moments(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<Vec<[f32; 2]>> {
+        let bytes = readback::read_target(device, queue, &self.moments, 4)?;
+        if bytes.len() != (MOMENTS_SIZE * MOMENTS_SIZE * 4) as usize {
+            return Err(Error::Other("shadow moments readback size mismatch".into()));
+        }
+        Ok(bytes
+            .chunks_exact(4)
+            .map(|c| {
+                let h = |i: usize| half::f16::from_le_bytes([c[i], c[i + 1]]).to_f32();
+                [h(0), h(2)]
+            })
+            .collect())
+    }
+}

@@ -1,0 +1,208 @@
+//! The variance shadow map: moments, the Chebyshev/VSM function and the lookup, GPU vs the CPU
+//! twins in `twin::shadow`.
+use crate::common::*;
+use glam::{Vec2, Vec3};
+use smush_viewer::load::demo::pbr_material;
+use smush_viewer::render::shadow::{light_view_projection, ShadowPass, MOMENTS_SIZE};
+use smush_viewer::render::shadow_probe::ShadowProbe;
+use smush_viewer::render::Renderer;
+use smush_viewer::scene::{Light, RenderPass, Scene};
+use smush_viewer::shader_db::known;
+use smush_viewer::twin;
+
+fn add_plane(scene: &mut Scene, label: &str, center: Vec3, half: Vec2) {
+    let m = pbr_material(
+        scene,
+        label,
+        known::PBR,
+        RenderPass::Opaque,
+        [128, 128, 128, 255],
+        [0.0, 0.5, 1.0, 0.5],
+    );
+    add_quad(scene, m, center, half);
+}
+
+fn light_from_z() -> Light {
+    Light {
+        direction: Vec3::Z,
+        ..Default::default()
+    }
+}
+
+/// Uploads the scene, renders its shadow map and returns the pass (the GPU work is submitted).
+fn render_shadow(r: &mut Renderer, scene: &Scene, light: &Light) -> ShadowPass {
+    let gpu = r.upload_scene(scene);
+    let ctx = r.context();
+    let shadow = ShadowPass::new(&ctx.device, r.mesh_layout());
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    shadow.encode(&ctx.queue, &mut encoder, &gpu, light);
+    ctx.queue.submit([encoder.finish()]);
+    shadow
+}
+
+#[test]
+fn light_box_contains_the_scene_nearest_the_light_first() {
+    let bounds = (Vec3::new(-1.0, -2.0, -3.0), Vec3::new(2.0, 1.0, 0.5));
+    let dir = Vec3::new(0.3, 0.8, 0.5);
+    let m = light_view_projection(bounds, dir);
+    for i in 0..8 {
+        let c = Vec3::new(
+            if i & 1 == 0 { bounds.0.x } else { bounds.1.x },
+            if i & 2 == 0 { bounds.0.y } else { bounds.1.y },
+            if i & 4 == 0 { bounds.0.z } else { bounds.1.z },
+        );
+        let p = twin::shadow::shadow_coords(m, c);
+        assert!(
+            p.x > 0.0 && p.x < 1.0 && p.y > 0.0 && p.y < 1.0,
+            "{c} → {p}"
+        );
+        assert!(p.z > 0.0 && p.z < 1.0, "{c} → {p}");
+    }
+    // Moving toward the light lowers the depth.
+    let a = twin::shadow::shadow_coords(m, Vec3::ZERO).z;
+    let b = twin::shadow::shadow_coords(m, dir.normalize() * 0.5).z;
+    assert!(b < a, "{b} !< {a}");
+}
+
+#[test]
+fn moments_of_flat_planes_are_depth_and_depth_squared() {
+    let mut r = renderer();
+    let mut scene = Scene::default();
+    // Two planes facing the light at different depths, side by side.
+    add_plane(
+        &mut scene,
+        "near",
+        Vec3::new(-1.5, 0.0, 0.0),
+        Vec2::splat(1.2),
+    );
+    add_plane(
+        &mut scene,
+        "far",
+        Vec3::new(1.5, 0.0, -2.0),
+        Vec2::splat(1.2),
+    );
+    let light = light_from_z();
+    let shadow = render_shadow(&mut r, &scene, &light);
+    let moments = shadow
+        .read_moments(&r.context().device, &r.context().queue)
+        .expect("moments");
+    assert_no_gpu_errors(&r);
+    let bounds = scene.bounds().expect("bounds");
+    let m = light_view_projection(bounds, light.direction);
+    let mut checked = 0;
+    for center in [Vec3::new(-1.5, 0.0, 0.0), Vec3::new(1.5, 0.0, -2.0)] {
+        for dx in [-0.8f32, 0.0, 0.8] {
+            for dy in [-0.8f32, 0.0, 0.8] {
+                let p = center + Vec3::new(dx, dy, 0.0);
+                let c = twin::shadow::shadow_coords(m, p);
+                let (x, y) = (
+                    (c.x * MOMENTS_SIZE as f32) as u32,
+                    (c.y * MOMENTS_SIZE as f32) as u32,
+                );
+                let got = moments[(y * MOMENTS_SIZE + x) as usize];
+                let (m1, m2) = twin::shadow::moments([c.z; 4]);
+                // Tolerance: Rg16Float rounding (≤ 2^-11 relative) of values up to 1.
+                assert!(
+                    (got[0] - m1).abs() < 1e-3 && (got[1] - m2).abs() < 1e-3,
+                    "at {p}: GPU {got:?} vs twin ({m1}, {m2})"
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 18);
+    // The far plane really is deeper, and the cleared background reads as depth 1.
+    let depth_at = |p: Vec3| {
+        let c = twin::shadow::shadow_coords(m, p);
+        moments[((c.y * MOMENTS_SIZE as f32) as u32 * MOMENTS_SIZE
+            + (c.x * MOMENTS_SIZE as f32) as u32) as usize]
+    };
+    assert!(depth_at(Vec3::new(1.5, 0.0, -2.0))[0] > depth_at(Vec3::new(-1.5, 0.0, 0.0))[0] + 0.5);
+    assert_eq!(depth_at(Vec3::new(0.0, 1.3, 0.0)), [1.0, 1.0]);
+}
+
+#[test]
+fn variance_shadow_on_the_gpu_matches_the_twin() {
+    let mut r = renderer();
+    let scene = Scene::default();
+    let shadow = render_shadow(&mut r, &scene, &light_from_z());
+    let ctx = r.context();
+    let probe = ShadowProbe::new(&ctx.device, &shadow);
+    let mut inputs = Vec::new();
+    for m1 in [0.0f32, 0.25, 0.5, 0.9] {
+        for var in [0.0f32, 0.0005, 0.01, 0.1] {
+            for dz in [-0.1f32, 0.0, 0.01, 0.05, 0.2, 0.5] {
+                inputs.push(Vec3::new(m1, m1 * m1 + var, m1 + dz));
+            }
+        }
+    }
+    // Negative variance from rounding must clamp, not go NaN.
+    inputs.push(Vec3::new(0.5, 0.2, 0.6));
+    let got = probe
+        .variance_shadow(&ctx.device, &ctx.queue, &shadow, &inputs)
+        .expect("probe");
+    assert_no_gpu_errors(&r);
+    assert_eq!(got.len(), inputs.len());
+    for (v, g) in inputs.iter().zip(&got) {
+        let expected = twin::shadow::variance_shadow(v.x, v.y, v.z);
+        assert!(
+            (g - expected).abs() < 1e-4,
+            "(m1, m2, z) = {v}: GPU {g} vs twin {expected}"
+        );
+    }
+    // The formula's shape: at or in front of the occluder lit, far behind it dark.
+    assert_eq!(twin::shadow::variance_shadow(0.5, 0.25, 0.5), 1.0);
+    assert!(twin::shadow::variance_shadow(0.5, 0.25, 0.7) < 1e-3);
+}
+
+#[test]
+fn point_behind_an_occluder_is_shadowed_and_a_lit_point_is_not() {
+    let mut r = renderer();
+    let mut scene = Scene::default();
+    add_plane(&mut scene, "ground", Vec3::ZERO, Vec2::splat(3.0));
+    add_plane(
+        &mut scene,
+        "occluder",
+        Vec3::new(0.0, 0.0, 1.0),
+        Vec2::splat(1.0),
+    );
+    let shadow = render_shadow(&mut r, &scene, &light_from_z());
+    let ctx = r.context();
+    let probe = ShadowProbe::new(&ctx.device, &shadow);
+    let shadowed = [
+        Vec3::ZERO,
+        Vec3::new(0.5, -0.5, 0.0),
+        Vec3::new(-0.7, 0.7, 0.0),
+    ];
+    let lit = [
+        Vec3::new(2.5, 0.0, 0.0),
+        Vec3::new(-2.0, 2.0, 0.0),
+        // On the occluder itself, and between the occluder and the light.
+        Vec3::new(0.0, 0.0, 1.0),
+        Vec3::new(0.3, 0.2, 1.5),
+    ];
+    let points: Vec<Vec3> = shadowed.iter().chain(lit.iter()).copied().collect();
+    let got = probe
+        .shadow_at(&ctx.device, &ctx.queue, &shadow, &points)
+        .expect("probe");
+    assert_no_gpu_errors(&r);
+    let bounds = scene.bounds().expect("bounds");
+    let m = light_view_projection(bounds, Vec3::Z);
+    for (i, p) in points.iter().enumerate() {
+        // The GPU's light-space coordinates are the twin's.
+        let c = twin::shadow::shadow_coords(m, *p);
+        assert!(
+            (Vec3::new(got[i].y, got[i].z, got[i].w) - c)
+                .abs()
+                .max_element()
+                < 1e-4,
+            "{p}: GPU coords {:?} vs twin {c}",
+            got[i]
+        );
+        if i < shadowed.len() {
+            assert!(got[i].x < 0.1, "{p} should be shadowed: {}", got[i].x);
+        } else {
+            assert!(got[i].x > 0.9, "{p} should be lit: {}", got[i].x);
+        }
+    }
+}
