@@ -22,7 +22,7 @@ struct PrefilterParams {
 
 @group(0) @binding(0) var source_cube: texture_cube<f32>;
 @group(0) @binding(1) var source_sampler: sampler;
-@group(0) @binding(2) var target: texture_storage_2d_array<rgba16float, write>;
+@group(0) @binding(2) var out_level: texture_storage_2d_array<rgba16float, write>;
 @group(0) @binding(3) var<uniform> params: PrefilterParams;
 @group(0) @binding(4) var source_equirect: texture_2d<f32>;
 @group(0) @binding(5) var source_level: texture_2d_array<f32>;
@@ -69,7 +69,7 @@ fn equirect_to_cube(@builtin(global_invocation_id) id: vec3<u32>) {
         let w = cube_to_world(cube_direction(id.z, uv));
         sum = sum + textureSampleLevel(source_equirect, source_sampler, equirect_uv(w), 0.0).rgb;
     }
-    textureStore(target, id.xy, id.z, vec4<f32>(sum * 0.25, 1.0));
+    textureStore(out_level, id.xy, id.z, vec4<f32>(sum * 0.25, 1.0));
 }
 
 // The source mip chain: a 2×2 box average of the level above (all four texels).
@@ -82,7 +82,7 @@ fn downsample(@builtin(global_invocation_id) id: vec3<u32>) {
     let layer = i32(id.z);
     let c = textureLoad(source_level, p, layer, 0) + textureLoad(source_level, p + vec2<i32>(1, 0), layer, 0)
         + textureLoad(source_level, p + vec2<i32>(0, 1), layer, 0) + textureLoad(source_level, p + vec2<i32>(1, 1), layer, 0);
-    textureStore(target, id.xy, id.z, vec4<f32>(c.rgb * 0.25, 1.0));
+    textureStore(out_level, id.xy, id.z, vec4<f32>(c.rgb * 0.25, 1.0));
 }
 
 // Van der Corput radical inverse in base 2 (the Hammersley point set's second coordinate).
@@ -154,5 +154,5 @@ fn prefilter(@builtin(global_invocation_id) id: vec3<u32>) {
     } else {
         color = prefilter_ggx(n, params.roughness);
     }
-    textureStore(target, id.xy, id.z, vec4<f32>(color, 1.0));
+    textureStore(out_level, id.xy, id.z, vec4<f32>(color, 1.0));
 }

@@ -1,7 +1,7 @@
 //! Environment images for `render --cubemap FILE`, the input of the specular cube prefilter
 //! (`render::prefilter`). Panoramas: `.hdr` (Radiance RGBE, linear) or `.png`/`.jpg` (sRGB,
-//! LDR), equirectangular. Cube maps: `.dds` with 6 layers (any format image_dds
-//! decodes, BC6H included; only mip 0 is used, its mips are rebuilt by prefiltering).
+//! LDR), equirectangular. Cube maps in memory ([`Environment::Cube`], e.g. a decoded nutexb)
+//! go straight to `Prefilter::from_cube`; cube files (.dds/.nutexb) are not read here yet.
 use crate::error::{Error, Result};
 use crate::scene::{TextureData, TextureDimension, TextureFormat};
 use std::path::Path;
@@ -47,19 +47,13 @@ pub fn load(path: &Path) -> Result<Environment> {
                 true,
             )))
         }
-        Some("dds") => {
-            let file = std::fs::File::open(path).map_err(|e| Error::file(path, e))?;
-            let dds = image_dds::ddsfile::Dds::read(std::io::BufReader::new(file))
-                .map_err(|e| Error::file(path, format!("not a readable DDS file: {e}")))?;
-            cube_from_dds(path, &dds)
-        }
         Some("exr") => Err(Error::file(
             path,
             "OpenEXR is not supported; convert the panorama to Radiance .hdr",
         )),
         _ => Err(Error::file(
             path,
-            "unsupported environment file (expected .hdr, .png or .jpg panoramas, or .dds cube maps)",
+            "unsupported environment file (expected an .hdr, .png or .jpg equirectangular panorama)",
         )),
     }
 }
@@ -76,45 +70,4 @@ fn check_panorama(path: &Path, w: u32, h: u32) -> Result<()> {
         );
     }
     Ok(())
-}
-
-fn cube_from_dds(path: &Path, dds: &image_dds::ddsfile::Dds) -> Result<Environment> {
-    let surface = image_dds::Surface::from_dds(dds)
-        .map_err(|e| Error::file(path, format!("unsupported DDS data: {e}")))?;
-    let rgba = surface
-        .decode_rgbaf32()
-        .map_err(|e| Error::file(path, format!("cannot decode: {e}")))?;
-    if rgba.layers != 6 || rgba.width != rgba.height || rgba.depth != 1 {
-        return Err(Error::file(
-            path,
-            format!(
-                "not a cube map: {}x{}x{} with {} layers (need 6 square layers)",
-                rgba.width, rgba.height, rgba.depth, rgba.layers
-            ),
-        ));
-    }
-    // Keep only mip 0 of each layer.
-    let face = (rgba.width * rgba.height * 4) as usize;
-    let mut per_layer = 0usize;
-    for m in 0..rgba.mipmaps {
-        per_layer += (((rgba.width >> m).max(1)) * ((rgba.height >> m).max(1)) * 4) as usize;
-    }
-    let mut data = Vec::with_capacity(face * 6 * 4);
-    for layer in 0..6 {
-        let start = layer * per_layer;
-        let texels = rgba
-            .data
-            .get(start..start + face)
-            .ok_or_else(|| Error::file(path, "cube data shorter than its header says"))?;
-        data.extend_from_slice(bytemuck::cast_slice(texels));
-    }
-    Ok(Environment::Cube(TextureData {
-        width: rgba.width,
-        height: rgba.height,
-        depth_or_layers: 6,
-        mip_count: 1,
-        format: TextureFormat::Rgba32Float,
-        dimension: TextureDimension::Cube,
-        data,
-    }))
 }

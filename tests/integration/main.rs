@@ -6,5 +6,6 @@ mod formulas;
 mod gltf_import;
 mod golden;
 mod passes;
+mod prefilter;
 mod shading;
 mod shadow;
