@@ -42,6 +42,10 @@ pub struct RenderArgs {
     /// Material overrides in ssbh_data_json format, replacing materials by label.
     #[arg(long)]
     pub materials: Option<PathBuf>,
+    /// Environment for `#replace_cubemap`: an equirectangular .hdr (or .png/.jpg) panorama,
+    /// GGX-prefiltered on the GPU into the game's 64×64, 7-mip specular cube.
+    #[arg(long)]
+    pub cubemap: Option<PathBuf>,
 }
 
 impl RenderArgs {
@@ -60,6 +64,7 @@ impl RenderArgs {
             no_bloom: false,
             lut: None,
             materials: None,
+            cubemap: None,
         }
     }
 }
@@ -184,6 +189,13 @@ pub fn run(args: RenderArgs) -> i32 {
         }
     }
 
+    if let Some(path) = &args.cubemap {
+        if let Err(e) = set_cubemap(&mut renderer, path) {
+            eprintln!("error: {e}");
+            return 1;
+        }
+    }
+
     if args.inputs.is_empty() {
         let mut scene = load::demo::demo_scene();
         if let Some(m) = &args.materials {
@@ -241,6 +253,18 @@ pub fn run(args: RenderArgs) -> i32 {
     } else {
         0
     }
+}
+
+/// Loads and prefilters `--cubemap`; errors name the file.
+fn set_cubemap(renderer: &mut Renderer, path: &Path) -> crate::Result<()> {
+    let env = load::environment::load(path)?;
+    let ctx = renderer.context();
+    let cube = crate::render::prefilter::Prefilter::new(&ctx.device)
+        .from_environment(&ctx.device, &ctx.queue, &env)
+        .map_err(|e| Error::file(path, e))?;
+    ctx.check_errors().map_err(|e| Error::file(path, e))?;
+    renderer.set_stage_cube_texture(cube);
+    Ok(())
 }
 
 /// `dir/sub/model.glb` under root `dir` → `sub_model.png`; a plain file → `model.png`.

@@ -313,3 +313,46 @@ fn bad_environment_files_are_errors_naming_the_file() {
     assert!(p.from_cube(&ctx.device, &ctx.queue, &flat).is_err());
     assert_no_gpu_errors(&r);
 }
+
+#[test]
+fn rendering_reads_the_prefiltered_cube_through_replace_cubemap() {
+    use smush_viewer::load::demo::pbr_material;
+    use smush_viewer::scene::{RenderPass, Scene};
+    use smush_viewer::shader_db::known;
+    // A chrome quad facing the camera: its colour is direct specular + the environment × F,
+    // so with constant environments c the HDR pixel is a + b·c, linear in c.
+    let mut scene = Scene::default();
+    let m = pbr_material(
+        &mut scene,
+        "chrome",
+        known::PBR,
+        RenderPass::Opaque,
+        [200, 200, 200, 255],
+        [1.0, 0.2, 1.0, 0.5],
+    );
+    add_quad(&mut scene, m, Vec3::ZERO, Vec2::splat(1.0));
+    let mut r = renderer();
+    let mut pixel_for = |c: f32| {
+        let ctx = r.context();
+        let cube = Prefilter::new(&ctx.device)
+            .from_cube(
+                &ctx.device,
+                &ctx.queue,
+                &cube_data(8, &faces(8, |_, _| Vec4::splat(c))),
+            )
+            .expect("prefilter");
+        r.set_stage_cube_texture(cube);
+        let s = settings(16, 16);
+        let hdr = render_hdr(&mut r, &scene, &front_ortho(2.0), &s);
+        pixel(&hdr, 16, 8, 8)
+    };
+    let (p1, p2, p3) = (pixel_for(0.5), pixel_for(1.0), pixel_for(2.0));
+    let default_cube = smush_viewer::load::builtin::stage_cube().expect("stage cube");
+    r.set_stage_cube(&default_cube).expect("restore");
+    for ch in 0..3 {
+        assert!(p2[ch] > p1[ch] && p3[ch] > p2[ch], "{p1:?} {p2:?} {p3:?}");
+        let slope = (p3[ch] - p1[ch]) / (p2[ch] - p1[ch]);
+        // (2 − 0.5) / (1 − 0.5) = 3; f16 target rounding.
+        assert!((slope - 3.0).abs() < 0.05, "channel {ch}: slope {slope}");
+    }
+}
