@@ -224,6 +224,13 @@ impl Prefilter {
                 image.dimension, image.width, image.height
             )));
         }
+        let limit = device.limits().max_texture_dimension_2d;
+        if image.width > limit || image.height > limit {
+            return Err(Error::Other(format!(
+                "panorama {}x{} exceeds the device's texture limit {limit}; downscale it",
+                image.width, image.height
+            )));
+        }
         let pixels = mip0_linear(image, 0)?;
         let half_data: Vec<u8> = pixels
             .iter()
