@@ -205,3 +205,5 @@ pub fn ggx_anisotropic(
     let d = (t_dot_h * t_dot_h) / (ax * ax) + (b_dot_h * b_dot_h) / (ay * ay) + n_dot_h * n_dot_h;
     1.0 / (std::f32::consts::PI * ax * ay * d * d)
 }
+pub mod prefilter;
+pub mod shadow;

@@ -7,6 +7,8 @@ mod gltf_import;
 mod golden;
 mod material_model;
 mod passes;
+mod prefilter;
 mod shader_validation;
 mod shading;
+mod shadow;
 mod viewer;

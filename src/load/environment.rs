@@ -1,0 +1,73 @@
+//! Environment images for `render --cubemap FILE`, the input of the specular cube prefilter
+//! (`render::prefilter`). Panoramas: `.hdr` (Radiance RGBE, linear) or `.png`/`.jpg` (sRGB,
+//! LDR), equirectangular. Cube maps in memory ([`Environment::Cube`], e.g. a decoded nutexb)
+//! go straight to `Prefilter::from_cube`; cube files (.dds/.nutexb) are not read here yet.
+use crate::error::{Error, Result};
+use crate::scene::{TextureData, TextureDimension, TextureFormat};
+use std::path::Path;
+
+#[derive(Debug, Clone)]
+pub enum Environment {
+    /// Equirectangular 2D image.
+    Panorama(TextureData),
+    /// Six square faces, +X −X +Y −Y +Z −Z.
+    Cube(TextureData),
+}
+
+/// Reads an environment file. Errors name the file and the reason.
+pub fn load(path: &Path) -> Result<Environment> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase());
+    match ext.as_deref() {
+        Some("hdr") => {
+            let img = image::open(path).map_err(|e| Error::file(path, e))?.to_rgba32f();
+            let (w, h) = img.dimensions();
+            check_panorama(path, w, h)?;
+            let data = bytemuck::cast_slice(img.as_raw()).to_vec();
+            Ok(Environment::Panorama(TextureData {
+                width: w,
+                height: h,
+                depth_or_layers: 1,
+                mip_count: 1,
+                format: TextureFormat::Rgba32Float,
+                dimension: TextureDimension::D2,
+                data,
+            }))
+        }
+        Some("png") | Some("jpg") | Some("jpeg") => {
+            let img = image::open(path).map_err(|e| Error::file(path, e))?.to_rgba8();
+            let (w, h) = img.dimensions();
+            check_panorama(path, w, h)?;
+            Ok(Environment::Panorama(TextureData::from_rgba8(
+                w,
+                h,
+                img.into_raw(),
+                true,
+            )))
+        }
+        Some("exr") => Err(Error::file(
+            path,
+            "OpenEXR is not supported; convert the panorama to Radiance .hdr",
+        )),
+        _ => Err(Error::file(
+            path,
+            "unsupported environment file (expected an .hdr, .png or .jpg equirectangular panorama)",
+        )),
+    }
+}
+
+fn check_panorama(path: &Path, w: u32, h: u32) -> Result<()> {
+    if w < 2 || h < 1 {
+        return Err(Error::file(path, format!("panorama is only {w}x{h}")));
+    }
+    if w != 2 * h {
+        // Still usable (the mapping stretches), but a user likely passed the wrong image.
+        log::warn!(
+            "{}: {w}x{h} is not 2:1; read as equirectangular anyway",
+            path.display()
+        );
+    }
+    Ok(())
+}
