@@ -306,8 +306,11 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     }
     let albedo_final = mix(albedo, cv(11u).rgb, sss_blend);
 
-    // Shadow: the variance shadow map is not bound yet, surfaces are lit.
-    let shadow = 1.0;
+    // Variance shadow map (material_facts.md 6.7) for programs that receive shadows.
+    var shadow = 1.0;
+    if (program_has(PROGRAM_RECEIVES_SHADOW) && render_has(RENDER_SHADOWS)) {
+        shadow = shadow_factor(in.world_position);
+    }
 
     // Diffuse (material_facts.md 6.2).
     var direct = vec3<f32>(0.0);

@@ -136,12 +136,8 @@ fn wgpu_configuration() -> egui_wgpu::WgpuConfiguration {
         // The optional features `render` uses when the adapter has them (BC textures, wireframe).
         setup.device_descriptor = Arc::new(|adapter: &wgpu::Adapter| wgpu::DeviceDescriptor {
             label: Some("smush_viewer window"),
-            required_features: adapter.features()
-                & (wgpu::Features::TEXTURE_COMPRESSION_BC
-                    | wgpu::Features::POLYGON_MODE_LINE
-                    | wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES
-                    | wgpu::Features::FLOAT32_FILTERABLE),
-            required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
+            required_features: adapter.features() & crate::gpu::context::REQUESTED_FEATURES,
+            required_limits: crate::gpu::context::required_limits(&adapter.limits()),
             ..Default::default()
         });
     }

@@ -77,9 +77,7 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
     ui.checkbox(&mut t.rim, "Rim light");
     ui.checkbox(&mut t.vertex_color, "Vertex colour");
     ui.checkbox(&mut t.vertex_color_scale, "Vertex colour scaling");
-    ui.add_enabled_ui(false, |ui| ui.checkbox(&mut t.shadows, "Shadows"))
-        .response
-        .on_disabled_hover_text("The variance shadow map is not wired into the model shader yet.");
+    ui.checkbox(&mut t.shadows, "Shadows");
     ui.checkbox(&mut o.settings.bloom, "Bloom");
     ui.checkbox(
         &mut o.settings.post_processing,

@@ -155,8 +155,9 @@ impl GpuContext {
 }
 
 /// The default limits raised where the material model needs more: 16 material textures and
-/// samplers plus the frame's (shadow map), and the largest texture the adapter allows.
-fn required_limits(adapter: &wgpu::Limits) -> wgpu::Limits {
+/// samplers plus the shadow map's, and the largest texture the adapter allows. The viewer
+/// asks eframe for the same limits.
+pub fn required_limits(adapter: &wgpu::Limits) -> wgpu::Limits {
     let mut l = wgpu::Limits::default().using_resolution(adapter.clone());
     l.max_sampled_textures_per_shader_stage =
         adapter.max_sampled_textures_per_shader_stage.clamp(16, 32);

@@ -93,11 +93,17 @@ pub struct ModelPipelines {
 
 impl ModelPipelines {
     /// Costly: compiles the model shader module.
-    pub fn new(device: &wgpu::Device, layouts: [&wgpu::BindGroupLayout; 3]) -> Self {
+    /// `layouts`: frame, mesh, material, shadow lookup (groups 0–3).
+    pub fn new(device: &wgpu::Device, layouts: [&wgpu::BindGroupLayout; 4]) -> Self {
         let module = super::shaders::create_module(device, "model", super::shaders::MODEL_MODULE);
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("model"),
-            bind_group_layouts: &[Some(layouts[0]), Some(layouts[1]), Some(layouts[2])],
+            bind_group_layouts: &[
+                Some(layouts[0]),
+                Some(layouts[1]),
+                Some(layouts[2]),
+                Some(layouts[3]),
+            ],
             immediate_size: 0,
         });
         let line_supported = device

@@ -31,7 +31,8 @@ pub const SHADOW_PROBE: (&str, &str) = (
 );
 
 /// The modules the renderer builds, each as the list of pieces it is made of.
-pub const MODEL_MODULE: &[(&str, &str)] = &[COMMON, MODEL_BINDINGS, MATERIAL_MODEL, MODEL];
+pub const MODEL_MODULE: &[(&str, &str)] =
+    &[COMMON, SHADOW_COMMON, MODEL_BINDINGS, MATERIAL_MODEL, MODEL];
 pub const BLOOM_MODULE: &[(&str, &str)] = &[COMMON, BLOOM];
 pub const POST_MODULE: &[(&str, &str)] = &[COMMON, POST];
 pub const MODULES: [&[(&str, &str)]; 3] = [MODEL_MODULE, BLOOM_MODULE, POST_MODULE];

@@ -15,6 +15,7 @@ pub fn pipeline_interfaces() -> Vec<PipelineInterface> {
             frame,
             mesh::bind_group_layout_entries(),
             material::bind_group_layout_entries(),
+            super::shadow::ShadowPass::lookup_layout_entries().to_vec(),
         ],
     }];
     for (entry, combined) in bloom::PIPELINES {

@@ -4,8 +4,9 @@
 //! Rg16Float that shading samples with a linear filter.
 //!
 //! The light's box is orthographic, fitted to the 8 corners of the scene bounds seen along the
-//! light direction. Choices where the facts are silent: every mesh with a material casts (the
-//! game's per-mesh `shadow caster` flag lives in model.xmb, not loaded here), both faces are
+//! light direction. Choices where the facts are silent: every `_opaque` mesh with a material
+//! casts, alpha-blended passes do not (the game's per-mesh `shadow caster` flag lives in
+//! model.xmb, not loaded here), both faces are
 //! drawn (single-sided cloth still casts), no alpha test in the depth pass.
 use super::readback;
 use super::targets::Target;
@@ -277,7 +278,7 @@ impl ShadowPass {
     }
 
     /// Cheap (a `Queue` write of 80 bytes, then recording): fits the light box to the scene,
-    /// draws every mesh with a material into the depth map and records the moments pass.
+    /// draws every `_opaque` mesh into the depth map and records the moments pass.
     /// Submit `encoder` before (or with) the passes that sample [`Self::lookup_bind_group`].
     pub fn encode(
         &self,
@@ -306,7 +307,13 @@ impl ShadowPass {
             });
             pass.set_pipeline(&self.depth_pipeline);
             pass.set_bind_group(0, &self.depth_bind_group, &[]);
-            for mesh in scene.meshes.iter().filter(|m| m.material.is_some()) {
+            // Opaque-pass meshes cast; alpha-blended ones (`_far`/`_sort`/`_near`) do not.
+            let casts = |m: &&crate::gpu::mesh::GpuMesh| {
+                m.material
+                    .and_then(|i| scene.material_state.get(i))
+                    .is_some_and(|(_, pass)| *pass == crate::scene::RenderPass::Opaque)
+            };
+            for mesh in scene.meshes.iter().filter(casts) {
                 pass.set_bind_group(1, &mesh.bind_group, &[]);
                 pass.set_vertex_buffer(0, mesh.vertex_buffer.slice(..));
                 pass.set_index_buffer(mesh.index_buffer.slice(..), wgpu::IndexFormat::Uint32);

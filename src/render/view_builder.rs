@@ -20,6 +20,10 @@ mod shader_reload;
 
 /// A scene on the GPU.
 pub struct GpuScene {
+    /// Unique per upload (caches keyed by scene, like the shadow map, use it).
+    pub id: u64,
+    /// Whether a drawn material's program receives shadows (the shadow pass runs only then).
+    pub receives_shadow: bool,
     pub meshes: Vec<GpuMesh>,
     pub materials: Vec<GpuMaterial>,
     /// Per material: the pipeline key and the pass it draws in.
@@ -53,6 +57,9 @@ pub struct Renderer {
     frame_buffer: wgpu::Buffer,
     frame_bind_group: wgpu::BindGroup,
     pub(super) sized: Option<SizedTargets>,
+    pub(super) shadow: super::shadow::ShadowPass,
+    /// (scene id, light direction bits) the shadow map was last drawn for.
+    shadow_key: Option<(u64, [u32; 3])>,
 }
 
 impl Renderer {
@@ -62,11 +69,19 @@ impl Renderer {
         let frame_layout = frame_layout(device, std::mem::size_of::<FrameUniforms>() as u64);
         let mesh_layout = crate::gpu::mesh::bind_group_layout(device);
         let material_layout = crate::gpu::material::bind_group_layout(device);
+        let shadow = super::shadow::ShadowPass::new(device, &mesh_layout);
         // The fullscreen pipelines compile on a second thread while the model module parses.
         let (pipelines, fullscreen) = std::thread::scope(|s| {
             let fs = s.spawn(|| (BloomPass::new(device), PostPass::new(device)));
-            let model =
-                ModelPipelines::new(device, [&frame_layout, &mesh_layout, &material_layout]);
+            let model = ModelPipelines::new(
+                device,
+                [
+                    &frame_layout,
+                    &mesh_layout,
+                    &material_layout,
+                    shadow.lookup_layout(),
+                ],
+            );
             (model, fs.join())
         });
         let (bloom, post) = fullscreen
@@ -114,6 +129,8 @@ impl Renderer {
             frame_buffer,
             frame_bind_group,
             sized: None,
+            shadow,
+            shadow_key: None,
         })
     }
 
@@ -217,7 +234,15 @@ impl Renderer {
                 material,
             ));
         }
+        static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+        let receives_shadow = scene.materials.iter().any(|m| {
+            crate::shader_db::ShaderDatabase::get()
+                .program(&m.shader.program)
+                .is_some_and(|p| p.receives_shadow)
+        });
         GpuScene {
+            id: NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
+            receives_shadow,
             meshes,
             materials,
             material_state,
@@ -372,6 +397,18 @@ impl Renderer {
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("frame"),
         });
+        // The shadow map is redrawn only when the scene or the light changed.
+        if settings.toggles.shadows && scene.receives_shadow {
+            let key = (
+                scene.id,
+                settings.light.direction.to_array().map(f32::to_bits),
+            );
+            if self.shadow_key != Some(key) {
+                self.shadow
+                    .encode(queue, &mut encoder, scene, &settings.light);
+                self.shadow_key = Some(key);
+            }
+        }
         let main_passes = [RenderPass::Opaque, RenderPass::Far, RenderPass::Sort];
         self.encode_models(&mut encoder, scene, &lists, &main_passes, true);
         if bloom {
@@ -435,6 +472,7 @@ impl Renderer {
             multiview_mask: None,
         });
         pass.set_bind_group(0, &self.frame_bind_group, &[]);
+        pass.set_bind_group(3, self.shadow.lookup_bind_group(), &[]);
         for p in passes {
             for &i in &lists[*p as usize] {
                 let mesh = &scene.meshes[i];

@@ -160,3 +160,57 @@ fn alpha_to_coverage_dithers_by_alpha_in_any_order() {
         "without a2c the opaque front quad covers: {p:?}"
     );
 }
+
+#[test]
+fn receiving_programs_are_shadowed_by_an_occluder() {
+    use smush_viewer::load::demo::pbr_material;
+    use smush_viewer::shader_db::known;
+    let mut scene = Scene::default();
+    // PBR (SFX_PBS_0100000008008269) receives shadows.
+    let ground = pbr_material(
+        &mut scene,
+        "ground",
+        known::PBR,
+        RenderPass::Opaque,
+        [150, 150, 150, 255],
+        [0.0, 1.0, 1.0, 0.0],
+    );
+    add_quad(&mut scene, ground, Vec3::ZERO, Vec2::splat(2.0));
+    let blocker = pbr_material(
+        &mut scene,
+        "blocker",
+        known::PBR,
+        RenderPass::Opaque,
+        [150, 150, 150, 255],
+        [0.0, 1.0, 1.0, 0.0],
+    );
+    add_quad(
+        &mut scene,
+        blocker,
+        Vec3::new(1.0, 0.0, 2.0),
+        Vec2::splat(0.4),
+    );
+    let run = |shadows: bool| {
+        let mut s = settings(32, 32);
+        s.bloom = false;
+        s.light.direction = Vec3::new(1.0, 0.0, 1.0).normalize();
+        s.toggles.shadows = shadows;
+        let mut r = renderer();
+        render_hdr(&mut r, &scene, &front_ortho(2.0), &s)
+    };
+    // World (x, y) → pixel on the 32² ortho(2) view.
+    let at = |img: &[[f32; 4]], x: f32, y: f32| {
+        pixel(img, 32, ((x + 2.0) * 8.0) as u32, ((2.0 - y) * 8.0) as u32)
+    };
+    let lum = |p: [f32; 4]| p[0] + p[1] + p[2];
+    let on = run(true);
+    let off = run(false);
+    // The blocker at x = 1, two units toward the light along (1, 0, 1): its shadow is at x = −1.
+    let shadowed = lum(at(&on, -1.0, 0.0));
+    let lit = lum(at(&on, -1.0, 1.5));
+    assert!(shadowed < 0.7 * lit, "no shadow: {shadowed} vs lit {lit}");
+    assert!(
+        (lum(at(&off, -1.0, 0.0)) - lit).abs() < 0.02 * lit,
+        "shadows off must light the same spot"
+    );
+}

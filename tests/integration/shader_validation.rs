@@ -84,10 +84,11 @@ fn every_wgsl_binding_matches_the_rust_bind_group_layouts() {
         .map(|e| e.to_string())
         .collect();
     assert!(bindings.is_empty(), "{}", bindings.join("\n"));
-    // The layout entries really are compared: the model pipeline has all three groups and
-    // none is empty (strict mode above fails on any entry the WGSL does not declare).
+    // The layout entries really are compared: the model pipeline has all four groups (frame,
+    // mesh, material, shadow) and none is empty (strict mode above fails on any entry the WGSL
+    // does not declare).
     let model = interfaces.iter().find(|p| p.label == "model").unwrap();
-    assert_eq!(model.groups.len(), 3);
+    assert_eq!(model.groups.len(), 4);
     assert!(model.groups.iter().all(|g| !g.is_empty()));
 }
 
