@@ -816,3 +816,61 @@ fn anisotropic_specular_matches_twin_and_rotates_with_prm_alpha() {
         "PRM alpha does not rotate the highlight"
     );
 }
+
+#[test]
+fn channel_mask_shows_one_channel_as_grey() {
+    let mut scene = Scene::default();
+    let c = float_texture(&mut scene, "c", [0.2, 0.4, 0.6, 0.8]);
+    let m = material(smush_viewer::shader_db::known::PBR, RenderPass::Opaque)
+        .with_texture(TextureSlot::Col, &c);
+    scene.materials.push(m);
+    scene.meshes.push(full_quad(None));
+    for (mask, expected) in [
+        (1u8, Vec4::new(0.2, 0.2, 0.2, 1.0)),
+        (8, Vec4::new(0.8, 0.8, 0.8, 1.0)),
+        (5, Vec4::new(0.2, 0.0, 0.6, 1.0)),
+    ] {
+        let hdr = render(
+            &scene,
+            &settings_with(|s| {
+                s.debug_mode = DebugMode::Texture(0);
+                s.channel_mask = mask;
+            }),
+        );
+        close(
+            pixel(&hdr, W, 8, 8),
+            expected,
+            2e-3,
+            &format!("channel mask {mask}"),
+        );
+    }
+}
+
+#[test]
+fn custom_float16_depth_offset_pulls_a_mesh_forward() {
+    const PROGRAM: &str = "SFX_PBS_3801000002018240"; // reads CustomFloat16
+    let build = |offset: f32| {
+        let mut scene = Scene::default();
+        let front = unlit_material(&mut scene, "front", RenderPass::Opaque, [255, 0, 0], 255);
+        add_quad(&mut scene, front, Vec3::ZERO, Vec2::ONE);
+        let blue = col_texture(&mut scene, [0, 0, 255, 255]);
+        let mut back = material(PROGRAM, RenderPass::Opaque).with_texture(TextureSlot::Emi, &blue);
+        back.label = "back".into();
+        back.vectors[cv::EMISSION_COLOR] = Some(Vec4::ONE);
+        back.floats[cf::DEPTH_OFFSET] = Some(offset);
+        let mut q = quad("back", Vec3::new(0.0, 0.0, -0.5), Vec2::ONE);
+        q.material = Some("back".into());
+        scene.materials.push(back);
+        scene.meshes.push(q);
+        scene
+    };
+    let center = |offset: f32| pixel(&render(&build(offset), &settings_with(|_| {})), W, 8, 8);
+    assert!(
+        center(0.0)[0] > 0.9,
+        "without an offset the front quad wins"
+    );
+    assert!(
+        center(0.02)[2] > 0.9,
+        "CustomFloat16 pulls the back quad in front (clip z −= CF16 / w)"
+    );
+}
