@@ -96,3 +96,174 @@ fn cubemap_option_prefilters_a_panorama_and_bad_files_name_the_file() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("broken.hdr"), "{err}");
 }
+
+#[test]
+fn batch_renders_every_model_and_skips_a_bad_one_with_exit_code_1() {
+    let dir = temp_dir("batch_in");
+    let out = temp_dir("batch_out");
+    std::fs::create_dir_all(dir.join("sub")).expect("dir");
+    crate::gltf_import::write_glb(&dir.join("a.glb"), crate::gltf_import::OPAQUE_MATERIAL);
+    crate::gltf_import::write_glb(
+        &dir.join("sub").join("b.glb"),
+        crate::gltf_import::OPAQUE_MATERIAL,
+    );
+    std::fs::write(dir.join("broken.glb"), b"glTF\x02\0\0\0garbage").expect("write");
+    let o = bin()
+        .args(["render", "--width", "32", "--height", "32", "-o"])
+        .arg(&out)
+        .arg(&dir)
+        .output()
+        .expect("run");
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "a bad input makes the exit code 1"
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("broken.glb"), "the bad file is named: {err}");
+    for name in ["a.png", "sub_b.png"] {
+        let img = image::open(out.join(name))
+            .unwrap_or_else(|e| panic!("{name}: {e}"))
+            .to_rgba8();
+        assert_eq!(img.dimensions(), (32, 32));
+        assert_ne!(
+            img.get_pixel(16, 16),
+            img.get_pixel(0, 0),
+            "{name} shows the model"
+        );
+    }
+    assert!(!out.join("broken.png").exists());
+}
+
+#[test]
+fn camera_transparent_background_and_lut_options() {
+    let dir = temp_dir("options");
+    // A LUT that maps everything to black: a 256×16 strip of zeros.
+    let lut = dir.join("black.png");
+    image::RgbaImage::from_pixel(256, 16, image::Rgba([0, 0, 0, 255]))
+        .save(&lut)
+        .expect("lut");
+    let run = |extra: &[&str], name: &str| {
+        let out = dir.join(name);
+        let status = bin()
+            .args(["render", "--width", "48", "--height", "48", "-o"])
+            .arg(&out)
+            .args(extra)
+            .status()
+            .expect("run");
+        assert!(status.success(), "{extra:?}");
+        image::open(&out).expect("png").to_rgba8()
+    };
+    let transparent = run(&["--background", "transparent", "--no-bloom"], "t.png");
+    assert_eq!(transparent.get_pixel(0, 0)[3], 0, "transparent background");
+    assert!(
+        transparent.pixels().any(|p| p[3] == 255),
+        "the model is opaque"
+    );
+    // With an all-black LUT the graded model is black (the post-processing function maps
+    // through the LUT), while the transparent background stays transparent.
+    let lut_arg = lut.to_string_lossy().into_owned();
+    let black = run(
+        &[
+            "--background",
+            "transparent",
+            "--no-bloom",
+            "--lut",
+            &lut_arg,
+        ],
+        "black.png",
+    );
+    let model: Vec<_> = black.pixels().filter(|p| p[3] == 255).collect();
+    assert!(!model.is_empty());
+    assert!(
+        model.iter().all(|p| p[0] <= 2 && p[1] <= 2 && p[2] <= 2),
+        "LUT not applied"
+    );
+    // A LUT of the wrong size is an error naming the file.
+    let bad = dir.join("bad_lut.png");
+    image::RgbaImage::new(10, 10).save(&bad).expect("png");
+    let o = bin()
+        .args(["render", "-o"])
+        .arg(dir.join("x.png"))
+        .arg("--lut")
+        .arg(&bad)
+        .output()
+        .expect("run");
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("bad_lut.png"));
+}
+
+#[test]
+fn camera_angles_follow_the_documented_convention() {
+    use glam::Vec3;
+    use smush_viewer::scene::{Camera, Projection};
+    let cam = |yaw: f32, pitch: f32| {
+        Camera {
+            target: Vec3::ZERO,
+            yaw_degrees: yaw,
+            pitch_degrees: pitch,
+            distance: 5.0,
+            projection: Projection::Perspective {
+                fov_y_degrees: 30.0,
+            },
+            near: 0.1,
+            far: 100.0,
+        }
+        .eye()
+    };
+    assert!(
+        (cam(0.0, 0.0) - Vec3::new(0.0, 0.0, 5.0)).length() < 1e-5,
+        "yaw 0: on +Z"
+    );
+    assert!(
+        (cam(180.0, 0.0) - Vec3::new(0.0, 0.0, -5.0)).length() < 1e-4,
+        "yaw 180: on −Z"
+    );
+    assert!((cam(90.0, 0.0) - Vec3::new(5.0, 0.0, 0.0)).length() < 1e-4);
+    assert!(
+        (cam(0.0, 90.0) - Vec3::new(0.0, 5.0, 0.0)).length() < 1e-4,
+        "pitch 90: above"
+    );
+}
+
+#[test]
+fn lut_files_parse_strip_and_cube() {
+    use smush_viewer::load::lut;
+    let identity = lut::identity();
+    // Strip layout (Smush-LUT): x = red + 16 · green, y = blue.
+    let strip = image::RgbaImage::from_fn(256, 16, |x, y| {
+        image::Rgba([
+            (x % 16 * 17) as u8,
+            (x / 16 * 17) as u8,
+            (y * 17) as u8,
+            255,
+        ])
+    });
+    assert!(
+        lut::from_strip(&strip).expect("strip").data == identity.data,
+        "strip layout"
+    );
+    // The shipped neutral_lut.png is not i·17 but the slight contrast curve
+    // [0, 15, 30, 46, 64, …] (the reference viewer's default stage LUT), monotonic per axis.
+    let shipped = image::open(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/neutral_lut.png"
+    ))
+    .expect("asset")
+    .to_rgba8();
+    let shipped = lut::from_strip(&shipped).expect("shipped strip");
+    let red: Vec<u8> = (0..16).map(|r| shipped.data[r * 4]).collect();
+    assert_eq!(&red[..5], &[0, 15, 30, 46, 64]);
+    assert!(red.windows(2).all(|w| w[0] < w[1]) && red[15] == 255);
+    // A 2³ identity .cube resamples to the 16³ identity.
+    let cube =
+        "TITLE \"id\"\nLUT_3D_SIZE 2\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n";
+    assert!(
+        lut::parse_cube(cube).expect("cube").data == identity.data,
+        ".cube identity"
+    );
+    assert!(lut::parse_cube("LUT_3D_SIZE 2\n0 0 0\n")
+        .expect_err("short")
+        .contains("entries"));
+    assert!(lut::parse_cube("LUT_3D_SIZE 2\n0 0 x\n").is_err());
+}
