@@ -12,15 +12,36 @@ pub struct GpuTexture {
 }
 
 fn wgpu_format(f: TextureFormat) -> wgpu::TextureFormat {
+    use wgpu::TextureFormat as W;
+    use TextureFormat as T;
     match f {
-        TextureFormat::Rgba8Unorm => wgpu::TextureFormat::Rgba8Unorm,
-        TextureFormat::Rgba8Srgb => wgpu::TextureFormat::Rgba8UnormSrgb,
-        TextureFormat::Rgba16Float => wgpu::TextureFormat::Rgba16Float,
-        TextureFormat::Rgba32Float => wgpu::TextureFormat::Rgba32Float,
+        T::Rgba8Unorm => W::Rgba8Unorm,
+        T::Rgba8Srgb => W::Rgba8UnormSrgb,
+        T::Rgba16Float => W::Rgba16Float,
+        T::Rgba32Float => W::Rgba32Float,
+        T::R8Unorm => W::R8Unorm,
+        T::Bgra8Unorm => W::Bgra8Unorm,
+        T::Bgra8Srgb => W::Bgra8UnormSrgb,
+        T::Bc1Unorm => W::Bc1RgbaUnorm,
+        T::Bc1Srgb => W::Bc1RgbaUnormSrgb,
+        T::Bc2Unorm => W::Bc2RgbaUnorm,
+        T::Bc2Srgb => W::Bc2RgbaUnormSrgb,
+        T::Bc3Unorm => W::Bc3RgbaUnorm,
+        T::Bc3Srgb => W::Bc3RgbaUnormSrgb,
+        T::Bc4Unorm => W::Bc4RUnorm,
+        T::Bc4Snorm => W::Bc4RSnorm,
+        T::Bc5Unorm => W::Bc5RgUnorm,
+        T::Bc5Snorm => W::Bc5RgSnorm,
+        T::Bc6hUfloat => W::Bc6hRgbUfloat,
+        T::Bc6hSfloat => W::Bc6hRgbFloat,
+        T::Bc7Unorm => W::Bc7RgbaUnorm,
+        T::Bc7Srgb => W::Bc7RgbaUnormSrgb,
     }
 }
 
 /// Costly (needs a `Device`): creates the texture and uploads every mip and layer.
+/// Block-compressed data uploads as is when the device has `TEXTURE_COMPRESSION_BC` and the
+/// base size is a whole number of blocks; otherwise it is decoded on the CPU first (slower).
 /// Returns an error string when the data length does not match the declared size.
 pub fn upload(
     device: &wgpu::Device,
@@ -47,6 +68,20 @@ pub fn upload(
             data.depth_or_layers
         ));
     }
+    if data.format.is_compressed() {
+        let native = device
+            .features()
+            .contains(wgpu::Features::TEXTURE_COMPRESSION_BC)
+            && data.width % 4 == 0
+            && data.height % 4 == 0
+            && data.dimension != TextureDimension::D3;
+        if !native {
+            let decoded = data
+                .decoded()
+                .map_err(|e| format!("texture {label}: {e}"))?;
+            return upload(device, queue, &decoded, label);
+        }
+    }
     let max_mips = 32 - data.width.max(data.height).leading_zeros();
     let mip_count = data.mip_count.min(max_mips);
     let format = wgpu_format(data.format);
@@ -68,7 +103,8 @@ pub fn upload(
         usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
         view_formats: &[],
     });
-    let bpp = data.format.bytes_per_pixel();
+    let block = data.format.block_size();
+    let block_bytes = data.format.bytes_per_pixel() as u32;
     let (layers, is_3d) = match data.dimension {
         TextureDimension::D3 => (1, true),
         _ => (data.depth_or_layers, false),
@@ -83,8 +119,10 @@ pub fn upload(
             } else {
                 1
             };
-            let len = w as usize * h as usize * d as usize * bpp;
+            let len = data.format.mip_bytes(w, h, d);
             if mip < mip_count {
+                // Block formats copy whole blocks: a 2×2 mip of BC7 is one 4×4 block.
+                let (bw, bh) = (w.div_ceil(block), h.div_ceil(block));
                 queue.write_texture(
                     wgpu::TexelCopyTextureInfo {
                         texture: &texture,
@@ -99,12 +137,12 @@ pub fn upload(
                     &data.data[offset..offset + len],
                     wgpu::TexelCopyBufferLayout {
                         offset: 0,
-                        bytes_per_row: Some(w * bpp as u32),
-                        rows_per_image: Some(h),
+                        bytes_per_row: Some(bw * block_bytes),
+                        rows_per_image: Some(bh),
                     },
                     wgpu::Extent3d {
-                        width: w,
-                        height: h,
+                        width: bw * block,
+                        height: bh * block,
                         depth_or_array_layers: d,
                     },
                 );

@@ -168,8 +168,14 @@ pub fn parse_cube(text: &str) -> std::result::Result<TextureData, String> {
     Ok(lut_texture(data))
 }
 
-/// Loads `--lut FILE`: a 256×16 strip image or a `.cube` file.
+/// Loads `--lut FILE`: a 256×16 strip image, a `.cube` file or a `color_grading_lut.nutexb`.
 pub fn load(path: &Path) -> Result<TextureData> {
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("nutexb"))
+    {
+        return crate::load::stage::lut_from_nutexb(path);
+    }
     let is_cube = path
         .extension()
         .and_then(|e| e.to_str())

@@ -1,10 +1,11 @@
-//! Materials in ssbh_data's `MatlData` form: the JSON of ssbh_data_json (`--materials FILE.json`)
-//! and, later, `model.numatb`. Conversion keeps unmodelled parameters in `Material::extra`.
+//! Materials in ssbh_data's `MatlData` form: the JSON of ssbh_data_json (`--materials FILE.json`,
+//! `matl export|import`) and `model.numatb`. Conversion keeps unmodelled parameters in
+//! `Material::extra`; [`to_entry`] is the reverse, for saving.
 use crate::error::{Error, Result};
 use crate::scene::params::{BOOLEAN_COUNT, FLOAT_COUNT, TEXTURE_COUNT, VECTOR_COUNT};
 use crate::scene::{Material, Scene, ShaderLabel};
 use glam::Vec4;
-use ssbh_data::matl_data::{MatlData, MatlEntryData, ParamId};
+use ssbh_data::matl_data::{MatlData, MatlEntryData, ParamData, ParamId};
 use std::path::Path;
 
 /// Index of a parameter within its group (CustomVector0–63 …), from its id in the game's table.
@@ -85,6 +86,158 @@ pub fn from_entry(e: &MatlEntryData) -> Material {
     }
     m.extra = Some(extra);
     m
+}
+
+/// The id of CustomVector/CustomFloat/CustomBoolean/Texture/Sampler `index` (kinds as in
+/// [`param_index`]: 'v', 'f', 'b', 't', 's'), through ParamId's serde names.
+fn param_id(kind: char, index: usize) -> Option<ParamId> {
+    let name = match kind {
+        'v' => format!("CustomVector{index}"),
+        'f' => format!("CustomFloat{index}"),
+        'b' => format!("CustomBoolean{index}"),
+        't' => format!("Texture{index}"),
+        's' => format!("Sampler{index}"),
+        _ => return None,
+    };
+    serde_json::from_value(serde_json::Value::String(name)).ok()
+}
+
+/// Merges the typed values with the unmodelled ones, ordered as in `original` (parameters it
+/// lacks go last, by id) so that saving an untouched material writes it back unchanged.
+fn merged<T: Clone>(
+    typed: Vec<ParamData<T>>,
+    extra: &[ParamData<T>],
+    original: &[ParamData<T>],
+) -> Vec<ParamData<T>> {
+    let mut all: Vec<ParamData<T>> = typed;
+    all.extend(extra.iter().cloned());
+    all.sort_by_key(|p| {
+        (
+            original
+                .iter()
+                .position(|o| o.param_id == p.param_id)
+                .unwrap_or(usize::MAX),
+            p.param_id as u64,
+        )
+    });
+    all
+}
+
+/// The reverse of [`from_entry`]: the material as ssbh_data writes it. `original` (the entry
+/// read from disk, when there is one) only fixes the order of the parameters.
+pub fn to_entry(m: &Material, original: Option<&MatlEntryData>) -> MatlEntryData {
+    let empty = MatlEntryData {
+        material_label: String::new(),
+        shader_label: String::new(),
+        blend_states: Vec::new(),
+        floats: Vec::new(),
+        booleans: Vec::new(),
+        vectors: Vec::new(),
+        rasterizer_states: Vec::new(),
+        samplers: Vec::new(),
+        textures: Vec::new(),
+        uv_transforms: Vec::new(),
+    };
+    let extra = m.extra.as_ref().unwrap_or(&empty);
+    let orig = original.unwrap_or(&empty);
+    let typed = |kind: char, n: usize, get: &dyn Fn(usize) -> bool| -> Vec<(usize, ParamId)> {
+        (0..n)
+            .filter(|&i| get(i))
+            .filter_map(|i| param_id(kind, i).map(|id| (i, id)))
+            .collect()
+    };
+    let vectors = typed('v', VECTOR_COUNT, &|i| m.vectors[i].is_some())
+        .into_iter()
+        .map(|(i, param_id)| {
+            let v = m.vector(i);
+            ParamData {
+                param_id,
+                data: ssbh_data::Vector4::new(v.x, v.y, v.z, v.w),
+            }
+        })
+        .collect();
+    let floats = typed('f', FLOAT_COUNT, &|i| m.floats[i].is_some())
+        .into_iter()
+        .map(|(i, param_id)| ParamData {
+            param_id,
+            data: m.float(i),
+        })
+        .collect();
+    let booleans = typed('b', BOOLEAN_COUNT, &|i| m.booleans[i].is_some())
+        .into_iter()
+        .map(|(i, param_id)| ParamData {
+            param_id,
+            data: m.boolean(i),
+        })
+        .collect();
+    let textures = typed('t', TEXTURE_COUNT, &|i| m.textures[i].is_some())
+        .into_iter()
+        .filter_map(|(i, param_id)| {
+            m.textures[i].clone().map(|data| ParamData { param_id, data })
+        })
+        .collect();
+    let samplers = typed('s', TEXTURE_COUNT, &|i| m.samplers[i].is_some())
+        .into_iter()
+        .filter_map(|(i, param_id)| {
+            m.samplers[i].clone().map(|data| ParamData { param_id, data })
+        })
+        .collect();
+    let blend = m
+        .blend_state
+        .clone()
+        .map(|data| ParamData {
+            param_id: ParamId::BlendState0,
+            data,
+        })
+        .into_iter()
+        .collect();
+    let raster = m
+        .rasterizer_state
+        .clone()
+        .map(|data| ParamData {
+            param_id: ParamId::RasterizerState0,
+            data,
+        })
+        .into_iter()
+        .collect();
+    MatlEntryData {
+        material_label: m.label.clone(),
+        shader_label: m.shader.to_label(),
+        blend_states: merged(blend, &extra.blend_states, &orig.blend_states),
+        floats: merged(floats, &extra.floats, &orig.floats),
+        booleans: merged(booleans, &extra.booleans, &orig.booleans),
+        vectors: merged(vectors, &extra.vectors, &orig.vectors),
+        rasterizer_states: merged(raster, &extra.rasterizer_states, &orig.rasterizer_states),
+        samplers: merged(samplers, &extra.samplers, &orig.samplers),
+        textures: merged(textures, &extra.textures, &orig.textures),
+        uv_transforms: merged(Vec::new(), &extra.uv_transforms, &orig.uv_transforms),
+    }
+}
+
+/// The scene's materials as `MatlData`; `original` (the file they came from) keeps each
+/// material's parameter order and the file version.
+pub fn to_matl(materials: &[Material], original: Option<&MatlData>) -> MatlData {
+    MatlData {
+        major_version: original.map(|o| o.major_version).unwrap_or(1),
+        minor_version: original.map(|o| o.minor_version).unwrap_or(6),
+        entries: materials
+            .iter()
+            .map(|m| {
+                let orig = original.and_then(|o| {
+                    o.entries
+                        .iter()
+                        .find(|e| e.material_label == m.label)
+                });
+                to_entry(m, orig)
+            })
+            .collect(),
+    }
+}
+
+/// Writes an ssbh_data_json material file (pretty JSON), atomically.
+pub fn write_json(path: &Path, data: &MatlData) -> Result<()> {
+    let text = serde_json::to_string_pretty(data).map_err(|e| Error::file(path, e))?;
+    crate::load::save::write_atomic(path, text.as_bytes())
 }
 
 /// Reads an ssbh_data_json material file.

@@ -4,14 +4,23 @@ pub mod demo;
 pub mod gltf;
 pub mod lut;
 pub mod matl_json;
+pub mod model_folder;
+pub mod nutexb;
 pub mod program_params;
+pub mod sample_folder;
+pub mod save;
+pub mod stage;
 
 use crate::error::{Error, Result};
 use crate::scene::Scene;
 use std::path::Path;
 
-/// Loads one model from a path: `.gltf`/`.glb` files.
+/// Loads one model from a path: `.gltf`/`.glb` files or a model folder (a directory holding
+/// `model.numshb`).
 pub fn load_model(path: &Path) -> Result<Scene> {
+    if path.is_dir() && model_folder::is_model_folder(path) {
+        return model_folder::load(path);
+    }
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
@@ -20,7 +29,7 @@ pub fn load_model(path: &Path) -> Result<Scene> {
         Some("gltf") | Some("glb") => gltf::load(path),
         _ if path.is_dir() => Err(Error::file(
             path,
-            "model folders are not supported yet; pass .gltf or .glb files",
+            "not a model folder (no model.numshb); pass a model folder, .gltf or .glb",
         )),
         _ => Err(Error::file(
             path,
@@ -29,15 +38,21 @@ pub fn load_model(path: &Path) -> Result<Scene> {
     }
 }
 
-/// Finds the models below a directory (sorted, so batch output is stable).
+/// Finds the models below a directory (sorted, so batch output is stable): `.gltf`/`.glb`
+/// files and model folders. A model folder is one model: the search does not descend into it.
 pub fn find_models(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
+    if model_folder::is_model_folder(dir) {
+        return Ok(vec![dir.to_path_buf()]);
+    }
     let mut out = Vec::new();
     let mut stack = vec![dir.to_path_buf()];
     while let Some(d) = stack.pop() {
         let entries = std::fs::read_dir(&d).map_err(|e| Error::file(&d, e))?;
         for entry in entries.flatten() {
             let p = entry.path();
-            if p.is_dir() {
+            if p.is_dir() && model_folder::is_model_folder(&p) {
+                out.push(p);
+            } else if p.is_dir() {
                 stack.push(p);
             } else if matches!(
                 p.extension()

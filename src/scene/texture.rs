@@ -2,22 +2,80 @@
 
 /// The formats the renderer uploads. sRGB vs linear is a property of the data's format, as in
 /// the game; a slot that expects the other one still samples it as stored (see the guide's
-/// "Texture Formats" section).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// "Texture Formats" section). The BCn formats are the nutexb ones (material_facts.md 9.4); they
+/// upload as they are where the device has BC support and are decoded on the CPU otherwise.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum TextureFormat {
     Rgba8Unorm,
     Rgba8Srgb,
     Rgba16Float,
     Rgba32Float,
+    R8Unorm,
+    Bgra8Unorm,
+    Bgra8Srgb,
+    Bc1Unorm,
+    Bc1Srgb,
+    Bc2Unorm,
+    Bc2Srgb,
+    Bc3Unorm,
+    Bc3Srgb,
+    Bc4Unorm,
+    Bc4Snorm,
+    Bc5Unorm,
+    Bc5Snorm,
+    Bc6hUfloat,
+    Bc6hSfloat,
+    Bc7Unorm,
+    Bc7Srgb,
 }
 
 impl TextureFormat {
+    /// Bytes of one pixel, or of one 4×4 block for the BCn formats.
     pub fn bytes_per_pixel(self) -> usize {
+        use TextureFormat::*;
         match self {
-            TextureFormat::Rgba8Unorm | TextureFormat::Rgba8Srgb => 4,
-            TextureFormat::Rgba16Float => 8,
-            TextureFormat::Rgba32Float => 16,
+            R8Unorm => 1,
+            Rgba8Unorm | Rgba8Srgb | Bgra8Unorm | Bgra8Srgb => 4,
+            Rgba16Float => 8,
+            Rgba32Float => 16,
+            Bc1Unorm | Bc1Srgb | Bc4Unorm | Bc4Snorm => 8,
+            Bc2Unorm | Bc2Srgb | Bc3Unorm | Bc3Srgb | Bc5Unorm | Bc5Snorm | Bc6hUfloat
+            | Bc6hSfloat | Bc7Unorm | Bc7Srgb => 16,
         }
+    }
+
+    /// 4 for the block-compressed formats, 1 otherwise.
+    pub fn block_size(self) -> u32 {
+        if self.is_compressed() {
+            4
+        } else {
+            1
+        }
+    }
+
+    pub fn is_compressed(self) -> bool {
+        use TextureFormat::*;
+        !matches!(
+            self,
+            Rgba8Unorm | Rgba8Srgb | Rgba16Float | Rgba32Float | R8Unorm | Bgra8Unorm | Bgra8Srgb
+        )
+    }
+
+    /// Whether the GPU decodes the data from sRGB when sampling.
+    pub fn is_srgb(self) -> bool {
+        use TextureFormat::*;
+        matches!(
+            self,
+            Rgba8Srgb | Bgra8Srgb | Bc1Srgb | Bc2Srgb | Bc3Srgb | Bc7Srgb
+        )
+    }
+
+    /// Bytes of one mip level of one layer of `w`×`h`×`d` pixels (blocks rounded up).
+    pub fn mip_bytes(self, w: u32, h: u32, d: u32) -> usize {
+        let b = self.block_size();
+        let bw = w.div_ceil(b) as usize;
+        let bh = h.div_ceil(b) as usize;
+        bw * bh * d as usize * self.bytes_per_pixel()
     }
 }
 
@@ -76,7 +134,7 @@ impl TextureData {
     }
 
     pub fn is_srgb(&self) -> bool {
-        self.format == TextureFormat::Rgba8Srgb
+        self.format.is_srgb()
     }
 
     /// Expected byte length for the declared size, mips and layers.
@@ -87,14 +145,118 @@ impl TextureData {
         };
         let mut total = 0;
         for mip in 0..self.mip_count {
-            let w = (self.width >> mip).max(1) as usize;
-            let h = (self.height >> mip).max(1) as usize;
+            let w = (self.width >> mip).max(1);
+            let h = (self.height >> mip).max(1);
             let d = match self.dimension {
-                TextureDimension::D3 => (self.depth_or_layers >> mip).max(1) as usize,
+                TextureDimension::D3 => (self.depth_or_layers >> mip).max(1),
                 _ => 1,
             };
-            total += w * h * d * self.format.bytes_per_pixel();
+            total += self.format.mip_bytes(w, h, d);
         }
         total * layers
+    }
+}
+
+impl TextureData {
+    /// The same texture decoded to RGBA8 (sRGB kept) or, for BC6H, to RGBA16 float: what a device
+    /// without BC support uploads. Costly (CPU decode of every mip and layer).
+    pub fn decoded(&self) -> Result<TextureData, String> {
+        use image_dds::ImageFormat as F;
+        use TextureFormat as T;
+        let image_format = match self.format {
+            T::Rgba8Unorm | T::Rgba8Srgb | T::Rgba16Float | T::Rgba32Float => {
+                return Ok(self.clone())
+            }
+            T::R8Unorm => F::R8Unorm,
+            T::Bgra8Unorm => F::Bgra8Unorm,
+            T::Bgra8Srgb => F::Bgra8UnormSrgb,
+            T::Bc1Unorm => F::BC1RgbaUnorm,
+            T::Bc1Srgb => F::BC1RgbaUnormSrgb,
+            T::Bc2Unorm => F::BC2RgbaUnorm,
+            T::Bc2Srgb => F::BC2RgbaUnormSrgb,
+            T::Bc3Unorm => F::BC3RgbaUnorm,
+            T::Bc3Srgb => F::BC3RgbaUnormSrgb,
+            T::Bc4Unorm => F::BC4RUnorm,
+            T::Bc4Snorm => F::BC4RSnorm,
+            T::Bc5Unorm => F::BC5RgUnorm,
+            T::Bc5Snorm => F::BC5RgSnorm,
+            T::Bc6hUfloat => F::BC6hRgbUfloat,
+            T::Bc6hSfloat => F::BC6hRgbSfloat,
+            T::Bc7Unorm => F::BC7RgbaUnorm,
+            T::Bc7Srgb => F::BC7RgbaUnormSrgb,
+        };
+        let (depth, layers) = match self.dimension {
+            TextureDimension::D3 => (self.depth_or_layers, 1),
+            _ => (1, self.depth_or_layers),
+        };
+        let surface = image_dds::Surface {
+            width: self.width,
+            height: self.height,
+            depth,
+            layers,
+            mipmaps: self.mip_count,
+            image_format,
+            data: self.data.as_slice(),
+        };
+        let mut out = self.clone();
+        if matches!(self.format, T::Bc6hUfloat | T::Bc6hSfloat) {
+            let f = surface.decode_rgbaf32().map_err(|e| e.to_string())?;
+            out.format = T::Rgba16Float;
+            out.data = f
+                .data
+                .iter()
+                .flat_map(|v| half::f16::from_f32(*v).to_le_bytes())
+                .collect();
+        } else {
+            let rgba = surface.decode_rgba8().map_err(|e| e.to_string())?;
+            out.format = if self.format.is_srgb() {
+                T::Rgba8Srgb
+            } else {
+                T::Rgba8Unorm
+            };
+            out.data = rgba.data;
+        }
+        Ok(out)
+    }
+
+    /// Mip 0 of every layer (or the whole volume) as straight RGBA8 bytes, for checks on the
+    /// CPU (brightness advice). Costly for block formats.
+    pub fn base_rgba8(&self) -> Result<Vec<u8>, String> {
+        let d = self.decoded()?;
+        let (layers, depth) = match d.dimension {
+            TextureDimension::D3 => (1, d.depth_or_layers),
+            _ => (d.depth_or_layers, 1),
+        };
+        let mut out = Vec::new();
+        let mut offset = 0;
+        for _ in 0..layers {
+            for mip in 0..d.mip_count {
+                let w = (d.width >> mip).max(1);
+                let h = (d.height >> mip).max(1);
+                let dd = if d.dimension == TextureDimension::D3 {
+                    (depth >> mip).max(1)
+                } else {
+                    1
+                };
+                let len = d.format.mip_bytes(w, h, dd);
+                if mip == 0 {
+                    let bytes = d.data.get(offset..offset + len).ok_or("short data")?;
+                    match d.format {
+                        TextureFormat::Rgba16Float => out.extend(bytes.chunks_exact(2).map(|c| {
+                            (half::f16::from_le_bytes([c[0], c[1]]).to_f32().clamp(0.0, 1.0)
+                                * 255.0)
+                                .round() as u8
+                        })),
+                        TextureFormat::Rgba32Float => out.extend(bytes.chunks_exact(4).map(|c| {
+                            (f32::from_le_bytes([c[0], c[1], c[2], c[3]]).clamp(0.0, 1.0) * 255.0)
+                                .round() as u8
+                        })),
+                        _ => out.extend_from_slice(bytes),
+                    }
+                }
+                offset += len;
+            }
+        }
+        Ok(out)
     }
 }

@@ -1,0 +1,178 @@
+//! A stage's render folder (`--stage-render DIR`): `light/light00.nuanmb` (LightChr, LightStg*,
+//! sceneAttributesForShaderFX, read through ssbh_data's anim data at frame 0),
+//! `reflection_cubemap.nutexb` (the stage's `#replace_cubemap`) and `color_grading_lut.nutexb`
+//! (in DIR, or in `../lut/` as the game lays it out). See material_facts.md 6.1.
+//!
+//! The renderer draws one directional light, so fighters use `LightChr` as in the game; the
+//! stage lights and scene parameters are read and kept for display and checks.
+use crate::error::{Error, Result};
+use crate::load::nutexb;
+use crate::scene::{Light, TextureData, TextureDimension, TextureFormat};
+use glam::{Quat, Vec3, Vec4};
+use ssbh_data::anim_data::{AnimData, TrackValues};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// What a stage render folder provides; every part is optional.
+#[derive(Debug, Default)]
+pub struct StageRender {
+    /// LightChr: the fighter light.
+    pub chr_light: Option<Light>,
+    /// LightStg0..N in file order.
+    pub stage_lights: Vec<(String, Light)>,
+    /// sceneAttributesForShaderFX tracks at frame 0 (CustomVector0 ..., CustomFloat0 ...).
+    pub scene_vectors: BTreeMap<String, Vec4>,
+    pub scene_floats: BTreeMap<String, f32>,
+    pub reflection_cube: Option<TextureData>,
+    pub lut: Option<TextureData>,
+    /// Files present but unreadable (named, with the reason).
+    pub errors: Vec<Error>,
+}
+
+fn first_vector(v: &TrackValues) -> Option<Vec4> {
+    match v {
+        TrackValues::Vector4(v) => v.first().map(|v| Vec4::new(v.x, v.y, v.z, v.w)),
+        _ => None,
+    }
+}
+
+fn first_float(v: &TrackValues) -> Option<f32> {
+    match v {
+        TrackValues::Float(v) => v.first().copied(),
+        _ => None,
+    }
+}
+
+/// A light node: colour = CustomVector0.rgb × CustomFloat0, direction = rotation applied to +Z.
+fn light_of(tracks: &[ssbh_data::anim_data::TrackData]) -> Light {
+    let mut light = Light::default();
+    for t in tracks {
+        match t.name.as_str() {
+            "Transform" => {
+                if let TrackValues::Transform(v) = &t.values {
+                    if let Some(tr) = v.first() {
+                        let r = tr.rotation;
+                        let q = Quat::from_xyzw(r.x, r.y, r.z, r.w);
+                        if q.length_squared() > 1e-12 {
+                            light.direction = (q.normalize() * Vec3::Z).normalize();
+                        }
+                    }
+                }
+            }
+            "CustomVector0" => {
+                if let Some(c) = first_vector(&t.values) {
+                    light.color = c.truncate();
+                }
+            }
+            "CustomFloat0" => {
+                if let Some(f) = first_float(&t.values) {
+                    light.intensity = f;
+                }
+            }
+            _ => {}
+        }
+    }
+    light
+}
+
+/// The lights of a `light00.nuanmb`.
+pub fn read_lights(path: &Path, out: &mut StageRender) -> Result<()> {
+    let anim = AnimData::from_file(path).map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
+    for node in anim.groups.iter().flat_map(|g| &g.nodes) {
+        if node.name == "LightChr" {
+            out.chr_light = Some(light_of(&node.tracks));
+        } else if node.name.starts_with("LightStg") {
+            out.stage_lights
+                .push((node.name.clone(), light_of(&node.tracks)));
+        } else if node.name == "sceneAttributesForShaderFX" {
+            for t in &node.tracks {
+                if let Some(v) = first_vector(&t.values) {
+                    out.scene_vectors.insert(t.name.clone(), v);
+                } else if let Some(f) = first_float(&t.values) {
+                    out.scene_floats.insert(t.name.clone(), f);
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A `color_grading_lut.nutexb` as the renderer's 16³ RGBA8 unorm LUT.
+pub fn lut_from_nutexb(path: &Path) -> Result<TextureData> {
+    let mut t = nutexb::read(path)?;
+    if t.format.is_compressed() || t.format == TextureFormat::R8Unorm {
+        t = t.decoded().map_err(|e| Error::file(path, e))?;
+    }
+    if t.dimension != TextureDimension::D3
+        || t.width != crate::load::lut::SIZE
+        || t.height != crate::load::lut::SIZE
+        || t.depth_or_layers != crate::load::lut::SIZE
+    {
+        return Err(Error::file(
+            path,
+            format!(
+                "a colour grading LUT must be a 16x16x16 3D texture, this is {}x{}x{} ({:?})",
+                t.width, t.height, t.depth_or_layers, t.dimension
+            ),
+        ));
+    }
+    // The LUT holds data, not colour: read it as stored whatever the format's sRGB flag says.
+    let len = t.format.mip_bytes(t.width, t.height, t.depth_or_layers);
+    t.data.truncate(len);
+    t.mip_count = 1;
+    t.format = match t.format {
+        TextureFormat::Rgba8Srgb => TextureFormat::Rgba8Unorm,
+        TextureFormat::Bgra8Unorm | TextureFormat::Bgra8Srgb => {
+            for px in t.data.chunks_exact_mut(4) {
+                px.swap(0, 2);
+            }
+            TextureFormat::Rgba8Unorm
+        }
+        f => f,
+    };
+    Ok(t)
+}
+
+fn first_existing(candidates: &[PathBuf]) -> Option<&PathBuf> {
+    candidates.iter().find(|p| p.is_file())
+}
+
+/// Reads a stage render folder. Fails only when `dir` is not a directory; broken files are
+/// listed in `errors`.
+pub fn read(dir: &Path) -> Result<StageRender> {
+    if !dir.is_dir() {
+        return Err(Error::file(dir, "not a directory (expected a stage's render folder)"));
+    }
+    let mut out = StageRender::default();
+    let lights = [
+        dir.join("light").join("light00.nuanmb"),
+        dir.join("light").join("light_00.nuanmb"),
+    ];
+    if let Some(p) = first_existing(&lights) {
+        if let Err(e) = read_lights(p, &mut out) {
+            out.errors.push(e);
+        }
+    }
+    let cube = dir.join("reflection_cubemap.nutexb");
+    if cube.is_file() {
+        match nutexb::read(&cube) {
+            Ok(t) if t.dimension == TextureDimension::Cube => out.reflection_cube = Some(t),
+            Ok(t) => out.errors.push(Error::file(
+                &cube,
+                format!("not a cube map ({:?}, {} layers)", t.dimension, t.depth_or_layers),
+            )),
+            Err(e) => out.errors.push(e),
+        }
+    }
+    let luts = [
+        dir.join("color_grading_lut.nutexb"),
+        dir.join("..").join("lut").join("color_grading_lut.nutexb"),
+    ];
+    if let Some(p) = first_existing(&luts) {
+        match lut_from_nutexb(p) {
+            Ok(t) => out.lut = Some(t),
+            Err(e) => out.errors.push(e),
+        }
+    }
+    Ok(out)
+}
