@@ -11,5 +11,6 @@ pub mod render;
 pub mod scene;
 pub mod shader_db;
 pub mod twin;
+pub mod validate;
 
 pub use error::{Error, Result};

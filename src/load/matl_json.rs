@@ -173,13 +173,17 @@ pub fn to_entry(m: &Material, original: Option<&MatlEntryData>) -> MatlEntryData
     let textures = typed('t', TEXTURE_COUNT, &|i| m.textures[i].is_some())
         .into_iter()
         .filter_map(|(i, param_id)| {
-            m.textures[i].clone().map(|data| ParamData { param_id, data })
+            m.textures[i]
+                .clone()
+                .map(|data| ParamData { param_id, data })
         })
         .collect();
     let samplers = typed('s', TEXTURE_COUNT, &|i| m.samplers[i].is_some())
         .into_iter()
         .filter_map(|(i, param_id)| {
-            m.samplers[i].clone().map(|data| ParamData { param_id, data })
+            m.samplers[i]
+                .clone()
+                .map(|data| ParamData { param_id, data })
         })
         .collect();
     let blend = m
@@ -223,11 +227,8 @@ pub fn to_matl(materials: &[Material], original: Option<&MatlData>) -> MatlData 
         entries: materials
             .iter()
             .map(|m| {
-                let orig = original.and_then(|o| {
-                    o.entries
-                        .iter()
-                        .find(|e| e.material_label == m.label)
-                });
+                let orig =
+                    original.and_then(|o| o.entries.iter().find(|e| e.material_label == m.label));
                 to_entry(m, orig)
             })
             .collect(),

@@ -264,7 +264,9 @@ pub fn to_scene(folder: &ModelFolder) -> Scene {
             .unwrap_or_else(|| folder.dir.display().to_string()),
         ..Default::default()
     };
-    scene.warnings.extend(folder.errors.iter().map(|e| e.to_string()));
+    scene
+        .warnings
+        .extend(folder.errors.iter().map(|e| e.to_string()));
     if let Some(matl) = &folder.matl {
         scene.materials = matl.entries.iter().map(from_entry).collect();
     }
@@ -313,10 +315,7 @@ pub fn to_scene(folder: &ModelFolder) -> Scene {
                 }
             }
         }
-        if label
-            .as_deref()
-            .is_some_and(|l| l.starts_with("RENORMAL_"))
-        {
+        if label.as_deref().is_some_and(|l| l.starts_with("RENORMAL_")) {
             let entry = folder
                 .adj
                 .as_ref()

@@ -154,10 +154,7 @@ pub fn read(path: &Path) -> Result<TextureData> {
 }
 
 /// Builds a (swizzled, as the game stores it) nutexb from texture data.
-pub fn from_texture(
-    data: &TextureData,
-    name: &str,
-) -> std::result::Result<NutexbFile, String> {
+pub fn from_texture(data: &TextureData, name: &str) -> std::result::Result<NutexbFile, String> {
     let image_format = from_format(data.format)
         .ok_or_else(|| format!("{:?} has no nutexb format", data.format))?;
     let (depth, layers) = match data.dimension {

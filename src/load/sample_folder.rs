@@ -63,7 +63,10 @@ pub fn quad_object(name: &str, subindex: u64, x: f32, y: f32, half: f32) -> Mesh
         parent_bone_name: SAMPLE_BONE.to_string(),
         vertex_indices: vec![0, 2, 1, 0, 3, 2],
         positions: vec![attr("Position0", VectorData::Vector3(p.to_vec()))],
-        normals: vec![attr("Normal0", VectorData::Vector3(vec![[0.0, 0.0, 1.0]; 4]))],
+        normals: vec![attr(
+            "Normal0",
+            VectorData::Vector3(vec![[0.0, 0.0, 1.0]; 4]),
+        )],
         tangents: vec![attr(
             "Tangent0",
             VectorData::Vector4(vec![[1.0, 0.0, 0.0, 1.0]; 4]),
@@ -89,7 +92,10 @@ pub fn sample_material(label: &str, color: Vec4) -> Material {
     .with_texture(TextureSlot::Col, "Sample_Col")
     .with_texture(TextureSlot::Prm, "sample_PRM")
     .with_texture(TextureSlot::Emi, "sample_emi")
-    .with_texture(TextureSlot::Nor, "/common/shader/sfxpbs/fighter/default_normal")
+    .with_texture(
+        TextureSlot::Nor,
+        "/common/shader/sfxpbs/fighter/default_normal",
+    )
     .with_texture(TextureSlot::SpecularCube, "sample_cube")
     .with_vector(cv::EMISSION_COLOR, color);
     fill_program_params(&mut m);
@@ -169,8 +175,14 @@ impl SampleFolder {
             cube.extend(solid_rgba(8, [40 + face * 30, 120, 200 - face * 30, 255]));
         }
         let textures = vec![
-            ("sample_col".into(), bc([0, 0, 0, 255], TextureFormat::Bc7Srgb)?),
-            ("sample_prm".into(), bc([0, 255, 255, 0], TextureFormat::Bc7Unorm)?),
+            (
+                "sample_col".into(),
+                bc([0, 0, 0, 255], TextureFormat::Bc7Srgb)?,
+            ),
+            (
+                "sample_prm".into(),
+                bc([0, 255, 255, 0], TextureFormat::Bc7Unorm)?,
+            ),
             (
                 "sample_emi".into(),
                 nutexb::encode_rgba8(8, 8, 1, &solid_rgba(8, [255; 4]), TextureFormat::Rgba8Srgb)
@@ -219,7 +231,8 @@ impl SampleFolder {
     /// Writes every file into `dir` (created if needed).
     pub fn write(&self, dir: &Path) -> Result<()> {
         std::fs::create_dir_all(dir).map_err(|e| Error::file(dir, e))?;
-        let enc = |p: &Path, e: &dyn std::fmt::Display| Error::file(p, format!("cannot write: {e}"));
+        let enc =
+            |p: &Path, e: &dyn std::fmt::Display| Error::file(p, format!("cannot write: {e}"));
         let p = dir.join("model.numshb");
         self.mesh.write_to_file(&p).map_err(|e| enc(&p, &e))?;
         let p = dir.join("model.numdlb");
@@ -246,7 +259,9 @@ impl SampleFolder {
 /// Converts a PNG to a `.nutexb` with mips: BC7 sRGB for colour maps, BC7 unorm for data
 /// maps (NOR, PRM). Costly (BC encoding).
 pub fn png_to_nutexb(png: &Path, out: &Path, srgb: bool) -> Result<()> {
-    let img = image::open(png).map_err(|e| Error::file(png, e))?.to_rgba8();
+    let img = image::open(png)
+        .map_err(|e| Error::file(png, e))?
+        .to_rgba8();
     let format = if srgb {
         TextureFormat::Bc7Srgb
     } else {

@@ -31,7 +31,10 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     };
     if let Err(e) = write() {
         let _ = std::fs::remove_file(&tmp);
-        return Err(Error::file(&tmp, format!("cannot write the temporary file: {e}")));
+        return Err(Error::file(
+            &tmp,
+            format!("cannot write the temporary file: {e}"),
+        ));
     }
     let bak = backup_path(path);
     if path.exists() && !bak.exists() {

@@ -77,7 +77,8 @@ fn light_of(tracks: &[ssbh_data::anim_data::TrackData]) -> Light {
 
 /// The lights of a `light00.nuanmb`.
 pub fn read_lights(path: &Path, out: &mut StageRender) -> Result<()> {
-    let anim = AnimData::from_file(path).map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
+    let anim =
+        AnimData::from_file(path).map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
     for node in anim.groups.iter().flat_map(|g| &g.nodes) {
         if node.name == "LightChr" {
             out.chr_light = Some(light_of(&node.tracks));
@@ -141,7 +142,10 @@ fn first_existing(candidates: &[PathBuf]) -> Option<&PathBuf> {
 /// listed in `errors`.
 pub fn read(dir: &Path) -> Result<StageRender> {
     if !dir.is_dir() {
-        return Err(Error::file(dir, "not a directory (expected a stage's render folder)"));
+        return Err(Error::file(
+            dir,
+            "not a directory (expected a stage's render folder)",
+        ));
     }
     let mut out = StageRender::default();
     let lights = [
@@ -159,7 +163,10 @@ pub fn read(dir: &Path) -> Result<StageRender> {
             Ok(t) if t.dimension == TextureDimension::Cube => out.reflection_cube = Some(t),
             Ok(t) => out.errors.push(Error::file(
                 &cube,
-                format!("not a cube map ({:?}, {} layers)", t.dimension, t.depth_or_layers),
+                format!(
+                    "not a cube map ({:?}, {} layers)",
+                    t.dimension, t.depth_or_layers
+                ),
             )),
             Err(e) => out.errors.push(e),
         }

@@ -243,7 +243,9 @@ impl TextureData {
                     let bytes = d.data.get(offset..offset + len).ok_or("short data")?;
                     match d.format {
                         TextureFormat::Rgba16Float => out.extend(bytes.chunks_exact(2).map(|c| {
-                            (half::f16::from_le_bytes([c[0], c[1]]).to_f32().clamp(0.0, 1.0)
+                            (half::f16::from_le_bytes([c[0], c[1]])
+                                .to_f32()
+                                .clamp(0.0, 1.0)
                                 * 255.0)
                                 .round() as u8
                         })),

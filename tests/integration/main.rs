@@ -5,5 +5,6 @@ mod common;
 mod formulas;
 mod gltf_import;
 mod golden;
+mod model_folder;
 mod passes;
 mod shading;

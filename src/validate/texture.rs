@@ -1,0 +1,185 @@
+//! Texture rules of `check`: names that resolve to nothing, cube vs 2D, sRGB vs unorm per slot,
+//! and the guide's brightness advice for Col and PRM maps.
+use super::{Report, Severity};
+use crate::gpu::textures::texture_key;
+use crate::load::model_folder::{ModelFolder, MATL_FILE};
+use crate::load::program_params::slot_from_index;
+use crate::scene::params::{default_texture_rgba, TextureSlot, REPLACE_CUBEMAP};
+use crate::scene::{Material, TextureDimension};
+use crate::shader_db::Program;
+use std::collections::HashMap;
+
+/// Col texels above this (sRGB-encoded, the guide's "about 180") read as pure white in game.
+pub const COL_BRIGHT: u8 = 180;
+/// Share of Col texels above [`COL_BRIGHT`] that triggers the advice.
+pub const COL_BRIGHT_SHARE: f32 = 0.01;
+/// Mean PRM specular (alpha) above which the advice fires; the guide's usual value is 0.16.
+pub const PRM_SPECULAR_HIGH: f32 = 0.3;
+
+/// Per texture (by key): share of texels brighter than [`COL_BRIGHT`] and mean alpha, computed
+/// once per folder (decoding BCn is costly).
+#[derive(Default)]
+pub struct TexelStats(HashMap<String, Option<(f32, f32)>>);
+
+impl TexelStats {
+    fn get(&mut self, folder: &ModelFolder, key: &str) -> Option<(f32, f32)> {
+        *self.0.entry(key.to_string()).or_insert_with(|| {
+            let (_, tex) = folder.textures.get(key)?;
+            let rgba = tex.as_ref().ok()?.base_rgba8().ok()?;
+            let n = (rgba.len() / 4).max(1) as f32;
+            let bright = rgba
+                .chunks_exact(4)
+                .filter(|p| p[0].max(p[1]).max(p[2]) > COL_BRIGHT)
+                .count() as f32;
+            let alpha: f32 = rgba.chunks_exact(4).map(|p| p[3] as f32 / 255.0).sum();
+            Some((bright / n, alpha / n))
+        })
+    }
+}
+
+/// Whether a slot should hold linear (unorm/float) data; `None` = no rule for the slot.
+fn expects_srgb(slot: TextureSlot) -> Option<bool> {
+    use TextureSlot::*;
+    match slot {
+        Nor | Prm | IrradianceCube | SpecularCube | InkNor => Some(false),
+        ProjectionLight | Shadow => None,
+        s => Some(s.expects_srgb()),
+    }
+}
+
+pub fn check_textures(
+    folder: &ModelFolder,
+    m: &Material,
+    program: &Program,
+    stats: &mut TexelStats,
+    r: &mut Report,
+) {
+    let path = folder.path(MATL_FILE);
+    let subject = format!("material '{}'", m.label);
+    for (i, name) in m.textures.iter().enumerate() {
+        let (Some(name), Some(slot)) = (name, slot_from_index(i)) else {
+            continue;
+        };
+        if !program.reads_texture(i) {
+            continue;
+        }
+        let key = texture_key(name);
+        let wrong_dimension = |r: &mut Report, what: &str| {
+            r.push(
+                Severity::Error,
+                "texture-dimension",
+                &path,
+                subject.clone(),
+                format!(
+                    "Texture{i} ({slot:?}) expects a {} but '{name}' is {what}",
+                    if slot.is_cube() {
+                        "cube map"
+                    } else {
+                        "2D texture"
+                    }
+                ),
+                if slot.is_cube() {
+                    format!("assign a 6-layer cube map (or {REPLACE_CUBEMAP}) to Texture{i}")
+                } else {
+                    format!("assign a 2D texture to Texture{i}")
+                },
+            )
+        };
+        if name.eq_ignore_ascii_case(REPLACE_CUBEMAP) {
+            if !slot.is_cube() {
+                wrong_dimension(r, "the stage cube map");
+            }
+            continue;
+        }
+        if default_texture_rgba(&key).is_some() {
+            if slot.is_cube() {
+                wrong_dimension(r, "a 2D default texture");
+            }
+            continue;
+        }
+        let Some((file, tex)) = folder.textures.get(&key) else {
+            r.push(
+                Severity::Error,
+                "missing-texture",
+                &path,
+                subject.clone(),
+                format!(
+                    "Texture{i} names '{name}', which matches no .nutexb in the folder and no default texture"
+                ),
+                format!(
+                    "add {key}.nutexb to the folder, or use a default such as {}",
+                    slot.default_texture()
+                ),
+            );
+            continue;
+        };
+        // Unreadable files are already reported as such.
+        let Ok(tex) = tex else { continue };
+        let is_cube = tex.dimension == TextureDimension::Cube;
+        if is_cube != slot.is_cube() || tex.dimension == TextureDimension::D3 {
+            wrong_dimension(r, &format!("a {:?} texture", tex.dimension));
+            continue;
+        }
+        if let Some(want) = expects_srgb(slot) {
+            if want != tex.format.is_srgb() {
+                r.push(
+                    Severity::Warning,
+                    "srgb-mismatch",
+                    file,
+                    subject.clone(),
+                    format!(
+                        "Texture{i} ({slot:?}) should be {} but '{name}' is {:?}: it renders {}",
+                        if want { "sRGB" } else { "linear (unorm)" },
+                        tex.format,
+                        if want {
+                            "too bright and washed out"
+                        } else {
+                            "too dark"
+                        }
+                    ),
+                    format!(
+                        "re-export {key}.nutexb as {}",
+                        if want {
+                            "an sRGB format (e.g. BC7 sRGB)"
+                        } else {
+                            "a unorm format (e.g. BC7 unorm)"
+                        }
+                    ),
+                );
+            }
+        }
+        if slot == TextureSlot::Col {
+            if let Some((bright, _)) = stats.get(folder, &key) {
+                if bright > COL_BRIGHT_SHARE {
+                    r.push(
+                        Severity::Warning,
+                        "bright-col",
+                        file,
+                        subject.clone(),
+                        format!(
+                            "{:.0}% of the Col texels of '{name}' are brighter than {COL_BRIGHT}/255: they read as pure white in game",
+                            bright * 100.0
+                        ),
+                        format!("darken the albedo so its brightest texels stay near {COL_BRIGHT}/255"),
+                    );
+                }
+            }
+        }
+        if slot == TextureSlot::Prm {
+            if let Some((_, spec)) = stats.get(folder, &key) {
+                if spec > PRM_SPECULAR_HIGH {
+                    r.push(
+                        Severity::Warning,
+                        "bright-prm-specular",
+                        file,
+                        subject.clone(),
+                        format!(
+                            "the PRM specular (alpha) of '{name}' averages {spec:.2}, well above the usual 0.16: the model looks wet or plastic"
+                        ),
+                        "lower the PRM alpha to about 0.16 (41/255) except for gems and similar",
+                    );
+                }
+            }
+        }
+    }
+}
