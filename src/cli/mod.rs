@@ -1,6 +1,9 @@
 //! The command line (clap). Exit codes: 0 success, 1 some input failed (the rest were still
 //! rendered), 2 no usable GPU adapter or bad arguments.
+mod check_cmd;
+mod matl_cmd;
 mod render_cmd;
+mod stage_opt;
 
 pub use render_cmd::{camera_for, output_name, RenderArgs};
 
@@ -21,6 +24,11 @@ pub struct Cli {
 pub enum Command {
     /// Render models (or the built-in demo scene) to PNG files, headless.
     Render(render_cmd::RenderArgs),
+    /// Check model folders against the game's program table (exit 1 when there are errors).
+    Check(check_cmd::CheckArgs),
+    /// Export or import materials as ssbh_data_json JSON.
+    #[command(subcommand)]
+    Matl(matl_cmd::MatlCommand),
 }
 
 pub fn main() -> i32 {
@@ -35,6 +43,8 @@ pub fn main() -> i32 {
     };
     match cli.command {
         Command::Render(args) => render_cmd::run(args),
+        Command::Check(args) => check_cmd::run(args),
+        Command::Matl(cmd) => matl_cmd::run(cmd),
     }
 }
 

@@ -36,9 +36,16 @@ pub struct RenderArgs {
     pub background: Background,
     #[arg(long)]
     pub no_bloom: bool,
-    /// Colour grading LUT: a 256×16 strip PNG or a .cube file.
+    /// Colour grading LUT: a 256×16 strip PNG, a .cube file or a color_grading_lut.nutexb.
     #[arg(long)]
     pub lut: Option<PathBuf>,
+    /// A stage's render folder: light/light00.nuanmb (LightChr), reflection_cubemap.nutexb and
+    /// color_grading_lut.nutexb (`--lut` wins over its LUT).
+    #[arg(long, value_name = "DIR")]
+    pub stage_render: Option<PathBuf>,
+    /// The light to draw with (set from `--stage-render`); `None` = the training stage's LightChr.
+    #[arg(skip)]
+    pub light: Option<crate::scene::Light>,
     /// Material overrides in ssbh_data_json format, replacing materials by label.
     #[arg(long)]
     pub materials: Option<PathBuf>,
@@ -59,6 +66,8 @@ impl RenderArgs {
             background: Background::parse(DEFAULT_BACKGROUND).unwrap_or(Background::Transparent),
             no_bloom: false,
             lut: None,
+            stage_render: None,
+            light: None,
             materials: None,
         }
     }
@@ -112,6 +121,7 @@ fn settings_for(args: &RenderArgs) -> RenderSettings {
         height: args.height.max(1),
         background: args.background,
         bloom: !args.no_bloom,
+        light: args.light.unwrap_or_default(),
         ..Default::default()
     }
 }
@@ -143,7 +153,7 @@ fn render_one(
     image.save(out).map_err(|e| Error::file(out, e))
 }
 
-pub fn run(args: RenderArgs) -> i32 {
+pub fn run(mut args: RenderArgs) -> i32 {
     // Expand directories into the models below them.
     let mut inputs = Vec::new();
     let mut batch = args.inputs.len() > 1;
@@ -177,6 +187,15 @@ pub fn run(args: RenderArgs) -> i32 {
             return 2;
         }
     };
+    if let Some(dir) = &args.stage_render {
+        match super::stage_opt::apply(&mut renderer, dir) {
+            Ok(light) => args.light = light,
+            Err(e) => {
+                eprintln!("error: {e}");
+                return 1;
+            }
+        }
+    }
     if let Some(lut) = &args.lut {
         if let Err(e) = load::lut::load(lut).and_then(|l| renderer.set_lut(&l)) {
             eprintln!("error: {e}");
@@ -243,12 +262,19 @@ pub fn run(args: RenderArgs) -> i32 {
     }
 }
 
-/// `dir/sub/model.glb` under root `dir` → `sub_model.png`; a plain file → `model.png`.
+/// `dir/sub/model.glb` under root `dir` → `sub_model.png`; a plain file → `model.png`; a model
+/// folder `dir/mario/c00` → `mario_c00.png` (the root folder itself → its name).
 pub fn output_name(root: Option<&Path>, path: &Path) -> String {
     let rel = root
         .and_then(|r| path.strip_prefix(r).ok())
+        .filter(|r| !r.as_os_str().is_empty())
         .unwrap_or_else(|| Path::new(path.file_name().unwrap_or_default()));
-    let stem = rel.with_extension("");
+    // Folder names may contain dots ("c00.v2"): only files lose their extension.
+    let stem = if path.is_dir() {
+        rel.to_path_buf()
+    } else {
+        rel.with_extension("")
+    };
     let parts: Vec<String> = stem
         .components()
         .map(|c| c.as_os_str().to_string_lossy().into_owned())

@@ -1,5 +1,6 @@
 //! Integration tests on a real device (Mesa lavapipe in CI). All GPU tests share one renderer
 //! (pipelines compile once); every test fails on any wgpu validation error.
+mod check;
 mod cli;
 mod common;
 mod formulas;
