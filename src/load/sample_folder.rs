@@ -278,3 +278,74 @@ pub fn write_cube(out: &Path, size: u32, faces: &[u8]) -> Result<()> {
         .map_err(|e| Error::file(out, e))?;
     nutexb::write(out, &t)
 }
+
+/// A stage render folder's light: LightChr's rotation (xyzw), colour (CustomVector0) and
+/// strength (CustomFloat0).
+#[derive(Debug, Clone, Copy)]
+pub struct SampleLight {
+    pub rotation: [f32; 4],
+    pub color: [f32; 4],
+    pub intensity: f32,
+}
+
+/// Writes a stage render folder: `light/light00.nuanmb` (LightChr plus one LightStg0 and
+/// sceneAttributesForShaderFX), `reflection_cubemap.nutexb` (`cube`, 6 layers) and
+/// `color_grading_lut.nutexb` (`lut`, 16³).
+pub fn write_stage_render(
+    dir: &Path,
+    light: SampleLight,
+    cube: &TextureData,
+    lut: &TextureData,
+) -> Result<()> {
+    use ssbh_data::anim_data::{
+        AnimData, GroupData, GroupType, NodeData, TrackData, TrackValues, Transform,
+    };
+    let track = |name: &str, values: TrackValues| TrackData {
+        name: name.into(),
+        compensate_scale: false,
+        transform_flags: Default::default(),
+        values,
+    };
+    let v4 = |c: [f32; 4]| ssbh_data::Vector4::new(c[0], c[1], c[2], c[3]);
+    let light_node = |name: &str, l: SampleLight| NodeData {
+        name: name.into(),
+        tracks: vec![
+            track(
+                "Transform",
+                TrackValues::Transform(vec![Transform {
+                    scale: ssbh_data::Vector3::new(25.0, 25.0, 25.0),
+                    rotation: v4(l.rotation),
+                    translation: ssbh_data::Vector3::new(0.0, 0.0, 0.0),
+                }]),
+            ),
+            track("CustomVector0", TrackValues::Vector4(vec![v4(l.color)])),
+            track("CustomFloat0", TrackValues::Float(vec![l.intensity])),
+        ],
+    };
+    let anim = AnimData {
+        major_version: 2,
+        minor_version: 0,
+        final_frame_index: 0.0,
+        groups: vec![GroupData {
+            group_type: GroupType::Transform,
+            nodes: vec![
+                light_node("LightChr", light),
+                light_node("LightStg0", light),
+                NodeData {
+                    name: "sceneAttributesForShaderFX".into(),
+                    tracks: vec![track(
+                        "CustomVector8",
+                        TrackValues::Vector4(vec![v4([1.0, 1.0, 1.0, 1.0])]),
+                    )],
+                },
+            ],
+        }],
+    };
+    let light_dir = dir.join("light");
+    std::fs::create_dir_all(&light_dir).map_err(|e| Error::file(&light_dir, e))?;
+    let p = light_dir.join("light00.nuanmb");
+    anim.write_to_file(&p)
+        .map_err(|e| Error::file(&p, format!("cannot write: {e}")))?;
+    nutexb::write(&dir.join("reflection_cubemap.nutexb"), cube)?;
+    nutexb::write(&dir.join("color_grading_lut.nutexb"), lut)
+}

@@ -3,6 +3,7 @@
 mod check;
 mod cli;
 mod common;
+mod folder_cli;
 mod formulas;
 mod gltf_import;
 mod golden;
