@@ -7,6 +7,10 @@
 //!   and 256×256 frame time with and without an edit every frame.
 //! - `batch`: 100 small glTF models (a few hundred triangles each) rendered at 256×256 by one
 //!   `smush-viewer render DIR -o OUT` process: images per second, every PNG checked.
+//! - `folder`: a synthetic model folder with 100 meshes and 100 materials (BC7 + RGBA8 +
+//!   cube nutexb): read + convert, upload, first 512×512 frame (median of 5, fresh renderer
+//!   pipelines warm); then 50 sample folders (4 meshes, 4 materials) rendered at 256×256 by one
+//!   `smush-viewer render DIR -o OUT` process.
 use glam::{Vec3, Vec4};
 use smush_viewer::gpu::GpuContext;
 use smush_viewer::load::demo::{demo_scene, pbr_material, sphere};
@@ -218,6 +222,75 @@ fn bench_batch() {
     );
 }
 
+fn bench_folder() {
+    use smush_viewer::load::sample_folder::SampleFolder;
+    let root = std::env::temp_dir().join(format!("smush_bench_folder_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&root);
+    let big = root.join("big");
+    SampleFolder::new(100, 100)
+        .and_then(|s| s.write(&big))
+        .expect("sample folder");
+    let mut r = renderer();
+    let args = smush_viewer::cli::render_args(512, 512);
+    let s = RenderSettings {
+        width: 512,
+        height: 512,
+        ..Default::default()
+    };
+    let mut loads = Vec::new();
+    let mut uploads = Vec::new();
+    let mut frames = Vec::new();
+    for _ in 0..5 {
+        let t = Instant::now();
+        let scene = smush_viewer::load::load_model(&big).expect("load");
+        loads.push(t.elapsed());
+        let t = Instant::now();
+        let gpu = r.upload_scene(&scene);
+        r.context().wait_idle();
+        uploads.push(t.elapsed());
+        let cam = smush_viewer::cli::camera_for(&scene, &args);
+        let t = Instant::now();
+        r.render(&gpu, &cam, &s).expect("frame");
+        frames.push(t.elapsed());
+        assert_eq!(scene.meshes.len(), 100);
+    }
+    assert!(r.context().take_errors().is_empty());
+    let (l, u, f) = (median(loads), median(uploads), median(frames));
+    println!(
+        "folder: 100 meshes / 100 materials: load {:.1} ms + upload {:.1} ms + first frame (read back) {:.1} ms = {:.1} ms",
+        ms(l),
+        ms(u),
+        ms(f),
+        ms(l + u + f)
+    );
+
+    let batch = root.join("batch");
+    let sample = SampleFolder::new(4, 4).expect("sample");
+    for i in 0..50 {
+        sample
+            .write(&batch.join(format!("fighter{i:02}/model/body/c00")))
+            .expect("write");
+    }
+    let out = root.join("out");
+    let t = Instant::now();
+    let status = Command::new(binary())
+        .args(["render", "--width", "256", "--height", "256", "-o"])
+        .arg(&out)
+        .arg(&batch)
+        .status()
+        .expect("run");
+    let dt = t.elapsed();
+    assert!(status.success());
+    let n = std::fs::read_dir(&out).map(|d| d.count()).unwrap_or(0);
+    assert_eq!(n, 50);
+    println!(
+        "folder batch: 50 sample folders at 256x256 in {:.2} s = {:.1} images/s",
+        dt.as_secs_f64(),
+        50.0 / dt.as_secs_f64()
+    );
+    let _ = std::fs::remove_dir_all(&root);
+}
+
 fn main() {
     let args: Vec<String> = std::env::args()
         .skip(1)
@@ -235,5 +308,8 @@ fn main() {
     }
     if want("batch") {
         bench_batch();
+    }
+    if want("folder") {
+        bench_folder();
     }
 }
