@@ -182,6 +182,23 @@ fn stage_render_folder_reads_light_cube_and_lut() {
     // The LUT comes back exactly (a 16³ 3D nutexb).
     assert_eq!(s.lut.unwrap().data, lut::identity().data);
 
+    // A broken light file (truncated, empty, random bytes) is an error naming it; the cube and
+    // the LUT still read.
+    let light_path = dir.join("light").join("light00.nuanmb");
+    let good = std::fs::read(&light_path).unwrap();
+    let random: Vec<u8> = (0..good.len()).map(|i| (i * 7919 % 251) as u8).collect();
+    for bad in [good[..good.len() / 2].to_vec(), Vec::new(), random] {
+        std::fs::write(&light_path, &bad).unwrap();
+        let s = stage::read(&dir).unwrap();
+        assert!(s.chr_light.is_none() && s.reflection_cube.is_some() && s.lut.is_some());
+        assert!(
+            s.errors[0].to_string().contains("light00.nuanmb"),
+            "{:?}",
+            s.errors
+        );
+    }
+    std::fs::write(&light_path, &good).unwrap();
+
     // A LUT of the wrong shape is an error naming the file; the rest still reads.
     smush_viewer::load::nutexb::write(&dir.join("color_grading_lut.nutexb"), &cube([0; 4]))
         .unwrap();
