@@ -72,8 +72,8 @@ pub fn upload(
         let native = device
             .features()
             .contains(wgpu::Features::TEXTURE_COMPRESSION_BC)
-            && data.width % 4 == 0
-            && data.height % 4 == 0
+            && data.width.is_multiple_of(4)
+            && data.height.is_multiple_of(4)
             && data.dimension != TextureDimension::D3;
         if !native {
             let decoded = data

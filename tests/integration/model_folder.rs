@@ -12,7 +12,7 @@ use std::path::Path;
 /// Quad `i` of a 2×2 sample sits at (±0.5, ±0.5) + the bone offset; this is its centre pixel
 /// for a `front_ortho(1.5)` camera at `size`×`size`.
 fn quad_center_pixel(i: usize, size: u32) -> (u32, u32) {
-    let x = if i % 2 == 0 { -0.5 } else { 0.5 };
+    let x = if i.is_multiple_of(2) { -0.5 } else { 0.5 };
     let y = if i < 2 { 0.5 } else { -0.5 } + SAMPLE_BONE_OFFSET[1];
     let px = ((x / 1.5) * 0.5 + 0.5) * size as f32;
     let py = (0.5 - (y / 1.5) * 0.5) * size as f32;
