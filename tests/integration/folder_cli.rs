@@ -323,3 +323,20 @@ fn renormal_meshes_get_smooth_normals_from_adjb() {
     // No adjacency data: no normals.
     assert!(renormal(&[Vec3::ZERO], &[]).is_none());
 }
+
+#[test]
+fn numshexb_draw_model_off_hides_the_mesh_and_missing_materials_are_not_drawn() {
+    let mut s = SampleFolder::new(3, 3).unwrap();
+    s.meshex.as_mut().unwrap().mesh_object_groups[0].entry_flags[0].draw_model = false;
+    s.modl.entries[2].material_label = "no_such_material".into();
+    let dir = temp_dir("meshex");
+    s.write(&dir).unwrap();
+    let scene = to_scene(&read_folder(&dir).unwrap());
+    let names: Vec<_> = scene.meshes.iter().map(|m| m.name.as_str()).collect();
+    assert_eq!(names, ["sample_mesh1", "sample_mesh2"]);
+    assert_eq!(scene.meshes[1].material, None);
+    assert!(scene
+        .warnings
+        .iter()
+        .any(|w| w.contains("model.numdlb") && w.contains("no_such_material")));
+}
