@@ -1,5 +1,5 @@
 //! The material, mesh and numdlb rules of `check` (textures are in `texture.rs`).
-use super::{Report, Severity};
+use super::check::{CheckReport, Severity};
 use crate::error::Error;
 use crate::load::matl_json::from_entry;
 use crate::load::model_folder::{
@@ -37,7 +37,7 @@ fn subject(m: &Material) -> String {
     format!("material '{}'", m.label)
 }
 
-pub fn check_folder(folder: &ModelFolder, r: &mut Report) {
+pub fn check_folder(folder: &ModelFolder, r: &mut CheckReport) {
     for e in &folder.errors {
         let (file, reason) = match e {
             Error::File { path, reason } => (path.clone(), reason.clone()),
@@ -101,7 +101,7 @@ fn check_material(
     folder: &ModelFolder,
     m: &Material,
     stats: &mut super::texture::TexelStats,
-    r: &mut Report,
+    r: &mut CheckReport,
 ) {
     let path = folder.path(MATL_FILE);
     let Some(program) = ShaderDatabase::get().program(&m.shader.program) else {
@@ -151,7 +151,7 @@ fn check_material(
     super::texture::check_textures(folder, m, program, stats, r);
 }
 
-fn check_params(m: &Material, p: &Program, path: &std::path::Path, r: &mut Report) {
+fn check_params(m: &Material, p: &Program, path: &std::path::Path, r: &mut CheckReport) {
     let mut missing = Vec::new();
     let mut unused = Vec::new();
     let mut sort = |name: String, present: bool, reads: bool| match (present, reads) {
@@ -239,7 +239,7 @@ fn object_label(o: &MeshObjectData) -> String {
     }
 }
 
-fn check_assignments(folder: &ModelFolder, materials: &[Material], r: &mut Report) {
+fn check_assignments(folder: &ModelFolder, materials: &[Material], r: &mut CheckReport) {
     let (Some(modl), Some(mesh)) = (&folder.modl, &folder.mesh) else {
         return;
     };
@@ -313,7 +313,7 @@ fn check_mesh_material(
     index: usize,
     o: &MeshObjectData,
     m: &Material,
-    r: &mut Report,
+    r: &mut CheckReport,
 ) {
     let mesh_path = folder.path(MESH_FILE);
     let mesh = convert_object(o);

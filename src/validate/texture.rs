@@ -1,6 +1,6 @@
 //! Texture rules of `check`: names that resolve to nothing, cube vs 2D, sRGB vs unorm per slot,
 //! and the guide's brightness advice for Col and PRM maps.
-use super::{Report, Severity};
+use super::check::{CheckReport, Severity};
 use crate::gpu::textures::texture_key;
 use crate::load::model_folder::{ModelFolder, MATL_FILE};
 use crate::load::program_params::slot_from_index;
@@ -52,7 +52,7 @@ pub fn check_textures(
     m: &Material,
     program: &Program,
     stats: &mut TexelStats,
-    r: &mut Report,
+    r: &mut CheckReport,
 ) {
     let path = folder.path(MATL_FILE);
     let subject = format!("material '{}'", m.label);
@@ -64,7 +64,7 @@ pub fn check_textures(
             continue;
         }
         let key = texture_key(name);
-        let wrong_dimension = |r: &mut Report, what: &str| {
+        let wrong_dimension = |r: &mut CheckReport, what: &str| {
             r.push(
                 Severity::Error,
                 "texture-dimension",

@@ -4,7 +4,7 @@ use crate::common::temp_dir;
 use smush_viewer::load::nutexb::encode_rgba8;
 use smush_viewer::load::sample_folder::SampleFolder;
 use smush_viewer::scene::TextureFormat;
-use smush_viewer::validate::{check_path, Report, Severity};
+use smush_viewer::validate::{check_path, CheckReport, Severity};
 use ssbh_data::matl_data::{
     BlendFactor, MatlEntryData, MaxAnisotropy, MinFilter, ParamId, Vector4Param, WrapMode,
 };
@@ -16,7 +16,7 @@ fn sample() -> SampleFolder {
     SampleFolder::new(2, 2).unwrap()
 }
 
-fn check(name: &str, s: &SampleFolder) -> (std::path::PathBuf, Report) {
+fn check(name: &str, s: &SampleFolder) -> (std::path::PathBuf, CheckReport) {
     let dir = temp_dir(&format!("check_{name}"));
     s.write(&dir).unwrap();
     let r = check_path(&dir);
@@ -43,7 +43,7 @@ fn replace_texture(s: &mut SampleFolder, stem: &str, rgba: [u8; 4], f: TextureFo
 }
 
 /// Asserts `rule` fired with `severity`, naming `file`, a subject (unless file-level) and a fix.
-fn assert_rule(r: &Report, rule: &str, severity: Severity, file: &str) {
+fn assert_rule(r: &CheckReport, rule: &str, severity: Severity, file: &str) {
     let found = r.rule(rule);
     assert!(
         !found.is_empty(),
