@@ -1,6 +1,9 @@
 //! The command line (clap). Exit codes: 0 success, 1 some input failed (the rest were still
 //! rendered), 2 no usable GPU adapter or bad arguments.
+mod check_cmd;
+mod matl_cmd;
 mod render_cmd;
+mod stage_opt;
 mod validate_cmd;
 mod view_cmd;
 
@@ -27,6 +30,11 @@ pub enum Command {
     ValidateShaders(validate_cmd::ValidateArgs),
     /// Open the interactive viewer and live material editor.
     View(view_cmd::ViewArgs),
+    /// Check model folders against the game's program table (exit 1 when there are errors).
+    Check(check_cmd::CheckArgs),
+    /// Export or import materials as ssbh_data_json JSON.
+    #[command(subcommand)]
+    Matl(matl_cmd::MatlCommand),
 }
 
 pub fn main() -> i32 {
@@ -43,6 +51,8 @@ pub fn main() -> i32 {
         Command::Render(args) => render_cmd::run(args),
         Command::ValidateShaders(args) => validate_cmd::run(args),
         Command::View(args) => view_cmd::run(args),
+        Command::Check(args) => check_cmd::run(args),
+        Command::Matl(cmd) => matl_cmd::run(cmd),
     }
 }
 

@@ -427,6 +427,21 @@ fn source_texture(device: &wgpu::Device, size: u32) -> wgpu::Texture {
 
 /// Mip 0 of one layer as linear RGBA f32 (sRGB data decoded, alpha kept).
 pub fn mip0_linear(data: &TextureData, layer: u32) -> Result<Vec<[f32; 4]>> {
+    // Block-compressed and other formats are decoded to RGBA first.
+    let decoded = data.decoded().map_err(Error::Other)?;
+    let data = &decoded;
+    if !matches!(
+        data.format,
+        TextureFormat::Rgba8Unorm
+            | TextureFormat::Rgba8Srgb
+            | TextureFormat::Rgba16Float
+            | TextureFormat::Rgba32Float
+    ) {
+        return Err(Error::Other(format!(
+            "cannot read {:?} texels",
+            data.format
+        )));
+    }
     if data.data.len() < data.expected_len() {
         return Err(Error::Other(format!(
             "{} bytes of texture data, expected {}",
@@ -456,6 +471,8 @@ pub fn mip0_linear(data: &TextureData, layer: u32) -> Result<Vec<[f32; 4]>> {
                 std::array::from_fn(|i| half::f16::from_le_bytes([c[2 * i], c[2 * i + 1]]).to_f32())
             }
             TextureFormat::Rgba32Float => std::array::from_fn(|i| f32_at(c, 4 * i)),
+            // Excluded above.
+            _ => [0.0; 4],
         })
         // f16 holds up to 65504; clamp so very bright suns stay finite.
         .map(|p: [f32; 4]| {

@@ -1,10 +1,15 @@
 //! Checks that need no GPU: naga validation of the WGSL ([`shaders`], [`report`]), the four
-//! back ends ([`backends`]) and the comparison of the shaders' `@group/@binding` declarations
-//! with the Rust bind group layouts ([`bindings`]).
+//! back ends ([`backends`]), the comparison of the shaders' `@group/@binding` declarations with
+//! the Rust bind group layouts ([`bindings`]), and `check` (model folders against the game's
+//! program table: [`check`], [`material`], [`texture`]).
 pub mod backends;
 pub mod bindings;
+pub mod check;
+pub mod material;
 pub mod report;
 pub mod shaders;
+pub mod texture;
 
+pub use check::{check_path, CheckReport, Finding, Severity};
 pub use report::{validate_set, Checks, Report};
 pub use shaders::{Diagnostic, ShaderErrors, ShaderSet, Stage};

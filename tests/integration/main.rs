@@ -1,11 +1,14 @@
 //! Integration tests on a real device (Mesa lavapipe in CI). All GPU tests share one renderer
 //! (pipelines compile once); every test fails on any wgpu validation error.
+mod check;
 mod cli;
 mod common;
+mod folder_cli;
 mod formulas;
 mod gltf_import;
 mod golden;
 mod material_model;
+mod model_folder;
 mod passes;
 mod prefilter;
 mod shader_validation;
