@@ -160,8 +160,29 @@ fn transition_material(kind: u32) -> Transition {
     }
 }
 
+// Samples TextureN only when the program reads it (or a debug view wants it): lavapipe pays
+// for every sample, and unread slots would only give neutral values anyway.
+fn sample_slot(slot: u32, t: texture_2d<f32>, s: sampler, uv: vec2<f32>, neutral: vec4<f32>, always: bool) -> vec4<f32> {
+    if (always || reads_texture(slot)) {
+        return read_channels(slot, textureSample(t, s, uv), neutral);
+    }
+    return neutral;
+}
+
+// The shaded colour. `fs_main` passes the constant DEBUG_SHADED so the compiler drops the debug
+// views from the shaded pipeline; `fs_debug` passes the frame's mode.
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    return shade(in, front, DEBUG_SHADED);
+}
+
+@fragment
+fn fs_debug(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    return shade(in, front, frame.flags.y);
+}
+
+fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
+    let all_slots = mode != DEBUG_SHADED;
     if (program_has(PROGRAM_UNKNOWN)) {
         return checkerboard(in.clip.xy, vec3<f32>(1.0, 0.0, 0.0));
     }
@@ -205,27 +226,27 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     var b = -cross(n, t) * in.tangent.w;
 
     // Textures. Channels a program never reads take neutral values.
-    var col = read_channels(0u, textureSample(texture0, sampler0, uv0), vec4<f32>(1.0));
-    let col2 = read_channels(1u, textureSample(texture1, sampler1, uv1), vec4<f32>(0.0));
-    var nor = read_channels(4u, textureSample(texture4, sampler4, uv0), vec4<f32>(0.5, 0.5, 1.0, 1.0));
+    var col = sample_slot(0u, texture0, sampler0, uv0, vec4<f32>(1.0), all_slots);
+    let col2 = sample_slot(1u, texture1, sampler1, uv1, vec4<f32>(0.0), all_slots);
+    var nor = sample_slot(4u, texture4, sampler4, uv0, vec4<f32>(0.5, 0.5, 1.0, 1.0), all_slots);
     if (program_has(PROGRAM_DUAL_NORMAL)) {
         let nor2 = textureSample(texture4, sampler4, transform_uv(in.uv01.xy, cv(34u)));
         nor = vec4<f32>(combine_dual_nor(nor.xy, nor2.xy), nor.zw);
     }
-    let emi = read_channels(5u, textureSample(texture5, sampler5, uv0), vec4<f32>(0.0, 0.0, 0.0, 1.0));
-    let emi2 = read_channels(14u, textureSample(texture14, sampler14, uv1), vec4<f32>(0.0));
-    var prm = read_channels(6u, textureSample(texture6, sampler6, uv0), vec4<f32>(0.0, 1.0, 1.0, 0.16));
+    let emi = sample_slot(5u, texture5, sampler5, uv0, vec4<f32>(0.0, 0.0, 0.0, 1.0), all_slots);
+    let emi2 = sample_slot(14u, texture14, sampler14, uv1, vec4<f32>(0.0), all_slots);
+    var prm = sample_slot(6u, texture6, sampler6, uv0, vec4<f32>(0.0, 1.0, 1.0, 0.16), all_slots);
     if (program_has(PROGRAM_CONSTANT_PRM)) {
         // CustomVector47: only the components the program reads replace the texture.
         let bits = material.channels.w;
         let mask = vec4<f32>(f32(bits & 1u), f32((bits >> 1u) & 1u), f32((bits >> 2u) & 1u), f32((bits >> 3u) & 1u));
         prm = mix(prm, cv(47u), mask);
     }
-    let baked_ao = read_channels(3u, textureSample(texture3, sampler3, bake), vec4<f32>(1.0));
-    let baked_light = read_channels(9u, textureSample(texture9, sampler9, bake), vec4<f32>(0.0, 0.0, 0.0, 1.0));
-    let diffuse1 = read_channels(10u, textureSample(texture10, sampler10, uv0), vec4<f32>(0.0));
-    let diffuse2 = read_channels(11u, textureSample(texture11, sampler11, uv1), vec4<f32>(0.0));
-    let diffuse3 = read_channels(12u, textureSample(texture12, sampler12, uv2), vec4<f32>(0.0));
+    let baked_ao = sample_slot(3u, texture3, sampler3, bake, vec4<f32>(1.0), all_slots);
+    let baked_light = sample_slot(9u, texture9, sampler9, bake, vec4<f32>(0.0, 0.0, 0.0, 1.0), all_slots);
+    let diffuse1 = sample_slot(10u, texture10, sampler10, uv0, vec4<f32>(0.0), all_slots);
+    let diffuse2 = sample_slot(11u, texture11, sampler11, uv1, vec4<f32>(0.0), all_slots);
+    let diffuse3 = sample_slot(12u, texture12, sampler12, uv2, vec4<f32>(0.0), all_slots);
 
     if (reads_texture(4u)) {
         let tn = nor_tangent_normal(nor.xy);
@@ -411,7 +432,6 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
         alpha = 0.0;
     }
 
-    let mode = frame.flags.y;
     if (mode == DEBUG_SHADED) {
         return channel_mask(vec4<f32>(color, alpha));
     }

@@ -19,6 +19,8 @@ pub struct PipelineKey {
     pub alpha_to_coverage: bool,
     /// MSAA sample count of the frame the pipeline draws into.
     pub samples: u32,
+    /// The debug-view fragment entry point (`fs_debug`) instead of the shaded one.
+    pub debug: bool,
 }
 
 impl PipelineKey {
@@ -37,6 +39,7 @@ impl PipelineKey {
             depth_write,
             alpha_to_coverage: blend.alpha_sample_to_coverage && samples > 1,
             samples,
+            debug: false,
         }
     }
 }
@@ -225,7 +228,7 @@ impl ModelPipelines {
             },
             fragment: Some(wgpu::FragmentState {
                 module: &self.module,
-                entry_point: Some("fs_main"),
+                entry_point: Some(if key.debug { "fs_debug" } else { "fs_main" }),
                 compilation_options: Default::default(),
                 targets: &[Some(wgpu::ColorTargetState {
                     format: HDR_FORMAT,

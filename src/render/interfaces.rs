@@ -10,7 +10,7 @@ pub fn pipeline_interfaces() -> Vec<PipelineInterface> {
     let mut v = vec![PipelineInterface {
         label: "model".into(),
         module: "model".into(),
-        entry_points: vec!["vs_main".into(), "fs_main".into()],
+        entry_points: vec!["vs_main".into(), "fs_main".into(), "fs_debug".into()],
         groups: vec![
             frame,
             mesh::bind_group_layout_entries(),

@@ -360,7 +360,13 @@ impl Renderer {
         let shaded = settings.debug_mode == crate::scene::DebugMode::Shaded;
         let bloom = settings.bloom && shaded;
         let post_processing = settings.post_processing && shaded;
-        let keys: Vec<PipelineKey> = scene.material_state.iter().map(|(k, _)| *k).collect();
+        // Debug views use the `fs_debug` entry point (the shaded pipeline carries no debug code).
+        let debug = settings.debug_mode != crate::scene::DebugMode::Shaded;
+        let keys: Vec<PipelineKey> = scene
+            .material_state
+            .iter()
+            .map(|(k, _)| PipelineKey { debug, ..*k })
+            .collect();
         self.pipelines.prepare(&self.ctx.device, &keys);
         let queue = &self.ctx.queue;
         queue.write_buffer(
@@ -410,14 +416,21 @@ impl Renderer {
             }
         }
         let main_passes = [RenderPass::Opaque, RenderPass::Far, RenderPass::Sort];
-        self.encode_models(&mut encoder, scene, &lists, &main_passes, true);
+        self.encode_models(&mut encoder, scene, &lists, &main_passes, true, debug);
         if bloom {
             self.bloom
                 .encode(&mut encoder, &sized.bloom, &targets.bloom);
         }
         // `_near` after bloom: it never blooms (guide, Render Order).
         if !lists[RenderPass::Near as usize].is_empty() {
-            self.encode_models(&mut encoder, scene, &lists, &[RenderPass::Near], false);
+            self.encode_models(
+                &mut encoder,
+                scene,
+                &lists,
+                &[RenderPass::Near],
+                false,
+                debug,
+            );
         }
         self.post
             .encode(&mut encoder, &sized.post, &targets.output.view);
@@ -432,6 +445,7 @@ impl Renderer {
         lists: &[Vec<usize>; 4],
         passes: &[RenderPass],
         clear: bool,
+        debug: bool,
     ) {
         let Some(sized) = &self.sized else { return };
         let t = &sized.targets;
@@ -477,7 +491,10 @@ impl Renderer {
             for &i in &lists[*p as usize] {
                 let mesh = &scene.meshes[i];
                 let Some(mi) = mesh.material else { continue };
-                let key = scene.material_state[mi].0;
+                let key = PipelineKey {
+                    debug,
+                    ..scene.material_state[mi].0
+                };
                 let Some(pipeline) = self.pipelines.cached(key) else {
                     continue;
                 };
