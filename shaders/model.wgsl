@@ -247,6 +247,9 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
     let diffuse1 = sample_slot(10u, texture10, sampler10, uv0, vec4<f32>(0.0), all_slots);
     let diffuse2 = sample_slot(11u, texture11, sampler11, uv1, vec4<f32>(0.0), all_slots);
     let diffuse3 = sample_slot(12u, texture12, sampler12, uv2, vec4<f32>(0.0), all_slots);
+    // Texture13, the projection light map, multiplies specular (material_facts.md 2.1). Its
+    // projection of the vertex positions is undocumented; map1 is used instead.
+    let projection_light = sample_slot(13u, texture13, sampler13, uv0, vec4<f32>(1.0), all_slots);
 
     if (reads_texture(4u)) {
         let tn = nor_tangent_normal(nor.xy);
@@ -380,7 +383,7 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
             spec = spec + textureSampleLevel(texture7, sampler7, r, lod).rgb * fresnel_schlick(n_dot_v, f0);
         }
         // AO and the NOR cavity occlude specular (guide, PRM and NOR).
-        spec = spec * ao * cavity;
+        spec = spec * ao * cavity * projection_light.rgb;
     }
 
     // Emission (guide, Emi): Texture5 (+ Texture14 layer) × CustomVector3, unlit.
@@ -479,7 +482,7 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
         case 26u: { out = diffuse1; }
         case 27u: { out = diffuse2; }
         case 28u: { out = diffuse3; }
-        case 29u: { out = textureSampleLevel(texture13, sampler13, uv0, 0.0); }
+        case 29u: { out = projection_light; }
         case 30u: { out = emi2; }
         case 32u: { out = textureSampleLevel(texture16, sampler16, uv0, 0.0); }
         case 40u: { out = uv_pattern(in.uv01.xy); }

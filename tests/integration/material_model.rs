@@ -874,3 +874,91 @@ fn custom_float16_depth_offset_pulls_a_mesh_forward() {
         "CustomFloat16 pulls the back quad in front (clip z −= CF16 / w)"
     );
 }
+
+#[test]
+fn projection_light_emission_layer_and_baked_ao() {
+    let unlit = |s: &mut RenderSettings| s.light.intensity = 0.0;
+    // Texture13 multiplies specular: a white metal reflecting a constant 0.5 cube.
+    const PROJECTION: &str = "SFX_PBS_3600008001008249";
+    let spec = |t13: f32| {
+        let mut scene = Scene::default();
+        let col = float_texture(&mut scene, "col", [1.0, 1.0, 1.0, 1.0]);
+        let prm = float_texture(&mut scene, "prm", [1.0, 0.5, 1.0, 0.0]);
+        let nor = float_texture(&mut scene, "nor", [0.5, 0.5, 1.0, 1.0]);
+        let cube = solid_cube(&mut scene, "env", [0.5, 0.5, 0.5, 1.0]);
+        let t = float_texture(&mut scene, "t13", [t13, t13, t13, 1.0]);
+        let m = material(PROJECTION, RenderPass::Opaque)
+            .with_texture(TextureSlot::Col, &col)
+            .with_texture(TextureSlot::Prm, &prm)
+            .with_texture(TextureSlot::Nor, &nor)
+            .with_texture(TextureSlot::SpecularCube, &cube)
+            .with_texture(TextureSlot::ProjectionLight, &t);
+        scene.materials.push(m);
+        scene.meshes.push(full_quad(None));
+        pixel(&render(&scene, &settings_with(unlit)), W, 8, 8)
+    };
+    close(
+        spec(1.0),
+        Vec4::new(0.5, 0.5, 0.5, 1.0),
+        3e-3,
+        "cube reflection, Texture13 = 1",
+    );
+    close(
+        spec(0.25),
+        Vec4::new(0.125, 0.125, 0.125, 1.0),
+        3e-3,
+        "cube reflection × Texture13",
+    );
+
+    // Texture14 layers over Texture5 by its alpha.
+    const EMISSION_LAYER: &str = "SFX_PBS_0100000010008100";
+    let mut scene = Scene::default();
+    let e1 = float_texture(&mut scene, "e1", [0.2, 0.4, 0.6, 1.0]);
+    let e2 = float_texture(&mut scene, "e2", [1.0, 0.0, 0.0, 0.25]);
+    let mut m = material(EMISSION_LAYER, RenderPass::Opaque)
+        .with_texture(TextureSlot::Emi, &e1)
+        .with_texture(TextureSlot::Emi2, &e2);
+    m.vectors[cv::EMISSION_COLOR] = Some(Vec4::new(2.0, 2.0, 2.0, 1.0));
+    scene.materials.push(m);
+    let mut q = full_quad(None);
+    q.uvs[smush_viewer::scene::UvSet::UvSet as usize] = q.uvs[0].clone();
+    scene.meshes.push(q);
+    let e = twin::blend_layer(
+        Vec3::new(0.2, 0.4, 0.6),
+        Vec3::new(1.0, 0.0, 0.0),
+        0.25,
+        false,
+    ) * 2.0;
+    close(
+        pixel(&render(&scene, &settings_with(unlit)), W, 8, 8),
+        e.extend(1.0),
+        3e-3,
+        "Texture14 emission layer",
+    );
+
+    // Texture3 (baked AO, bake1) scales the ambient: irradiance × AO map × albedo / π.
+    const BAKED_AO: &str = "SFX_PBS_0000000000020240";
+    let ambient = |ao: f32| {
+        let mut scene = Scene::default();
+        let col = float_texture(&mut scene, "col", [0.8, 0.8, 0.8, 1.0]);
+        let t3 = float_texture(&mut scene, "t3", [ao, ao, ao, 1.0]);
+        let cube = solid_cube(&mut scene, "irr", [1.0, 0.5, 0.25, 1.0]);
+        let m = material(BAKED_AO, RenderPass::Opaque)
+            .with_texture(TextureSlot::Col, &col)
+            .with_texture(TextureSlot::BakedAo, &t3)
+            .with_texture(TextureSlot::IrradianceCube, &cube);
+        scene.materials.push(m);
+        let mut q = full_quad(None);
+        q.uvs[smush_viewer::scene::UvSet::Bake1 as usize] = q.uvs[0].clone();
+        scene.meshes.push(q);
+        pixel(&render(&scene, &settings_with(unlit)), W, 8, 8)
+    };
+    let e = Vec3::new(1.0, 0.5, 0.25) * 0.8 / std::f32::consts::PI;
+    close(ambient(1.0), e.extend(1.0), 3e-3, "irradiance ambient");
+    close(
+        ambient(0.5),
+        (e * 0.5).extend(1.0),
+        3e-3,
+        "× Texture3 baked AO",
+    );
+}
