@@ -131,7 +131,7 @@ pub fn save_user(path: &std::path::Path, presets: &[Preset]) -> Result<()> {
         std::fs::create_dir_all(dir).map_err(|e| Error::file(dir, e))?;
     }
     let text = serde_json::to_string_pretty(presets).map_err(|e| Error::file(path, e))?;
-    super::save::write_atomic(path, text.as_bytes())
+    crate::load::save::write_atomic(path, text.as_bytes())
 }
 
 #[cfg(test)]

@@ -22,7 +22,7 @@ pub fn save(list: &[PathBuf]) {
         let _ = std::fs::create_dir_all(dir);
     }
     if let Ok(text) = serde_json::to_string_pretty(list) {
-        if let Err(e) = super::save::write_atomic(&f, text.as_bytes()) {
+        if let Err(e) = crate::load::save::write_atomic(&f, text.as_bytes()) {
             log::warn!("recent files not saved: {e}");
         }
     }

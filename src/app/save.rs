@@ -1,14 +1,12 @@
-//! Saving materials. Behind [`MaterialSaver`] so the model-folder work (issue 4, `model.numatb`)
-//! can plug in its writer; for now every document saves its materials as ssbh_data_json
-//! (`<model>.materials.json` beside the model, the format `render --materials` reads).
-//! Writes a temporary file in the same folder, then renames; the first save keeps the old file
-//! as `*.bak`. Parameters the editor does not model (`Material::extra`) are written back.
-use crate::error::{Error, Result};
+//! Saving materials from the viewer. A model folder saves its `model.numatb` (through
+//! ssbh_data, atomically, the original kept once as `model.numatb.bak`: `load::save`); a glTF or
+//! the demo scene saves `<model>.materials.json` in ssbh_data_json's format, which
+//! `render --materials` and `view` read back. Parameters the editor does not model
+//! (`Material::extra`) are written back unchanged.
+use crate::error::Result;
+use crate::load::matl_json::{to_matl, write_json};
+use crate::load::save::save_numatb;
 use crate::scene::Material;
-use ssbh_data::matl_data::{
-    BlendStateParam, BooleanParam, FloatParam, MatlData, MatlEntryData, ParamId,
-    RasterizerStateParam, SamplerParam, TextureParam, Vector4Param,
-};
 use std::path::{Path, PathBuf};
 
 pub trait MaterialSaver {
@@ -17,24 +15,23 @@ pub trait MaterialSaver {
     fn save(&self, model: Option<&Path>, materials: &[Material]) -> Result<PathBuf>;
 }
 
-/// The default saver: `<model>.materials.json`, or `demo.materials.json` in the working folder.
+/// The default saver: `model.numatb` for a model folder, else ssbh_data_json.
 pub struct JsonSaver;
 
 impl MaterialSaver for JsonSaver {
     fn save(&self, model: Option<&Path>, materials: &[Material]) -> Result<PathBuf> {
+        if let Some(dir) = model.filter(|m| m.join("model.numatb").is_file()) {
+            let path = dir.join("model.numatb");
+            save_numatb(&path, materials)?;
+            return Ok(path);
+        }
         let path = json_path(model);
-        let data = MatlData {
-            major_version: 1,
-            minor_version: 6,
-            entries: materials.iter().map(to_entry).collect::<Result<_>>()?,
-        };
-        let text = serde_json::to_string_pretty(&data).map_err(|e| Error::file(&path, e))?;
-        write_atomic(&path, text.as_bytes())?;
+        write_json(&path, &to_matl(materials, None))?;
         Ok(path)
     }
 }
 
-/// Where [`JsonSaver`] writes for a model.
+/// Where [`JsonSaver`] writes the JSON for a model that is not a model folder.
 pub fn json_path(model: Option<&Path>) -> PathBuf {
     match model {
         Some(m) if m.is_dir() => m.join("materials.json"),
@@ -49,112 +46,10 @@ pub fn json_path(model: Option<&Path>) -> PathBuf {
     }
 }
 
-/// Temp file in the same folder + rename; the original is kept once as `*.bak`.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.tmp"));
-    std::fs::write(&tmp, bytes).map_err(|e| Error::file(&tmp, e))?;
-    let bak = path.with_file_name(format!("{name}.bak"));
-    if path.exists() && !bak.exists() {
-        std::fs::copy(path, &bak).map_err(|e| Error::file(&bak, e))?;
-    }
-    std::fs::rename(&tmp, path).map_err(|e| Error::file(path, e))
-}
-
-fn param_id(name: String) -> Result<ParamId> {
-    serde_json::from_value(serde_json::Value::String(name.clone()))
-        .map_err(|e| Error::Other(format!("no game parameter id for {name}: {e}")))
-}
-
-/// The ssbh_data entry of a material: the typed parameters plus the kept `extra` ones.
-pub fn to_entry(m: &Material) -> Result<MatlEntryData> {
-    let extra = m.extra.clone();
-    let mut e = MatlEntryData {
-        material_label: m.label.clone(),
-        shader_label: m.shader.to_label(),
-        blend_states: Vec::new(),
-        floats: Vec::new(),
-        booleans: Vec::new(),
-        vectors: Vec::new(),
-        rasterizer_states: Vec::new(),
-        samplers: Vec::new(),
-        textures: Vec::new(),
-        uv_transforms: extra
-            .as_ref()
-            .map(|x| x.uv_transforms.clone())
-            .unwrap_or_default(),
-    };
-    if let Some(b) = &m.blend_state {
-        e.blend_states.push(BlendStateParam {
-            param_id: ParamId::BlendState0,
-            data: b.clone(),
-        });
-    }
-    if let Some(r) = &m.rasterizer_state {
-        e.rasterizer_states.push(RasterizerStateParam {
-            param_id: ParamId::RasterizerState0,
-            data: r.clone(),
-        });
-    }
-    for (i, v) in m.vectors.iter().enumerate() {
-        if let Some(v) = v {
-            e.vectors.push(Vector4Param {
-                param_id: param_id(format!("CustomVector{i}"))?,
-                data: ssbh_data::Vector4::new(v.x, v.y, v.z, v.w),
-            });
-        }
-    }
-    for (i, v) in m.floats.iter().enumerate() {
-        if let Some(v) = v {
-            e.floats.push(FloatParam {
-                param_id: param_id(format!("CustomFloat{i}"))?,
-                data: *v,
-            });
-        }
-    }
-    for (i, v) in m.booleans.iter().enumerate() {
-        if let Some(v) = v {
-            e.booleans.push(BooleanParam {
-                param_id: param_id(format!("CustomBoolean{i}"))?,
-                data: *v,
-            });
-        }
-    }
-    for (i, t) in m.textures.iter().enumerate() {
-        if let Some(t) = t {
-            e.textures.push(TextureParam {
-                param_id: param_id(format!("Texture{i}"))?,
-                data: t.clone(),
-            });
-        }
-    }
-    for (i, s) in m.samplers.iter().enumerate() {
-        if let Some(s) = s {
-            e.samplers.push(SamplerParam {
-                param_id: param_id(format!("Sampler{i}"))?,
-                data: s.clone(),
-            });
-        }
-    }
-    if let Some(x) = extra {
-        e.blend_states.extend(x.blend_states);
-        e.rasterizer_states.extend(x.rasterizer_states);
-        e.vectors.extend(x.vectors);
-        e.floats.extend(x.floats);
-        e.booleans.extend(x.booleans);
-        e.textures.extend(x.textures);
-        e.samplers.extend(x.samplers);
-    }
-    Ok(e)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::load::matl_json::from_entry;
+    use crate::load::matl_json::{from_entry, to_entry};
     use crate::scene::{RenderPass, ShaderLabel};
     use glam::Vec4;
 
@@ -169,11 +64,34 @@ mod tests {
         .with_float(8, 0.4)
         .with_boolean(1, true)
         .with_texture(crate::scene::params::TextureSlot::Prm, "def_prm");
-        let back = from_entry(&to_entry(&m).unwrap());
+        let back = from_entry(&to_entry(&m, None));
         assert_eq!(back.vectors, m.vectors);
         assert_eq!(back.floats, m.floats);
         assert_eq!(back.booleans, m.booleans);
         assert_eq!(back.textures, m.textures);
         assert_eq!(back.shader, m.shader);
+    }
+
+    #[test]
+    fn a_model_folder_saves_its_numatb_and_keeps_a_backup() {
+        let dir = std::env::temp_dir().join(format!("smush_app_save_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let sample = crate::load::sample_folder::SampleFolder::new(1, 1).expect("sample");
+        sample.write(&dir).expect("write");
+        let mut scene = crate::load::load_model(&dir).expect("load");
+        let before = std::fs::read(dir.join("model.numatb")).expect("numatb");
+        scene.materials[0].vectors[3] = Some(Vec4::new(0.25, 0.5, 0.75, 1.0));
+        let written = JsonSaver.save(Some(&dir), &scene.materials).expect("save");
+        assert_eq!(written, dir.join("model.numatb"));
+        assert_eq!(
+            std::fs::read(dir.join("model.numatb.bak")).expect("bak"),
+            before
+        );
+        let back = crate::load::load_model(&dir).expect("reload");
+        assert_eq!(
+            back.materials[0].vectors[3],
+            Some(Vec4::new(0.25, 0.5, 0.75, 1.0))
+        );
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }
