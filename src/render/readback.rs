@@ -45,26 +45,11 @@ pub fn read_target(
         },
     );
     queue.submit([encoder.finish()]);
-    let slice = buffer.slice(..);
-    let (tx, rx) = std::sync::mpsc::channel();
-    slice.map_async(wgpu::MapMode::Read, move |r| {
-        let _ = tx.send(r);
-    });
-    device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| Error::Device(e.to_string()))?;
-    rx.recv()
-        .map_err(|e| Error::Device(e.to_string()))?
-        .map_err(|e| Error::Device(format!("readback map failed: {e}")))?;
-    let data = slice
-        .get_mapped_range()
-        .map_err(|e| Error::Device(format!("readback: {e}")))?;
+    let data = map_buffer(device, &buffer)?;
     let mut out = Vec::with_capacity((unpadded * target.height) as usize);
     for row in data.chunks(padded as usize).take(target.height as usize) {
         out.extend_from_slice(&row[..unpadded as usize]);
     }
-    drop(data);
-    buffer.unmap();
     Ok(out)
 }
 
