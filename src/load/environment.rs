@@ -1,7 +1,8 @@
 //! Environment images for `render --cubemap FILE`, the input of the specular cube prefilter
 //! (`render::prefilter`). Panoramas: `.hdr` (Radiance RGBE, linear) or `.png`/`.jpg` (sRGB,
 //! LDR), equirectangular. Cube maps in memory ([`Environment::Cube`], e.g. a decoded nutexb)
-//! go straight to `Prefilter::from_cube`; cube files (.dds/.nutexb) are not read here yet.
+//! go straight to `Prefilter::from_cube`; a `.nutexb` cube map (6 layers, any format, BCn
+//! decoded) is one too, and a 2D `.nutexb` is read as a panorama.
 use crate::error::{Error, Result};
 use crate::scene::{TextureData, TextureDimension, TextureFormat};
 use std::path::Path;
@@ -21,6 +22,17 @@ pub fn load(path: &Path) -> Result<Environment> {
         .and_then(|e| e.to_str())
         .map(|e| e.to_ascii_lowercase());
     match ext.as_deref() {
+        Some("nutexb") => {
+            let t = crate::load::nutexb::read(path)?;
+            if t.dimension == TextureDimension::Cube {
+                Ok(Environment::Cube(t))
+            } else if t.dimension == TextureDimension::D2 {
+                check_panorama(path, t.width, t.height)?;
+                Ok(Environment::Panorama(t.decoded().map_err(|e| Error::file(path, e))?))
+            } else {
+                Err(Error::file(path, "a 3D texture is not an environment (expected a cube map or a panorama)"))
+            }
+        }
         Some("hdr") => {
             let img = image::open(path).map_err(|e| Error::file(path, e))?.to_rgba32f();
             let (w, h) = img.dimensions();

@@ -267,3 +267,52 @@ fn lut_files_parse_strip_and_cube() {
         .contains("entries"));
     assert!(lut::parse_cube("LUT_3D_SIZE 2\n0 0 x\n").is_err());
 }
+
+#[test]
+fn cubemap_option_takes_a_nutexb_cube_map() {
+    use smush_viewer::scene::{TextureData, TextureDimension, TextureFormat};
+    let dir = temp_dir("cubemap_nutexb");
+    // A 16² cube: +Y (sky) bright orange, the rest dark.
+    let mut data = Vec::new();
+    for face in 0..6 {
+        let c = if face == 2 {
+            [255, 160, 40, 255]
+        } else {
+            [10, 10, 10, 255]
+        };
+        for _ in 0..16 * 16 {
+            data.extend_from_slice(&c);
+        }
+    }
+    let cube = TextureData {
+        width: 16,
+        height: 16,
+        depth_or_layers: 6,
+        mip_count: 1,
+        format: TextureFormat::Rgba8Srgb,
+        dimension: TextureDimension::Cube,
+        data,
+    };
+    let path = dir.join("env.nutexb");
+    smush_viewer::load::nutexb::write(&path, &cube).expect("write nutexb");
+    let render = |extra: &[&std::ffi::OsStr], out: &std::path::Path| {
+        bin()
+            .args(["render", "--width", "64", "--height", "48", "-o"])
+            .arg(out)
+            .args(extra)
+            .output()
+            .expect("run")
+    };
+    let (plain, env) = (dir.join("plain.png"), dir.join("env.png"));
+    assert!(render(&[], &plain).status.success());
+    let o = render(&["--cubemap".as_ref(), path.as_os_str()], &env);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (a, b) = (
+        image::open(&plain).expect("png").to_rgba8(),
+        image::open(&env).expect("png").to_rgba8(),
+    );
+    assert!(
+        a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count() > 100,
+        "the cube did not change the reflections"
+    );
+}
