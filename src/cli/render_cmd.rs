@@ -88,6 +88,9 @@ pub struct ShadingArgs {
     /// Skip colour grading (the guide's post-processing function).
     #[arg(long)]
     pub no_post: bool,
+    /// Skip the variance shadow map.
+    #[arg(long)]
+    pub no_shadows: bool,
 }
 
 fn parse_transition(s: &str) -> Result<(Transition, f32), String> {
@@ -114,6 +117,7 @@ impl ShadingArgs {
         t.rim = !self.no_rim;
         t.vertex_color = !self.no_vertex_color;
         t.vertex_color_scale = !self.no_vertex_color_scale;
+        t.shadows = !self.no_shadows;
     }
 }
 
