@@ -36,7 +36,7 @@ impl Changed {
 pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     v.panel.hovered = None;
     let Some(doc) = v.docs.get(v.active) else {
-        ui.label("No model open (File → Open, or drop a file here).");
+        ui.label("No model open (File > Open, or drop a file here).");
         return;
     };
     ui.horizontal(|ui| {

@@ -66,7 +66,7 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer, host: &mut
         ui.painter().text(
             rect.center(),
             egui::Align2::CENTER_CENTER,
-            "Open a model (File → Open) or drop one here",
+            "Open a model (File > Open) or drop one here",
             egui::FontId::proportional(16.0),
             egui::Color32::GRAY,
         );

@@ -15,3 +15,4 @@ mod shader_validation;
 mod shading;
 mod shadow;
 mod viewer;
+mod viewer_features;

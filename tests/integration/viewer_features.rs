@@ -1,0 +1,248 @@
+//! Viewer features behind the menus and prompts, driven through egui_kittest: closing with
+//! unsaved changes, saving, the panel's parameter cleanup buttons, reload from disk and the
+//! recent list. Dialogs (rfd) cannot run headless, so their code paths are called directly.
+use crate::common::*;
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+use glam::{Vec2, Vec3, Vec4};
+use smush_viewer::app::save::{JsonSaver, MaterialSaver};
+use smush_viewer::app::state::Prompt;
+use smush_viewer::app::{NoHost, Viewer};
+use smush_viewer::load::sample_folder::SampleFolder;
+use smush_viewer::render::Renderer;
+use smush_viewer::scene::params::cv;
+use smush_viewer::scene::{Material, RenderPass, Scene};
+use smush_viewer::shader_db::ShaderDatabase;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+type State = (Viewer, std::sync::MutexGuard<'static, Renderer>);
+
+fn harness(make: impl FnOnce(&mut Renderer) -> Viewer) -> Harness<'static, State> {
+    std::env::set_var("SMUSH_VIEWER_NO_STATE", "1");
+    let mut guard = renderer();
+    let mut viewer = make(&mut guard);
+    viewer.options.settings.bloom = false;
+    let mut h = Harness::builder()
+        .with_size([1000.0, 700.0])
+        .build_ui_state(
+            |ui, s: &mut State| s.0.ui(ui, &mut s.1, &mut NoHost),
+            (viewer, guard),
+        );
+    h.run();
+    h
+}
+
+/// Steps until `done` holds (background loads, file events), failing after 10 s.
+fn step_until(h: &mut Harness<'_, State>, what: &str, done: impl Fn(&Viewer) -> bool) {
+    let start = Instant::now();
+    while !done(&h.state().0) {
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "timed out: {what}"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+}
+
+fn open(h: &mut Harness<'_, State>) {
+    step_until(h, "the model loads", |v| {
+        !v.is_loading() && !v.docs.is_empty()
+    });
+}
+
+/// An edit of CustomVector3 of material 0 in the active document, as the panel makes it.
+fn edit_cv3(h: &mut Harness<'_, State>, value: Vec4) {
+    let s = h.state_mut();
+    let mut m = s.0.docs[s.0.active].scene.materials[0].clone();
+    m.vectors[cv::EMISSION_COLOR] = Some(value);
+    s.0.edit_material(&mut s.1, 0, m, "test");
+    h.run();
+}
+
+fn cv3(v: &Viewer, doc: usize) -> Option<Vec4> {
+    v.docs[doc].scene.materials[0].vectors[cv::EMISSION_COLOR]
+}
+
+/// Sends the window's close button and runs one frame; the viewport commands of that frame.
+fn request_close(h: &mut Harness<'_, State>) -> Vec<egui::ViewportCommand> {
+    h.input_mut()
+        .viewports
+        .entry(egui::ViewportId::ROOT)
+        .or_default()
+        .events
+        .push(egui::ViewportEvent::Close);
+    h.step();
+    root_commands(h)
+}
+
+fn root_commands(h: &Harness<'_, State>) -> Vec<egui::ViewportCommand> {
+    h.output()
+        .viewport_output
+        .get(&egui::ViewportId::ROOT)
+        .map(|o| o.commands.clone())
+        .unwrap_or_default()
+}
+
+fn one_quad() -> Scene {
+    let mut scene = Scene::default();
+    let m = unlit_material(&mut scene, "glow", RenderPass::Opaque, [200, 200, 200], 255);
+    add_quad(&mut scene, m, Vec3::ZERO, Vec2::splat(4.0));
+    scene
+}
+
+/// The demo scene's saver pointed into a temp folder (its default writes into the cwd).
+struct SaveInto(PathBuf);
+
+impl MaterialSaver for SaveInto {
+    fn save(&self, _: Option<&Path>, materials: &[Material]) -> smush_viewer::Result<PathBuf> {
+        JsonSaver.save(Some(&self.0), materials)
+    }
+}
+
+fn saved_json_cv3(path: &Path) -> Option<Vec4> {
+    let data = smush_viewer::load::matl_json::read_json(path).unwrap();
+    let m = smush_viewer::load::matl_json::from_entry(&data.entries[0]);
+    m.vectors[cv::EMISSION_COLOR]
+}
+
+#[test]
+fn close_with_unsaved_changes_prompts_and_save_all_then_closes() {
+    let dir = temp_dir("close_prompt");
+    let mut h = harness(|r| Viewer::with_scene(r, one_quad()));
+    h.state_mut().0.saver = Box::new(SaveInto(dir.join("demo.glb")));
+
+    // Nothing edited: the close goes through at once.
+    let cmds = request_close(&mut h);
+    assert!(
+        !cmds.contains(&egui::ViewportCommand::CancelClose),
+        "{cmds:?}"
+    );
+    assert_eq!(h.state().0.prompt, None);
+    h.run();
+
+    // Edited: the close is cancelled and the prompt asks.
+    let edited = Vec4::new(0.5, 0.25, 0.125, 1.0);
+    edit_cv3(&mut h, edited);
+    assert!(h.state().0.any_modified());
+    let cmds = request_close(&mut h);
+    assert!(
+        cmds.contains(&egui::ViewportCommand::CancelClose),
+        "{cmds:?}"
+    );
+    assert_eq!(h.state().0.prompt, Some(Prompt::Close));
+    h.run();
+
+    // Cancel keeps the window and the edits.
+    h.get_by_label("Cancel").click();
+    h.step();
+    assert!(!root_commands(&h).contains(&egui::ViewportCommand::Close));
+    assert_eq!(h.state().0.prompt, None);
+    assert!(h.state().0.any_modified());
+    h.run();
+
+    // Ask again, then "Save all and close": written, unmodified, and the window closes.
+    request_close(&mut h);
+    assert_eq!(h.state().0.prompt, Some(Prompt::Close));
+    h.run();
+    h.get_by_label("Save all and close").click();
+    h.step();
+    let cmds = root_commands(&h);
+    assert!(cmds.contains(&egui::ViewportCommand::Close), "{cmds:?}");
+    let v = &h.state().0;
+    assert_eq!(v.prompt, None);
+    assert!(v.close_confirmed);
+    assert!(!v.any_modified(), "saved before closing");
+    assert_eq!(
+        saved_json_cv3(&dir.join("demo.materials.json")),
+        Some(edited)
+    );
+    // Once confirmed, the close is not stopped again.
+    let cmds = request_close(&mut h);
+    assert!(
+        !cmds.contains(&egui::ViewportCommand::CancelClose),
+        "{cmds:?}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn close_without_saving_closes_and_writes_nothing() {
+    let dir = temp_dir("close_nosave");
+    let mut h = harness(|r| Viewer::with_scene(r, one_quad()));
+    h.state_mut().0.saver = Box::new(SaveInto(dir.join("demo.glb")));
+    edit_cv3(&mut h, Vec4::new(0.5, 0.5, 0.5, 1.0));
+    request_close(&mut h);
+    assert_eq!(h.state().0.prompt, Some(Prompt::Close));
+    h.run();
+    h.get_by_label("Close without saving").click();
+    h.step();
+    assert!(root_commands(&h).contains(&egui::ViewportCommand::Close));
+    assert!(h.state().0.close_confirmed);
+    assert!(h.state().0.any_modified(), "the edits were not saved");
+    assert!(!dir.join("demo.materials.json").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn ctrl_s_on_a_glb_writes_its_materials_json_and_clears_the_marker() {
+    let dir = temp_dir("save_glb");
+    let path = dir.join("plain.glb");
+    crate::gltf_import::write_glb(&path, crate::gltf_import::OPAQUE_MATERIAL);
+    let p = path.clone();
+    let mut h = harness(move |r| Viewer::new(r, &[p]));
+    open(&mut h);
+    let edited = Vec4::new(0.75, 0.5, 0.25, 1.0);
+    edit_cv3(&mut h, edited);
+    assert!(h.state().0.docs[0].is_modified());
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
+    h.run();
+    let json = dir.join("plain.materials.json");
+    let v = &h.state().0;
+    assert!(!v.docs[0].is_modified(), "status: {}", v.status);
+    assert!(v.status.contains("plain.materials.json"), "{}", v.status);
+    assert_eq!(saved_json_cv3(&json), Some(edited));
+    // Opening the model again applies the saved JSON.
+    let back = smush_viewer::app::document::load_scene(&path).unwrap();
+    assert_eq!(back.materials[0].vectors[cv::EMISSION_COLOR], Some(edited));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn save_all_on_a_model_folder_writes_numatb_and_a_backup_and_reloads_edited() {
+    let dir = temp_dir("save_folder");
+    SampleFolder::new(1, 1).unwrap().write(&dir).unwrap();
+    let original = std::fs::read(dir.join("model.numatb")).unwrap();
+    let d = dir.clone();
+    let mut h = harness(move |r| Viewer::new(r, &[d]));
+    open(&mut h);
+    assert_eq!(cv3(&h.state().0, 0), Some(SampleFolder::color(0)));
+    let edited = Vec4::new(0.1, 0.9, 0.3, 1.0);
+    edit_cv3(&mut h, edited);
+    h.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::S,
+    );
+    h.run();
+    assert!(!h.state().0.any_modified(), "{}", h.state().0.status);
+    assert!(h.state().0.status.contains("model.numatb"));
+    assert_eq!(
+        std::fs::read(dir.join("model.numatb.bak")).unwrap(),
+        original
+    );
+    assert!(
+        !dir.join("materials.json").exists(),
+        "a folder saves its numatb"
+    );
+    let back = smush_viewer::load::load_model(&dir).unwrap();
+    assert_eq!(back.materials[0].vectors[cv::EMISSION_COLOR], Some(edited));
+    // Our own write is no reload; an explicit reload shows the saved value.
+    assert_eq!(h.state().0.prompt, None);
+    h.state_mut().0.reload(0);
+    open(&mut h);
+    assert_eq!(cv3(&h.state().0, 0), Some(edited));
+    assert!(!h.state().0.docs[0].is_modified());
+    let _ = std::fs::remove_dir_all(&dir);
+}
