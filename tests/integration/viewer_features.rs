@@ -246,3 +246,162 @@ fn save_all_on_a_model_folder_writes_numatb_and_a_backup_and_reloads_edited() {
     assert!(!h.state().0.docs[0].is_modified());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn add_missing_and_remove_unused_follow_the_shader_database() {
+    let mut scene = one_quad();
+    let program = ShaderDatabase::get()
+        .program(&scene.materials[0].shader.program)
+        .cloned()
+        .unwrap();
+    let m = &mut scene.materials[0];
+    // Missing one parameter the program reads, holding one vector and one float it never reads.
+    assert!(program.reads_vector(cv::EMISSION_COLOR));
+    m.vectors[cv::EMISSION_COLOR] = None;
+    let unread_v = (0..m.vectors.len())
+        .find(|&i| !program.reads_vector(i))
+        .unwrap();
+    let unread_f = (0..m.floats.len())
+        .find(|&i| !program.reads_float(i))
+        .unwrap();
+    m.vectors[unread_v] = Some(Vec4::new(0.1, 0.2, 0.3, 0.4));
+    m.floats[unread_f] = Some(0.5);
+    let before = m.clone();
+    let mut h = harness(move |r| Viewer::with_scene(r, scene));
+    h.get_by_label_contains("glow").click();
+    h.run();
+
+    h.get_by_label("Add missing required").click();
+    h.run();
+    let added = h.state().0.docs[0].scene.materials[0].clone();
+    for i in 0..added.vectors.len() {
+        if program.reads_vector(i) {
+            assert!(
+                added.vectors[i].is_some(),
+                "CustomVector{i} is read but missing"
+            );
+        }
+        if before.vectors[i].is_some() {
+            assert_eq!(
+                added.vectors[i], before.vectors[i],
+                "CustomVector{i} changed"
+            );
+        }
+    }
+    for i in 0..added.floats.len() {
+        assert_eq!(
+            added.floats[i].is_some(),
+            program.reads_float(i) || i == unread_f
+        );
+    }
+    for i in 0..added.booleans.len() {
+        assert_eq!(added.booleans[i].is_some(), program.reads_boolean(i));
+    }
+    for i in 0..added.textures.len() {
+        assert_eq!(
+            added.textures[i].is_some(),
+            program.reads_texture(i),
+            "texture {i}"
+        );
+    }
+    assert_eq!(
+        added.vectors[unread_v], before.vectors[unread_v],
+        "adding keeps extras"
+    );
+    assert_eq!(h.state().0.history.undo_len(), 1);
+
+    h.get_by_label("Remove unused").click();
+    h.run();
+    let cleaned = h.state().0.docs[0].scene.materials[0].clone();
+    for i in 0..cleaned.vectors.len() {
+        assert_eq!(
+            cleaned.vectors[i].is_some(),
+            program.reads_vector(i),
+            "CustomVector{i}"
+        );
+    }
+    for i in 0..cleaned.floats.len() {
+        assert_eq!(
+            cleaned.floats[i].is_some(),
+            program.reads_float(i),
+            "CustomFloat{i}"
+        );
+    }
+    assert_eq!(cleaned.vectors[unread_v], None);
+    assert_eq!(cleaned.floats[unread_f], None);
+    // What stays is what "add missing" gave.
+    assert_eq!(
+        cleaned.vectors[cv::EMISSION_COLOR],
+        added.vectors[cv::EMISSION_COLOR]
+    );
+    assert_eq!(h.state().0.history.undo_len(), 2);
+    assert_no_gpu_errors(&h.state().1);
+}
+
+#[test]
+fn a_model_changed_on_disk_reloads_or_asks_when_edited() {
+    let dir = temp_dir("reload_disk");
+    SampleFolder::new(1, 1).unwrap().write(&dir).unwrap();
+    let d = dir.clone();
+    let mut h = harness(move |r| Viewer::new(r, &[d]));
+    open(&mut h);
+    let mut on_disk = smush_viewer::load::load_model(&dir).unwrap().materials;
+
+    // Unedited: another program rewrites the numatb, and the scene follows.
+    let outside = Vec4::new(0.2, 0.4, 0.6, 1.0);
+    on_disk[0].vectors[cv::EMISSION_COLOR] = Some(outside);
+    JsonSaver.save(Some(&dir), &on_disk).unwrap();
+    step_until(&mut h, "the reload", |v| {
+        !v.is_loading() && cv3(v, 0) == Some(outside)
+    });
+    assert_eq!(h.state().0.prompt, None);
+    assert!(!h.state().0.docs[0].is_modified());
+    // Late events of that write settle before editing.
+    std::thread::sleep(Duration::from_millis(300));
+    step_until(&mut h, "late reloads", |v| !v.is_loading());
+    assert_eq!(cv3(&h.state().0, 0), Some(outside));
+
+    // Edited: a change on disk asks instead of dropping the edits.
+    let mine = Vec4::new(0.9, 0.1, 0.1, 1.0);
+    edit_cv3(&mut h, mine);
+    on_disk[0].vectors[cv::EMISSION_COLOR] = Some(Vec4::new(0.3, 0.3, 0.3, 1.0));
+    JsonSaver.save(Some(&dir), &on_disk).unwrap();
+    step_until(&mut h, "the reload prompt", |v| v.prompt.is_some());
+    assert!(
+        matches!(&h.state().0.prompt, Some(Prompt::Reload { doc: 0, .. })),
+        "{:?}",
+        h.state().0.prompt
+    );
+    assert_eq!(
+        cv3(&h.state().0, 0),
+        Some(mine),
+        "the edits are kept while asking"
+    );
+    h.get_by_label("Keep my edits").click();
+    h.run();
+    assert_eq!(h.state().0.prompt, None);
+    assert_eq!(cv3(&h.state().0, 0), Some(mine));
+    assert!(h.state().0.docs[0].is_modified());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_recent_list_records_opened_files_newest_first_once() {
+    let dir = temp_dir("recent");
+    let a = dir.join("a.glb");
+    let b = dir.join("b.glb");
+    crate::gltf_import::write_glb(&a, crate::gltf_import::OPAQUE_MATERIAL);
+    crate::gltf_import::write_glb(&b, crate::gltf_import::OPAQUE_MATERIAL);
+    let first = a.clone();
+    let mut h = harness(move |r| Viewer::new(r, &[first]));
+    assert_eq!(h.state().0.recent.first(), Some(&a));
+    h.state_mut().0.open(&b);
+    h.state_mut().0.open(&a);
+    step_until(&mut h, "both load", |v| {
+        !v.is_loading() && v.docs.len() == 2
+    });
+    let recent = &h.state().0.recent;
+    assert_eq!(recent.iter().filter(|p| **p == a).count(), 1, "{recent:?}");
+    assert_eq!(&recent[..2], &[a.clone(), b.clone()], "newest first");
+    let _ = std::fs::remove_dir_all(&dir);
+}
