@@ -29,8 +29,14 @@ fn harness(make: impl FnOnce(&mut Renderer) -> Viewer) -> Harness<'static, State
             |ui, s: &mut State| s.0.ui(ui, &mut s.1, &mut NoHost),
             (viewer, guard),
         );
-    h.run();
+    settle(&mut h);
     h
+}
+
+/// Runs frames until egui is idle; a background load keeps the spinner going, so this does not
+/// insist on idleness (the assertions after it do the checking).
+fn settle(h: &mut Harness<'_, State>) {
+    let _ = h.try_run();
 }
 
 /// Steps until `done` holds (background loads, file events), failing after 10 s.
@@ -44,7 +50,7 @@ fn step_until(h: &mut Harness<'_, State>, what: &str, done: impl Fn(&Viewer) -> 
         std::thread::sleep(Duration::from_millis(20));
         h.step();
     }
-    h.run();
+    settle(h);
 }
 
 fn open(h: &mut Harness<'_, State>) {
@@ -59,7 +65,7 @@ fn edit_cv3(h: &mut Harness<'_, State>, value: Vec4) {
     let mut m = s.0.docs[s.0.active].scene.materials[0].clone();
     m.vectors[cv::EMISSION_COLOR] = Some(value);
     s.0.edit_material(&mut s.1, 0, m, "test");
-    h.run();
+    settle(h);
 }
 
 fn cv3(v: &Viewer, doc: usize) -> Option<Vec4> {
@@ -121,7 +127,7 @@ fn close_with_unsaved_changes_prompts_and_save_all_then_closes() {
         "{cmds:?}"
     );
     assert_eq!(h.state().0.prompt, None);
-    h.run();
+    settle(&mut h);
 
     // Edited: the close is cancelled and the prompt asks.
     let edited = Vec4::new(0.5, 0.25, 0.125, 1.0);
@@ -133,7 +139,7 @@ fn close_with_unsaved_changes_prompts_and_save_all_then_closes() {
         "{cmds:?}"
     );
     assert_eq!(h.state().0.prompt, Some(Prompt::Close));
-    h.run();
+    settle(&mut h);
 
     // Cancel keeps the window and the edits.
     h.get_by_label("Cancel").click();
@@ -141,12 +147,12 @@ fn close_with_unsaved_changes_prompts_and_save_all_then_closes() {
     assert!(!root_commands(&h).contains(&egui::ViewportCommand::Close));
     assert_eq!(h.state().0.prompt, None);
     assert!(h.state().0.any_modified());
-    h.run();
+    settle(&mut h);
 
     // Ask again, then "Save all and close": written, unmodified, and the window closes.
     request_close(&mut h);
     assert_eq!(h.state().0.prompt, Some(Prompt::Close));
-    h.run();
+    settle(&mut h);
     h.get_by_label("Save all and close").click();
     h.step();
     let cmds = root_commands(&h);
@@ -176,7 +182,7 @@ fn close_without_saving_closes_and_writes_nothing() {
     edit_cv3(&mut h, Vec4::new(0.5, 0.5, 0.5, 1.0));
     request_close(&mut h);
     assert_eq!(h.state().0.prompt, Some(Prompt::Close));
-    h.run();
+    settle(&mut h);
     h.get_by_label("Close without saving").click();
     h.step();
     assert!(root_commands(&h).contains(&egui::ViewportCommand::Close));
@@ -198,7 +204,7 @@ fn ctrl_s_on_a_glb_writes_its_materials_json_and_clears_the_marker() {
     edit_cv3(&mut h, edited);
     assert!(h.state().0.docs[0].is_modified());
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
-    h.run();
+    settle(&mut h);
     let json = dir.join("plain.materials.json");
     let v = &h.state().0;
     assert!(!v.docs[0].is_modified(), "status: {}", v.status);
@@ -225,7 +231,7 @@ fn save_all_on_a_model_folder_writes_numatb_and_a_backup_and_reloads_edited() {
         egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
         egui::Key::S,
     );
-    h.run();
+    settle(&mut h);
     assert!(!h.state().0.any_modified(), "{}", h.state().0.status);
     assert!(h.state().0.status.contains("model.numatb"));
     assert_eq!(
@@ -269,10 +275,10 @@ fn add_missing_and_remove_unused_follow_the_shader_database() {
     let before = m.clone();
     let mut h = harness(move |r| Viewer::with_scene(r, scene));
     h.get_by_label_contains("glow").click();
-    h.run();
+    settle(&mut h);
 
     h.get_by_label("Add missing required").click();
-    h.run();
+    settle(&mut h);
     let added = h.state().0.docs[0].scene.materials[0].clone();
     for i in 0..added.vectors.len() {
         if program.reads_vector(i) {
@@ -311,7 +317,7 @@ fn add_missing_and_remove_unused_follow_the_shader_database() {
     assert_eq!(h.state().0.history.undo_len(), 1);
 
     h.get_by_label("Remove unused").click();
-    h.run();
+    settle(&mut h);
     let cleaned = h.state().0.docs[0].scene.materials[0].clone();
     for i in 0..cleaned.vectors.len() {
         assert_eq!(
@@ -378,10 +384,22 @@ fn a_model_changed_on_disk_reloads_or_asks_when_edited() {
         "the edits are kept while asking"
     );
     h.get_by_label("Keep my edits").click();
-    h.run();
+    settle(&mut h);
     assert_eq!(h.state().0.prompt, None);
     assert_eq!(cv3(&h.state().0, 0), Some(mine));
     assert!(h.state().0.docs[0].is_modified());
+
+    // Asked again, "Reload" drops the edits for what is on disk.
+    let theirs = Vec4::new(0.7, 0.6, 0.5, 1.0);
+    on_disk[0].vectors[cv::EMISSION_COLOR] = Some(theirs);
+    JsonSaver.save(Some(&dir), &on_disk).unwrap();
+    step_until(&mut h, "the second prompt", |v| v.prompt.is_some());
+    h.get_by_label("Reload (drop my edits)").click();
+    settle(&mut h);
+    step_until(&mut h, "the reload", |v| {
+        !v.is_loading() && cv3(v, 0) == Some(theirs)
+    });
+    assert!(!h.state().0.docs[0].is_modified());
     let _ = std::fs::remove_dir_all(&dir);
 }
 
