@@ -47,9 +47,10 @@ pub fn ui(ui: &mut egui::Ui, spec: Option<&mut f32>, rough: Option<&mut f32>) ->
             ui.data_mut(|d| *d.get_temp_mut_or(id.with("ior"), prm_specular_to_ior(*spec)));
         ui.horizontal(|ui| {
             ui.label("IOR");
-            ui.add(egui::DragValue::new(&mut ior).speed(0.01).range(1.0..=3.0));
+            ui.add(egui::DragValue::new(&mut ior).speed(0.01).range(1.0..=3.0))
+                .accessible_name("IOR");
             if ui
-                .button("→ specular")
+                .button("to specular")
                 .on_hover_text("PRM specular = ((1 − IOR)/(1 + IOR))² / 0.2")
                 .clicked()
             {
@@ -67,9 +68,10 @@ pub fn ui(ui: &mut egui::Ui, spec: Option<&mut f32>, rough: Option<&mut f32>) ->
                 egui::DragValue::new(&mut blender)
                     .speed(0.01)
                     .range(0.0..=2.5),
-            );
+            )
+            .accessible_name("Blender specular");
             if ui
-                .button("→ specular")
+                .button("to specular")
                 .on_hover_text("Smash = Blender × 0.4 (20 % vs 8 % ranges)")
                 .clicked()
             {
@@ -84,13 +86,13 @@ pub fn ui(ui: &mut egui::Ui, spec: Option<&mut f32>, rough: Option<&mut f32>) ->
             ui.label("Roughness");
             if ui
                 .button("square")
-                .on_hover_text("r → r²: from a renderer that does not square roughness")
+                .on_hover_text("r -> r²: from a renderer that does not square roughness")
                 .clicked()
             {
                 *rough = roughness_squared(*rough);
                 changed = true;
             }
-            if ui.button("square root").on_hover_text("r → √r").clicked() {
+            if ui.button("square root").on_hover_text("r -> √r").clicked() {
                 *rough = roughness_sqrt(*rough);
                 changed = true;
             }

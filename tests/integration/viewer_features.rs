@@ -423,3 +423,40 @@ fn the_recent_list_records_opened_files_newest_first_once() {
     assert_eq!(&recent[..2], &[a.clone(), b.clone()], "newest first");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_prm_converters_edit_customvector47_and_draw_their_labels() {
+    let mut scene = one_quad();
+    scene.materials[0].vectors[cv::CONSTANT_PRM] = Some(Vec4::new(0.0, 0.25, 1.0, 0.2));
+    let mut h = harness(move |r| Viewer::with_scene(r, scene));
+    h.get_by_label_contains("glow").click();
+    settle(&mut h);
+    h.get_by_label("Converters").click();
+    settle(&mut h);
+    // Drawing the open section and its tooltips needs every glyph in egui's fonts.
+    for i in 0..2 {
+        h.get_all_by_label("to specular").nth(i).unwrap().hover();
+        settle(&mut h);
+    }
+    h.get_by_label("square").hover();
+    settle(&mut h);
+    h.get_by_label("square root").hover();
+    settle(&mut h);
+    assert!(
+        h.query_by_label_contains("√r").is_some(),
+        "the tooltip is drawn"
+    );
+    h.get_by_label("square root").click();
+    settle(&mut h);
+    let prm = h.state().0.docs[0].scene.materials[0].vectors[cv::CONSTANT_PRM].unwrap();
+    assert!((prm.y - 0.5).abs() < 1e-6, "sqrt(0.25): {prm}");
+    assert_eq!(
+        (prm.x, prm.z, prm.w),
+        (0.0, 1.0, 0.2),
+        "only roughness changed"
+    );
+    h.get_by_label("square").click();
+    settle(&mut h);
+    let prm = h.state().0.docs[0].scene.materials[0].vectors[cv::CONSTANT_PRM].unwrap();
+    assert!((prm.y - 0.25).abs() < 1e-6, "0.5²: {prm}");
+}
