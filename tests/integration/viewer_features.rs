@@ -460,3 +460,62 @@ fn the_prm_converters_edit_customvector47_and_draw_their_labels() {
     let prm = h.state().0.docs[0].scene.materials[0].vectors[cv::CONSTANT_PRM].unwrap();
     assert!((prm.y - 0.25).abs() < 1e-6, "0.5²: {prm}");
 }
+
+/// A file dropped from the desktop, as a windowing integration hands it to egui.
+#[derive(Debug)]
+struct Dropped(PathBuf);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+#[test]
+fn dropping_a_file_on_the_window_opens_it() {
+    let dir = temp_dir("drop");
+    let a = dir.join("dropped.glb");
+    crate::gltf_import::write_glb(&a, crate::gltf_import::OPAQUE_MATERIAL);
+    let mut h = harness(|r| Viewer::with_scene(r, Scene::default()));
+    let before = h.state().0.docs.len();
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(a.clone())));
+    step_until(&mut h, "the dropped model loads", |v| {
+        !v.is_loading() && v.docs.len() == before + 1
+    });
+    let v = &h.state().0;
+    assert_eq!(v.docs.last().and_then(|d| d.path.clone()), Some(a.clone()));
+    assert!(v
+        .docs
+        .last()
+        .is_some_and(|d| d.scene.material("plain").is_some()));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn viewport_screenshot_uses_the_chosen_size_and_transparent_background() {
+    let dir = temp_dir("shot");
+    let mut h = harness(|r| Viewer::new(r, &[]));
+    let s = h.state_mut();
+    s.0.options.shot_width = 96;
+    s.0.options.shot_height = 40;
+    s.0.options.shot_transparent = true;
+    let path = dir.join("shot.png");
+    smush_viewer::app::viewport::screenshot(&mut s.0, &mut s.1, &path).expect("screenshot");
+    let img = image::open(&path).expect("png").to_rgba8();
+    assert_eq!(img.dimensions(), (96, 40), "the chosen size");
+    assert_eq!(img.get_pixel(0, 0)[3], 0, "transparent background");
+    assert!(img.pixels().any(|p| p[3] == 255), "the demo scene is drawn");
+    s.0.options.shot_transparent = false;
+    smush_viewer::app::viewport::screenshot(&mut s.0, &mut s.1, &path).expect("screenshot");
+    assert_eq!(
+        image::open(&path).expect("png").to_rgba8().get_pixel(0, 0)[3],
+        255,
+        "opaque background"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
