@@ -173,12 +173,19 @@ fn sample_slot(slot: u32, t: texture_2d<f32>, s: sampler, uv: vec2<f32>, neutral
 // views from the shaded pipeline; `fs_debug` passes the frame's mode.
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
-    return shade(in, front, DEBUG_SHADED);
+    return hover_tint(shade(in, front, DEBUG_SHADED));
 }
 
 @fragment
 fn fs_debug(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
-    return shade(in, front, frame.flags.y);
+    return hover_tint(shade(in, front, frame.flags.y));
+}
+
+// Not the game's: the viewer tints the meshes of the material under the pointer in its list
+// (material.info.y, 0 outside the viewer). Alpha is raised too so a faint transparent mesh shows.
+fn hover_tint(c: vec4<f32>) -> vec4<f32> {
+    let t = 0.5 * material.info.y;
+    return vec4<f32>(mix(c.rgb, vec3<f32>(1.0, 0.75, 0.0), t), max(c.a, t));
 }
 
 fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {

@@ -42,7 +42,8 @@ struct MaterialUniforms {
     // Channels the program reads, 4 bits per texture slot: x = Texture0–7, y = Texture8–15,
     // z = Texture16; w = CustomVector47 components (constant PRM).
     channels: vec4<u32>,
-    // x = program complexity 0..1 (shader complexity debug mode).
+    // x = program complexity 0..1 (shader complexity debug mode); y = the viewer's hover
+    // highlight, 0 or 1 (never set by `render`).
     info: vec4<f32>,
 };
 

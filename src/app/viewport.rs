@@ -1,10 +1,9 @@
 //! The viewport: drawn by the same `render::Renderer` as `render` into its output target,
-//! shown as a native texture. Camera input, the hover highlight of a material's meshes (its
-//! meshes' screen-space bounds outlined), and the viewport screenshot.
+//! shown as a native texture. Camera input, the hover highlight of a material's meshes (tinted
+//! by the model shader, `Renderer::set_highlight`), and the viewport screenshot.
 use super::state::{Viewer, ViewportHost};
 use crate::render::Renderer;
 use crate::scene::Background;
-use glam::Vec3;
 
 pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer, host: &mut dyn ViewportHost) {
     let rect = ui.available_rect_before_wrap();
@@ -33,7 +32,13 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer, host: &mut
     if v.camera != cam_before || v.note_size(size) {
         v.redraw = true;
     }
-    if let Some(doc) = v.docs.get(v.active) {
+    if let Some(doc) = v.docs.get_mut(v.active) {
+        // The hovered material's meshes are tinted by the shader: two 4-byte queue writes when
+        // the hover changes, nothing else.
+        if doc.gpu.highlighted != v.panel.hovered {
+            renderer.set_highlight(&mut doc.gpu, v.panel.hovered);
+            v.redraw = true;
+        }
         if v.redraw {
             let mut settings = v.options.settings.clone();
             settings.width = size.0;
@@ -59,9 +64,6 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer, host: &mut
                     .rect_filled(rect, 0.0, egui::Color32::from_gray(40));
             }
         }
-        if let Some(h) = v.panel.hovered {
-            highlight(v, ui, rect, h);
-        }
     } else {
         ui.painter().text(
             rect.center(),
@@ -73,46 +75,6 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer, host: &mut
     }
 }
 
-/// Outlines the screen-space bounds of the meshes using material `index`.
-fn highlight(v: &Viewer, ui: &egui::Ui, rect: egui::Rect, index: usize) {
-    let Some(doc) = v.doc() else { return };
-    let aspect = rect.width() / rect.height().max(1.0);
-    let vp = v.camera.camera(aspect).view_projection(aspect);
-    for m in doc.meshes_of(index) {
-        let Some((lo, hi)) = doc.scene.meshes[m].world_bounds() else {
-            continue;
-        };
-        let mut min = egui::pos2(f32::MAX, f32::MAX);
-        let mut max = egui::pos2(f32::MIN, f32::MIN);
-        for c in 0..8 {
-            let p = Vec3::new(
-                if c & 1 == 0 { lo.x } else { hi.x },
-                if c & 2 == 0 { lo.y } else { hi.y },
-                if c & 4 == 0 { lo.z } else { hi.z },
-            );
-            let clip = vp * p.extend(1.0);
-            if clip.w <= 0.0 {
-                continue;
-            }
-            let ndc = clip.truncate() / clip.w;
-            let s = egui::pos2(
-                rect.left() + (ndc.x * 0.5 + 0.5) * rect.width(),
-                rect.top() + (0.5 - ndc.y * 0.5) * rect.height(),
-            );
-            min = min.min(s);
-            max = max.max(s);
-        }
-        if min.x <= max.x {
-            ui.painter().rect_stroke(
-                egui::Rect::from_min_max(min, max).intersect(rect),
-                2.0,
-                egui::Stroke::new(2.0, egui::Color32::from_rgb(255, 200, 0)),
-                egui::StrokeKind::Outside,
-            );
-        }
-    }
-}
-
 /// Renders the viewport at the chosen size (optionally on a transparent background) and saves
 /// a PNG. The next frame renders at the window size again.
 pub fn screenshot(
@@ -120,9 +82,11 @@ pub fn screenshot(
     renderer: &mut Renderer,
     path: &std::path::Path,
 ) -> crate::Result<()> {
-    let Some(doc) = v.doc() else {
+    let Some(doc) = v.docs.get_mut(v.active) else {
         return Err(crate::Error::Other("nothing to screenshot".into()));
     };
+    // The shot shows the model as rendered, without the hover tint (the next frame restores it).
+    renderer.set_highlight(&mut doc.gpu, None);
     let mut settings = v.options.settings.clone();
     settings.width = v.options.shot_width.max(1);
     settings.height = v.options.shot_height.max(1);

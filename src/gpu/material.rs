@@ -90,12 +90,15 @@ pub struct MaterialUniforms {
     /// 4 bits per texture slot (channels read): x = Texture0–7, y = 8–15, z = 16;
     /// w = CustomVector47 components.
     pub channels: [u32; 4],
-    /// x = program complexity.
+    /// x = program complexity; y = the viewer's hover highlight (0 or 1, see
+    /// [`GpuMaterial::write_highlight`]).
     pub info: [f32; 4],
 }
 
 const FLOAT_OFFSET: u64 = (VECTOR_COUNT * 16) as u64;
 const BOOLEAN_OFFSET: u64 = FLOAT_OFFSET + (FLOAT_COUNT * 4) as u64;
+/// `info.y`.
+const HIGHLIGHT_OFFSET: u64 = std::mem::offset_of!(MaterialUniforms, info) as u64 + 4;
 
 /// The value the shader sees: the material's, else zero when the program requires it
 /// (the game reads zero), else the no-effect default. An unknown program reads what the material has.
@@ -359,6 +362,13 @@ impl GpuMaterial {
             BOOLEAN_OFFSET + (index * 4) as u64,
             bytemuck::bytes_of(&(value as u32)),
         );
+    }
+
+    /// Cheap (only a `Queue`): turns the viewer's hover tint of this material on or off
+    /// (4 bytes, `info.y`).
+    pub fn write_highlight(&self, queue: &wgpu::Queue, on: bool) {
+        let value: f32 = if on { 1.0 } else { 0.0 };
+        queue.write_buffer(&self.buffer, HIGHLIGHT_OFFSET, bytemuck::bytes_of(&value));
     }
 
     /// Cheap (only a `Queue`): rewrites the whole block (after a shader label change).

@@ -44,6 +44,22 @@ impl Renderer {
         }
     }
 
+    /// Cheap (only a `Queue`): tints the meshes of material `index` (or none) in the next
+    /// frames, for the viewer's hover highlight. At most two 4-byte writes (old off, new on).
+    pub fn set_highlight(&self, scene: &mut GpuScene, index: Option<usize>) {
+        let index = index.filter(|&i| i < scene.materials.len());
+        if scene.highlighted == index {
+            return;
+        }
+        if let Some(m) = scene.highlighted.and_then(|i| scene.materials.get(i)) {
+            m.write_highlight(&self.ctx.queue, false);
+        }
+        if let Some(m) = index.and_then(|i| scene.materials.get(i)) {
+            m.write_highlight(&self.ctx.queue, true);
+        }
+        scene.highlighted = index;
+    }
+
     /// Brings material `index` on the GPU from `old` to `new` with the cheapest updates that
     /// express the difference (see the module docs). Cheap for parameter-only edits.
     pub fn apply_material_edit(
@@ -72,6 +88,11 @@ impl Renderer {
             };
             scene.materials[index].write_all(&self.ctx.queue, &MaterialUniforms::new(new, mips));
             cost.queue_writes += 1;
+            if scene.highlighted == Some(index) {
+                // The whole block was rewritten with the tint off.
+                scene.materials[index].write_highlight(&self.ctx.queue, true);
+                cost.queue_writes += 1;
+            }
         } else {
             let program = ShaderDatabase::get().program(&new.shader.program);
             let gpu = &scene.materials[index];

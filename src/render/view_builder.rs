@@ -36,6 +36,8 @@ pub struct GpuScene {
     /// World bounds of the drawn meshes (those with a material); `None` when nothing is drawn.
     /// The shadow pass fits its light box to it.
     pub bounds: Option<(glam::Vec3, glam::Vec3)>,
+    /// The material the viewer tints (hovered in its list): [`Renderer::set_highlight`].
+    pub highlighted: Option<usize>,
 }
 
 pub(super) struct SizedTargets {
@@ -250,6 +252,7 @@ impl Renderer {
             sample_count,
             warnings,
             bounds,
+            highlighted: None,
         }
     }
 
