@@ -11,6 +11,9 @@ pub struct Document {
     pub gpu: GpuScene,
     /// The materials as last loaded or saved, for the modified marker.
     pub saved: Vec<crate::scene::Material>,
+    /// Where a model without a file (the demo) saves its materials JSON, once asked.
+    pub save_as: Option<PathBuf>,
+    rename_blocked: Option<&'static str>,
 }
 
 impl Document {
@@ -18,8 +21,10 @@ impl Document {
     pub fn new(path: Option<PathBuf>, scene: Scene, renderer: &mut Renderer) -> Self {
         let gpu = renderer.upload_scene(&scene);
         Document {
+            rename_blocked: rename_blocked(path.as_deref()),
             path,
             saved: scene.materials.clone(),
+            save_as: None,
             scene,
             gpu,
         }
@@ -43,6 +48,21 @@ impl Document {
         self.saved != self.scene.materials
     }
 
+    /// Materials renamed since the last load or save, as (old label, new label).
+    pub fn renames(&self) -> Vec<(String, String)> {
+        self.saved
+            .iter()
+            .zip(&self.scene.materials)
+            .filter(|(a, b)| a.label != b.label)
+            .map(|(a, b)| (a.label.clone(), b.label.clone()))
+            .collect()
+    }
+
+    /// Why material labels cannot be edited here, or `None` when they can.
+    pub fn rename_blocked(&self) -> Option<&'static str> {
+        self.rename_blocked
+    }
+
     /// Meshes that use material `i`, by index.
     pub fn meshes_of(&self, i: usize) -> Vec<usize> {
         let Some(label) = self.scene.materials.get(i).map(|m| m.label.as_str()) else {
@@ -51,6 +71,19 @@ impl Document {
         (0..self.scene.meshes.len())
             .filter(|&m| self.scene.meshes[m].material.as_deref() == Some(label))
             .collect()
+    }
+}
+
+/// Material labels can be edited only in a model folder, whose `model.numdlb` (the mesh →
+/// material assignment) is saved with the new labels. A glTF's labels are its own material
+/// names, which the JSON beside it cannot rename.
+fn rename_blocked(path: Option<&Path>) -> Option<&'static str> {
+    match path {
+        Some(p) if p.join("model.numatb").is_file() && p.join("model.numdlb").is_file() => None,
+        Some(p) if p.is_dir() => {
+            Some("this folder has no model.numatb and model.numdlb to save a rename into")
+        }
+        _ => Some("a glTF's or the demo's labels come from the model itself; rename it there"),
     }
 }
 

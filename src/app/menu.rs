@@ -8,17 +8,14 @@ pub fn menu_bar(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
         egui::MenuBar::new().ui(ui, |ui| {
             ui.menu_button("File", |ui| {
                 if ui.button("Open file…").clicked() {
-                    if let Some(files) = rfd::FileDialog::new()
-                        .add_filter("glTF", &["gltf", "glb"])
-                        .pick_files()
-                    {
-                        for f in files {
-                            v.open(&f);
-                        }
+                    ui.close();
+                    for f in v.dialogs.open_files().unwrap_or_default() {
+                        v.open(&f);
                     }
                 }
                 if ui.button("Open folder…").clicked() {
-                    if let Some(d) = rfd::FileDialog::new().pick_folder() {
+                    ui.close();
+                    if let Some(d) = v.dialogs.open_folder() {
                         v.open(&d);
                     }
                 }
@@ -49,11 +46,8 @@ pub fn menu_bar(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
                 }
                 ui.separator();
                 if ui.button("Screenshot of the viewport…").clicked() {
-                    if let Some(p) = rfd::FileDialog::new()
-                        .add_filter("PNG", &["png"])
-                        .set_file_name("screenshot.png")
-                        .save_file()
-                    {
+                    ui.close();
+                    if let Some(p) = v.dialogs.save_file("PNG", "png", "screenshot.png") {
                         let r = super::viewport::screenshot(v, renderer, &p);
                         v.report(r);
                     }

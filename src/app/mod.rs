@@ -4,9 +4,11 @@
 //!
 //! Modules: `state` (the viewer and its frame), `document` (an open model), `history`
 //! (undo/redo), `camera`, `material_panel`, `settings_panel`, `viewport` (+ screenshot),
-//! `menu`, `presets`, `recent`, `watch` (reload from disk), `save`, `convert`.
+//! `menu`, `dialogs` (rfd behind a trait), `presets`, `recent`, `watch` (reload from disk),
+//! `save`, `convert`.
 pub mod camera;
 pub mod convert;
+pub mod dialogs;
 pub mod document;
 pub mod history;
 pub mod material_panel;

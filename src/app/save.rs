@@ -1,33 +1,63 @@
 //! Saving materials from the viewer. A model folder saves its `model.numatb` (through
-//! ssbh_data, atomically, the original kept once as `model.numatb.bak`: `load::save`); a glTF or
-//! the demo scene saves `<model>.materials.json` in ssbh_data_json's format, which
+//! ssbh_data, atomically, the original kept once as `model.numatb.bak`: `load::save`), and its
+//! `model.numdlb` too when a material was renamed (the meshes follow the new label); a glTF or
+//! the demo scene saves `<model>.materials.json` (the demo: where the user chose, asked once) in
+//! ssbh_data_json's format, which
 //! `render --materials` and `view` read back. Parameters the editor does not model
 //! (`Material::extra`) are written back unchanged.
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::load::matl_json::{to_matl, write_json};
-use crate::load::save::save_numatb;
+use crate::load::save::{save_numatb, save_numdlb_renames};
 use crate::scene::Material;
 use std::path::{Path, PathBuf};
 
 pub trait MaterialSaver {
     /// Writes the materials of the model at `model` (or of a demo scene with no path) and
-    /// returns the file written.
-    fn save(&self, model: Option<&Path>, materials: &[Material]) -> Result<PathBuf>;
+    /// returns the files written, the material file first. `renames` lists the materials
+    /// relabelled since the last save as (old, new): the mesh assignments follow them.
+    fn save(
+        &self,
+        model: Option<&Path>,
+        materials: &[Material],
+        renames: &[(String, String)],
+    ) -> Result<Vec<PathBuf>>;
 }
 
-/// The default saver: `model.numatb` for a model folder, else ssbh_data_json.
+/// The default saver: `model.numatb` (and `model.numdlb` after a rename) for a model folder,
+/// else ssbh_data_json.
 pub struct JsonSaver;
 
 impl MaterialSaver for JsonSaver {
-    fn save(&self, model: Option<&Path>, materials: &[Material]) -> Result<PathBuf> {
+    fn save(
+        &self,
+        model: Option<&Path>,
+        materials: &[Material],
+        renames: &[(String, String)],
+    ) -> Result<Vec<PathBuf>> {
         if let Some(dir) = model.filter(|m| m.join("model.numatb").is_file()) {
             let path = dir.join("model.numatb");
-            save_numatb(&path, materials)?;
-            return Ok(path);
+            let modl = dir.join("model.numdlb");
+            if !renames.is_empty() && !modl.is_file() {
+                return Err(Error::file(
+                    &modl,
+                    "missing: a renamed material needs the mesh assignments to follow",
+                ));
+            }
+            save_numatb(&path, materials, renames)?;
+            if renames.is_empty() {
+                return Ok(vec![path]);
+            }
+            save_numdlb_renames(&modl, renames)?;
+            return Ok(vec![path, modl]);
+        }
+        if !renames.is_empty() {
+            return Err(Error::Other(
+                "material labels can be renamed only in a model folder (model.numdlb)".into(),
+            ));
         }
         let path = json_path(model);
         write_json(&path, &to_matl(materials, None))?;
-        Ok(path)
+        Ok(vec![path])
     }
 }
 
@@ -35,6 +65,13 @@ impl MaterialSaver for JsonSaver {
 pub fn json_path(model: Option<&Path>) -> PathBuf {
     match model {
         Some(m) if m.is_dir() => m.join("materials.json"),
+        // Already the JSON (the demo's "save as" answer).
+        Some(m)
+            if m.extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("json")) =>
+        {
+            m.to_path_buf()
+        }
         Some(m) => {
             let stem = m
                 .file_stem()
@@ -42,6 +79,7 @@ pub fn json_path(model: Option<&Path>) -> PathBuf {
                 .unwrap_or_default();
             m.with_file_name(format!("{stem}.materials.json"))
         }
+        // Not reached from the viewer, which asks where the demo saves.
         None => PathBuf::from("demo.materials.json"),
     }
 }
@@ -81,8 +119,10 @@ mod tests {
         let mut scene = crate::load::load_model(&dir).expect("load");
         let before = std::fs::read(dir.join("model.numatb")).expect("numatb");
         scene.materials[0].vectors[3] = Some(Vec4::new(0.25, 0.5, 0.75, 1.0));
-        let written = JsonSaver.save(Some(&dir), &scene.materials).expect("save");
-        assert_eq!(written, dir.join("model.numatb"));
+        let written = JsonSaver
+            .save(Some(&dir), &scene.materials, &[])
+            .expect("save");
+        assert_eq!(written, vec![dir.join("model.numatb")]);
         assert_eq!(
             std::fs::read(dir.join("model.numatb.bak")).expect("bak"),
             before

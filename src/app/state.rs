@@ -53,6 +53,8 @@ pub struct Viewer {
     /// The viewport needs a new frame (camera, edit, size, settings).
     pub redraw: bool,
     pub saver: Box<dyn MaterialSaver>,
+    /// Open / save dialogs (rfd in the window; tests answer with their own paths).
+    pub dialogs: Box<dyn super::dialogs::Dialogs>,
     /// `--shader-dir` hot reload, when asked for.
     pub shader_reload: Option<super::shader_reload::ShaderReload>,
     loading: Vec<(PathBuf, Receiver<crate::Result<Scene>>)>,
@@ -97,6 +99,7 @@ impl Viewer {
             frames_rendered: 0,
             redraw: true,
             saver: Box::new(JsonSaver),
+            dialogs: Box::new(super::dialogs::RfdDialogs),
             shader_reload: None,
             loading: Vec::new(),
             watcher: FileWatcher::new().ok(),
@@ -231,6 +234,15 @@ impl Viewer {
             return;
         };
         renderer.apply_material_edit(&mut d.gpu, index, &old, &new);
+        if old.label != new.label {
+            // Meshes name their material: a rename (or its undo) carries them along. The GPU
+            // assignment is by index and stays.
+            for mesh in &mut d.scene.meshes {
+                if mesh.material.as_deref() == Some(old.label.as_str()) {
+                    mesh.material = Some(new.label.clone());
+                }
+            }
+        }
         d.scene.materials[index] = new;
         self.redraw = true;
     }
@@ -275,11 +287,26 @@ impl Viewer {
         let Some(d) = self.docs.get_mut(doc) else {
             return Err(crate::Error::Other("no document".into()));
         };
-        let path = self.saver.save(d.path.as_deref(), &d.scene.materials)?;
+        if d.path.is_none() && d.save_as.is_none() {
+            // The demo has no file: ask once where its materials JSON goes.
+            let name = format!("{}.materials.json", d.title());
+            match self.dialogs.save_file("materials JSON", "json", &name) {
+                Some(p) => d.save_as = Some(p),
+                None => return Err(crate::Error::Other("save cancelled".into())),
+            }
+        }
+        let renames = d.renames();
+        let target = d.path.as_deref().or(d.save_as.as_deref());
+        let files = self.saver.save(target, &d.scene.materials, &renames)?;
         d.saved = d.scene.materials.clone();
-        self.written.push((path.clone(), std::time::Instant::now()));
-        self.status = format!("saved {}", path.display());
-        Ok(path)
+        let now = std::time::Instant::now();
+        self.written.extend(files.iter().map(|f| (f.clone(), now)));
+        let names: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+        self.status = format!("saved {}", names.join(", "));
+        files
+            .into_iter()
+            .next()
+            .ok_or_else(|| crate::Error::Other("nothing was written".into()))
     }
 
     pub fn save_all(&mut self) -> crate::Result<()> {
@@ -333,7 +360,8 @@ impl Viewer {
             super::viewport::ui(self, ui, renderer, host);
         });
         self.prompts(ui, renderer);
-        if !ui.ctx().input(|i| i.pointer.any_down()) {
+        // A drag, or typing into one text field (label, shader), is one undo step.
+        if !ui.ctx().input(|i| i.pointer.any_down()) && !ui.ctx().egui_wants_keyboard_input() {
             self.history.seal();
         }
         if self.is_loading() {

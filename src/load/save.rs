@@ -5,6 +5,7 @@ use crate::error::{Error, Result};
 use crate::load::matl_json::to_matl;
 use crate::scene::Material;
 use ssbh_data::matl_data::MatlData;
+use ssbh_data::modl_data::ModlData;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -51,10 +52,19 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 
 /// Saves materials to a `model.numatb` through ssbh_data, atomically. The file being replaced
 /// (when readable) fixes each material's parameter order and the version, so untouched values
-/// write back unchanged.
-pub fn save_numatb(path: &Path, materials: &[Material]) -> Result<()> {
+/// write back unchanged; `renames` (old, new label) finds a renamed material's original entry.
+pub fn save_numatb(
+    path: &Path,
+    materials: &[Material],
+    renames: &[(String, String)],
+) -> Result<()> {
     let original = if path.exists() {
-        MatlData::from_file(path).ok()
+        MatlData::from_file(path).ok().map(|mut o| {
+            for e in &mut o.entries {
+                e.material_label = renamed(&e.material_label, renames);
+            }
+            o
+        })
     } else {
         None
     };
@@ -63,4 +73,27 @@ pub fn save_numatb(path: &Path, materials: &[Material]) -> Result<()> {
     data.write(&mut buf)
         .map_err(|e| Error::file(path, format!("cannot encode the materials: {e}")))?;
     write_atomic(path, &buf.into_inner())
+}
+
+/// Rewrites the mesh → material assignment of a `model.numdlb` after materials were renamed
+/// (old, new label), atomically with its `.bak`; everything else is written back as read.
+pub fn save_numdlb_renames(path: &Path, renames: &[(String, String)]) -> Result<()> {
+    let mut modl =
+        ModlData::from_file(path).map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
+    for e in &mut modl.entries {
+        e.material_label = renamed(&e.material_label, renames);
+    }
+    let mut buf = std::io::Cursor::new(Vec::new());
+    modl.write(&mut buf)
+        .map_err(|e| Error::file(path, format!("cannot encode the model: {e}")))?;
+    write_atomic(path, &buf.into_inner())
+}
+
+/// The label after `renames`, applied all at once (a swap A↔B works).
+fn renamed(label: &str, renames: &[(String, String)]) -> String {
+    renames
+        .iter()
+        .find(|(old, _)| old == label)
+        .map(|(_, new)| new.clone())
+        .unwrap_or_else(|| label.to_string())
 }

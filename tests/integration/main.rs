@@ -16,3 +16,4 @@ mod shading;
 mod shadow;
 mod viewer;
 mod viewer_features;
+mod viewer_states;

@@ -90,14 +90,14 @@ fn edit_save_reload_changes_only_the_edited_vector() {
     let new_color = Vec4::new(0.9, 0.1, 0.4, 1.0);
     let i = scene.material_index("sample_mat2").unwrap();
     scene.materials[i].vectors[cv::EMISSION_COLOR] = Some(new_color);
-    save::save_numatb(&numatb, &scene.materials).unwrap();
+    save::save_numatb(&numatb, &scene.materials, &[]).unwrap();
 
     // The original is kept once, byte for byte; a second save leaves the backup alone.
     assert_eq!(
         std::fs::read(save::backup_path(&numatb)).unwrap(),
         original_bytes
     );
-    save::save_numatb(&numatb, &scene.materials).unwrap();
+    save::save_numatb(&numatb, &scene.materials, &[]).unwrap();
     assert_eq!(
         std::fs::read(save::backup_path(&numatb)).unwrap(),
         original_bytes
@@ -149,7 +149,7 @@ fn saving_an_untouched_folder_writes_the_same_bytes() {
     let numatb = dir.join("model.numatb");
     let bytes = std::fs::read(&numatb).unwrap();
     let scene = load::load_model(&dir).unwrap();
-    save::save_numatb(&numatb, &scene.materials).unwrap();
+    save::save_numatb(&numatb, &scene.materials, &[]).unwrap();
     assert_eq!(std::fs::read(&numatb).unwrap(), bytes);
 }
 

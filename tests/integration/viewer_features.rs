@@ -5,20 +5,21 @@ use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use glam::{Vec2, Vec3, Vec4};
+use smush_viewer::app::dialogs::Dialogs;
 use smush_viewer::app::save::{JsonSaver, MaterialSaver};
 use smush_viewer::app::state::Prompt;
 use smush_viewer::app::{NoHost, Viewer};
 use smush_viewer::load::sample_folder::SampleFolder;
 use smush_viewer::render::Renderer;
 use smush_viewer::scene::params::cv;
-use smush_viewer::scene::{Material, RenderPass, Scene};
+use smush_viewer::scene::{RenderPass, Scene};
 use smush_viewer::shader_db::ShaderDatabase;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-type State = (Viewer, std::sync::MutexGuard<'static, Renderer>);
+pub type State = (Viewer, std::sync::MutexGuard<'static, Renderer>);
 
-fn harness(make: impl FnOnce(&mut Renderer) -> Viewer) -> Harness<'static, State> {
+pub fn harness(make: impl FnOnce(&mut Renderer) -> Viewer) -> Harness<'static, State> {
     std::env::set_var("SMUSH_VIEWER_NO_STATE", "1");
     let mut guard = renderer();
     let mut viewer = make(&mut guard);
@@ -35,12 +36,12 @@ fn harness(make: impl FnOnce(&mut Renderer) -> Viewer) -> Harness<'static, State
 
 /// Runs frames until egui is idle; a background load keeps the spinner going, so this does not
 /// insist on idleness (the assertions after it do the checking).
-fn settle(h: &mut Harness<'_, State>) {
+pub fn settle(h: &mut Harness<'_, State>) {
     let _ = h.try_run();
 }
 
 /// Steps until `done` holds (background loads, file events), failing after 10 s.
-fn step_until(h: &mut Harness<'_, State>, what: &str, done: impl Fn(&Viewer) -> bool) {
+pub fn step_until(h: &mut Harness<'_, State>, what: &str, done: impl Fn(&Viewer) -> bool) {
     let start = Instant::now();
     while !done(&h.state().0) {
         assert!(
@@ -53,7 +54,7 @@ fn step_until(h: &mut Harness<'_, State>, what: &str, done: impl Fn(&Viewer) -> 
     settle(h);
 }
 
-fn open(h: &mut Harness<'_, State>) {
+pub fn open(h: &mut Harness<'_, State>) {
     step_until(h, "the model loads", |v| {
         !v.is_loading() && !v.docs.is_empty()
     });
@@ -92,19 +93,52 @@ fn root_commands(h: &Harness<'_, State>) -> Vec<egui::ViewportCommand> {
         .unwrap_or_default()
 }
 
-fn one_quad() -> Scene {
+pub fn one_quad() -> Scene {
     let mut scene = Scene::default();
     let m = unlit_material(&mut scene, "glow", RenderPass::Opaque, [200, 200, 200], 255);
     add_quad(&mut scene, m, Vec3::ZERO, Vec2::splat(4.0));
     scene
 }
 
-/// The demo scene's saver pointed into a temp folder (its default writes into the cwd).
-struct SaveInto(PathBuf);
+/// The file dialogs, answered by the test; `asked` counts the questions.
+#[derive(Default, Clone)]
+pub struct Answers {
+    pub files: Option<Vec<PathBuf>>,
+    pub folder: Option<PathBuf>,
+    pub save: Option<PathBuf>,
+    pub asked: std::sync::Arc<std::sync::atomic::AtomicUsize>,
+}
 
-impl MaterialSaver for SaveInto {
-    fn save(&self, _: Option<&Path>, materials: &[Material]) -> smush_viewer::Result<PathBuf> {
-        JsonSaver.save(Some(&self.0), materials)
+impl Answers {
+    pub fn saving_to(path: PathBuf) -> Self {
+        Answers {
+            save: Some(path),
+            ..Answers::default()
+        }
+    }
+
+    pub fn asked(&self) -> usize {
+        self.asked.load(std::sync::atomic::Ordering::Relaxed)
+    }
+
+    fn ask(&self) {
+        self.asked
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    }
+}
+
+impl Dialogs for Answers {
+    fn open_files(&self) -> Option<Vec<PathBuf>> {
+        self.ask();
+        self.files.clone()
+    }
+    fn open_folder(&self) -> Option<PathBuf> {
+        self.ask();
+        self.folder.clone()
+    }
+    fn save_file(&self, _: &str, _: &str, _: &str) -> Option<PathBuf> {
+        self.ask();
+        self.save.clone()
     }
 }
 
@@ -118,7 +152,7 @@ fn saved_json_cv3(path: &Path) -> Option<Vec4> {
 fn close_with_unsaved_changes_prompts_and_save_all_then_closes() {
     let dir = temp_dir("close_prompt");
     let mut h = harness(|r| Viewer::with_scene(r, one_quad()));
-    h.state_mut().0.saver = Box::new(SaveInto(dir.join("demo.glb")));
+    h.state_mut().0.dialogs = Box::new(Answers::saving_to(dir.join("demo.materials.json")));
 
     // Nothing edited: the close goes through at once.
     let cmds = request_close(&mut h);
@@ -178,7 +212,7 @@ fn close_with_unsaved_changes_prompts_and_save_all_then_closes() {
 fn close_without_saving_closes_and_writes_nothing() {
     let dir = temp_dir("close_nosave");
     let mut h = harness(|r| Viewer::with_scene(r, one_quad()));
-    h.state_mut().0.saver = Box::new(SaveInto(dir.join("demo.glb")));
+    h.state_mut().0.dialogs = Box::new(Answers::saving_to(dir.join("demo.materials.json")));
     edit_cv3(&mut h, Vec4::new(0.5, 0.5, 0.5, 1.0));
     request_close(&mut h);
     assert_eq!(h.state().0.prompt, Some(Prompt::Close));
@@ -356,7 +390,7 @@ fn a_model_changed_on_disk_reloads_or_asks_when_edited() {
     // Unedited: another program rewrites the numatb, and the scene follows.
     let outside = Vec4::new(0.2, 0.4, 0.6, 1.0);
     on_disk[0].vectors[cv::EMISSION_COLOR] = Some(outside);
-    JsonSaver.save(Some(&dir), &on_disk).unwrap();
+    JsonSaver.save(Some(&dir), &on_disk, &[]).unwrap();
     step_until(&mut h, "the reload", |v| {
         !v.is_loading() && cv3(v, 0) == Some(outside)
     });
@@ -371,7 +405,7 @@ fn a_model_changed_on_disk_reloads_or_asks_when_edited() {
     let mine = Vec4::new(0.9, 0.1, 0.1, 1.0);
     edit_cv3(&mut h, mine);
     on_disk[0].vectors[cv::EMISSION_COLOR] = Some(Vec4::new(0.3, 0.3, 0.3, 1.0));
-    JsonSaver.save(Some(&dir), &on_disk).unwrap();
+    JsonSaver.save(Some(&dir), &on_disk, &[]).unwrap();
     step_until(&mut h, "the reload prompt", |v| v.prompt.is_some());
     assert!(
         matches!(&h.state().0.prompt, Some(Prompt::Reload { doc: 0, .. })),
@@ -392,7 +426,7 @@ fn a_model_changed_on_disk_reloads_or_asks_when_edited() {
     // Asked again, "Reload" drops the edits for what is on disk.
     let theirs = Vec4::new(0.7, 0.6, 0.5, 1.0);
     on_disk[0].vectors[cv::EMISSION_COLOR] = Some(theirs);
-    JsonSaver.save(Some(&dir), &on_disk).unwrap();
+    JsonSaver.save(Some(&dir), &on_disk, &[]).unwrap();
     step_until(&mut h, "the second prompt", |v| v.prompt.is_some());
     h.get_by_label("Reload (drop my edits)").click();
     settle(&mut h);

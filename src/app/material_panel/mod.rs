@@ -1,0 +1,244 @@
+//! The material panel: the material list (filter, meshes per material, hover highlights the
+//! meshes in the viewport) and the editor of the selected material. Every widget edits a copy;
+//! the difference goes through `Viewer::edit_material`, which writes only what changed.
+//!
+//! Here: the list, presets and the label; `params` the shader, pass and Custom* rows; `states`
+//! textures, samplers, BlendState0 and RasterizerState0; `fit` the add-missing / remove-unused
+//! rules.
+use super::presets::{self, Preset};
+use super::state::Viewer;
+use crate::render::Renderer;
+use crate::scene::Material;
+
+mod fit;
+mod params;
+mod states;
+
+pub use fit::{add_missing, remove_unused};
+
+#[derive(Default)]
+pub struct MaterialPanel {
+    pub filter: String,
+    pub selected: Option<usize>,
+    /// The material under the pointer in the list; its meshes are tinted in the viewport.
+    pub hovered: Option<usize>,
+    pub preset_name: String,
+    pub user_presets: Option<Vec<Preset>>,
+    /// The material label being typed (material index, text) while it is not a valid label
+    /// (empty or another material's); a valid one is applied at once.
+    pub label_draft: Option<(usize, String)>,
+}
+
+/// What the label field needs to know about the rest of the model.
+struct LabelRules {
+    index: usize,
+    /// Why labels are read-only in this model, if they are.
+    blocked: Option<&'static str>,
+    /// The other materials' labels (a label must be unique: meshes find their material by it).
+    others: Vec<String>,
+}
+
+/// Which widget changed (the undo coalescing key).
+pub(super) struct Changed(pub(super) Option<String>);
+
+impl Changed {
+    pub(super) fn mark(&mut self, r: &egui::Response, key: impl FnOnce() -> String) {
+        if r.changed() {
+            self.0 = Some(key());
+        }
+    }
+}
+
+pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
+    v.panel.hovered = None;
+    let Some(doc) = v.docs.get(v.active) else {
+        ui.label("No model open (File > Open, or drop a file here).");
+        return;
+    };
+    ui.horizontal(|ui| {
+        ui.label("Filter");
+        ui.text_edit_singleline(&mut v.panel.filter)
+            .accessible_name("Filter materials");
+    });
+    let filter = v.panel.filter.to_lowercase();
+    let mut clicked = None;
+    egui::ScrollArea::vertical()
+        .id_salt("material list")
+        .max_height(180.0)
+        .show(ui, |ui| {
+            for (i, m) in doc.scene.materials.iter().enumerate() {
+                if !filter.is_empty() && !m.label.to_lowercase().contains(&filter) {
+                    continue;
+                }
+                let meshes = doc.meshes_of(i);
+                let text = format!(
+                    "{}{}  ({} mesh{})",
+                    m.label,
+                    if doc.material_modified(i) { " *" } else { "" },
+                    meshes.len(),
+                    if meshes.len() == 1 { "" } else { "es" }
+                );
+                let r = ui.selectable_label(v.panel.selected == Some(i), text);
+                if r.hovered() {
+                    v.panel.hovered = Some(i);
+                }
+                let names: Vec<&str> = meshes
+                    .iter()
+                    .map(|&k| doc.scene.meshes[k].name.as_str())
+                    .collect();
+                let r = r.on_hover_text(if names.is_empty() {
+                    "used by no mesh".to_string()
+                } else {
+                    names.join("\n")
+                });
+                if r.clicked() {
+                    clicked = Some(i);
+                }
+            }
+        });
+    if let Some(i) = clicked {
+        v.panel.selected = Some(i);
+    }
+    ui.separator();
+    let Some(index) = v.panel.selected.filter(|&i| i < doc.scene.materials.len()) else {
+        ui.weak("Select a material to edit it.");
+        return;
+    };
+    let original = doc.scene.materials[index].clone();
+    let mut m = original.clone();
+    let folder_textures: Vec<String> = {
+        let mut t: Vec<String> = doc.scene.textures.keys().cloned().collect();
+        t.sort();
+        t
+    };
+    if v.panel.user_presets.is_none() {
+        v.panel.user_presets = Some(
+            presets::user_file()
+                .map(|f| {
+                    presets::load_user(&f).unwrap_or_else(|e| {
+                        v.status = format!("presets: {e}");
+                        Vec::new()
+                    })
+                })
+                .unwrap_or_default(),
+        );
+    }
+    let rules = LabelRules {
+        index,
+        blocked: doc.rename_blocked(),
+        others: doc
+            .scene
+            .materials
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| i != index)
+            .map(|(_, o)| o.label.clone())
+            .collect(),
+    };
+    let mut changed = Changed(None);
+    egui::ScrollArea::vertical()
+        .id_salt("material editor")
+        .show(ui, |ui| {
+            presets_ui(v, ui, &mut m, &mut changed);
+            label_row(ui, &mut m, &rules, &mut v.panel.label_draft, &mut changed);
+            params::editor(ui, &mut m, &folder_textures, &mut changed);
+        });
+    if m != original {
+        let key = changed.0.unwrap_or_else(|| "edit".into());
+        v.edit_material(renderer, index, m, &format!("{index}:{key}"));
+    }
+}
+
+fn presets_ui(v: &mut Viewer, ui: &mut egui::Ui, m: &mut Material, changed: &mut Changed) {
+    egui::CollapsingHeader::new("Presets")
+        .id_salt("presets")
+        .show(ui, |ui| {
+            let user = v.panel.user_presets.clone().unwrap_or_default();
+            ui.horizontal_wrapped(|ui| {
+                for p in presets::builtin().iter().chain(user.iter()) {
+                    if ui
+                        .button(&p.name)
+                        .on_hover_text("Apply: sets only the parameters the preset lists")
+                        .clicked()
+                    {
+                        p.apply(m);
+                        changed.0 = Some(format!("preset {}", p.name));
+                    }
+                }
+            });
+            ui.horizontal(|ui| {
+                ui.text_edit_singleline(&mut v.panel.preset_name)
+                    .accessible_name("Preset name");
+                if ui.button("Save current as preset").clicked() && !v.panel.preset_name.is_empty()
+                {
+                    let mut list = user;
+                    list.retain(|p| p.name != v.panel.preset_name);
+                    list.push(Preset::from_material(&v.panel.preset_name, m));
+                    match presets::user_file() {
+                        Some(f) => match presets::save_user(&f, &list) {
+                            Ok(()) => v.status = format!("preset saved to {}", f.display()),
+                            Err(e) => v.status = format!("error: {e}"),
+                        },
+                        None => {
+                            v.status =
+                                "no config folder (HOME unset); preset kept for this session".into()
+                        }
+                    }
+                    v.panel.user_presets = Some(list);
+                }
+            });
+        });
+}
+
+/// The material label: edited in place for a model folder (the meshes follow the new label, and
+/// saving writes `model.numdlb` too); read-only, with the reason, elsewhere. A label that is
+/// empty or another material's is kept as a draft, flagged, and not applied.
+fn label_row(
+    ui: &mut egui::Ui,
+    m: &mut Material,
+    rules: &LabelRules,
+    draft: &mut Option<(usize, String)>,
+    changed: &mut Changed,
+) {
+    if draft.as_ref().is_some_and(|(i, _)| *i != rules.index) {
+        *draft = None;
+    }
+    ui.horizontal(|ui| {
+        ui.label("Material");
+        if let Some(why) = rules.blocked {
+            ui.strong(&m.label)
+                .on_hover_text(format!("Read-only: {why}."));
+            return;
+        }
+        let mut text = match draft {
+            Some((_, t)) => t.clone(),
+            None => m.label.clone(),
+        };
+        let r = ui
+            .text_edit_singleline(&mut text)
+            .accessible_name("Material label")
+            .on_hover_text("The material's label; the meshes using it follow a rename.");
+        let problem = if text.trim().is_empty() {
+            Some("a label cannot be empty")
+        } else if rules.others.contains(&text) {
+            Some("another material has this label")
+        } else {
+            None
+        };
+        if let Some(p) = problem {
+            ui.colored_label(egui::Color32::RED, p);
+        }
+        if r.changed() {
+            match problem {
+                Some(_) => *draft = Some((rules.index, text)),
+                None => {
+                    *draft = None;
+                    if text != m.label {
+                        m.label = text;
+                        changed.0 = Some("label".into());
+                    }
+                }
+            }
+        }
+    });
+}

@@ -1,0 +1,274 @@
+//! Textures (the model's and the defaults) with their samplers, BlendState0 (the guide's
+//! presets and raw factors, alpha to coverage) and RasterizerState0 (fill, cull, depth bias).
+//! Every box is named for accessibility ("Sampler5 wrap S", "BlendState0 source colour").
+use super::params::doc_label;
+use super::Changed;
+use crate::scene::material::{
+    blend_presets, BlendFactor, CullMode, FillMode, MagFilter, MinFilter, WrapMode,
+};
+use crate::scene::param_docs;
+use crate::scene::params::TEXTURE_COUNT;
+use crate::scene::Material;
+use crate::shader_db::ParamKind;
+
+pub(super) fn textures_ui(
+    ui: &mut egui::Ui,
+    m: &mut Material,
+    reads: &dyn Fn(ParamKind, usize) -> Option<u8>,
+    folder_textures: &[String],
+    changed: &mut Changed,
+) {
+    egui::CollapsingHeader::new("Textures and samplers")
+        .id_salt("textures")
+        .show(ui, |ui| {
+            for i in 0..TEXTURE_COUNT {
+                let used = reads(ParamKind::Texture, i).is_some();
+                if m.textures[i].is_none() && !used {
+                    continue;
+                }
+                texture_row(ui, m, i, used, folder_textures, changed);
+            }
+        });
+}
+
+pub(super) fn blend_ui(ui: &mut egui::Ui, m: &mut Material, changed: &mut Changed) {
+    egui::CollapsingHeader::new("BlendState0")
+        .id_salt("blend")
+        .show(ui, |ui| {
+            ui.label(param_docs::BLEND_STATE.tooltip);
+            let mut b = m.blend();
+            ui.horizontal_wrapped(|ui| {
+                for (name, p) in [
+                    ("Opaque", blend_presets::opaque()),
+                    ("Additive", blend_presets::additive()),
+                    ("Premultiplied", blend_presets::premultiplied()),
+                    ("Straight alpha", blend_presets::straight_alpha()),
+                    ("Black", blend_presets::black()),
+                ] {
+                    if ui
+                        .selectable_label(
+                            b.source_color == p.source_color
+                                && b.destination_color == p.destination_color,
+                            name,
+                        )
+                        .clicked()
+                    {
+                        b.source_color = p.source_color;
+                        b.destination_color = p.destination_color;
+                    }
+                }
+            });
+            factor_combo(ui, "Source colour", &mut b.source_color);
+            factor_combo(ui, "Destination colour", &mut b.destination_color);
+            ui.checkbox(&mut b.alpha_sample_to_coverage, "Alpha to coverage")
+                .on_hover_text("Needs 4× MSAA: the whole frame gets it while a material uses it.");
+            if b != m.blend() {
+                m.blend_state = Some(b);
+                changed.0 = Some("blend".into());
+            }
+        });
+}
+
+pub(super) fn raster_ui(ui: &mut egui::Ui, m: &mut Material, changed: &mut Changed) {
+    egui::CollapsingHeader::new("RasterizerState0")
+        .id_salt("raster")
+        .show(ui, |ui| {
+            ui.label(param_docs::RASTERIZER_STATE.tooltip);
+            let mut r = m.rasterizer();
+            enum_combo(
+                ui,
+                "Fill",
+                "RasterizerState0 fill",
+                &mut r.fill_mode,
+                &[(FillMode::Solid, "Solid"), (FillMode::Line, "Line")],
+            );
+            enum_combo(
+                ui,
+                "Cull",
+                "RasterizerState0 cull",
+                &mut r.cull_mode,
+                &[
+                    (CullMode::Back, "Back"),
+                    (CullMode::Front, "Front"),
+                    (CullMode::Disabled, "None"),
+                ],
+            );
+            ui.horizontal(|ui| {
+                ui.label("Depth bias");
+                ui.add(egui::DragValue::new(&mut r.depth_bias).speed(0.001))
+                    .accessible_name("RasterizerState0 depth bias");
+            });
+            if r != m.rasterizer() {
+                m.rasterizer_state = Some(r);
+                changed.0 = Some("raster".into());
+            }
+        });
+}
+
+fn texture_row(
+    ui: &mut egui::Ui,
+    m: &mut Material,
+    i: usize,
+    used: bool,
+    folder: &[String],
+    changed: &mut Changed,
+) {
+    let name = format!("Texture{i}");
+    ui.horizontal(|ui| {
+        doc_label(ui, &name, param_docs::texture(i), used);
+        let slot = crate::load::program_params::slot_from_index(i);
+        let mut current = m.textures[i].clone();
+        let shown = current
+            .clone()
+            .unwrap_or_else(|| "(missing: slot default)".into());
+        egui::ComboBox::from_id_salt(("texture", i))
+            .selected_text(shown)
+            .width(180.0)
+            .show_ui(ui, |ui| {
+                for t in folder {
+                    ui.selectable_value(&mut current, Some(t.clone()), t);
+                }
+                ui.separator();
+                if let Some(s) = slot {
+                    let d = s.default_texture().to_string();
+                    ui.selectable_value(&mut current, Some(d.clone()), d);
+                }
+                for d in [
+                    "/common/shader/sfxpbs/default_white",
+                    "/common/shader/sfxpbs/default_black",
+                    "/common/shader/sfxpbs/default_gray",
+                    crate::scene::params::REPLACE_CUBEMAP,
+                ] {
+                    ui.selectable_value(&mut current, Some(d.to_string()), d);
+                }
+                ui.selectable_value(&mut current, None, "(none)");
+            })
+            .response
+            .accessible_name(name.clone());
+        if current != m.textures[i] {
+            if current.is_some() && m.samplers[i].is_none() {
+                m.samplers[i] = Some(crate::scene::material::default_sampler(
+                    slot.is_some_and(|s| s.is_cube()),
+                ));
+            }
+            m.textures[i] = current;
+            changed.0 = Some(name.clone());
+        }
+    });
+    if let Some(mut s) = m.samplers[i].clone() {
+        egui::CollapsingHeader::new(format!("Sampler{i}"))
+            .id_salt(("sampler", i))
+            .show(ui, |ui| {
+                let wraps = [
+                    (WrapMode::Repeat, "Repeat"),
+                    (WrapMode::ClampToEdge, "Clamp to edge"),
+                    (WrapMode::MirroredRepeat, "Mirrored repeat"),
+                    (WrapMode::ClampToBorder, "Clamp to border"),
+                ];
+                let sampler = format!("Sampler{i}");
+                enum_combo(
+                    ui,
+                    "Wrap S",
+                    &format!("{sampler} wrap S"),
+                    &mut s.wraps,
+                    &wraps,
+                );
+                enum_combo(
+                    ui,
+                    "Wrap T",
+                    &format!("{sampler} wrap T"),
+                    &mut s.wrapt,
+                    &wraps,
+                );
+                enum_combo(
+                    ui,
+                    "Wrap R",
+                    &format!("{sampler} wrap R"),
+                    &mut s.wrapr,
+                    &wraps,
+                );
+                enum_combo(
+                    ui,
+                    "Min filter",
+                    &format!("{sampler} min filter"),
+                    &mut s.min_filter,
+                    &[
+                        (MinFilter::Nearest, "Nearest"),
+                        (MinFilter::LinearMipmapLinear, "Linear mipmap linear"),
+                        (MinFilter::LinearMipmapLinear2, "Linear mipmap linear 2"),
+                    ],
+                );
+                enum_combo(
+                    ui,
+                    "Mag filter",
+                    &format!("{sampler} mag filter"),
+                    &mut s.mag_filter,
+                    &[
+                        (MagFilter::Nearest, "Nearest"),
+                        (MagFilter::Linear, "Linear"),
+                        (MagFilter::Linear2, "Linear 2"),
+                    ],
+                );
+                ui.horizontal(|ui| {
+                    ui.label("LOD bias");
+                    ui.add(egui::DragValue::new(&mut s.lod_bias).speed(0.01))
+                        .accessible_name(format!("{sampler} LOD bias"));
+                });
+            });
+        if Some(&s) != m.samplers[i].as_ref() {
+            m.samplers[i] = Some(s);
+            changed.0 = Some(format!("Sampler{i}"));
+        }
+    }
+}
+
+fn factor_combo(ui: &mut egui::Ui, label: &str, f: &mut BlendFactor) {
+    use BlendFactor::*;
+    enum_combo(
+        ui,
+        label,
+        &format!("BlendState0 {}", label.to_lowercase()),
+        f,
+        &[
+            (Zero, "Zero"),
+            (One, "One"),
+            (SourceAlpha, "Source alpha"),
+            (DestinationAlpha, "Destination alpha"),
+            (SourceColor, "Source colour"),
+            (DestinationColor, "Destination colour"),
+            (OneMinusSourceAlpha, "1 − source alpha"),
+            (OneMinusDestinationAlpha, "1 − destination alpha"),
+            (OneMinusSourceColor, "1 − source colour"),
+            (OneMinusDestinationColor, "1 − destination colour"),
+            (SourceAlphaSaturate, "Source alpha saturate"),
+        ],
+    );
+}
+
+/// A labelled choice; `name` (unique in the panel, e.g. "Sampler5 wrap S") names the box for
+/// accessibility and tests, and keeps its popup state apart from the other samplers'.
+fn enum_combo<T: PartialEq + Copy>(
+    ui: &mut egui::Ui,
+    label: &str,
+    name: &str,
+    value: &mut T,
+    options: &[(T, &str)],
+) {
+    ui.horizontal(|ui| {
+        ui.label(label);
+        let current = options
+            .iter()
+            .find(|(o, _)| o == value)
+            .map(|(_, n)| *n)
+            .unwrap_or("?");
+        egui::ComboBox::from_id_salt(name)
+            .selected_text(current)
+            .show_ui(ui, |ui| {
+                for (o, n) in options {
+                    ui.selectable_value(value, *o, *n);
+                }
+            })
+            .response
+            .accessible_name(name);
+    });
+}
