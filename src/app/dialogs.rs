@@ -8,6 +8,8 @@ pub trait Dialogs {
     fn open_files(&self) -> Option<Vec<PathBuf>>;
     /// A model folder (or a folder of them) to open.
     fn open_folder(&self) -> Option<PathBuf>;
+    /// One file to read (a LUT): `kind` names it, `extensions` filter the list.
+    fn open_file(&self, kind: &str, extensions: &[&str]) -> Option<PathBuf>;
     /// Where to write a new file: `kind` names it ("PNG"), `extension` filters the list and
     /// `name` is the suggested file name.
     fn save_file(&self, kind: &str, extension: &str, name: &str) -> Option<PathBuf>;
@@ -26,6 +28,12 @@ impl Dialogs for RfdDialogs {
 
     fn open_folder(&self) -> Option<PathBuf> {
         rfd::FileDialog::new().pick_folder()
+    }
+
+    fn open_file(&self, kind: &str, extensions: &[&str]) -> Option<PathBuf> {
+        rfd::FileDialog::new()
+            .add_filter(kind, extensions)
+            .pick_file()
     }
 
     fn save_file(&self, kind: &str, extension: &str, name: &str) -> Option<PathBuf> {

@@ -113,12 +113,10 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
         );
     });
     let mut lut_action = None;
+    let dialogs = &v.dialogs;
     ui.horizontal(|ui| {
         if ui.button("Load LUT…").clicked() {
-            lut_action = rfd::FileDialog::new()
-                .add_filter("LUT", &["png", "cube"])
-                .pick_file()
-                .map(Some);
+            lut_action = dialogs.open_file("LUT", &["png", "cube"]).map(Some);
         }
         if ui.button("Identity").clicked() {
             lut_action = Some(None);

@@ -104,6 +104,8 @@ pub fn one_quad() -> Scene {
 #[derive(Default, Clone)]
 pub struct Answers {
     pub files: Option<Vec<PathBuf>>,
+    /// The answer to "open one file" (a LUT).
+    pub file: Option<PathBuf>,
     pub folder: Option<PathBuf>,
     pub save: Option<PathBuf>,
     pub asked: std::sync::Arc<std::sync::atomic::AtomicUsize>,
@@ -135,6 +137,10 @@ impl Dialogs for Answers {
     fn open_folder(&self) -> Option<PathBuf> {
         self.ask();
         self.folder.clone()
+    }
+    fn open_file(&self, _: &str, _: &[&str]) -> Option<PathBuf> {
+        self.ask();
+        self.file.clone()
     }
     fn save_file(&self, _: &str, _: &str, _: &str) -> Option<PathBuf> {
         self.ask();

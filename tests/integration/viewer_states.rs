@@ -253,7 +253,7 @@ fn renaming_a_material_moves_its_meshes_and_saves_numatb_and_numdlb() {
         "a duplicate is not applied"
     );
     assert!(h
-        .query_by_label("another material has this label")
+        .query_by_label("Not applied: another material has this label.")
         .is_some());
 
     // A new label: the material and its mesh follow, one undo step for the typing.

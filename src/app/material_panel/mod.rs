@@ -27,6 +27,15 @@ pub struct MaterialPanel {
     /// The material label being typed (material index, text) while it is not a valid label
     /// (empty or another material's); a valid one is applied at once.
     pub label_draft: Option<(usize, String)>,
+    /// Where user presets are kept: `None` is `~/.config/smush_viewer/presets.json`
+    /// ([`presets::user_file`]); tests point it elsewhere.
+    pub presets_path: Option<std::path::PathBuf>,
+}
+
+impl MaterialPanel {
+    fn presets_file(&self) -> Option<std::path::PathBuf> {
+        self.presets_path.clone().or_else(presets::user_file)
+    }
 }
 
 /// What the label field needs to know about the rest of the model.
@@ -113,7 +122,8 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     };
     if v.panel.user_presets.is_none() {
         v.panel.user_presets = Some(
-            presets::user_file()
+            v.panel
+                .presets_file()
                 .map(|f| {
                     presets::load_user(&f).unwrap_or_else(|e| {
                         v.status = format!("presets: {e}");
@@ -174,7 +184,7 @@ fn presets_ui(v: &mut Viewer, ui: &mut egui::Ui, m: &mut Material, changed: &mut
                     let mut list = user;
                     list.retain(|p| p.name != v.panel.preset_name);
                     list.push(Preset::from_material(&v.panel.preset_name, m));
-                    match presets::user_file() {
+                    match v.panel.presets_file() {
                         Some(f) => match presets::save_user(&f, &list) {
                             Ok(()) => v.status = format!("preset saved to {}", f.display()),
                             Err(e) => v.status = format!("error: {e}"),
@@ -203,42 +213,46 @@ fn label_row(
     if draft.as_ref().is_some_and(|(i, _)| *i != rules.index) {
         *draft = None;
     }
-    ui.horizontal(|ui| {
-        ui.label("Material");
-        if let Some(why) = rules.blocked {
-            ui.strong(&m.label)
-                .on_hover_text(format!("Read-only: {why}."));
-            return;
-        }
-        let mut text = match draft {
-            Some((_, t)) => t.clone(),
-            None => m.label.clone(),
-        };
-        let r = ui
-            .text_edit_singleline(&mut text)
-            .accessible_name("Material label")
-            .on_hover_text("The material's label; the meshes using it follow a rename.");
-        let problem = if text.trim().is_empty() {
-            Some("a label cannot be empty")
-        } else if rules.others.contains(&text) {
-            Some("another material has this label")
-        } else {
-            None
-        };
-        if let Some(p) = problem {
-            ui.colored_label(egui::Color32::RED, p);
-        }
-        if r.changed() {
-            match problem {
-                Some(_) => *draft = Some((rules.index, text)),
-                None => {
-                    *draft = None;
-                    if text != m.label {
-                        m.label = text;
-                        changed.0 = Some("label".into());
+    let problem = ui
+        .horizontal(|ui| {
+            ui.label("Material");
+            if let Some(why) = rules.blocked {
+                ui.strong(&m.label)
+                    .on_hover_text(format!("Read-only: {why}."));
+                return None;
+            }
+            let mut text = match draft {
+                Some((_, t)) => t.clone(),
+                None => m.label.clone(),
+            };
+            let r = ui
+                .add(egui::TextEdit::singleline(&mut text).desired_width(220.0))
+                .accessible_name("Material label")
+                .on_hover_text("The material's label; the meshes using it follow a rename.");
+            let problem = if text.trim().is_empty() {
+                Some("a label cannot be empty")
+            } else if rules.others.contains(&text) {
+                Some("another material has this label")
+            } else {
+                None
+            };
+            if r.changed() {
+                match problem {
+                    Some(_) => *draft = Some((rules.index, text)),
+                    None => {
+                        *draft = None;
+                        if text != m.label {
+                            m.label = text;
+                            changed.0 = Some("label".into());
+                        }
                     }
                 }
             }
-        }
-    });
+            problem
+        })
+        .inner;
+    // On its own line, so the panel does not widen (and squeeze the viewport) while typing.
+    if let Some(p) = problem {
+        ui.colored_label(egui::Color32::RED, format!("Not applied: {p}."));
+    }
 }
