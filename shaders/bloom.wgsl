@@ -6,7 +6,7 @@ struct BloomUniforms {
     texel: vec4<f32>,
 };
 
-@group(0) @binding(0) var<uniform> bloom: BloomUniforms;
+@group(0) @binding(0) var<storage, read> bloom: BloomUniforms;
 @group(0) @binding(1) var src: texture_2d<f32>;
 @group(0) @binding(2) var linear_clamp: sampler;
 @group(0) @binding(3) var level1: texture_2d<f32>;

@@ -82,9 +82,9 @@ const RENDER_VERTEX_COLOR: u32 = 16u;
 const RENDER_VERTEX_COLOR_SCALE: u32 = 32u;
 const RENDER_SHADOWS: u32 = 64u;
 
-@group(0) @binding(0) var<uniform> frame: FrameUniforms;
-@group(1) @binding(0) var<uniform> mesh: MeshUniforms;
-@group(2) @binding(0) var<uniform> material: MaterialUniforms;
+@group(0) @binding(0) var<storage, read> frame: FrameUniforms;
+@group(1) @binding(0) var<storage, read> mesh: MeshUniforms;
+@group(2) @binding(0) var<storage, read> material: MaterialUniforms;
 @group(2) @binding(1) var texture0: texture_2d<f32>;
 @group(2) @binding(2) var texture1: texture_2d<f32>;
 @group(2) @binding(3) var texture2: texture_cube<f32>;

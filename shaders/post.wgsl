@@ -7,7 +7,7 @@ struct PostUniforms {
     flags: vec4<u32>,
 };
 
-@group(0) @binding(0) var<uniform> post: PostUniforms;
+@group(0) @binding(0) var<storage, read> post: PostUniforms;
 @group(0) @binding(1) var hdr: texture_2d<f32>;
 @group(0) @binding(2) var bloom_tex: texture_2d<f32>;
 @group(0) @binding(3) var lut: texture_3d<f32>;

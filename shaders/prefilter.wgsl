@@ -23,7 +23,7 @@ struct PrefilterParams {
 @group(0) @binding(0) var source_cube: texture_cube<f32>;
 @group(0) @binding(1) var source_sampler: sampler;
 @group(0) @binding(2) var out_level: texture_storage_2d_array<rgba16float, write>;
-@group(0) @binding(3) var<uniform> params: PrefilterParams;
+@group(0) @binding(3) var<storage, read> params: PrefilterParams;
 @group(0) @binding(4) var source_equirect: texture_2d<f32>;
 @group(0) @binding(5) var source_level: texture_2d_array<f32>;
 

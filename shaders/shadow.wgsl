@@ -8,9 +8,9 @@ struct ShadowMesh {
     attributes: vec4<u32>,
 };
 
-@group(0) @binding(0) var<uniform> depth_light: ShadowUniforms;
+@group(0) @binding(0) var<storage, read> depth_light: ShadowUniforms;
 @group(0) @binding(1) var depth_map: texture_depth_2d;
-@group(1) @binding(0) var<uniform> shadow_mesh: ShadowMesh;
+@group(1) @binding(0) var<storage, read> shadow_mesh: ShadowMesh;
 
 @vertex
 fn vs_depth(@location(0) position: vec3<f32>) -> @builtin(position) vec4<f32> {

@@ -11,7 +11,7 @@ struct ShadowUniforms {
     params: vec4<f32>,
 };
 
-@group(3) @binding(0) var<uniform> shadow_light: ShadowUniforms;
+@group(3) @binding(0) var<storage, read> shadow_light: ShadowUniforms;
 // Rg16Float: r = E[depth], g = E[depth²] over each texel's 2×2 depth texels.
 @group(3) @binding(1) var shadow_moments: texture_2d<f32>;
 // Linear, clamp to edge: filtering the moments is what makes VSM soft.

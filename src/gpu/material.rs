@@ -218,7 +218,7 @@ pub fn bind_group_layout_entries() -> Vec<wgpu::BindGroupLayoutEntry> {
         binding: 0,
         visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
         ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
             has_dynamic_offset: false,
             min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<MaterialUniforms>() as u64),
         },
@@ -281,7 +281,7 @@ impl GpuMaterial {
             &wgpu::util::BufferInitDescriptor {
                 label: Some("material uniforms"),
                 contents: bytemuck::bytes_of(uniforms),
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
             },
         );
         let bind_group = Self::bind(device, layout, &buffer, views, samplers);

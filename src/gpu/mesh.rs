@@ -111,7 +111,7 @@ pub fn bind_group_layout_entries() -> Vec<wgpu::BindGroupLayoutEntry> {
         binding: 0,
         visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
         ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
             has_dynamic_offset: false,
             min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<MeshUniforms>() as u64),
         },
@@ -169,7 +169,7 @@ impl GpuMesh {
             &wgpu::util::BufferInitDescriptor {
                 label: Some("mesh uniforms"),
                 contents: bytemuck::bytes_of(&MeshUniforms::new(mesh.transform, bits)),
-                usage: wgpu::BufferUsages::UNIFORM,
+                usage: wgpu::BufferUsages::STORAGE,
             },
         );
         let bind_group = crate::gpu::counters::bind_group(

@@ -64,12 +64,21 @@ fn factor(f: u32) -> wgpu::BlendFactor {
 /// Cheap: the entries of the frame bind group layout (group 0); `uniform_size` is the size
 /// of the frame uniform block (`render::frame::FrameUniforms`). The shader binding test checks
 /// these against the WGSL.
+/// Why every parameter block (frame, mesh, material, shadow, bloom, post, prefilter) is a
+/// read-only storage buffer and not a uniform buffer: Mesa's lavapipe (22.x) "inlines"
+/// uniform-buffer values that branch conditions read and recompiles the shader with them each
+/// time the buffer is bound again, unless that halves the shader, so a shader like `post` was
+/// JIT-compiled again every frame (≈80 ms at any size), and the model shader twice on its first
+/// draw. Storage buffers are never inlined; the values and layouts are the same (every block is
+/// vec4-aligned, so std430 and std140 agree).
+pub const PARAMETER_BLOCKS: () = ();
+
 pub fn frame_layout_entries(uniform_size: u64) -> Vec<wgpu::BindGroupLayoutEntry> {
     vec![wgpu::BindGroupLayoutEntry {
         binding: 0,
         visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
         ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
             has_dynamic_offset: false,
             min_binding_size: wgpu::BufferSize::new(uniform_size),
         },

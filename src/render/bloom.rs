@@ -129,7 +129,7 @@ impl BloomPass {
                 &wgpu::util::BufferInitDescriptor {
                     label: Some("bloom uniforms"),
                     contents: bytemuck::cast_slice(&texel),
-                    usage: wgpu::BufferUsages::UNIFORM,
+                    usage: wgpu::BufferUsages::STORAGE,
                 },
             );
             steps.push(crate::gpu::counters::bind_group(

@@ -41,13 +41,14 @@ pub fn pipeline(
     })
 }
 
-/// A uniform buffer of `size` bytes (the Rust block's size, checked against the WGSL by tests).
+/// A parameter block of `size` bytes (the Rust block's size, checked against the WGSL by tests).
+/// Read-only storage, not uniform: see `gpu::pipelines::PARAMETER_BLOCKS`.
 pub fn uniform_entry(binding: u32, size: u64) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility: wgpu::ShaderStages::FRAGMENT,
         ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
             has_dynamic_offset: false,
             min_binding_size: wgpu::BufferSize::new(size),
         },

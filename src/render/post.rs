@@ -56,7 +56,7 @@ impl PostPass {
             &wgpu::BufferDescriptor {
                 label: Some("post uniforms"),
                 size: std::mem::size_of::<PostUniforms>() as u64,
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
                 mapped_at_creation: false,
             },
         );

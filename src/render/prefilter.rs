@@ -72,8 +72,9 @@ const STORAGE: wgpu::BindingType = wgpu::BindingType::StorageTexture {
     format: FORMAT,
     view_dimension: wgpu::TextureViewDimension::D2Array,
 };
-const UNIFORM: wgpu::BindingType = wgpu::BindingType::Buffer {
-    ty: wgpu::BufferBindingType::Uniform,
+/// The parameter block, read-only storage (`gpu::pipelines::PARAMETER_BLOCKS`).
+const PARAMS: wgpu::BindingType = wgpu::BindingType::Buffer {
+    ty: wgpu::BufferBindingType::Storage { read_only: true },
     has_dynamic_offset: false,
     min_binding_size: None,
 };
@@ -97,7 +98,7 @@ impl Prefilter {
                 entry(0, texture(Dim::Cube, true)),
                 entry(1, SAMPLER),
                 entry(2, STORAGE),
-                entry(3, UNIFORM),
+                entry(3, PARAMS),
             ],
         );
         let equirect_layout = layout(
@@ -105,7 +106,7 @@ impl Prefilter {
             &[
                 entry(1, SAMPLER),
                 entry(2, STORAGE),
-                entry(3, UNIFORM),
+                entry(3, PARAMS),
                 entry(4, texture(Dim::D2, true)),
             ],
         );
@@ -113,7 +114,7 @@ impl Prefilter {
             "cube downsample",
             &[
                 entry(2, STORAGE),
-                entry(3, UNIFORM),
+                entry(3, PARAMS),
                 entry(5, texture(Dim::D2Array, false)),
             ],
         );
@@ -297,7 +298,7 @@ impl Prefilter {
             device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("prefilter params"),
                 contents: bytemuck::bytes_of(&p),
-                usage: wgpu::BufferUsages::UNIFORM,
+                usage: wgpu::BufferUsages::STORAGE,
             })
         };
         let base = Params {

@@ -65,19 +65,22 @@ fn mismatch(
                     "WGSL declares a uniform buffer, the layout has {ty:?}"
                 ));
             }
-            let wgsl = inner.size(module.to_ctx()) as u64;
-            match min_binding_size {
-                Some(n) if n.get() != wgsl => Some(format!(
-                    "the WGSL type is {wgsl} bytes, the layout's min_binding_size is {n} bytes \
-                     (the Rust uniform struct and the WGSL struct differ)"
-                )),
-                _ => None,
-            }
+            size_mismatch(module, inner, *min_binding_size)
         }
-        (AddressSpace::Storage { access }, _, BindingType::Buffer { ty, .. }) => {
+        (
+            AddressSpace::Storage { access },
+            _,
+            BindingType::Buffer {
+                ty,
+                min_binding_size,
+                ..
+            },
+        ) => {
             let read_only = !access.contains(naga::StorageAccess::STORE);
             match ty {
-                BufferBindingType::Storage { read_only: r } if *r == read_only => None,
+                BufferBindingType::Storage { read_only: r } if *r == read_only => {
+                    size_mismatch(module, inner, *min_binding_size)
+                }
                 _ => Some(format!(
                     "WGSL declares a storage buffer (read_only = {read_only}), the layout has {ty:?}"
                 )),
@@ -300,4 +303,21 @@ pub fn check(
         }
     }
     issues
+}
+
+/// A fixed-size block whose WGSL size differs from the layout's `min_binding_size` (the Rust
+/// struct and the WGSL struct disagree).
+fn size_mismatch(
+    module: &naga::Module,
+    inner: &TypeInner,
+    min_binding_size: Option<wgpu::BufferSize>,
+) -> Option<String> {
+    let wgsl = inner.size(module.to_ctx()) as u64;
+    match min_binding_size {
+        Some(n) if n.get() != wgsl => Some(format!(
+            "the WGSL type is {wgsl} bytes, the layout's min_binding_size is {n} bytes \
+             (the Rust struct and the WGSL struct differ)"
+        )),
+        _ => None,
+    }
 }
