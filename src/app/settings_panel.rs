@@ -13,7 +13,8 @@ pub struct ViewOptions {
     pub transition_on: bool,
     pub transition_kind: Transition,
     pub transition_threshold: f32,
-    /// Light direction as yaw/pitch degrees (converted into `settings.light.direction`).
+    /// Where the light is, as yaw/pitch degrees in the camera's convention (yaw 0 pitch 0: on
+    /// +Z), converted into `settings.light.direction` (toward the light, as the shader uses it).
     pub light_yaw: f32,
     pub light_pitch: f32,
     pub lut_path: Option<std::path::PathBuf>,
@@ -26,7 +27,7 @@ pub struct ViewOptions {
 impl Default for ViewOptions {
     fn default() -> Self {
         let settings = RenderSettings::default();
-        let d = -settings.light.direction;
+        let d = settings.light.direction;
         ViewOptions {
             light_yaw: d.x.atan2(d.z).to_degrees(),
             light_pitch: d.y.clamp(-1.0, 1.0).asin().to_degrees(),
@@ -105,12 +106,14 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
     ui.separator();
     ui.horizontal(|ui| {
         ui.label("LUT");
-        ui.weak(
-            o.lut_path
-                .as_ref()
-                .map(|p| p.display().to_string())
-                .unwrap_or_else(|| "identity".into()),
-        );
+        let name = o
+            .lut_path
+            .as_ref()
+            .map(|p| p.display().to_string())
+            .unwrap_or_else(|| "identity".into());
+        // Truncated, so a long path does not widen the panel (and squeeze the viewport).
+        ui.add(egui::Label::new(egui::RichText::new(&name).weak()).truncate())
+            .on_hover_text(name);
     });
     let mut lut_action = None;
     let dialogs = &v.dialogs;
@@ -142,8 +145,8 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
     ui.add(egui::Slider::new(&mut o.light_pitch, -89.0..=89.0).text("pitch°"));
     ui.add(egui::Slider::new(&mut o.settings.light.intensity, 0.0..=4.0).text("intensity"));
     let (y, p) = (o.light_yaw.to_radians(), o.light_pitch.to_radians());
-    // The light travels from the light toward the scene: minus the direction it is seen in.
-    o.settings.light.direction = -Vec3::new(y.sin() * p.cos(), p.sin(), y.cos() * p.cos());
+    // The shader's N·L takes the direction toward the light: the direction it is seen in.
+    o.settings.light.direction = Vec3::new(y.sin() * p.cos(), p.sin(), y.cos() * p.cos());
     ui.separator();
     ui.label("Camera");
     let cam = &mut v.camera;

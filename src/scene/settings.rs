@@ -50,7 +50,7 @@ pub fn linear_to_srgb(c: f32) -> f32 {
 /// (material_facts.md 6.1): colour (4,4,4) times strength, direction = the node quaternion applied to +Z.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Light {
-    /// Direction the light travels (from the light toward the scene).
+    /// Direction from the scene toward the light (the model shader's L in N·L).
     pub direction: Vec3,
     pub color: Vec3,
     pub intensity: f32,

@@ -16,4 +16,5 @@ mod shading;
 mod shadow;
 mod viewer;
 mod viewer_features;
+mod viewer_panels;
 mod viewer_states;
