@@ -134,8 +134,13 @@ fn program_has(flag: u32) -> bool {
     return (material.flags.x & flag) != 0u;
 }
 
+// The textures the pipeline's program family reads (a pipeline-overridable constant, one
+// pipeline per set): the sampling code of every other slot compiles away, which is most of
+// llvmpipe's JIT time. The material's own bits still decide at run time.
+override TEXTURES_READ: u32 = 0x1ffffu;
+
 fn reads_texture(slot: u32) -> bool {
-    return (material.flags.y & (1u << slot)) != 0u;
+    return (TEXTURES_READ & material.flags.y & (1u << slot)) != 0u;
 }
 
 fn requires_attribute(bit: u32) -> bool {

@@ -139,6 +139,19 @@ pub fn effective_boolean(m: &Material, program: Option<&Program>, i: usize) -> b
     }
 }
 
+/// The textures `program` reads, bit N = TextureN; none for a program not in the table (it
+/// draws the checkerboard).
+pub fn textures_read(program: Option<&Program>) -> u32 {
+    match program {
+        Some(p) => p
+            .params
+            .iter()
+            .filter(|q| q.kind == ParamKind::Texture)
+            .fold(0, |m, q| m | (1 << q.index as u32)),
+        None => 0,
+    }
+}
+
 fn flags_for(program: Option<&Program>, spec_cube_mips: u32) -> ([u32; 4], [u32; 4]) {
     use program_flags::*;
     let Some(p) = program else {
@@ -374,5 +387,29 @@ impl GpuMaterial {
     /// Cheap (only a `Queue`): rewrites the whole block (after a shader label change).
     pub fn write_all(&self, queue: &wgpu::Queue, uniforms: &MaterialUniforms) {
         queue.write_buffer(&self.buffer, 0, bytemuck::bytes_of(uniforms));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The pipeline's `TEXTURES_READ` constant must cover every texture the material block
+    /// says the program reads, or the specialised shader would drop a sample the game takes.
+    #[test]
+    fn the_pipeline_texture_mask_is_the_programs_runtime_mask() {
+        let db = ShaderDatabase::get();
+        let checked = std::cell::Cell::new(0);
+        let _ = db.find(|p| {
+            let (flags, _) = flags_for(Some(p), 1);
+            assert_eq!(textures_read(Some(p)), flags[1], "{}", p.name);
+            for i in 0..crate::scene::params::TEXTURE_COUNT {
+                assert_eq!(textures_read(Some(p)) & (1 << i) != 0, p.reads_texture(i));
+            }
+            checked.set(checked.get() + 1);
+            false
+        });
+        assert_eq!(checked.get(), db.len());
+        assert_eq!(textures_read(None), 0, "the checkerboard samples nothing");
     }
 }

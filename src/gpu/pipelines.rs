@@ -21,6 +21,9 @@ pub struct PipelineKey {
     pub samples: u32,
     /// The debug-view fragment entry point (`fs_debug`) instead of the shaded one.
     pub debug: bool,
+    /// The textures the program reads (bit N = TextureN): the `TEXTURES_READ` override, so
+    /// the fragment shader samples only those slots.
+    pub textures: u32,
 }
 
 impl PipelineKey {
@@ -30,6 +33,7 @@ impl PipelineKey {
         depth_write: bool,
         line_supported: bool,
         samples: u32,
+        textures: u32,
     ) -> Self {
         PipelineKey {
             source_color: blend.source_color as u32,
@@ -40,6 +44,7 @@ impl PipelineKey {
             alpha_to_coverage: blend.alpha_sample_to_coverage && samples > 1,
             samples,
             debug: false,
+            textures,
         }
     }
 }
@@ -136,8 +141,16 @@ impl ModelPipelines {
         raster: &RasterizerStateData,
         depth_write: bool,
         samples: u32,
+        textures: u32,
     ) -> PipelineKey {
-        PipelineKey::new(blend, raster, depth_write, self.line_supported, samples)
+        PipelineKey::new(
+            blend,
+            raster,
+            depth_write,
+            self.line_supported,
+            samples,
+            textures,
+        )
     }
 
     /// Costly the first time a key is seen (pipeline compile), cheap after.
@@ -164,6 +177,10 @@ impl ModelPipelines {
                 k.cull,
                 k.line,
                 k.depth_write,
+                k.samples,
+                k.alpha_to_coverage,
+                k.debug,
+                k.textures,
             )
         });
         missing.dedup();
@@ -238,7 +255,10 @@ impl ModelPipelines {
             fragment: Some(wgpu::FragmentState {
                 module: &self.module,
                 entry_point: Some(if key.debug { "fs_debug" } else { "fs_main" }),
-                compilation_options: Default::default(),
+                compilation_options: wgpu::PipelineCompilationOptions {
+                    constants: &[("TEXTURES_READ", f64::from(key.textures))],
+                    ..Default::default()
+                },
                 targets: &[Some(wgpu::ColorTargetState {
                     format: HDR_FORMAT,
                     blend,

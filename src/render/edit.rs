@@ -122,6 +122,7 @@ impl Renderer {
             &new.rasterizer(),
             pass == RenderPass::Opaque,
             scene.sample_count,
+            crate::gpu::material::textures_read(ShaderDatabase::get().program(&new.shader.program)),
         );
         if let Some(state) = scene.material_state.get_mut(index) {
             if *state != (key, pass) {

@@ -305,6 +305,9 @@ impl Renderer {
             &m.rasterizer(),
             pass == RenderPass::Opaque,
             samples,
+            crate::gpu::material::textures_read(
+                crate::shader_db::ShaderDatabase::get().program(&m.shader.program),
+            ),
         );
         (gpu, (key, pass))
     }

@@ -17,6 +17,16 @@ pub fn write(
         return Err(format!("no entry point {index}"));
     };
     let (stage, name) = (ep.stage, ep.name.clone());
+    // Pipeline-overridable constants take their WGSL defaults, as a pipeline that sets none
+    // would (the renderer sets `TEXTURES_READ` per pipeline; every value compiles alike).
+    let (module, info) = naga::back::pipeline_constants::process_overrides(
+        module,
+        info,
+        Some((stage, &name)),
+        &Default::default(),
+    )
+    .map_err(|e| format!("pipeline constants: {e}"))?;
+    let (module, info) = (module.as_ref(), info.as_ref());
     match backend {
         Stage::Spirv => {
             let pipeline = spv::PipelineOptions {
