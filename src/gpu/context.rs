@@ -74,6 +74,14 @@ impl GpuContext {
         let adapter_info = adapter.get_info();
         let features = adapter.features() & REQUESTED_FEATURES;
         let downlevel = adapter.get_downlevel_capabilities().flags;
+        if !downlevel.contains(wgpu::DownlevelFlags::VERTEX_STORAGE) {
+            // The parameter blocks are storage buffers (see `gpu::pipelines::PARAMETER_BLOCKS`).
+            return Err(Error::Device(format!(
+                "{} ({:?}) has no storage buffers in vertex shaders; use the Vulkan, Metal or \
+                 DX12 backend (WGPU_BACKEND)",
+                adapter_info.name, adapter_info.backend
+            )));
+        }
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
                 label: Some("smush_viewer"),

@@ -69,7 +69,7 @@ pub fn write(
             let mut next = 0u8;
             for (_, g) in module.global_variables.iter() {
                 if let Some(b) = &g.binding {
-                    options.binding_map.insert(b.clone(), next);
+                    options.binding_map.insert(*b, next);
                     next = next.wrapping_add(1);
                 }
             }
