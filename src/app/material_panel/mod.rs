@@ -73,7 +73,9 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     let mut clicked = None;
     egui::ScrollArea::vertical()
         .id_salt("material list")
-        .max_height(180.0)
+        // A third of the panel, so a model with many materials shows more of its list while the
+        // editor below keeps most of the height.
+        .max_height((ui.available_height() / 3.0).max(180.0))
         .show(ui, |ui| {
             for (i, m) in doc.scene.materials.iter().enumerate() {
                 if !filter.is_empty() && !m.label.to_lowercase().contains(&filter) {
