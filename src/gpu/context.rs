@@ -75,7 +75,7 @@ impl GpuContext {
         let features = adapter.features() & REQUESTED_FEATURES;
         let downlevel = adapter.get_downlevel_capabilities().flags;
         if !downlevel.contains(wgpu::DownlevelFlags::VERTEX_STORAGE) {
-            // The parameter blocks are storage buffers (see `gpu::pipelines::PARAMETER_BLOCKS`).
+            // The parameter blocks are storage buffers (see the `gpu::pipelines` module docs).
             return Err(Error::Device(format!(
                 "{} ({:?}) has no storage buffers in vertex shaders; use the Vulkan, Metal or \
                  DX12 backend (WGPU_BACKEND)",

@@ -1,6 +1,14 @@
 //! The model pipeline cache, keyed by fixed-function state. A blend, cull, fill or pass change
 //! picks another cached pipeline; creating one is costly (LLVM compile on lavapipe), so each
 //! key is built once per renderer.
+//!
+//! Parameter blocks: every block the shaders read (frame, mesh, material, shadow, bloom, post,
+//! prefilter) is bound as a read-only storage buffer, not a uniform buffer. Mesa's lavapipe
+//! (22.x) "inlines" uniform-buffer values that branch conditions read and recompiles the
+//! shader with them each time the buffer is bound again, unless that halves the shader, so
+//! `post` was JIT-compiled again every frame (≈80 ms at any size) and the model shader twice
+//! on its first draw. Storage buffers are never inlined; the values and layouts are the same
+//! (every block is vec4-aligned, so std430 and std140 agree).
 use super::{DEPTH_FORMAT, HDR_FORMAT};
 use crate::scene::material::{
     BlendFactor, BlendStateData, CullMode, FillMode, RasterizerStateData,
@@ -69,14 +77,6 @@ fn factor(f: u32) -> wgpu::BlendFactor {
 /// Cheap: the entries of the frame bind group layout (group 0); `uniform_size` is the size
 /// of the frame uniform block (`render::frame::FrameUniforms`). The shader binding test checks
 /// these against the WGSL.
-/// Why every parameter block (frame, mesh, material, shadow, bloom, post, prefilter) is a
-/// read-only storage buffer and not a uniform buffer: Mesa's lavapipe (22.x) "inlines"
-/// uniform-buffer values that branch conditions read and recompiles the shader with them each
-/// time the buffer is bound again, unless that halves the shader, so a shader like `post` was
-/// JIT-compiled again every frame (≈80 ms at any size), and the model shader twice on its first
-/// draw. Storage buffers are never inlined; the values and layouts are the same (every block is
-/// vec4-aligned, so std430 and std140 agree).
-pub const PARAMETER_BLOCKS: () = ();
 
 pub fn frame_layout_entries(uniform_size: u64) -> Vec<wgpu::BindGroupLayoutEntry> {
     vec![wgpu::BindGroupLayoutEntry {

@@ -42,7 +42,7 @@ pub fn pipeline(
 }
 
 /// A parameter block of `size` bytes (the Rust block's size, checked against the WGSL by tests).
-/// Read-only storage, not uniform: see `gpu::pipelines::PARAMETER_BLOCKS`.
+/// Read-only storage, not uniform: see the `gpu::pipelines` module docs.
 pub fn uniform_entry(binding: u32, size: u64) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,

@@ -72,7 +72,7 @@ const STORAGE: wgpu::BindingType = wgpu::BindingType::StorageTexture {
     format: FORMAT,
     view_dimension: wgpu::TextureViewDimension::D2Array,
 };
-/// The parameter block, read-only storage (`gpu::pipelines::PARAMETER_BLOCKS`).
+/// The parameter block, read-only storage (the `gpu::pipelines` module docs).
 const PARAMS: wgpu::BindingType = wgpu::BindingType::Buffer {
     ty: wgpu::BufferBindingType::Storage { read_only: true },
     has_dynamic_offset: false,
