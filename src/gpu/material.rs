@@ -182,11 +182,9 @@ fn flags_for(program: Option<&Program>, spec_cube_mips: u32) -> ([u32; 4], [u32;
             f |= bit;
         }
     }
-    let mut textures = 0u32;
     let mut channels = [0u32; 4];
     for q in p.params.iter().filter(|q| q.kind == ParamKind::Texture) {
         let slot = q.index as u32;
-        textures |= 1 << slot;
         let bits = (q.channels & 15) as u32;
         match slot {
             0..=7 => channels[0] |= bits << (slot * 4),
@@ -201,7 +199,7 @@ fn flags_for(program: Option<&Program>, spec_cube_mips: u32) -> ([u32; 4], [u32;
         .iter()
         .filter_map(|(a, _)| attribute_bits::from_name(a))
         .fold(0, |m, b| m | b);
-    ([f, textures, attrs, spec_cube_mips], channels)
+    ([f, textures_read(program), attrs, spec_cube_mips], channels)
 }
 
 impl MaterialUniforms {

@@ -9,13 +9,20 @@
 //! `post` was JIT-compiled again every frame (≈80 ms at any size) and the model shader twice
 //! on its first draw. Storage buffers are never inlined; the values and layouts are the same
 //! (every block is vec4-aligned, so std430 and std140 agree).
+use super::material::textures_read;
 use super::{DEPTH_FORMAT, HDR_FORMAT};
 use crate::scene::material::{
     BlendFactor, BlendStateData, CullMode, FillMode, RasterizerStateData,
 };
+use crate::scene::{Material, RenderPass};
+use crate::shader_db::ShaderDatabase;
 use std::collections::HashMap;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+/// `TEXTURES_READ` with every bound slot (Texture0–16): the WGSL default, for a pipeline that
+/// must carry all the sampling code.
+pub const ALL_TEXTURES: u32 = (1 << 17) - 1;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct PipelineKey {
     pub source_color: u32,
     pub destination_color: u32,
@@ -153,6 +160,21 @@ impl ModelPipelines {
         )
     }
 
+    /// Cheap: the key and pass of material `m` in a frame of `samples` samples (opaque writes
+    /// depth; the texture set is its program's).
+    pub fn key_for(&self, m: &Material, samples: u32) -> (PipelineKey, RenderPass) {
+        let pass = m.shader.render_pass();
+        let textures = textures_read(ShaderDatabase::get().program(&m.shader.program));
+        let key = self.key(
+            &m.blend(),
+            &m.rasterizer(),
+            pass == RenderPass::Opaque,
+            samples,
+            textures,
+        );
+        (key, pass)
+    }
+
     /// Costly the first time a key is seen (pipeline compile), cheap after.
     pub fn get(&mut self, device: &wgpu::Device, key: PipelineKey) -> &wgpu::RenderPipeline {
         if !self.cache.contains_key(&key) {
@@ -170,19 +192,7 @@ impl ModelPipelines {
             .copied()
             .filter(|k| !self.cache.contains_key(k))
             .collect();
-        missing.sort_by_key(|k| {
-            (
-                k.source_color,
-                k.destination_color,
-                k.cull,
-                k.line,
-                k.depth_write,
-                k.samples,
-                k.alpha_to_coverage,
-                k.debug,
-                k.textures,
-            )
-        });
+        missing.sort();
         missing.dedup();
         let this = &*self;
         let built: Vec<(PipelineKey, wgpu::RenderPipeline)> = std::thread::scope(|s| {

@@ -13,7 +13,7 @@ use crate::gpu::material::{
 };
 use crate::scene::material::default_sampler;
 use crate::scene::params::TextureSlot;
-use crate::scene::{Material, RenderPass};
+use crate::scene::Material;
 use crate::shader_db::ShaderDatabase;
 
 /// What an edit did on the GPU, for tests and the status bar.
@@ -116,17 +116,10 @@ impl Renderer {
                 }
             }
         }
-        let pass = new.shader.render_pass();
-        let key = self.pipelines.key(
-            &new.blend(),
-            &new.rasterizer(),
-            pass == RenderPass::Opaque,
-            scene.sample_count,
-            crate::gpu::material::textures_read(ShaderDatabase::get().program(&new.shader.program)),
-        );
+        let state_now = self.pipelines.key_for(new, scene.sample_count);
         if let Some(state) = scene.material_state.get_mut(index) {
-            if *state != (key, pass) {
-                *state = (key, pass);
+            if *state != state_now {
+                *state = state_now;
                 cost.pipeline_changed = true;
             }
         }

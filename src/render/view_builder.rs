@@ -299,17 +299,7 @@ impl Renderer {
             &sampler_refs,
             warnings,
         );
-        let pass = m.shader.render_pass();
-        let key = self.pipelines.key(
-            &m.blend(),
-            &m.rasterizer(),
-            pass == RenderPass::Opaque,
-            samples,
-            crate::gpu::material::textures_read(
-                crate::shader_db::ShaderDatabase::get().program(&m.shader.program),
-            ),
-        );
-        (gpu, (key, pass))
+        (gpu, self.pipelines.key_for(m, samples))
     }
 
     /// Cheap (only a `Queue`): one CustomVector edit of material `index` (16 bytes written).

@@ -70,7 +70,13 @@ impl Renderer {
         // One pipeline built here, on this thread, so wgpu's verdict on the vertex interface
         // lands in the scope; the other keys differ only in fixed-function state and in
         // `TEXTURES_READ` (every slot here, so all the sampling code is checked).
-        let probe = model.key(&Default::default(), &Default::default(), true, 1, 0x1ffff);
+        let probe = model.key(
+            &Default::default(),
+            &Default::default(),
+            true,
+            1,
+            crate::gpu::pipelines::ALL_TEXTURES,
+        );
         model.get(device, probe);
         let bloom = self.bloom.with_module(device, &shader_modules[1]);
         let post = self.post.with_module(device, &shader_modules[2]);
