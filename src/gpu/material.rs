@@ -202,7 +202,21 @@ fn flags_for(program: Option<&Program>, spec_cube_mips: u32) -> ([u32; 4], [u32;
     ([f, textures_read(program), attrs, spec_cube_mips], channels)
 }
 
+/// `info.y`: the tint's strength in the shader.
+fn highlight_value(on: bool) -> f32 {
+    if on {
+        1.0
+    } else {
+        0.0
+    }
+}
+
 impl MaterialUniforms {
+    /// The viewer's hover tint (`info.y`), off in a new block.
+    pub fn set_highlight(&mut self, on: bool) {
+        self.info[1] = highlight_value(on);
+    }
+
     /// Cheap (CPU only): the whole block for a material.
     pub fn new(m: &Material, spec_cube_mips: u32) -> Self {
         let program = ShaderDatabase::get().program(&m.shader.program);
@@ -378,8 +392,11 @@ impl GpuMaterial {
     /// Cheap (only a `Queue`): turns the viewer's hover tint of this material on or off
     /// (4 bytes, `info.y`).
     pub fn write_highlight(&self, queue: &wgpu::Queue, on: bool) {
-        let value: f32 = if on { 1.0 } else { 0.0 };
-        queue.write_buffer(&self.buffer, HIGHLIGHT_OFFSET, bytemuck::bytes_of(&value));
+        queue.write_buffer(
+            &self.buffer,
+            HIGHLIGHT_OFFSET,
+            bytemuck::bytes_of(&highlight_value(on)),
+        );
     }
 
     /// Cheap (only a `Queue`): rewrites the whole block (after a shader label change).

@@ -86,13 +86,11 @@ impl Renderer {
                 Some(m) => m,
                 None => self.spec_cube_mips(scene, new),
             };
-            scene.materials[index].write_all(&self.ctx.queue, &MaterialUniforms::new(new, mips));
+            let mut block = MaterialUniforms::new(new, mips);
+            // The viewer's hover tint is GPU-side state, not the material's: keep it.
+            block.set_highlight(scene.highlighted == Some(index));
+            scene.materials[index].write_all(&self.ctx.queue, &block);
             cost.queue_writes += 1;
-            if scene.highlighted == Some(index) {
-                // The whole block was rewritten with the tint off.
-                scene.materials[index].write_highlight(&self.ctx.queue, true);
-                cost.queue_writes += 1;
-            }
         } else {
             let program = ShaderDatabase::get().program(&new.shader.program);
             let gpu = &scene.materials[index];
