@@ -24,9 +24,9 @@ pub struct MaterialPanel {
     pub hovered: Option<usize>,
     pub preset_name: String,
     pub user_presets: Option<Vec<Preset>>,
-    /// The material label being typed (material index, text) while it is not a valid label
-    /// (empty or another material's); a valid one is applied at once.
-    pub label_draft: Option<(usize, String)>,
+    /// The material label being typed while it is not a valid label (empty or another
+    /// material's): material index, text, why. A valid one is applied at once.
+    pub label_draft: Option<(usize, String, &'static str)>,
     /// Where user presets are kept: `None` is `~/.config/smush_viewer/presets.json`
     /// ([`presets::user_file`]); tests point it elsewhere.
     pub presets_path: Option<std::path::PathBuf>,
@@ -36,15 +36,6 @@ impl MaterialPanel {
     fn presets_file(&self) -> Option<std::path::PathBuf> {
         self.presets_path.clone().or_else(presets::user_file)
     }
-}
-
-/// What the label field needs to know about the rest of the model.
-struct LabelRules {
-    index: usize,
-    /// Why labels are read-only in this model, if they are.
-    blocked: Option<&'static str>,
-    /// The other materials' labels (a label must be unique: meshes find their material by it).
-    others: Vec<String>,
 }
 
 /// Which widget changed (the undo coalescing key).
@@ -135,26 +126,30 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
                 .unwrap_or_default(),
         );
     }
-    let rules = LabelRules {
-        index,
-        blocked: doc.rename_blocked(),
-        others: doc
-            .scene
-            .materials
-            .iter()
-            .enumerate()
-            .filter(|&(i, _)| i != index)
-            .map(|(_, o)| o.label.clone())
-            .collect(),
-    };
+    let rename_blocked = doc.rename_blocked();
     let mut changed = Changed(None);
-    egui::ScrollArea::vertical()
+    let typed = egui::ScrollArea::vertical()
         .id_salt("material editor")
         .show(ui, |ui| {
             presets_ui(v, ui, &mut m, &mut changed);
-            label_row(ui, &mut m, &rules, &mut v.panel.label_draft, &mut changed);
+            let typed = label_row(ui, &m, index, rename_blocked, &mut v.panel.label_draft);
             params::editor(ui, &mut m, &folder_textures, &mut changed);
-        });
+            typed
+        })
+        .inner;
+    if let Some(text) = typed {
+        let materials = &v.docs[v.active].scene.materials;
+        match label_problem(materials, index, &text) {
+            Some(why) => v.panel.label_draft = Some((index, text, why)),
+            None => {
+                v.panel.label_draft = None;
+                if text != m.label {
+                    m.label = text;
+                    changed.0 = Some("label".into());
+                }
+            }
+        }
+    }
     if m != original {
         let key = changed.0.unwrap_or_else(|| "edit".into());
         v.edit_material(renderer, index, m, &format!("{index}:{key}"));
@@ -203,58 +198,57 @@ fn presets_ui(v: &mut Viewer, ui: &mut egui::Ui, m: &mut Material, changed: &mut
 }
 
 /// The material label: edited in place for a model folder (the meshes follow the new label, and
-/// saving writes `model.numdlb` too); read-only, with the reason, elsewhere. A label that is
-/// empty or another material's is kept as a draft, flagged, and not applied.
+/// saving writes `model.numdlb` too); read-only, with `blocked` as the reason, elsewhere.
+/// Returns the text when the user changed it; the caller checks it ([`label_problem`]) and keeps
+/// a refused one as the draft, shown here with its reason.
 fn label_row(
     ui: &mut egui::Ui,
-    m: &mut Material,
-    rules: &LabelRules,
-    draft: &mut Option<(usize, String)>,
-    changed: &mut Changed,
-) {
-    if draft.as_ref().is_some_and(|(i, _)| *i != rules.index) {
+    m: &Material,
+    index: usize,
+    blocked: Option<&'static str>,
+    draft: &mut Option<(usize, String, &'static str)>,
+) -> Option<String> {
+    if draft.as_ref().is_some_and(|(i, ..)| *i != index) {
         *draft = None;
     }
-    let problem = ui
+    let typed = ui
         .horizontal(|ui| {
             ui.label("Material");
-            if let Some(why) = rules.blocked {
+            if let Some(why) = blocked {
                 ui.strong(&m.label)
                     .on_hover_text(format!("Read-only: {why}."));
                 return None;
             }
             let mut text = match draft {
-                Some((_, t)) => t.clone(),
+                Some((_, t, _)) => t.clone(),
                 None => m.label.clone(),
             };
-            let r = ui
-                .add(egui::TextEdit::singleline(&mut text).desired_width(220.0))
+            ui.add(egui::TextEdit::singleline(&mut text).desired_width(220.0))
                 .accessible_name("Material label")
-                .on_hover_text("The material's label; the meshes using it follow a rename.");
-            let problem = if text.trim().is_empty() {
-                Some("a label cannot be empty")
-            } else if rules.others.contains(&text) {
-                Some("another material has this label")
-            } else {
-                None
-            };
-            if r.changed() {
-                match problem {
-                    Some(_) => *draft = Some((rules.index, text)),
-                    None => {
-                        *draft = None;
-                        if text != m.label {
-                            m.label = text;
-                            changed.0 = Some("label".into());
-                        }
-                    }
-                }
-            }
-            problem
+                .on_hover_text("The material's label; the meshes using it follow a rename.")
+                .changed()
+                .then_some(text)
         })
         .inner;
     // On its own line, so the panel does not widen (and squeeze the viewport) while typing.
-    if let Some(p) = problem {
-        ui.colored_label(egui::Color32::RED, format!("Not applied: {p}."));
+    if let Some((_, _, why)) = draft {
+        ui.colored_label(egui::Color32::RED, format!("Not applied: {why}."));
+    }
+    typed
+}
+
+/// Why `text` cannot be material `index`'s label: meshes find their material by label, so it
+/// must be non-empty and unique in the model.
+fn label_problem(materials: &[Material], index: usize, text: &str) -> Option<&'static str> {
+    if text.trim().is_empty() {
+        Some("a label cannot be empty")
+    } else if materials
+        .iter()
+        .enumerate()
+        .any(|(i, o)| i != index && o.label == text)
+    {
+        Some("another material has this label")
+    } else {
+        None
     }
 }
