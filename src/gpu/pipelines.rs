@@ -84,7 +84,6 @@ fn factor(f: u32) -> wgpu::BlendFactor {
 /// Cheap: the entries of the frame bind group layout (group 0); `uniform_size` is the size
 /// of the frame uniform block (`render::frame::FrameUniforms`). The shader binding test checks
 /// these against the WGSL.
-
 pub fn frame_layout_entries(uniform_size: u64) -> Vec<wgpu::BindGroupLayoutEntry> {
     vec![wgpu::BindGroupLayoutEntry {
         binding: 0,
