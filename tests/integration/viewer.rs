@@ -1,6 +1,7 @@
 //! The viewer driven like a user (egui_kittest) on the shared lavapipe renderer, and the real
 //! binary under Xvfb.
 use crate::common::*;
+use crate::viewer_features::center_pixel;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use glam::{Vec2, Vec3, Vec4};
@@ -17,11 +18,6 @@ fn glow_scene() -> Scene {
     m.vectors[cv::EMISSION_COLOR] = Some(Vec4::new(0.25, 0.25, 0.25, 1.0));
     add_quad(&mut scene, m, Vec3::ZERO, Vec2::splat(4.0));
     scene
-}
-
-fn center_pixel(r: &Renderer) -> [u8; 4] {
-    let img = r.read_output().expect("read viewport");
-    img.get_pixel(img.width() / 2, img.height() / 2).0
 }
 
 type State = (Viewer, std::sync::MutexGuard<'static, Renderer>);

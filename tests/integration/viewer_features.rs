@@ -54,6 +54,30 @@ pub fn step_until(h: &mut Harness<'_, State>, what: &str, done: impl Fn(&Viewer)
     settle(h);
 }
 
+/// Scrolls the widget into its panel's view (the editor is taller than the window), clicks it.
+pub fn click(h: &mut Harness<'_, State>, label: &str) {
+    h.get_by_label(label).scroll_to_me();
+    settle(h);
+    h.get_by_label(label).click();
+    settle(h);
+}
+
+/// Opens a combo box by its accessible name and picks `option` from its popup.
+pub fn pick(h: &mut Harness<'_, State>, combo: &str, option: &str) {
+    click(h, combo);
+    h.get_all_by_label(option)
+        .last()
+        .unwrap_or_else(|| panic!("no option {option:?} in {combo}"))
+        .click();
+    settle(h);
+}
+
+/// The viewport's centre pixel, as last rendered.
+pub fn center_pixel(r: &Renderer) -> [u8; 4] {
+    let img = r.read_output().expect("read viewport");
+    img.get_pixel(img.width() / 2, img.height() / 2).0
+}
+
 pub fn open(h: &mut Harness<'_, State>) {
     step_until(h, "the model loads", |v| {
         !v.is_loading() && !v.docs.is_empty()

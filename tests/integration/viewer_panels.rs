@@ -2,7 +2,7 @@
 //! egui_kittest like a user: each test checks the values the widgets set and, where the
 //! renderer shows them, the viewport pixels.
 use crate::common::*;
-use crate::viewer_features::{harness, one_quad, settle, step_until, Answers, State};
+use crate::viewer_features::{click, harness, one_quad, pick, settle, step_until, Answers, State};
 use egui::accesskit::Role;
 use egui::{pos2, vec2, Modifiers, PointerButton, Pos2};
 use egui_kittest::kittest::{NodeT, Queryable};
@@ -60,13 +60,6 @@ fn assert_same(a: &image::RgbaImage, b: &image::RgbaImage, what: &str) {
     }
 }
 
-fn click(h: &mut Harness<'_, State>, label: &str) {
-    h.get_by_label(label).scroll_to_me();
-    settle(h);
-    h.get_by_label(label).click();
-    settle(h);
-}
-
 fn click_checkbox(h: &mut Harness<'_, State>, label: &str) {
     h.get_by_role_and_label(Role::CheckBox, label).click();
     settle(h);
@@ -77,16 +70,6 @@ fn checked(h: &Harness<'_, State>, label: &str) -> bool {
         .accesskit_node()
         .toggled()
         .is_some_and(|t| t == egui::accesskit::Toggled::True)
-}
-
-/// Opens a combo box by its label and picks `option` from its popup.
-fn pick(h: &mut Harness<'_, State>, combo: &str, option: &str) {
-    click(h, combo);
-    h.get_all_by_label(option)
-        .last()
-        .unwrap_or_else(|| panic!("no option {option:?} in {combo}"))
-        .click();
-    settle(h);
 }
 
 /// Presses and releases the primary button at `pos`, one frame each, as a mouse does.

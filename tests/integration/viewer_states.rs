@@ -1,24 +1,20 @@
 //! The panel's texture, sampler, BlendState0 and RasterizerState0 editors, the material label,
 //! the hover tint and the menu's dialog paths, driven through egui_kittest like a user.
 use crate::common::*;
-use crate::viewer_features::{harness, one_quad, open, settle, step_until, Answers, State};
+use crate::viewer_features::{
+    center_pixel, click, harness, one_quad, open, pick, settle, step_until, Answers, State,
+};
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use glam::{Vec2, Vec3, Vec4};
 use smush_viewer::app::Viewer;
 use smush_viewer::gpu::counters;
 use smush_viewer::load::sample_folder::SampleFolder;
-use smush_viewer::render::Renderer;
 use smush_viewer::scene::material::{blend_presets, BlendFactor, CullMode, FillMode, WrapMode};
 use smush_viewer::scene::params::TextureSlot;
 use smush_viewer::scene::{RenderPass, Scene};
 
 const BLACK: &str = "/common/shader/sfxpbs/default_black";
-
-fn center_pixel(r: &Renderer) -> [u8; 4] {
-    let img = r.read_output().expect("read viewport");
-    img.get_pixel(img.width() / 2, img.height() / 2).0
-}
 
 fn glow(h: &Harness<'_, State>) -> smush_viewer::scene::Material {
     let scene = &h.state().0.docs[0].scene;
@@ -27,29 +23,6 @@ fn glow(h: &Harness<'_, State>) -> smush_viewer::scene::Material {
 
 fn material(h: &Harness<'_, State>) -> smush_viewer::scene::Material {
     h.state().0.docs[0].scene.materials[0].clone()
-}
-
-/// Opens a combo box by its accessible name and picks `option` from its popup.
-fn pick(h: &mut Harness<'_, State>, combo: &str, option: &str) {
-    click(h, combo);
-    let item = h
-        .get_all_by_label(option)
-        .last()
-        .unwrap_or_else(|| panic!("no option {option:?} in {combo}"));
-    item.click();
-    settle(h);
-}
-
-fn open_header(h: &mut Harness<'_, State>, name: &str) {
-    click(h, name);
-}
-
-/// Scrolls the widget into the panel's view (the editor is taller than the window), clicks it.
-fn click(h: &mut Harness<'_, State>, label: &str) {
-    h.get_by_label(label).scroll_to_me();
-    settle(h);
-    h.get_by_label(label).click();
-    settle(h);
 }
 
 #[test]
@@ -81,7 +54,7 @@ fn texture_sampler_blend_and_raster_editors_work_through_the_panel() {
     );
 
     // Texture5 → default_black: one bind group (this material's), no buffer, no pipeline.
-    open_header(&mut h, "Textures and samplers");
+    click(&mut h, "Textures and samplers");
     let (pipes, base) = (h.state().1.pipeline_count(), counters::counts());
     pick(&mut h, &format!("Texture{emi}"), BLACK);
     assert_eq!(glow(&h).textures[emi].as_deref(), Some(BLACK));
@@ -97,7 +70,7 @@ fn texture_sampler_blend_and_raster_editors_work_through_the_panel() {
     assert_eq!(center_pixel(&h.state().1), lit, "undo restores the pixels");
 
     // Sampler5: wrap S and LOD bias.
-    open_header(&mut h, &format!("Sampler{emi}"));
+    click(&mut h, &format!("Sampler{emi}"));
     let base = counters::counts();
     pick(&mut h, &format!("Sampler{emi} wrap S"), "Clamp to edge");
     let s = glow(&h).samplers[emi].clone().expect("sampler");
@@ -123,7 +96,7 @@ fn texture_sampler_blend_and_raster_editors_work_through_the_panel() {
     );
 
     // BlendState0: a preset, then a raw factor, then alpha to coverage.
-    open_header(&mut h, "BlendState0");
+    click(&mut h, "BlendState0");
     let base = counters::counts();
     click(&mut h, "Additive");
     let b = glow(&h).blend();
@@ -153,7 +126,7 @@ fn texture_sampler_blend_and_raster_editors_work_through_the_panel() {
     assert!(glow(&h).blend().alpha_sample_to_coverage);
 
     // RasterizerState0: fill, cull and depth bias.
-    open_header(&mut h, "RasterizerState0");
+    click(&mut h, "RasterizerState0");
     pick(&mut h, "RasterizerState0 fill", "Line");
     assert_eq!(glow(&h).rasterizer().fill_mode, FillMode::Line);
     pick(&mut h, "RasterizerState0 cull", "None");
