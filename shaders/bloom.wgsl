@@ -1,5 +1,8 @@
 // Bloom (guide: "Post Processing" → Bloom; structure after the reference viewer, material_facts.md 7.1):
 // threshold at 1/4 resolution, four 3×3 tent blurs at 1/8..1/64, a weighted combine at 1/4.
+// Group 0 is one source level (threshold, blur); the combine reads group 1, the four levels.
+
+#import smush::common::{FullscreenOut, fullscreen_triangle, max3}
 
 struct BloomUniforms {
     // xy = 1 / source size.
@@ -9,10 +12,10 @@ struct BloomUniforms {
 @group(0) @binding(0) var<storage, read> bloom: BloomUniforms;
 @group(0) @binding(1) var src: texture_2d<f32>;
 @group(0) @binding(2) var linear_clamp: sampler;
-@group(0) @binding(3) var level1: texture_2d<f32>;
-@group(0) @binding(4) var level2: texture_2d<f32>;
-@group(0) @binding(5) var level3: texture_2d<f32>;
-@group(0) @binding(6) var level4: texture_2d<f32>;
+@group(1) @binding(0) var level1: texture_2d<f32>;
+@group(1) @binding(1) var level2: texture_2d<f32>;
+@group(1) @binding(2) var level3: texture_2d<f32>;
+@group(1) @binding(3) var level4: texture_2d<f32>;
 
 @vertex
 fn vs_main(@builtin(vertex_index) index: u32) -> FullscreenOut {

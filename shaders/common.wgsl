@@ -1,4 +1,5 @@
-// Shared pieces, prepended to every shader module by `src/gpu/shaders.rs`.
+// Shared pieces: constants and the fullscreen triangle the post passes draw.
+#define_import_path smush::common
 
 const PI: f32 = 3.14159265;
 

@@ -1,5 +1,8 @@
 // The game's material model as small functions. Each has a CPU twin in src/twin.rs with the
 // same name; tests render with it and compare.
+#define_import_path smush::material_model
+
+#import smush::common::PI
 
 // material_facts.md 4.3: u' = sx·(u − tx), v' = 1 − sy·(1 − v − ty).
 fn transform_uv(uv: vec2<f32>, t: vec4<f32>) -> vec2<f32> {

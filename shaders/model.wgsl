@@ -1,29 +1,22 @@
 // Model meshes: vertex stage and the shaded fragment (the guide's material model), plus the
-// debug views. Formula functions live in material_model.wgsl.
+// debug views. Formula functions live in material_model.wgsl, the bindings in
+// model_bindings.wgsl.
 
-const TRANSITION_NONE: u32 = 0u;
-const TRANSITION_INK: u32 = 1u;
-const TRANSITION_METAL_BOX: u32 = 2u;
-const TRANSITION_GOLD: u32 = 3u;
-const TRANSITION_DITTO: u32 = 4u;
+#import smush::common::PI
+#import smush::frame::{TRANSITION_NONE, TRANSITION_DITTO, RENDER_DIFFUSE, RENDER_SPECULAR, RENDER_EMISSION, RENDER_RIM, RENDER_VERTEX_COLOR, RENDER_VERTEX_COLOR_SCALE, RENDER_SHADOWS, DEBUG_SHADED, DEBUG_BASIC, DEBUG_NORMALS, DEBUG_BITANGENTS, DEBUG_UNLIT, DEBUG_ALBEDO, DEBUG_POSITION0, DEBUG_NORMAL0, DEBUG_TANGENT0, DEBUG_COMPLEXITY, DEBUG_TEXTURE, DEBUG_UV, DEBUG_COLOR_SET, DEBUG_COLOR_SET_RAW}
+#import smush::mesh::ATTR_COLOR_SET1
+#import smush::material::{PROGRAM_DISCARD, PROGRAM_PREMULTIPLIED, PROGRAM_RECEIVES_SHADOW, PROGRAM_SH, PROGRAM_LIGHTING, PROGRAM_ANISOTROPIC_ROTATION, PROGRAM_UNKNOWN, PROGRAM_SKIN, PROGRAM_ANISOTROPIC, PROGRAM_UV_TRANSFORM, PROGRAM_CONSTANT_PRM, PROGRAM_RIM, PROGRAM_ALPHA_FLOOR, PROGRAM_ANGLE_FADE, PROGRAM_ALPHA_OVERRIDE, PROGRAM_DUAL_NORMAL, PROGRAM_SPRITE_SHEET, PROGRAM_UV_TRANSFORM2, PROGRAM_UV_TRANSFORM3}
+#import smush::material_model::{transform_uv, scrolled, sprite_sheet_uv, scale_color_set, blend_layer, roughness_to_lod, nor_tangent_normal, combine_dual_nor, specular_f0, fresnel_schlick, ggx_distribution, ggx_anisotropic, smith_visibility, skin_shading, diffuse_direct, rim_light, angle_fade_alpha, transition_factor}
+#import smush::model_bindings::{frame, mesh, material, texture0, texture1, texture2, texture3, texture4, texture5, texture6, texture7, texture8, texture9, texture10, texture11, texture12, texture13, texture14, texture16, sampler0, sampler1, sampler2, sampler3, sampler4, sampler5, sampler6, sampler7, sampler8, sampler9, sampler10, sampler11, sampler12, sampler13, sampler14, sampler16, cv, cf, cb, program_has, requires_attribute, render_has, texture_channels, read_channels, shadow_at}
 
-const DEBUG_SHADED: u32 = 0u;
-const DEBUG_BASIC: u32 = 1u;
-const DEBUG_NORMALS: u32 = 2u;
-const DEBUG_BITANGENTS: u32 = 3u;
-const DEBUG_UNLIT: u32 = 4u;
-const DEBUG_ALBEDO: u32 = 5u;
-const DEBUG_POSITION0: u32 = 6u;
-const DEBUG_NORMAL0: u32 = 7u;
-const DEBUG_TANGENT0: u32 = 8u;
-const DEBUG_COMPLEXITY: u32 = 9u;
-// 16 + N: TextureN as sampled (N = 0..16).
-const DEBUG_TEXTURE: u32 = 16u;
-// 40 + N: UV set N (map1, uvSet, uvSet1, uvSet2, bake1) as a test pattern.
-const DEBUG_UV: u32 = 40u;
-// 48 + N: colorSet(N+1) scaled; 56 + N: raw.
-const DEBUG_COLOR_SET: u32 = 48u;
-const DEBUG_COLOR_SET_RAW: u32 = 56u;
+// The textures the pipeline's program family reads (a pipeline-overridable constant, one
+// pipeline per set): the sampling code of every other slot compiles away, which is most of
+// llvmpipe's JIT time. The material's own bits still decide at run time.
+@id(0) override TEXTURES_READ: u32 = 0x1ffffu;
+
+fn reads_texture(slot: u32) -> bool {
+    return (TEXTURES_READ & material.flags.y & (1u << slot)) != 0u;
+}
 
 struct VertexIn {
     @location(0) position: vec3<f32>,
@@ -340,7 +333,7 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
     // Variance shadow map (material_facts.md 6.7) for programs that receive shadows.
     var shadow = 1.0;
     if (program_has(PROGRAM_RECEIVES_SHADOW) && render_has(RENDER_SHADOWS)) {
-        shadow = shadow_factor(in.world_position);
+        shadow = shadow_at(in.world_position);
     }
 
     // Diffuse (material_facts.md 6.2).

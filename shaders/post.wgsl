@@ -1,5 +1,7 @@
 // Colour grading and final output (guide: "Post Processing", code sample GetPostProcessingResult).
 
+#import smush::common::{FullscreenOut, fullscreen_triangle, max3}
+
 struct PostUniforms {
     // rgb = background (linear), a = 1 for an opaque background, 0 for transparent.
     background: vec4<f32>,

@@ -3,6 +3,8 @@
 // Entry points: `equirect_to_cube` (source preparation), `downsample` (source mip chain),
 // `prefilter` (the output mips). Twins: src/twin/prefilter.rs.
 
+#import smush::common::PI
+
 struct PrefilterParams {
     // Output face size in texels (this dispatch's mip).
     size: u32,
@@ -17,15 +19,18 @@ struct PrefilterParams {
     source_size: f32,
     // Mips in the source cube.
     source_mips: f32,
-    _pad2: f32,
+    _pad_tail: f32,
 };
 
-@group(0) @binding(0) var source_cube: texture_cube<f32>;
-@group(0) @binding(1) var source_sampler: sampler;
-@group(0) @binding(2) var out_level: texture_storage_2d_array<rgba16float, write>;
-@group(0) @binding(3) var<storage, read> params: PrefilterParams;
-@group(0) @binding(4) var source_equirect: texture_2d<f32>;
-@group(0) @binding(5) var source_level: texture_2d_array<f32>;
+// Group 0: what every dispatch has (its parameters and the output level); groups 1–3: the
+// inputs of equirect_to_cube, downsample and prefilter (each pipeline binds only its own).
+@group(0) @binding(0) var<storage, read> params: PrefilterParams;
+@group(0) @binding(1) var out_level: texture_storage_2d_array<rgba16float, write>;
+@group(1) @binding(0) var source_equirect: texture_2d<f32>;
+@group(1) @binding(1) var equirect_sampler: sampler;
+@group(2) @binding(0) var source_level: texture_2d_array<f32>;
+@group(3) @binding(0) var source_cube: texture_cube<f32>;
+@group(3) @binding(1) var source_sampler: sampler;
 
 // Direction through a point of a face, uv in 0..1 (top-left origin), faces +X −X +Y −Y +Z −Z as
 // Vulkan/wgpu address them (sc, tc, ma of the cube-map face selection table).
@@ -67,7 +72,7 @@ fn equirect_to_cube(@builtin(global_invocation_id) id: vec3<u32>) {
         let offset = vec2<f32>(f32(i & 1u), f32(i >> 1u)) * 0.5 + 0.25;
         let uv = (vec2<f32>(id.xy) + offset) / f32(params.size);
         let w = cube_to_world(cube_direction(id.z, uv));
-        sum = sum + textureSampleLevel(source_equirect, source_sampler, equirect_uv(w), 0.0).rgb;
+        sum = sum + textureSampleLevel(source_equirect, equirect_sampler, equirect_uv(w), 0.0).rgb;
     }
     textureStore(out_level, id.xy, id.z, vec4<f32>(sum * 0.25, 1.0));
 }

@@ -1,8 +1,9 @@
 //! smush_viewer: a wgpu renderer and material editor for Super Smash Bros. Ultimate models.
 //!
 //! Data flows down: `load` (files) → `scene` (CPU data) → `gpu` (upload) → `render` (frames)
-//! → front ends (`cli`). `shader_db` (the game's program table) and `twin` (CPU references of
-//! the shader formulas) are read by all of them.
+//! → front ends (`cli`). `shader_db` (the game's program table), `shader_interface` (the Rust
+//! side of the WGSL, generated at build time, and the shader registry) and `twin` (CPU
+//! references of the shader formulas) are read by all of them.
 pub mod app;
 pub mod cli;
 pub mod error;
@@ -11,6 +12,7 @@ pub mod load;
 pub mod render;
 pub mod scene;
 pub mod shader_db;
+pub mod shader_interface;
 pub mod twin;
 pub mod validate;
 

@@ -30,37 +30,17 @@ pub const BOUND_SLOTS: [TextureSlot; 16] = [
     TextureSlot::InkNor,
 ];
 
-pub mod program_flags {
-    pub const DISCARD: u32 = 1;
-    pub const PREMULTIPLIED: u32 = 2;
-    pub const RECEIVES_SHADOW: u32 = 4;
-    pub const SH: u32 = 8;
-    pub const LIGHTING: u32 = 16;
-    pub const ANISOTROPIC_ROTATION: u32 = 32;
-    pub const UNKNOWN: u32 = 64;
-    pub const SKIN: u32 = 128;
-    pub const ANISOTROPIC: u32 = 256;
-    pub const UV_TRANSFORM: u32 = 512;
-    pub const CONSTANT_PRM: u32 = 1024;
-    pub const RIM: u32 = 2048;
-    pub const ALPHA_FLOOR: u32 = 4096;
-    pub const ANGLE_FADE: u32 = 8192;
-    pub const ALPHA_OVERRIDE: u32 = 16384;
-    pub const DUAL_NORMAL: u32 = 32768;
-    pub const SPRITE_SHEET: u32 = 65536;
-    pub const UV_TRANSFORM2: u32 = 131072;
-    pub const UV_TRANSFORM3: u32 = 262144;
-}
-
-/// Vertex attribute bits shared by the mesh block and the program's requirements.
+/// Vertex attribute bits shared by the mesh block and the program's requirements (`ATTR_*`
+/// in shaders/mesh.wgsl, generated).
 pub mod attribute_bits {
-    pub const MAP1: u32 = 1;
-    pub const UV_SET: u32 = 2;
-    pub const UV_SET1: u32 = 4;
-    pub const UV_SET2: u32 = 8;
-    pub const BAKE1: u32 = 16;
+    use crate::shader_interface::mesh as wgsl;
+    pub const MAP1: u32 = wgsl::ATTR_MAP1;
+    pub const UV_SET: u32 = wgsl::ATTR_UV_SET;
+    pub const UV_SET1: u32 = wgsl::ATTR_UV_SET1;
+    pub const UV_SET2: u32 = wgsl::ATTR_UV_SET2;
+    pub const BAKE1: u32 = wgsl::ATTR_BAKE1;
     /// colorSet1..7 = bits 5..11.
-    pub const COLOR_SET1: u32 = 32;
+    pub const COLOR_SET1: u32 = wgsl::ATTR_COLOR_SET1;
 
     pub fn from_name(name: &str) -> Option<u32> {
         Some(match name {
@@ -80,20 +60,10 @@ pub mod attribute_bits {
     }
 }
 
-#[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct MaterialUniforms {
-    pub custom_vector: [[f32; 4]; VECTOR_COUNT],
-    pub custom_float: [[f32; 4]; FLOAT_COUNT / 4],
-    pub custom_boolean: [[u32; 4]; BOOLEAN_COUNT / 4],
-    pub flags: [u32; 4],
-    /// 4 bits per texture slot (channels read): x = Texture0–7, y = 8–15, z = 16;
-    /// w = CustomVector47 components.
-    pub channels: [u32; 4],
-    /// x = program complexity; y = the viewer's hover highlight (0 or 1, see
-    /// [`GpuMaterial::write_highlight`]).
-    pub info: [f32; 4],
-}
+/// The parameter block (shaders/material.wgsl, generated): every CustomVector0–63,
+/// CustomFloat0–19 and CustomBoolean0–19, program flags, channels read and `info` (x = program
+/// complexity; y = the viewer's hover highlight, see [`GpuMaterial::write_highlight`]).
+pub use crate::shader_interface::material::MaterialUniforms;
 
 const FLOAT_OFFSET: u64 = (VECTOR_COUNT * 16) as u64;
 const BOOLEAN_OFFSET: u64 = FLOAT_OFFSET + (FLOAT_COUNT * 4) as u64;
@@ -153,30 +123,30 @@ pub fn textures_read(program: Option<&Program>) -> u32 {
 }
 
 fn flags_for(program: Option<&Program>, spec_cube_mips: u32) -> ([u32; 4], [u32; 4]) {
-    use program_flags::*;
+    use crate::shader_interface::material::*;
     let Some(p) = program else {
-        return ([UNKNOWN, 0, 0, spec_cube_mips], [0; 4]);
+        return ([PROGRAM_UNKNOWN, 0, 0, spec_cube_mips], [0; 4]);
     };
     let mut f = 0;
     for (on, bit) in [
-        (p.discard, DISCARD),
-        (p.premultiplied, PREMULTIPLIED),
-        (p.receives_shadow, RECEIVES_SHADOW),
-        (p.sh, SH),
-        (p.lighting, LIGHTING),
-        (p.anisotropic_rotation, ANISOTROPIC_ROTATION),
-        (p.reads_vector(cv::SKIN_PARAMS), SKIN),
-        (p.reads_float(cf::ANISOTROPY), ANISOTROPIC),
-        (p.reads_vector(cv::UV_TRANSFORM_MAP1), UV_TRANSFORM),
-        (p.reads_vector(cv::CONSTANT_PRM), CONSTANT_PRM),
-        (p.reads_vector(cv::RIM_COLOR), RIM),
-        (p.reads_vector(cv::ALPHA_FLOOR), ALPHA_FLOOR),
-        (p.reads_float(19), ANGLE_FADE),
-        (p.reads_boolean(2), ALPHA_OVERRIDE),
-        (p.reads_vector(34), DUAL_NORMAL),
-        (p.reads_vector(18), SPRITE_SHEET),
-        (p.reads_vector(31), UV_TRANSFORM2),
-        (p.reads_vector(32), UV_TRANSFORM3),
+        (p.discard, PROGRAM_DISCARD),
+        (p.premultiplied, PROGRAM_PREMULTIPLIED),
+        (p.receives_shadow, PROGRAM_RECEIVES_SHADOW),
+        (p.sh, PROGRAM_SH),
+        (p.lighting, PROGRAM_LIGHTING),
+        (p.anisotropic_rotation, PROGRAM_ANISOTROPIC_ROTATION),
+        (p.reads_vector(cv::SKIN_PARAMS), PROGRAM_SKIN),
+        (p.reads_float(cf::ANISOTROPY), PROGRAM_ANISOTROPIC),
+        (p.reads_vector(cv::UV_TRANSFORM_MAP1), PROGRAM_UV_TRANSFORM),
+        (p.reads_vector(cv::CONSTANT_PRM), PROGRAM_CONSTANT_PRM),
+        (p.reads_vector(cv::RIM_COLOR), PROGRAM_RIM),
+        (p.reads_vector(cv::ALPHA_FLOOR), PROGRAM_ALPHA_FLOOR),
+        (p.reads_float(19), PROGRAM_ANGLE_FADE),
+        (p.reads_boolean(2), PROGRAM_ALPHA_OVERRIDE),
+        (p.reads_vector(34), PROGRAM_DUAL_NORMAL),
+        (p.reads_vector(18), PROGRAM_SPRITE_SHEET),
+        (p.reads_vector(31), PROGRAM_UV_TRANSFORM2),
+        (p.reads_vector(32), PROGRAM_UV_TRANSFORM3),
     ] {
         if on {
             f |= bit;
@@ -236,52 +206,16 @@ impl MaterialUniforms {
     }
 }
 
-/// Cheap: the entries of the material bind group layout (group 2). The shader binding test
-/// checks these against shaders/model.wgsl.
-pub fn bind_group_layout_entries() -> Vec<wgpu::BindGroupLayoutEntry> {
-    let mut entries = vec![wgpu::BindGroupLayoutEntry {
-        binding: 0,
-        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only: true },
-            has_dynamic_offset: false,
-            min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<MaterialUniforms>() as u64),
-        },
-        count: None,
-    }];
-    for (i, slot) in BOUND_SLOTS.iter().enumerate() {
-        entries.push(wgpu::BindGroupLayoutEntry {
-            binding: 1 + i as u32,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Texture {
-                sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                view_dimension: if slot.is_cube() {
-                    wgpu::TextureViewDimension::Cube
-                } else {
-                    wgpu::TextureViewDimension::D2
-                },
-                multisampled: false,
-            },
-            count: None,
-        });
-    }
-    for i in 0..BOUND_SLOTS.len() {
-        entries.push(wgpu::BindGroupLayoutEntry {
-            binding: 1 + (BOUND_SLOTS.len() + i) as u32,
-            visibility: wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-            count: None,
-        });
-    }
-    entries
+/// Cheap: the entries of the material bind group layout (group 2 of the model program,
+/// generated from shaders/model_bindings.wgsl): the block, then Texture0–14 and Texture16 in
+/// [`BOUND_SLOTS`] order, then one sampler each.
+pub fn bind_group_layout_entries() -> &'static [wgpu::BindGroupLayoutEntry] {
+    crate::shader_interface::layouts::MODEL.group(2)
 }
 
 /// Costly (needs a `Device`): the material bind group layout.
 pub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
-    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("material"),
-        entries: &bind_group_layout_entries(),
-    })
+    crate::shader_interface::layouts::MODEL.bind_group_layout(device, 2)
 }
 
 pub struct GpuMaterial {

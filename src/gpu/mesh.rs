@@ -5,6 +5,12 @@ use glam::{Mat4, Vec4};
 
 /// Interleaved vertex: every attribute the shaders can read. A mesh without an attribute gets
 /// its neutral value, and the attribute bit tells the shader it is missing (yellow checkerboard).
+///
+/// The one part of the shader interface written by hand: the colour sets are packed as unorm
+/// bytes (as the game stores them, 28 instead of 112 bytes a vertex), which WGSL's `vec4<f32>`
+/// inputs cannot say, so wgsl_to_wgpu's generated layout would read them as floats.
+/// `validate::bindings::check_vertex_layout` compares these locations and formats with the
+/// model program's `VertexIn` (a test runs it on the built-in shaders, hot reload on yours).
 #[repr(C)]
 #[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct Vertex {
@@ -87,13 +93,7 @@ pub fn interleave(mesh: &Mesh) -> (Vec<Vertex>, u32) {
     (vertices, bits)
 }
 
-#[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct MeshUniforms {
-    pub model: [[f32; 4]; 4],
-    pub normal_matrix: [[f32; 4]; 4],
-    pub attributes: [u32; 4],
-}
+pub use crate::shader_interface::mesh::MeshUniforms;
 
 impl MeshUniforms {
     pub fn new(transform: Mat4, attributes: u32) -> Self {
@@ -105,26 +105,14 @@ impl MeshUniforms {
     }
 }
 
-/// Cheap: the entries of the mesh bind group layout (group 1).
-pub fn bind_group_layout_entries() -> Vec<wgpu::BindGroupLayoutEntry> {
-    vec![wgpu::BindGroupLayoutEntry {
-        binding: 0,
-        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only: true },
-            has_dynamic_offset: false,
-            min_binding_size: wgpu::BufferSize::new(std::mem::size_of::<MeshUniforms>() as u64),
-        },
-        count: None,
-    }]
+/// Cheap: the entries of the mesh bind group layout (group 1 of the model program, generated).
+pub fn bind_group_layout_entries() -> &'static [wgpu::BindGroupLayoutEntry] {
+    crate::shader_interface::layouts::MODEL.group(1)
 }
 
 /// Costly (needs a `Device`).
 pub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
-    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("mesh"),
-        entries: &bind_group_layout_entries(),
-    })
+    crate::shader_interface::layouts::MODEL.bind_group_layout(device, 1)
 }
 
 pub struct GpuMesh {

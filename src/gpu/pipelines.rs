@@ -16,6 +16,9 @@ use crate::scene::material::{
 };
 use crate::scene::{Material, RenderPass};
 use crate::shader_db::ShaderDatabase;
+use crate::shader_interface::bindings::model;
+use crate::shader_interface::layouts::MODEL;
+use crate::shader_interface::registry;
 use std::collections::HashMap;
 
 /// `TEXTURES_READ` with every bound slot (Texture0–16): the WGSL default, for a pipeline that
@@ -81,30 +84,6 @@ fn factor(f: u32) -> wgpu::BlendFactor {
     }
 }
 
-/// Cheap: the entries of the frame bind group layout (group 0); `uniform_size` is the size
-/// of the frame uniform block (`render::frame::FrameUniforms`). The shader binding test checks
-/// these against the WGSL.
-pub fn frame_layout_entries(uniform_size: u64) -> Vec<wgpu::BindGroupLayoutEntry> {
-    vec![wgpu::BindGroupLayoutEntry {
-        binding: 0,
-        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only: true },
-            has_dynamic_offset: false,
-            min_binding_size: wgpu::BufferSize::new(uniform_size),
-        },
-        count: None,
-    }]
-}
-
-/// Costly (needs a `Device`): the frame bind group layout (group 0).
-pub fn frame_layout(device: &wgpu::Device, uniform_size: u64) -> wgpu::BindGroupLayout {
-    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("frame"),
-        entries: &frame_layout_entries(uniform_size),
-    })
-}
-
 pub struct ModelPipelines {
     module: wgpu::ShaderModule,
     layout: wgpu::PipelineLayout,
@@ -115,20 +94,12 @@ pub struct ModelPipelines {
 }
 
 impl ModelPipelines {
-    /// Costly: compiles the model shader module.
+    /// Costly: compiles the model shader module (the registry's `model` program).
     /// `layouts`: frame, mesh, material, shadow lookup (groups 0–3).
     pub fn new(device: &wgpu::Device, layouts: [&wgpu::BindGroupLayout; 4]) -> Self {
-        let module = super::shaders::create_module(device, "model", super::shaders::MODEL_MODULE);
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("model"),
-            bind_group_layouts: &[
-                Some(layouts[0]),
-                Some(layouts[1]),
-                Some(layouts[2]),
-                Some(layouts[3]),
-            ],
-            immediate_size: 0,
-        });
+        let module = MODEL.create_module(device);
+        // Both model pipelines (shaded, debug) use all four groups.
+        let layout = registry::pipeline_layout(device, &MODEL, "shaded", &layouts);
         let line_supported = device
             .features()
             .contains(wgpu::Features::POLYGON_MODE_LINE);
@@ -265,7 +236,10 @@ impl ModelPipelines {
                 module: &self.module,
                 entry_point: Some(if key.debug { "fs_debug" } else { "fs_main" }),
                 compilation_options: wgpu::PipelineCompilationOptions {
-                    constants: &[("TEXTURES_READ", f64::from(key.textures))],
+                    constants: &model::OverrideConstants {
+                        TEXTURES_READ: Some(key.textures),
+                    }
+                    .constants(),
                     ..Default::default()
                 },
                 targets: &[Some(wgpu::ColorTargetState {

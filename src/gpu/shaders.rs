@@ -1,76 +1,11 @@
-//! The built-in WGSL, composed from `shaders/`: each module is `common.wgsl` followed by its own
-//! file (plain concatenation keeps line numbers easy to map back).
+//! The built-in WGSL lives in the shader registry (`crate::shader_interface`: composed at
+//! build time, one entry per program); this module keeps the wgpu error scopes that creating
+//! shaders and pipelines from a user's WGSL runs inside.
 use crate::validate::shaders::ShaderSet;
-
-/// (file name, source) of each piece.
-pub const COMMON: (&str, &str) = ("common.wgsl", include_str!("../../shaders/common.wgsl"));
-pub const MODEL_BINDINGS: (&str, &str) = (
-    "model_bindings.wgsl",
-    include_str!("../../shaders/model_bindings.wgsl"),
-);
-pub const MATERIAL_MODEL: (&str, &str) = (
-    "material_model.wgsl",
-    include_str!("../../shaders/material_model.wgsl"),
-);
-pub const MODEL: (&str, &str) = ("model.wgsl", include_str!("../../shaders/model.wgsl"));
-pub const BLOOM: (&str, &str) = ("bloom.wgsl", include_str!("../../shaders/bloom.wgsl"));
-pub const POST: (&str, &str) = ("post.wgsl", include_str!("../../shaders/post.wgsl"));
-pub const PREFILTER: (&str, &str) = (
-    "prefilter.wgsl",
-    include_str!("../../shaders/prefilter.wgsl"),
-);
-/// The variance shadow lookup, an include piece for shading modules (group 3 bindings).
-pub const SHADOW_COMMON: (&str, &str) = (
-    "shadow_common.wgsl",
-    include_str!("../../shaders/shadow_common.wgsl"),
-);
-pub const SHADOW: (&str, &str) = ("shadow.wgsl", include_str!("../../shaders/shadow.wgsl"));
-pub const SHADOW_PROBE: (&str, &str) = (
-    "shadow_probe.wgsl",
-    include_str!("../../shaders/shadow_probe.wgsl"),
-);
-
-/// The modules the renderer builds, each as the list of pieces it is made of.
-pub const MODEL_MODULE: &[(&str, &str)] =
-    &[COMMON, SHADOW_COMMON, MODEL_BINDINGS, MATERIAL_MODEL, MODEL];
-pub const BLOOM_MODULE: &[(&str, &str)] = &[COMMON, BLOOM];
-pub const POST_MODULE: &[(&str, &str)] = &[COMMON, POST];
-pub const MODULES: [&[(&str, &str)]; 3] = [MODEL_MODULE, BLOOM_MODULE, POST_MODULE];
-
-/// The module names, in [`MODULES`] order (hot reload and `validate-shaders` use them).
-pub const MODULE_NAMES: [&str; 3] = ["model", "bloom", "post"];
 
 /// Cheap: the built-in shaders as a [`ShaderSet`] (for validation and hot reload).
 pub fn builtin_set() -> ShaderSet {
-    let named: Vec<(&str, &[(&str, &str)])> = MODULE_NAMES
-        .iter()
-        .zip(MODULES.iter())
-        .map(|(n, m)| (*n, *m))
-        .collect();
-    ShaderSet::from_parts(&named)
-}
-
-pub fn compose(pieces: &[(&str, &str)]) -> String {
-    let mut s = String::new();
-    for (_, src) in pieces {
-        s.push_str(src);
-        if !src.ends_with('\n') {
-            s.push('\n');
-        }
-    }
-    s
-}
-
-/// Costly (needs a `Device`): parses and validates the WGSL and creates the module.
-pub fn create_module(
-    device: &wgpu::Device,
-    label: &str,
-    pieces: &[(&str, &str)],
-) -> wgpu::ShaderModule {
-    device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some(label),
-        source: wgpu::ShaderSource::Wgsl(compose(pieces).into()),
-    })
+    ShaderSet::builtin()
 }
 
 /// Error scopes for validation, internal (backend compile) and out-of-memory errors, so a
@@ -97,4 +32,13 @@ pub fn pop_scopes(scopes: [wgpu::ErrorScopeGuard; 3]) -> Result<(), String> {
     } else {
         Err(errors.join("\n"))
     }
+}
+
+/// Runs `f` inside [`push_scopes`], so a wgpu error it causes is returned with its result
+/// instead of reaching the uncaptured-error handler: the caller says which model, material or
+/// texture it came from. Cheap beyond `f` (the scopes are popped synchronously on native).
+pub fn scoped<T>(device: &wgpu::Device, f: impl FnOnce() -> T) -> (T, Option<String>) {
+    let scopes = push_scopes(device);
+    let value = f();
+    (value, pop_scopes(scopes).err())
 }

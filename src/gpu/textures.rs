@@ -225,9 +225,8 @@ impl DefaultTextures {
     ) -> (Arc<GpuTexture>, Option<String>) {
         let wanted = name.unwrap_or(slot.default_texture());
         let warning = match self.lookup(device, queue, scene, wanted) {
-            Some(t) if (t.dimension == TextureDimension::Cube) == slot.is_cube() => {
-                return (t, None)
-            }
+            // Exactly the slot's dimension: a 3D texture in a 2D slot is as wrong as a cube.
+            Some(t) if t.dimension == slot_dimension(slot) => return (t, None),
             Some(t) => format!(
                 "texture '{wanted}' in Texture{}: wrong dimension ({:?}); using the default",
                 slot.index(),
@@ -360,5 +359,14 @@ impl SamplerCache {
                 }))
             })
             .clone()
+    }
+}
+
+/// The dimension a material slot binds (shaders/model_bindings.wgsl).
+fn slot_dimension(slot: TextureSlot) -> TextureDimension {
+    if slot.is_cube() {
+        TextureDimension::Cube
+    } else {
+        TextureDimension::D2
     }
 }

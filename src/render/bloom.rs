@@ -1,8 +1,8 @@
 //! Bloom: threshold → 4 blur levels → combine (shaders/bloom.wgsl).
-use super::fullscreen::{self, sampler_entry, texture_entry, uniform_entry};
+use super::fullscreen;
 use super::targets::Target;
 use crate::gpu::HDR_FORMAT;
-use wgpu::TextureViewDimension as Dim;
+use crate::shader_interface::layouts::BLOOM;
 
 pub struct BloomPass {
     threshold: wgpu::RenderPipeline,
@@ -21,54 +21,25 @@ pub struct BloomBindings {
     _uniforms: Vec<wgpu::Buffer>,
 }
 
-/// The bloom uniform block: xy = 1 / source size.
-type BloomUniforms = [f32; 4];
+/// The bloom block (shaders/bloom.wgsl, generated): `texel.xy` = 1 / source size.
+pub use crate::shader_interface::bindings::bloom::BloomUniforms;
 
-/// Cheap: the layout of the threshold and blur steps (one source level).
-pub fn step_layout_entries() -> Vec<wgpu::BindGroupLayoutEntry> {
-    vec![
-        uniform_entry(0, std::mem::size_of::<BloomUniforms>() as u64),
-        texture_entry(1, Dim::D2),
-        sampler_entry(2),
-    ]
-}
-
-/// Cheap: the layout of the combine step (four blur levels).
-pub fn combine_layout_entries() -> Vec<wgpu::BindGroupLayoutEntry> {
-    vec![
-        sampler_entry(2),
-        texture_entry(3, Dim::D2),
-        texture_entry(4, Dim::D2),
-        texture_entry(5, Dim::D2),
-        texture_entry(6, Dim::D2),
-    ]
-}
-
-/// The (entry point, uses the combine layout) of each bloom pipeline.
-pub const PIPELINES: [(&str, bool); 3] = [
-    ("fs_threshold", false),
-    ("fs_blur", false),
-    ("fs_combine", true),
+/// The (pipeline, fragment entry point) of each bloom pipeline, as registered.
+pub const PIPELINES: [(&str, &str); 3] = [
+    ("threshold", "fs_threshold"),
+    ("blur", "fs_blur"),
+    ("combine", "fs_combine"),
 ];
 
 impl BloomPass {
-    /// Costly: compiles three pipelines.
+    /// Costly: compiles three pipelines (the registry's `bloom` program).
     pub fn new(device: &wgpu::Device) -> Self {
-        let module =
-            crate::gpu::shaders::create_module(device, "bloom", crate::gpu::shaders::BLOOM_MODULE);
-        let single_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("bloom step"),
-            entries: &step_layout_entries(),
-        });
-        let combine_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("bloom combine"),
-            entries: &combine_layout_entries(),
-        });
+        let module = BLOOM.create_module(device);
         Self::build(
             device,
             &module,
-            single_layout,
-            combine_layout,
+            BLOOM.bind_group_layout(device, 0),
+            BLOOM.bind_group_layout(device, 1),
             fullscreen::linear_clamp_sampler(device),
         )
     }
@@ -92,18 +63,17 @@ impl BloomPass {
         combine_layout: wgpu::BindGroupLayout,
         sampler: wgpu::Sampler,
     ) -> Self {
-        let [threshold, blur, combine] = PIPELINES.map(|(entry, combined)| {
+        let [threshold, blur, combine] = PIPELINES.map(|(pipeline, fragment)| {
             fullscreen::pipeline(
                 device,
-                entry,
                 module,
-                if combined {
-                    &combine_layout
-                } else {
-                    &single_layout
+                &fullscreen::Fullscreen {
+                    program: &BLOOM,
+                    pipeline,
+                    fragment,
+                    format: HDR_FORMAT,
                 },
-                entry,
-                HDR_FORMAT,
+                &[&single_layout, &combine_layout],
             )
         });
         BloomPass {
@@ -123,12 +93,14 @@ impl BloomPass {
         // Step 0 reads the HDR scene into chain[0]; step i reads chain[i-1] into chain[i].
         let sources: Vec<&Target> = std::iter::once(hdr).chain(chain[..4].iter()).collect();
         for src in sources {
-            let texel = [1.0 / src.width as f32, 1.0 / src.height as f32, 0.0, 0.0];
+            let texel = BloomUniforms {
+                texel: [1.0 / src.width as f32, 1.0 / src.height as f32, 0.0, 0.0],
+            };
             let buffer = crate::gpu::counters::buffer_init(
                 device,
                 &wgpu::util::BufferInitDescriptor {
                     label: Some("bloom uniforms"),
-                    contents: bytemuck::cast_slice(&texel),
+                    contents: bytemuck::bytes_of(&texel),
                     usage: wgpu::BufferUsages::STORAGE,
                 },
             );
@@ -162,23 +134,19 @@ impl BloomPass {
                 layout: &self.combine_layout,
                 entries: &[
                     wgpu::BindGroupEntry {
-                        binding: 2,
-                        resource: wgpu::BindingResource::Sampler(&self.sampler),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 3,
+                        binding: 0,
                         resource: wgpu::BindingResource::TextureView(&chain[1].view),
                     },
                     wgpu::BindGroupEntry {
-                        binding: 4,
+                        binding: 1,
                         resource: wgpu::BindingResource::TextureView(&chain[2].view),
                     },
                     wgpu::BindGroupEntry {
-                        binding: 5,
+                        binding: 2,
                         resource: wgpu::BindingResource::TextureView(&chain[3].view),
                     },
                     wgpu::BindGroupEntry {
-                        binding: 6,
+                        binding: 3,
                         resource: wgpu::BindingResource::TextureView(&chain[4].view),
                     },
                 ],
@@ -202,7 +170,7 @@ impl BloomPass {
             encoder,
             "bloom threshold",
             &self.threshold,
-            &bindings.steps[0],
+            &[(0, &bindings.steps[0])],
             &chain[0].view,
         );
         for level in 1..5 {
@@ -210,7 +178,7 @@ impl BloomPass {
                 encoder,
                 "bloom blur",
                 &self.blur,
-                &bindings.steps[level],
+                &[(0, &bindings.steps[level])],
                 &chain[level].view,
             );
         }
@@ -218,7 +186,8 @@ impl BloomPass {
             encoder,
             "bloom combine",
             &self.combine,
-            &bindings.combine,
+            // Group 0 for the sampler (any step's bind group), group 1 the four levels.
+            &[(0, &bindings.steps[4]), (1, &bindings.combine)],
             &chain[5].view,
         );
     }
@@ -234,7 +203,7 @@ impl BloomPass {
             encoder,
             "bloom threshold",
             &self.threshold,
-            &bindings.steps[0],
+            &[(0, &bindings.steps[0])],
             &chain[0].view,
         );
     }

@@ -6,19 +6,8 @@ pub const SH_RED: [f32; 4] = [0.14186, 0.04903, -0.082, 1.11054];
 pub const SH_GREEN: [f32; 4] = [0.14717, 0.03699, -0.08283, 1.11036];
 pub const SH_BLUE: [f32; 4] = [0.1419, 0.04334, -0.08283, 1.11018];
 
-#[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct FrameUniforms {
-    pub view_projection: [[f32; 4]; 4],
-    pub eye: [f32; 4],
-    pub light_direction: [f32; 4],
-    pub light_color: [f32; 4],
-    pub sh_red: [f32; 4],
-    pub sh_green: [f32; 4],
-    pub sh_blue: [f32; 4],
-    pub flags: [u32; 4],
-    pub params: [f32; 4],
-}
+/// The frame block (shaders/frame.wgsl, generated): filled here once per frame.
+pub use crate::shader_interface::frame::FrameUniforms;
 
 impl FrameUniforms {
     pub fn new(camera: &Camera, settings: &RenderSettings) -> Self {

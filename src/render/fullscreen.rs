@@ -1,21 +1,27 @@
-//! Helpers for the fullscreen passes (bloom, post-processing).
+//! Helpers for the fullscreen passes (bloom, post-processing, shadow moments).
+use crate::shader_interface::registry::{self, ProgramLayout};
 
-/// Costly (needs a `Device`): a fullscreen-triangle pipeline writing one target.
+/// What a fullscreen pipeline is built from: a registered program, one of its pipelines and
+/// that pipeline's fragment entry point, writing one target of `format`.
+pub struct Fullscreen<'a> {
+    pub program: &'a ProgramLayout,
+    pub pipeline: &'a str,
+    pub fragment: &'a str,
+    pub format: wgpu::TextureFormat,
+}
+
+/// Costly (needs a `Device`): a fullscreen-triangle pipeline; `groups[g]` is the layout of
+/// group `g` (only the groups the pipeline uses are put in its layout).
 pub fn pipeline(
     device: &wgpu::Device,
-    label: &str,
     module: &wgpu::ShaderModule,
-    layout: &wgpu::BindGroupLayout,
-    fragment: &str,
-    format: wgpu::TextureFormat,
+    desc: &Fullscreen,
+    groups: &[&wgpu::BindGroupLayout],
 ) -> wgpu::RenderPipeline {
-    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some(label),
-        bind_group_layouts: &[Some(layout)],
-        immediate_size: 0,
-    });
+    let label = format!("{} {}", desc.program.name, desc.pipeline);
+    let pipeline_layout = registry::pipeline_layout(device, desc.program, desc.pipeline, groups);
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some(label),
+        label: Some(&label),
         layout: Some(&pipeline_layout),
         vertex: wgpu::VertexState {
             module,
@@ -28,10 +34,10 @@ pub fn pipeline(
         multisample: Default::default(),
         fragment: Some(wgpu::FragmentState {
             module,
-            entry_point: Some(fragment),
+            entry_point: Some(desc.fragment),
             compilation_options: Default::default(),
             targets: &[Some(wgpu::ColorTargetState {
-                format,
+                format: desc.format,
                 blend: None,
                 write_mask: wgpu::ColorWrites::ALL,
             })],
@@ -39,46 +45,6 @@ pub fn pipeline(
         multiview_mask: None,
         cache: None,
     })
-}
-
-/// A parameter block of `size` bytes (the Rust block's size, checked against the WGSL by tests).
-/// Read-only storage, not uniform: see the `gpu::pipelines` module docs.
-pub fn uniform_entry(binding: u32, size: u64) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::FRAGMENT,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only: true },
-            has_dynamic_offset: false,
-            min_binding_size: wgpu::BufferSize::new(size),
-        },
-        count: None,
-    }
-}
-
-pub fn texture_entry(
-    binding: u32,
-    dimension: wgpu::TextureViewDimension,
-) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::FRAGMENT,
-        ty: wgpu::BindingType::Texture {
-            sample_type: wgpu::TextureSampleType::Float { filterable: true },
-            view_dimension: dimension,
-            multisampled: false,
-        },
-        count: None,
-    }
-}
-
-pub fn sampler_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::FRAGMENT,
-        ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-        count: None,
-    }
 }
 
 pub fn linear_clamp_sampler(device: &wgpu::Device) -> wgpu::Sampler {
@@ -95,7 +61,7 @@ pub fn draw(
     encoder: &mut wgpu::CommandEncoder,
     label: &str,
     pipeline: &wgpu::RenderPipeline,
-    bind_group: &wgpu::BindGroup,
+    bind_groups: &[(u32, &wgpu::BindGroup)],
     target: &wgpu::TextureView,
 ) {
     let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -115,6 +81,8 @@ pub fn draw(
         multiview_mask: None,
     });
     pass.set_pipeline(pipeline);
-    pass.set_bind_group(0, bind_group, &[]);
+    for (index, group) in bind_groups {
+        pass.set_bind_group(*index, *group, &[]);
+    }
     pass.draw(0..3, 0..1);
 }

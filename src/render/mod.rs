@@ -1,16 +1,23 @@
-//! One frame = ordered passes: `_opaque` → `_far` → `_sort` (back to front) → bloom → `_near`
-//! → colour grading, then readback. [`Renderer`] (view_builder.rs) runs a frame.
+//! One frame = ordered passes ([`passes`]): compute slot → shadow → `_opaque` → `_far` →
+//! `_sort` (back to front) → bloom → `_near` → overlays → colour grading, into a [`View`]'s
+//! targets, then readback. [`Renderer`] (view_builder.rs) prepares and records a frame.
 pub mod bloom;
+pub mod draw_lists;
 pub mod edit;
 pub mod frame;
 pub mod fullscreen;
+pub mod grid;
 pub mod interfaces;
+pub mod passes;
 pub mod post;
 pub mod prefilter;
 pub mod readback;
 pub mod shadow;
 pub mod shadow_probe;
 pub mod targets;
+pub mod view;
 pub mod view_builder;
 
+pub use passes::{ComputeJob, FramePass};
+pub use view::View;
 pub use view_builder::{GpuScene, Renderer};

@@ -1,15 +1,11 @@
 //! Colour grading and final output (shaders/post.wgsl).
-use super::fullscreen::{self, sampler_entry, texture_entry, uniform_entry};
+use super::fullscreen;
 use crate::gpu::OUTPUT_FORMAT;
 use crate::scene::Background;
-use wgpu::TextureViewDimension as Dim;
+use crate::shader_interface::layouts::POST;
 
-#[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct PostUniforms {
-    pub background: [f32; 4],
-    pub flags: [u32; 4],
-}
+/// The post block (shaders/post.wgsl, generated).
+pub use crate::shader_interface::bindings::post::PostUniforms;
 
 impl PostUniforms {
     pub fn new(background: Background, bloom: bool, post_processing: bool) -> Self {
@@ -31,26 +27,16 @@ pub struct PostPass {
     pub uniforms: wgpu::Buffer,
 }
 
-/// Cheap: the post-processing bind group layout.
-pub fn post_layout_entries() -> Vec<wgpu::BindGroupLayoutEntry> {
-    vec![
-        uniform_entry(0, std::mem::size_of::<PostUniforms>() as u64),
-        texture_entry(1, Dim::D2),
-        texture_entry(2, Dim::D2),
-        texture_entry(3, Dim::D3),
-        sampler_entry(4),
-    ]
+/// Cheap: the post-processing bind group layout (generated from shaders/post.wgsl).
+pub fn post_layout_entries() -> &'static [wgpu::BindGroupLayoutEntry] {
+    POST.group(0)
 }
 
 impl PostPass {
     /// Costly: compiles the pipeline.
     pub fn new(device: &wgpu::Device) -> Self {
-        let module =
-            crate::gpu::shaders::create_module(device, "post", crate::gpu::shaders::POST_MODULE);
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("post"),
-            entries: &post_layout_entries(),
-        });
+        let module = POST.create_module(device);
+        let layout = POST.bind_group_layout(device, 0);
         let uniforms = crate::gpu::counters::buffer(
             device,
             &wgpu::BufferDescriptor {
@@ -86,11 +72,14 @@ impl PostPass {
         PostPass {
             pipeline: fullscreen::pipeline(
                 device,
-                "post",
                 module,
-                &layout,
-                "fs_main",
-                OUTPUT_FORMAT,
+                &fullscreen::Fullscreen {
+                    program: &POST,
+                    pipeline: "post",
+                    fragment: "fs_main",
+                    format: OUTPUT_FORMAT,
+                },
+                &[&layout],
             ),
             layout,
             sampler,
@@ -148,6 +137,6 @@ impl PostPass {
         bind_group: &wgpu::BindGroup,
         output: &wgpu::TextureView,
     ) {
-        fullscreen::draw(encoder, "post", &self.pipeline, bind_group, output);
+        fullscreen::draw(encoder, "post", &self.pipeline, &[(0, bind_group)], output);
     }
 }

@@ -23,107 +23,36 @@ pub const SAMPLE_COUNT: u32 = 256;
 /// Largest source face a panorama is resampled to (a cube source keeps its own size).
 pub const MAX_SOURCE_SIZE: u32 = 512;
 pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+use crate::shader_interface::layouts::PREFILTER;
+use crate::shader_interface::registry;
 
-/// Mirrors `PrefilterParams` in shaders/prefilter.wgsl.
-#[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-struct Params {
-    size: u32,
-    sample_count: u32,
-    plain: u32,
-    _pad: u32,
-    roughness: f32,
-    source_size: f32,
-    source_mips: f32,
-    _pad2: f32,
-}
+/// The dispatch block (shaders/prefilter.wgsl, generated).
+use crate::shader_interface::bindings::prefilter::PrefilterParams as Params;
 
 /// The three compute pipelines. Creating it is costly (shader compile); each prefilter call
 /// then creates two textures and records ~20 dispatches.
 pub struct Prefilter {
-    prefilter_layout: wgpu::BindGroupLayout,
+    /// Group 0: parameters + output level; groups 1–3: each pipeline's inputs.
+    out_layout: wgpu::BindGroupLayout,
     equirect_layout: wgpu::BindGroupLayout,
     down_layout: wgpu::BindGroupLayout,
+    prefilter_layout: wgpu::BindGroupLayout,
     prefilter: wgpu::ComputePipeline,
     equirect: wgpu::ComputePipeline,
     down: wgpu::ComputePipeline,
     sampler: wgpu::Sampler,
 }
 
-fn entry(binding: u32, ty: wgpu::BindingType) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::COMPUTE,
-        ty,
-        count: None,
-    }
-}
-
-fn texture(dim: wgpu::TextureViewDimension, filterable: bool) -> wgpu::BindingType {
-    wgpu::BindingType::Texture {
-        sample_type: wgpu::TextureSampleType::Float { filterable },
-        view_dimension: dim,
-        multisampled: false,
-    }
-}
-
-const STORAGE: wgpu::BindingType = wgpu::BindingType::StorageTexture {
-    access: wgpu::StorageTextureAccess::WriteOnly,
-    format: FORMAT,
-    view_dimension: wgpu::TextureViewDimension::D2Array,
-};
-/// The parameter block, read-only storage (the `gpu::pipelines` module docs).
-const PARAMS: wgpu::BindingType = wgpu::BindingType::Buffer {
-    ty: wgpu::BufferBindingType::Storage { read_only: true },
-    has_dynamic_offset: false,
-    min_binding_size: None,
-};
-const SAMPLER: wgpu::BindingType = wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering);
-
 impl Prefilter {
-    /// Costly (needs a `Device`): compiles the module and three compute pipelines.
+    /// Costly (needs a `Device`): compiles the registry's `prefilter` program (three compute
+    /// pipelines).
     pub fn new(device: &wgpu::Device) -> Self {
-        use crate::gpu::shaders::{create_module, COMMON, PREFILTER};
-        use wgpu::TextureViewDimension as Dim;
-        let module = create_module(device, "prefilter", &[COMMON, PREFILTER]);
-        let layout = |label: &str, entries: &[wgpu::BindGroupLayoutEntry]| {
-            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some(label),
-                entries,
-            })
-        };
-        let prefilter_layout = layout(
-            "prefilter",
-            &[
-                entry(0, texture(Dim::Cube, true)),
-                entry(1, SAMPLER),
-                entry(2, STORAGE),
-                entry(3, PARAMS),
-            ],
-        );
-        let equirect_layout = layout(
-            "equirect to cube",
-            &[
-                entry(1, SAMPLER),
-                entry(2, STORAGE),
-                entry(3, PARAMS),
-                entry(4, texture(Dim::D2, true)),
-            ],
-        );
-        let down_layout = layout(
-            "cube downsample",
-            &[
-                entry(2, STORAGE),
-                entry(3, PARAMS),
-                entry(5, texture(Dim::D2Array, false)),
-            ],
-        );
-        let pipeline = |layout: &wgpu::BindGroupLayout, entry_point: &str| {
-            let pl = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some(entry_point),
-                bind_group_layouts: &[Some(layout)],
-                immediate_size: 0,
-            });
+        let module = PREFILTER.create_module(device);
+        let groups: [wgpu::BindGroupLayout; 4] =
+            std::array::from_fn(|g| PREFILTER.bind_group_layout(device, g as u32));
+        let refs: Vec<&wgpu::BindGroupLayout> = groups.iter().collect();
+        let pipeline = |name: &str, entry_point: &str| {
+            let pl = registry::pipeline_layout(device, &PREFILTER, name, &refs);
             device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
                 label: Some(entry_point),
                 layout: Some(&pl),
@@ -142,13 +71,18 @@ impl Prefilter {
             mipmap_filter: wgpu::MipmapFilterMode::Linear,
             ..Default::default()
         });
+        let prefilter = pipeline("prefilter", "prefilter");
+        let equirect = pipeline("equirect", "equirect_to_cube");
+        let down = pipeline("downsample", "downsample");
+        let [out_layout, equirect_layout, down_layout, prefilter_layout] = groups;
         Prefilter {
-            prefilter: pipeline(&prefilter_layout, "prefilter"),
-            equirect: pipeline(&equirect_layout, "equirect_to_cube"),
-            down: pipeline(&down_layout, "downsample"),
-            prefilter_layout,
+            prefilter,
+            equirect,
+            down,
+            out_layout,
             equirect_layout,
             down_layout,
+            prefilter_layout,
             sampler,
         }
     }
@@ -309,73 +243,91 @@ impl Prefilter {
             roughness: 0.0,
             source_size: size as f32,
             source_mips: source_mips as f32,
-            _pad2: 0.0,
+            _pad_tail: 0.0,
         };
-        // (pipeline, bind group, face size) per dispatch, recorded in order below.
-        let mut steps: Vec<(&wgpu::ComputePipeline, wgpu::BindGroup, u32)> = Vec::new();
+        // Group 0 of one dispatch: its parameters and the level it writes.
+        let out_group = |p: Params, target: &wgpu::TextureView| {
+            let buffer = params(p);
+            device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("prefilter output"),
+                layout: &self.out_layout,
+                entries: &[
+                    bind(0, buffer.as_entire_binding()),
+                    bind(1, wgpu::BindingResource::TextureView(target)),
+                ],
+            })
+        };
+        // (pipeline, group 0, input group index, input bind group, face size) per dispatch.
+        let mut steps: Vec<(
+            &wgpu::ComputePipeline,
+            wgpu::BindGroup,
+            u32,
+            wgpu::BindGroup,
+            u32,
+        )> = Vec::new();
         if let Some(panorama) = panorama {
-            let buffer = params(base);
             let target = level_view(source, 0);
-            let bg = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            let inputs = device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("equirect to cube"),
                 layout: &self.equirect_layout,
                 entries: &[
+                    bind(0, wgpu::BindingResource::TextureView(panorama)),
                     bind(1, wgpu::BindingResource::Sampler(&self.sampler)),
-                    bind(2, wgpu::BindingResource::TextureView(&target)),
-                    bind(3, buffer.as_entire_binding()),
-                    bind(4, wgpu::BindingResource::TextureView(panorama)),
                 ],
             });
-            steps.push((&self.equirect, bg, size));
+            steps.push((&self.equirect, out_group(base, &target), 1, inputs, size));
         }
         for mip in 1..source_mips {
             let s = (size >> mip).max(1);
-            let buffer = params(Params { size: s, ..base });
             let (src, dst) = (level_view(source, mip - 1), level_view(source, mip));
-            let bg = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            let inputs = device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("cube downsample"),
                 layout: &self.down_layout,
-                entries: &[
-                    bind(2, wgpu::BindingResource::TextureView(&dst)),
-                    bind(3, buffer.as_entire_binding()),
-                    bind(5, wgpu::BindingResource::TextureView(&src)),
-                ],
+                entries: &[bind(0, wgpu::BindingResource::TextureView(&src))],
             });
-            steps.push((&self.down, bg, s));
+            let out = out_group(Params { size: s, ..base }, &dst);
+            steps.push((&self.down, out, 2, inputs, s));
         }
         let source_view = source.create_view(&wgpu::TextureViewDescriptor {
             dimension: Some(wgpu::TextureViewDimension::Cube),
             ..Default::default()
         });
-        for mip in 0..MIP_COUNT {
-            let s = BASE_SIZE >> mip;
-            let buffer = params(Params {
-                size: s,
-                plain: (mip == 0) as u32,
-                roughness: crate::twin::prefilter::lod_to_roughness(mip as f32),
-                ..base
-            });
-            let dst = level_view(&output, mip);
-            let bg = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("prefilter"),
+        let inputs = |label| {
+            device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(label),
                 layout: &self.prefilter_layout,
                 entries: &[
                     bind(0, wgpu::BindingResource::TextureView(&source_view)),
                     bind(1, wgpu::BindingResource::Sampler(&self.sampler)),
-                    bind(2, wgpu::BindingResource::TextureView(&dst)),
-                    bind(3, buffer.as_entire_binding()),
                 ],
-            });
-            steps.push((&self.prefilter, bg, s));
+            })
+        };
+        for mip in 0..MIP_COUNT {
+            let s = BASE_SIZE >> mip;
+            let p = Params {
+                size: s,
+                plain: (mip == 0) as u32,
+                roughness: crate::twin::prefilter::lod_to_roughness(mip as f32),
+                ..base
+            };
+            let dst = level_view(&output, mip);
+            steps.push((
+                &self.prefilter,
+                out_group(p, &dst),
+                3,
+                inputs("prefilter"),
+                s,
+            ));
         }
         {
             let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
                 label: Some("prefilter"),
                 timestamp_writes: None,
             });
-            for (pipeline, bg, s) in &steps {
+            for (pipeline, out, group, inputs, s) in &steps {
                 pass.set_pipeline(pipeline);
-                pass.set_bind_group(0, bg, &[]);
+                pass.set_bind_group(0, out, &[]);
+                pass.set_bind_group(*group, inputs, &[]);
                 pass.dispatch_workgroups(s.div_ceil(8), s.div_ceil(8), 6);
             }
         }

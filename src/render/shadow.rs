@@ -1,4 +1,5 @@
-//! The variance shadow map (material_facts.md 6.7; shaders/shadow.wgsl and the lookup in
+//! The variance shadow map (material_facts.md 6.7; shaders/shadow_depth.wgsl,
+//! shaders/shadow_moments.wgsl and the lookup in
 //! shaders/shadow_common.wgsl): every drawn mesh's depth from the light into a
 //! [`DEPTH_SIZE`]² Depth32Float, then (E[d], E[d²]) of each 2×2 block into a [`MOMENTS_SIZE`]²
 //! Rg16Float that shading samples with a linear filter.
@@ -13,7 +14,92 @@ use super::targets::Target;
 use super::GpuScene;
 use crate::error::{Error, Result};
 use crate::scene::Light;
+use crate::shader_interface::layouts::{MODEL, SHADOW_DEPTH, SHADOW_MOMENTS};
 use glam::{Mat4, Vec3};
+
+/// Costly: a bind group whose binding `i` is `resources[i]`.
+fn bind_group(
+    device: &wgpu::Device,
+    label: &str,
+    layout: &wgpu::BindGroupLayout,
+    resources: &[wgpu::BindingResource],
+) -> wgpu::BindGroup {
+    let entries: Vec<wgpu::BindGroupEntry> = resources
+        .iter()
+        .enumerate()
+        .map(|(i, r)| wgpu::BindGroupEntry {
+            binding: i as u32,
+            resource: r.clone(),
+        })
+        .collect();
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(label),
+        layout,
+        entries: &entries,
+    })
+}
+
+/// Costly: the depth-only pipeline (group 0 light block, group 1 the model's mesh group).
+fn depth_pipeline(
+    device: &wgpu::Device,
+    depth_layout: &wgpu::BindGroupLayout,
+    mesh_layout: &wgpu::BindGroupLayout,
+) -> wgpu::RenderPipeline {
+    let layout = crate::shader_interface::registry::pipeline_layout(
+        device,
+        &SHADOW_DEPTH,
+        "depth",
+        &[depth_layout, mesh_layout],
+    );
+    let module = SHADOW_DEPTH.create_module(device);
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("shadow depth"),
+        layout: Some(&layout),
+        vertex: wgpu::VertexState {
+            module: &module,
+            entry_point: Some("vs_depth"),
+            compilation_options: Default::default(),
+            buffers: &[Some(crate::gpu::mesh::vertex_layout())],
+        },
+        primitive: wgpu::PrimitiveState {
+            cull_mode: None,
+            ..Default::default()
+        },
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Less),
+            stencil: Default::default(),
+            bias: Default::default(),
+        }),
+        multisample: Default::default(),
+        fragment: None,
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// Costly: the depth map and the moments map.
+fn shadow_targets(device: &wgpu::Device) -> (Target, Target) {
+    use wgpu::TextureUsages as U;
+    let depth = Target::new(
+        device,
+        "shadow depth",
+        DEPTH_SIZE,
+        DEPTH_SIZE,
+        DEPTH_FORMAT,
+        U::RENDER_ATTACHMENT | U::TEXTURE_BINDING,
+    );
+    let moments = Target::new(
+        device,
+        "shadow moments",
+        MOMENTS_SIZE,
+        MOMENTS_SIZE,
+        MOMENTS_FORMAT,
+        U::RENDER_ATTACHMENT | U::TEXTURE_BINDING | U::COPY_SRC,
+    );
+    (depth, moments)
+}
 
 pub const DEPTH_SIZE: u32 = 1024;
 pub const MOMENTS_SIZE: u32 = 512;
@@ -21,14 +107,8 @@ pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// The game's moments format; filterable, unlike Rg32Float.
 pub const MOMENTS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg16Float;
 
-/// Mirrors `ShadowUniforms` in shaders/shadow_common.wgsl (80 bytes).
-#[repr(C)]
-#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct ShadowUniforms {
-    pub light_view_projection: [[f32; 4]; 4],
-    /// x = 1 when a map was rendered, y = 1 / [`MOMENTS_SIZE`].
-    pub params: [f32; 4],
-}
+/// The light block (shaders/shadow_common.wgsl, generated).
+pub use crate::shader_interface::shadow_common::ShadowUniforms;
 
 /// World → light clip space for `bounds` (world AABB) lit from `toward_light` (the direction
 /// from the scene toward the light, as `RenderSettings::light.direction` is used by the model
@@ -88,6 +168,7 @@ pub struct ShadowPass {
     uniforms: wgpu::Buffer,
     depth: Target,
     moments: Target,
+    sampler: wgpu::Sampler,
     depth_bind_group: wgpu::BindGroup,
     moments_bind_group: wgpu::BindGroup,
     lookup_layout: wgpu::BindGroupLayout,
@@ -95,181 +176,75 @@ pub struct ShadowPass {
 }
 
 impl ShadowPass {
-    /// The group 3 layout entries shading modules use with shaders/shadow_common.wgsl:
-    /// 0 = `ShadowUniforms` (uniform), 1 = moments (2D float, filterable), 2 = filtering sampler.
-    pub fn lookup_layout_entries() -> [wgpu::BindGroupLayoutEntry; 3] {
-        let vis = wgpu::ShaderStages::VERTEX_FRAGMENT | wgpu::ShaderStages::COMPUTE;
-        [
-            wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: vis,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Storage { read_only: true },
-                    has_dynamic_offset: false,
-                    min_binding_size: wgpu::BufferSize::new(
-                        std::mem::size_of::<ShadowUniforms>() as u64
-                    ),
-                },
-                count: None,
-            },
-            wgpu::BindGroupLayoutEntry {
-                binding: 1,
-                visibility: vis,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
-                },
-                count: None,
-            },
-            wgpu::BindGroupLayoutEntry {
-                binding: 2,
-                visibility: vis,
-                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                count: None,
-            },
-        ]
+    /// The group 3 layout entries of the model program (shaders/model_bindings.wgsl):
+    /// 0 = `ShadowUniforms`, 1 = moments (2D float, filterable), 2 = filtering sampler.
+    pub fn lookup_layout_entries() -> &'static [wgpu::BindGroupLayoutEntry] {
+        MODEL.group(3)
     }
 
     /// Costly (needs a `Device`): two pipelines, the 1024² depth and 512² moments targets (5 MiB).
     /// `mesh_layout` must be the layout the scene's mesh bind groups were made with
     /// ([`super::Renderer::mesh_layout`]).
     pub fn new(device: &wgpu::Device, mesh_layout: &wgpu::BindGroupLayout) -> Self {
-        use crate::gpu::shaders::{create_module, COMMON, SHADOW, SHADOW_COMMON};
-        let module = create_module(device, "shadow", &[COMMON, SHADOW_COMMON, SHADOW]);
-        let depth_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("shadow depth"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Storage { read_only: true },
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
-        let moments_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("shadow moments"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 1,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Depth,
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
-                },
-                count: None,
-            }],
-        });
-        let lookup_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("shadow lookup"),
-            entries: &Self::lookup_layout_entries(),
-        });
-        let depth_pipeline_layout =
-            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("shadow depth"),
-                bind_group_layouts: &[Some(&depth_layout), Some(mesh_layout)],
-                immediate_size: 0,
-            });
-        let depth_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("shadow depth"),
-            layout: Some(&depth_pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_depth"),
-                compilation_options: Default::default(),
-                buffers: &[Some(crate::gpu::mesh::vertex_layout())],
-            },
-            primitive: wgpu::PrimitiveState {
-                cull_mode: None,
-                ..Default::default()
-            },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: Default::default(),
-            fragment: None,
-            multiview_mask: None,
-            cache: None,
-        });
+        let depth_layout = SHADOW_DEPTH.bind_group_layout(device, 0);
+        let moments_layout = SHADOW_MOMENTS.bind_group_layout(device, 0);
+        let lookup_layout = MODEL.bind_group_layout(device, 3);
+        let depth_pipeline = depth_pipeline(device, &depth_layout, mesh_layout);
         let moments_pipeline = super::fullscreen::pipeline(
             device,
-            "shadow moments",
-            &module,
-            &moments_layout,
-            "fs_moments",
-            MOMENTS_FORMAT,
+            &SHADOW_MOMENTS.create_module(device),
+            &super::fullscreen::Fullscreen {
+                program: &SHADOW_MOMENTS,
+                pipeline: "moments",
+                fragment: "fs_moments",
+                format: MOMENTS_FORMAT,
+            },
+            &[&moments_layout],
         );
-        use wgpu::TextureUsages as U;
-        let depth = Target::new(
-            device,
-            "shadow depth",
-            DEPTH_SIZE,
-            DEPTH_SIZE,
-            DEPTH_FORMAT,
-            U::RENDER_ATTACHMENT | U::TEXTURE_BINDING,
-        );
-        let moments = Target::new(
-            device,
-            "shadow moments",
-            MOMENTS_SIZE,
-            MOMENTS_SIZE,
-            MOMENTS_FORMAT,
-            U::RENDER_ATTACHMENT | U::TEXTURE_BINDING | U::COPY_SRC,
-        );
+        let (depth, moments) = shadow_targets(device);
         let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("shadow uniforms"),
             size: std::mem::size_of::<ShadowUniforms>() as u64,
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let depth_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("shadow depth"),
-            layout: &depth_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniforms.as_entire_binding(),
-            }],
+        let depth_bind_group = bind_group(
+            device,
+            "shadow depth",
+            &depth_layout,
+            &[uniforms.as_entire_binding()],
+        );
+        let nearest = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("shadow depth taps"),
+            ..Default::default()
         });
-        let moments_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("shadow moments"),
-            layout: &moments_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 1,
-                resource: wgpu::BindingResource::TextureView(&depth.view),
-            }],
-        });
-        let sampler = super::fullscreen::linear_clamp_sampler(device);
-        let lookup_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("shadow lookup"),
-            layout: &lookup_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: uniforms.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::TextureView(&moments.view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: wgpu::BindingResource::Sampler(&sampler),
-                },
+        let moments_bind_group = bind_group(
+            device,
+            "shadow moments",
+            &moments_layout,
+            &[
+                wgpu::BindingResource::TextureView(&depth.view),
+                wgpu::BindingResource::Sampler(&nearest),
             ],
-        });
+        );
+        let sampler = super::fullscreen::linear_clamp_sampler(device);
+        let lookup_bind_group = bind_group(
+            device,
+            "shadow lookup",
+            &lookup_layout,
+            &[
+                uniforms.as_entire_binding(),
+                wgpu::BindingResource::TextureView(&moments.view),
+                wgpu::BindingResource::Sampler(&sampler),
+            ],
+        );
         ShadowPass {
             depth_pipeline,
             moments_pipeline,
             uniforms,
             depth,
             moments,
+            sampler,
             depth_bind_group,
             moments_bind_group,
             lookup_layout,
@@ -324,7 +299,7 @@ impl ShadowPass {
             encoder,
             "shadow moments",
             &self.moments_pipeline,
-            &self.moments_bind_group,
+            &[(0, &self.moments_bind_group)],
             &self.moments.view,
         );
     }
@@ -332,6 +307,11 @@ impl ShadowPass {
     /// The moments map (Rg16Float, [`MOMENTS_SIZE`]²).
     pub fn moments_view(&self) -> &wgpu::TextureView {
         &self.moments.view
+    }
+
+    /// The light block buffer, the moments map and its sampler (the probe binds them).
+    pub fn lookup_resources(&self) -> (&wgpu::Buffer, &wgpu::TextureView, &wgpu::Sampler) {
+        (&self.uniforms, &self.moments.view, &self.sampler)
     }
 
     /// Layout of [`Self::lookup_bind_group`] (entries: [`Self::lookup_layout_entries`]).

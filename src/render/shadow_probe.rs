@@ -3,47 +3,27 @@
 //! and read the results back. Tests compare them with [`crate::twin::shadow`].
 use super::shadow::ShadowPass;
 use crate::error::Result;
+use crate::shader_interface::layouts::SHADOW_PROBE;
+use crate::shader_interface::registry;
 use glam::{Vec3, Vec4};
 use wgpu::util::DeviceExt;
 
 pub struct ShadowProbe {
     layout: wgpu::BindGroupLayout,
+    lookup_layout: wgpu::BindGroupLayout,
     points: wgpu::ComputePipeline,
     vsm: wgpu::ComputePipeline,
 }
 
-fn storage(binding: u32, read_only: bool) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::COMPUTE,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only },
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    }
-}
-
 impl ShadowProbe {
-    /// Costly: compiles two compute pipelines using `shadow`'s lookup layout as group 3.
-    pub fn new(device: &wgpu::Device, shadow: &ShadowPass) -> Self {
-        use crate::gpu::shaders::{create_module, COMMON, SHADOW_COMMON, SHADOW_PROBE};
-        let module = create_module(
-            device,
-            "shadow probe",
-            &[COMMON, SHADOW_COMMON, SHADOW_PROBE],
-        );
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("shadow probe"),
-            entries: &[storage(0, true), storage(1, false)],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("shadow probe"),
-            bind_group_layouts: &[Some(&layout), None, None, Some(shadow.lookup_layout())],
-            immediate_size: 0,
-        });
-        let pipeline = |entry: &str| {
+    /// Costly: compiles the registry's `shadow_probe` program (two compute pipelines).
+    pub fn new(device: &wgpu::Device, _shadow: &ShadowPass) -> Self {
+        let module = SHADOW_PROBE.create_module(device);
+        let layout = SHADOW_PROBE.bind_group_layout(device, 0);
+        let lookup_layout = SHADOW_PROBE.bind_group_layout(device, 1);
+        let pipeline = |name: &str, entry: &str| {
+            let pipeline_layout =
+                registry::pipeline_layout(device, &SHADOW_PROBE, name, &[&layout, &lookup_layout]);
             device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
                 label: Some(entry),
                 layout: Some(&pipeline_layout),
@@ -54,9 +34,10 @@ impl ShadowProbe {
             })
         };
         ShadowProbe {
-            points: pipeline("probe_points"),
-            vsm: pipeline("probe_vsm"),
+            points: pipeline("points", "probe_points"),
+            vsm: pipeline("vsm", "probe_vsm"),
             layout,
+            lookup_layout,
         }
     }
 
@@ -69,7 +50,7 @@ impl ShadowProbe {
         points: &[Vec3],
     ) -> Result<Vec<Vec4>> {
         let inputs: Vec<Vec4> = points.iter().map(|p| p.extend(1.0)).collect();
-        self.run(device, queue, shadow, &self.points, &inputs)
+        self.run(device, queue, Some(shadow), &self.points, &inputs)
     }
 
     /// Costly: `variance_shadow(vec2(m1, m2), z)` for each (m1, m2, z).
@@ -77,12 +58,12 @@ impl ShadowProbe {
         &self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        shadow: &ShadowPass,
+        _shadow: &ShadowPass,
         inputs: &[Vec3],
     ) -> Result<Vec<f32>> {
         let inputs: Vec<Vec4> = inputs.iter().map(|v| v.extend(0.0)).collect();
         Ok(self
-            .run(device, queue, shadow, &self.vsm, &inputs)?
+            .run(device, queue, None, &self.vsm, &inputs)?
             .into_iter()
             .map(|v| v.x)
             .collect())
@@ -92,7 +73,7 @@ impl ShadowProbe {
         &self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        shadow: &ShadowPass,
+        shadow: Option<&ShadowPass>,
         pipeline: &wgpu::ComputePipeline,
         inputs: &[Vec4],
     ) -> Result<Vec<Vec4>> {
@@ -128,12 +109,35 @@ impl ShadowProbe {
                 },
             ],
         });
+        let lookup = shadow.map(|s| {
+            let (light, moments, sampler) = s.lookup_resources();
+            device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("shadow probe lookup"),
+                layout: &self.lookup_layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: light.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::TextureView(moments),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: wgpu::BindingResource::Sampler(sampler),
+                    },
+                ],
+            })
+        });
         let mut encoder = device.create_command_encoder(&Default::default());
         {
             let mut pass = encoder.begin_compute_pass(&Default::default());
             pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &bind_group, &[]);
-            pass.set_bind_group(3, shadow.lookup_bind_group(), &[]);
+            if let Some(lookup) = &lookup {
+                pass.set_bind_group(1, lookup, &[]);
+            }
             pass.dispatch_workgroups((inputs.len() as u32).div_ceil(64), 1, 1);
         }
         encoder.copy_buffer_to_buffer(&output, 0, &readback, 0, size);

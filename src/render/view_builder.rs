@@ -1,14 +1,18 @@
 //! The renderer: owns the device, the pipelines and the shared resources, uploads scenes and
 //! runs frames.
-use super::bloom::{BloomBindings, BloomPass};
+use super::bloom::BloomPass;
+use super::draw_lists::DrawLists;
 use super::frame::FrameUniforms;
+use super::passes::{ComputeJob, FrameCtx, FRAME};
 use super::post::{PostPass, PostUniforms};
 use super::readback;
 use super::targets::FrameTargets;
+use super::view::View;
 use crate::error::{Error, Result};
 use crate::gpu::material::{GpuMaterial, MaterialUniforms, BOUND_SLOTS};
 use crate::gpu::mesh::GpuMesh;
-use crate::gpu::pipelines::{frame_layout, ModelPipelines, PipelineKey};
+use crate::gpu::pipelines::{ModelPipelines, PipelineKey};
+use crate::gpu::shaders::scoped;
 use crate::gpu::textures::{texture_key, upload, DefaultTextures, GpuTexture, SamplerCache};
 use crate::gpu::GpuContext;
 use crate::scene::material::default_sampler;
@@ -31,6 +35,8 @@ pub struct GpuScene {
     pub textures: HashMap<String, Arc<GpuTexture>>,
     /// 4 when a material uses alpha-to-coverage (it needs MSAA), else 1.
     pub sample_count: u32,
+    /// Work for the frame's compute slot, run before the model passes (skinning).
+    pub compute: Vec<Arc<dyn ComputeJob>>,
     /// Problems found while uploading (bad textures, meshes without material), for the user.
     pub warnings: Vec<String>,
     /// World bounds of the drawn meshes (those with a material); `None` when nothing is drawn.
@@ -40,25 +46,22 @@ pub struct GpuScene {
     pub highlighted: Option<usize>,
 }
 
-pub(super) struct SizedTargets {
-    pub(super) targets: FrameTargets,
-    bloom: BloomBindings,
-    post: wgpu::BindGroup,
-}
-
 pub struct Renderer {
     pub(super) ctx: GpuContext,
     pub(super) mesh_layout: wgpu::BindGroupLayout,
     pub(super) material_layout: wgpu::BindGroupLayout,
     pub(super) pipelines: ModelPipelines,
-    bloom: BloomPass,
-    post: PostPass,
+    pub(super) bloom: BloomPass,
+    pub(super) post: PostPass,
     pub(super) defaults: DefaultTextures,
     pub(super) samplers: SamplerCache,
     lut: GpuTexture,
-    frame_buffer: wgpu::Buffer,
-    frame_bind_group: wgpu::BindGroup,
-    pub(super) sized: Option<SizedTargets>,
+    /// Bumped by [`Renderer::set_lut`]; a view whose post bind group is older rebinds.
+    lut_generation: u64,
+    frame_layout: wgpu::BindGroupLayout,
+    pub(super) grid: super::grid::GridPass,
+    /// The view `render_frame` draws into (the viewer's viewport, `render`'s image).
+    pub(super) sized: Option<View>,
     pub(super) shadow: super::shadow::ShadowPass,
     /// (scene id, light direction bits) the shadow map was last drawn for.
     shadow_key: Option<(u64, [u32; 3])>,
@@ -68,7 +71,7 @@ impl Renderer {
     /// Costly: compiles the shader modules and the fullscreen pipelines, uploads the defaults.
     pub fn new(ctx: GpuContext) -> Result<Self> {
         let device = &ctx.device;
-        let frame_layout = frame_layout(device, std::mem::size_of::<FrameUniforms>() as u64);
+        let frame_layout = crate::shader_interface::layouts::MODEL.bind_group_layout(device, 0);
         let mesh_layout = crate::gpu::mesh::bind_group_layout(device);
         let material_layout = crate::gpu::material::bind_group_layout(device);
         let shadow = super::shadow::ShadowPass::new(device, &mesh_layout);
@@ -98,26 +101,7 @@ impl Renderer {
             "identity lut",
         )
         .map_err(Error::Other)?;
-        let frame_buffer = crate::gpu::counters::buffer(
-            device,
-            &wgpu::BufferDescriptor {
-                label: Some("frame uniforms"),
-                size: std::mem::size_of::<FrameUniforms>() as u64,
-                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            },
-        );
-        let frame_bind_group = crate::gpu::counters::bind_group(
-            device,
-            &wgpu::BindGroupDescriptor {
-                label: Some("frame"),
-                layout: &frame_layout,
-                entries: &[wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: frame_buffer.as_entire_binding(),
-                }],
-            },
-        );
+        let grid = super::grid::GridPass::new(device, &frame_layout);
         Ok(Renderer {
             ctx,
             mesh_layout,
@@ -128,8 +112,9 @@ impl Renderer {
             defaults,
             samplers: SamplerCache::default(),
             lut,
-            frame_buffer,
-            frame_bind_group,
+            lut_generation: 0,
+            frame_layout,
+            grid,
             sized: None,
             shadow,
             shadow_key: None,
@@ -148,7 +133,7 @@ impl Renderer {
     /// Costly: replaces the colour grading LUT (a 16³ 3D texture).
     pub fn set_lut(&mut self, lut: &TextureData) -> Result<()> {
         self.lut = upload(&self.ctx.device, &self.ctx.queue, lut, "lut").map_err(Error::Other)?;
-        self.sized = None;
+        self.lut_generation += 1;
         Ok(())
     }
 
@@ -177,12 +162,15 @@ impl Renderer {
     pub fn upload_scene(&mut self, scene: &Scene) -> GpuScene {
         let mut warnings = Vec::new();
         let mut textures = HashMap::new();
+        let device = self.ctx.device.clone();
         for (name, data) in &scene.textures {
-            match upload(&self.ctx.device, &self.ctx.queue, data, name) {
-                Ok(t) => {
+            // Each upload in its own error scope, so a wgpu error names the texture.
+            match scoped(&device, || upload(&device, &self.ctx.queue, data, name)) {
+                (Ok(t), None) => {
                     textures.insert(texture_key(name), Arc::new(t));
                 }
-                Err(e) => warnings.push(e),
+                (Ok(_), Some(e)) => warnings.push(format!("texture {name}: {e}; not used")),
+                (Err(e), _) => warnings.push(e),
             }
         }
         let mut materials = Vec::new();
@@ -198,7 +186,11 @@ impl Renderer {
             1
         };
         for m in &scene.materials {
-            let (gpu, state) = self.build_material(m, &textures, sample_count);
+            let ((gpu, state), error) =
+                scoped(&device, || self.build_material(m, &textures, sample_count));
+            if let Some(e) = error {
+                warnings.push(format!("material {}: {e}", m.label));
+            }
             warnings.extend(
                 gpu.warnings
                     .iter()
@@ -253,6 +245,7 @@ impl Renderer {
             warnings,
             bounds,
             highlighted: None,
+            compute: Vec::new(),
         }
     }
 
@@ -311,17 +304,11 @@ impl Renderer {
         }
     }
 
-    fn ensure_targets(&mut self, width: u32, height: u32, samples: u32) {
-        if let Some(s) = &self.sized {
-            if s.targets.hdr.width == width
-                && s.targets.hdr.height == height
-                && s.targets.samples == samples
-            {
-                return;
-            }
-        }
+    /// Costly (needs a `Device`): a view of its own size (targets, bind groups, frame block).
+    /// Draw into it with [`Renderer::encode_frame`]; several views can share a frame.
+    pub fn create_view(&self, width: u32, height: u32, samples: u32) -> View {
         let device = &self.ctx.device;
-        let targets = FrameTargets::new(device, width, height, samples);
+        let targets = FrameTargets::new(device, width.max(1), height.max(1), samples);
         let bloom = self.bloom.bindings(device, &targets.hdr, &targets.bloom);
         let post = self.post.bind(
             device,
@@ -329,21 +316,67 @@ impl Renderer {
             &targets.bloom[5].view,
             &self.lut.view,
         );
-        self.sized = Some(SizedTargets {
+        let frame_buffer = crate::gpu::counters::buffer(
+            device,
+            &wgpu::BufferDescriptor {
+                label: Some("frame uniforms"),
+                size: std::mem::size_of::<FrameUniforms>() as u64,
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            },
+        );
+        let frame_bind_group = crate::gpu::counters::bind_group(
+            device,
+            &wgpu::BindGroupDescriptor {
+                label: Some("frame"),
+                layout: &self.frame_layout,
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: frame_buffer.as_entire_binding(),
+                }],
+            },
+        );
+        View {
             targets,
             bloom,
             post,
-        });
+            lut_generation: self.lut_generation,
+            frame_buffer,
+            frame_bind_group,
+            grid: self.grid.bindings(device),
+        }
     }
 
-    /// Records and submits one frame; the result stays in the output target. Pipelines a scene
-    /// needs are built (in parallel) on first use.
+    fn ensure_targets(&mut self, width: u32, height: u32, samples: u32) {
+        if let Some(v) = &self.sized {
+            if v.width() == width && v.height() == height && v.samples() == samples {
+                return;
+            }
+        }
+        self.sized = Some(self.create_view(width, height, samples));
+    }
+
+    /// Records and submits one frame into the renderer's own view (resized as needed); the
+    /// result stays in its output target. Pipelines a scene needs are built (in parallel) on
+    /// first use.
     pub fn render_frame(
         &mut self,
         scene: &GpuScene,
         camera: &Camera,
         settings: &RenderSettings,
     ) -> Result<()> {
+        let (w, h) = self.check_size(settings)?;
+        self.ensure_targets(w, h, scene.sample_count);
+        let Some(mut view) = self.sized.take() else {
+            return Err(Error::Other("render targets missing".into()));
+        };
+        let result = self.encode_frame(&mut view, scene, camera, settings);
+        self.sized = Some(view);
+        self.ctx.queue.submit([result?]);
+        Ok(())
+    }
+
+    fn check_size(&self, settings: &RenderSettings) -> Result<(u32, u32)> {
         let (w, h) = (settings.width.max(1), settings.height.max(1));
         let limit = self.ctx.device.limits().max_texture_dimension_2d;
         if w > limit || h > limit {
@@ -351,157 +384,155 @@ impl Renderer {
                 "image size {w}x{h} exceeds the device limit {limit}"
             )));
         }
-        self.ensure_targets(w, h, scene.sample_count);
-        // Debug views show raw values: no bloom, no grading.
+        Ok((w, h))
+    }
+
+    /// Prepares a frame of `view`: builds missing pipelines (costly the first time), writes the
+    /// view's blocks (cheap, `Queue`), decides the shadow redraw. `settings`' size is ignored:
+    /// the view has its own.
+    fn frame_ctx<'a>(
+        &'a mut self,
+        view: &'a mut View,
+        scene: &'a GpuScene,
+        camera: &Camera,
+        settings: &'a RenderSettings,
+    ) -> Result<FrameCtx<'a>> {
+        if view.samples() != scene.sample_count {
+            return Err(Error::Other(format!(
+                "the view has {} samples, the scene needs {}",
+                view.samples(),
+                scene.sample_count
+            )));
+        }
+        rebind_post(
+            &self.post,
+            &self.ctx.device,
+            &self.lut,
+            self.lut_generation,
+            view,
+        );
+        // Debug views show raw values: no bloom, no grading; they use the `fs_debug` entry point
+        // (the shaded pipeline carries no debug code).
         let shaded = settings.debug_mode == crate::scene::DebugMode::Shaded;
-        let bloom = settings.bloom && shaded;
-        let post_processing = settings.post_processing && shaded;
-        // Debug views use the `fs_debug` entry point (the shaded pipeline carries no debug code).
-        let debug = settings.debug_mode != crate::scene::DebugMode::Shaded;
+        let debug = !shaded;
         let keys: Vec<PipelineKey> = scene
             .material_state
             .iter()
             .map(|(k, _)| PipelineKey { debug, ..*k })
             .collect();
         self.pipelines.prepare(&self.ctx.device, &keys);
+        if settings.grid {
+            self.grid.prepare(&self.ctx.device, view.samples());
+        }
+        let view_settings = RenderSettings {
+            width: view.width(),
+            height: view.height(),
+            ..settings.clone()
+        };
         let queue = &self.ctx.queue;
         queue.write_buffer(
-            &self.frame_buffer,
+            &view.frame_buffer,
             0,
-            bytemuck::bytes_of(&FrameUniforms::new(camera, settings)),
+            bytemuck::bytes_of(&FrameUniforms::new(camera, &view_settings)),
+        );
+        queue.write_buffer(
+            &view.grid.buffer,
+            0,
+            bytemuck::bytes_of(&super::grid::GridUniforms::new(camera)),
         );
         self.post.write_uniforms(
             queue,
-            &PostUniforms::new(settings.background, bloom, post_processing),
+            &PostUniforms::new(
+                settings.background,
+                settings.bloom && shaded,
+                settings.post_processing && shaded,
+            ),
         );
-
-        // Draw lists per pass. `_sort` is drawn back to front by mesh centre depth.
-        let eye = camera.eye();
-        let forward = (camera.target - eye).normalize_or_zero();
-        let mut lists: [Vec<usize>; 4] = Default::default();
-        for (i, mesh) in scene.meshes.iter().enumerate() {
-            if let Some(mi) = mesh.material {
-                let pass = scene.material_state[mi].1;
-                lists[pass as usize].push(i);
-            }
-        }
-        lists[RenderPass::Sort as usize].sort_by(|&a, &b| {
-            let da = (scene.meshes[a].center - eye).dot(forward);
-            let db = (scene.meshes[b].center - eye).dot(forward);
-            db.total_cmp(&da)
-        });
-
-        let Some(sized) = &self.sized else {
-            return Err(Error::Other("render targets missing".into()));
-        };
-        let targets = &sized.targets;
-        let device = &self.ctx.device;
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("frame"),
-        });
         // The shadow map is redrawn only when the scene or the light changed.
+        let mut shadow = None;
         if settings.toggles.shadows && scene.receives_shadow {
             let key = (
                 scene.id,
                 settings.light.direction.to_array().map(f32::to_bits),
             );
             if self.shadow_key != Some(key) {
-                self.shadow
-                    .encode(queue, &mut encoder, scene, &settings.light);
                 self.shadow_key = Some(key);
+                shadow = Some(&settings.light);
             }
         }
-        let main_passes = [RenderPass::Opaque, RenderPass::Far, RenderPass::Sort];
-        self.encode_models(&mut encoder, scene, &lists, &main_passes, true, debug);
-        if bloom {
-            self.bloom
-                .encode(&mut encoder, &sized.bloom, &targets.bloom);
-        }
-        // `_near` after bloom: it never blooms (guide, Render Order).
-        if !lists[RenderPass::Near as usize].is_empty() {
-            self.encode_models(
-                &mut encoder,
-                scene,
-                &lists,
-                &[RenderPass::Near],
-                false,
-                debug,
-            );
-        }
-        self.post
-            .encode(&mut encoder, &sized.post, &targets.output.view);
-        queue.submit([encoder.finish()]);
-        Ok(())
+        Ok(FrameCtx {
+            renderer: self,
+            view,
+            scene,
+            lists: DrawLists::new(scene, camera),
+            debug,
+            bloom: settings.bloom && shaded,
+            grid: settings.grid,
+            shadow,
+        })
     }
 
-    fn encode_models(
-        &self,
-        encoder: &mut wgpu::CommandEncoder,
+    /// Records one frame of `scene` into `view` and hands back the command buffer: the caller
+    /// submits (several views' buffers can go in one submit). Costly only when pipelines are
+    /// missing; otherwise recording plus a few small `Queue` writes.
+    ///
+    /// Note the post block is shared by the renderer's views: views in one submit must use the
+    /// same background and bloom/grading switches.
+    pub fn encode_frame(
+        &mut self,
+        view: &mut View,
         scene: &GpuScene,
-        lists: &[Vec<usize>; 4],
-        passes: &[RenderPass],
-        clear: bool,
-        debug: bool,
-    ) {
-        let Some(sized) = &self.sized else { return };
-        let t = &sized.targets;
-        // With MSAA, draw into the multisampled targets and resolve into the HDR target.
-        let (color, resolve, depth) = match &t.msaa {
-            Some((c, d)) => (&c.view, Some(&t.hdr.view), &d.view),
-            None => (&t.hdr.view, None, &t.depth.view),
-        };
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("models"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: color,
-                depth_slice: None,
-                resolve_target: resolve,
-                ops: wgpu::Operations {
-                    load: if clear {
-                        wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT)
-                    } else {
-                        wgpu::LoadOp::Load
-                    },
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: depth,
-                depth_ops: Some(wgpu::Operations {
-                    load: if clear {
-                        wgpu::LoadOp::Clear(1.0)
-                    } else {
-                        wgpu::LoadOp::Load
-                    },
-                    store: wgpu::StoreOp::Store,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
+        camera: &Camera,
+        settings: &RenderSettings,
+    ) -> Result<wgpu::CommandBuffer> {
+        let device = self.ctx.device.clone();
+        let ctx = self.frame_ctx(view, scene, camera, settings)?;
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("frame"),
         });
-        pass.set_bind_group(0, &self.frame_bind_group, &[]);
-        pass.set_bind_group(3, self.shadow.lookup_bind_group(), &[]);
-        for p in passes {
-            for &i in &lists[*p as usize] {
-                let mesh = &scene.meshes[i];
-                let Some(mi) = mesh.material else { continue };
-                let key = PipelineKey {
-                    debug,
-                    ..scene.material_state[mi].0
-                };
-                let Some(pipeline) = self.pipelines.cached(key) else {
-                    continue;
-                };
-                pass.set_pipeline(pipeline);
-                pass.set_bind_group(1, &mesh.bind_group, &[]);
-                pass.set_bind_group(2, &scene.materials[mi].bind_group, &[]);
-                pass.set_vertex_buffer(0, mesh.vertex_buffer.slice(..));
-                pass.set_index_buffer(mesh.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+        for pass in FRAME {
+            if ctx.runs(pass) {
+                ctx.encode(pass, &mut encoder);
             }
         }
+        Ok(encoder.finish())
+    }
+
+    /// Costly: renders one frame of the renderer's view with each pass submitted alone and
+    /// waited for, and returns (pass, milliseconds) in frame order. The times are wall-clock
+    /// per pass on the device queue (lavapipe runs on the CPU, so this is its GPU time; on a
+    /// real GPU it includes one submit's latency). Passes that did not run are left out.
+    pub fn profile_frame(
+        &mut self,
+        scene: &GpuScene,
+        camera: &Camera,
+        settings: &RenderSettings,
+    ) -> Result<Vec<(&'static str, f64)>> {
+        let (w, h) = self.check_size(settings)?;
+        self.ensure_targets(w, h, scene.sample_count);
+        let Some(mut view) = self.sized.take() else {
+            return Err(Error::Other("render targets missing".into()));
+        };
+        // The shadow map is part of what is measured: draw it again.
+        self.shadow_key = None;
+        let device = self.ctx.device.clone();
+        let queue = self.ctx.queue.clone();
+        let result = self
+            .frame_ctx(&mut view, scene, camera, settings)
+            .map(|ctx| {
+                let mut times = Vec::new();
+                for pass in FRAME.into_iter().filter(|p| ctx.runs(*p)) {
+                    let mut encoder = device.create_command_encoder(&Default::default());
+                    ctx.encode(pass, &mut encoder);
+                    let start = std::time::Instant::now();
+                    queue.submit([encoder.finish()]);
+                    let _ = device.poll(wgpu::PollType::wait_indefinitely());
+                    times.push((pass.name(), start.elapsed().as_secs_f64() * 1000.0));
+                }
+                times
+            });
+        self.sized = Some(view);
+        result
     }
 
     /// Renders and reads the final image back (sRGB RGBA8).
@@ -521,6 +552,14 @@ impl Renderer {
             return Err(Error::Other("nothing rendered yet".into()));
         };
         let t = &sized.targets.output;
+        let bytes = readback::read_target(&self.ctx.device, &self.ctx.queue, t, 4)?;
+        image::RgbaImage::from_raw(t.width, t.height, bytes)
+            .ok_or_else(|| Error::Other("readback size mismatch".into()))
+    }
+
+    /// Costly: reads a view's output (sRGB RGBA8), after its frame was submitted.
+    pub fn read_view_output(&self, view: &View) -> Result<image::RgbaImage> {
+        let t = &view.targets.output;
         let bytes = readback::read_target(&self.ctx.device, &self.ctx.queue, t, 4)?;
         image::RgbaImage::from_raw(t.width, t.height, bytes)
             .ok_or_else(|| Error::Other("readback size mismatch".into()))
@@ -628,6 +667,16 @@ impl Renderer {
         }
         let samples = self.sized.as_ref().map(|s| s.targets.samples).unwrap_or(1);
         self.ensure_targets(width, height, samples);
+        // The post pass reads the current LUT (set_lut does not touch the views).
+        if let Some(view) = self.sized.as_mut() {
+            rebind_post(
+                &self.post,
+                &self.ctx.device,
+                &self.lut,
+                self.lut_generation,
+                view,
+            );
+        }
         let Some(sized) = &self.sized else {
             return Err(Error::Other("render targets missing".into()));
         };
@@ -655,5 +704,24 @@ impl Renderer {
             },
         );
         Ok(())
+    }
+}
+
+/// Costly when the LUT changed since `view`'s post bind group was made: binds the current one.
+fn rebind_post(
+    post: &PostPass,
+    device: &wgpu::Device,
+    lut: &GpuTexture,
+    generation: u64,
+    view: &mut View,
+) {
+    if view.lut_generation != generation {
+        view.post = post.bind(
+            device,
+            &view.targets.hdr.view,
+            &view.targets.bloom[5].view,
+            &lut.view,
+        );
+        view.lut_generation = generation;
     }
 }

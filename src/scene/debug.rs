@@ -1,6 +1,6 @@
 //! Debug views and other render toggles (`render --debug-mode NAME`, the viewer's settings).
 
-/// What the model shader outputs. Codes match `DEBUG_*` in shaders/model.wgsl.
+/// What the model shader outputs ([`DebugMode::code`] is its `DEBUG_*` code).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum DebugMode {
     #[default]
@@ -27,22 +27,24 @@ pub enum DebugMode {
 const UV_NAMES: [&str; 5] = ["map1", "uvset", "uvset1", "uvset2", "bake1"];
 
 impl DebugMode {
+    /// The `DEBUG_*` code the model shader switches on (shaders/frame.wgsl, generated).
     pub fn code(self) -> u32 {
+        use crate::shader_interface::frame::*;
         match self {
-            DebugMode::Shaded => 0,
-            DebugMode::Basic => 1,
-            DebugMode::Normals => 2,
-            DebugMode::Bitangents => 3,
-            DebugMode::Unlit => 4,
-            DebugMode::Albedo => 5,
-            DebugMode::Position0 => 6,
-            DebugMode::Normal0 => 7,
-            DebugMode::Tangent0 => 8,
-            DebugMode::ShaderComplexity => 9,
-            DebugMode::Texture(n) => 16 + n.min(16) as u32,
-            DebugMode::Uv(n) => 40 + n.min(4) as u32,
-            DebugMode::ColorSet(n) => 48 + n.clamp(1, 7) as u32 - 1,
-            DebugMode::ColorSetRaw(n) => 56 + n.clamp(1, 7) as u32 - 1,
+            DebugMode::Shaded => DEBUG_SHADED,
+            DebugMode::Basic => DEBUG_BASIC,
+            DebugMode::Normals => DEBUG_NORMALS,
+            DebugMode::Bitangents => DEBUG_BITANGENTS,
+            DebugMode::Unlit => DEBUG_UNLIT,
+            DebugMode::Albedo => DEBUG_ALBEDO,
+            DebugMode::Position0 => DEBUG_POSITION0,
+            DebugMode::Normal0 => DEBUG_NORMAL0,
+            DebugMode::Tangent0 => DEBUG_TANGENT0,
+            DebugMode::ShaderComplexity => DEBUG_COMPLEXITY,
+            DebugMode::Texture(n) => DEBUG_TEXTURE + n.min(16) as u32,
+            DebugMode::Uv(n) => DEBUG_UV + n.min(4) as u32,
+            DebugMode::ColorSet(n) => DEBUG_COLOR_SET + n.clamp(1, 7) as u32 - 1,
+            DebugMode::ColorSetRaw(n) => DEBUG_COLOR_SET_RAW + n.clamp(1, 7) as u32 - 1,
         }
     }
 
@@ -109,12 +111,14 @@ pub enum Transition {
 }
 
 impl Transition {
+    /// The `TRANSITION_*` code (shaders/frame.wgsl, generated).
     pub fn code(self) -> u32 {
+        use crate::shader_interface::frame::*;
         match self {
-            Transition::Ink => 1,
-            Transition::MetalBox => 2,
-            Transition::Gold => 3,
-            Transition::Ditto => 4,
+            Transition::Ink => TRANSITION_INK,
+            Transition::MetalBox => TRANSITION_METAL_BOX,
+            Transition::Gold => TRANSITION_GOLD,
+            Transition::Ditto => TRANSITION_DITTO,
         }
     }
 
@@ -177,19 +181,19 @@ impl Default for Toggles {
 }
 
 impl Toggles {
-    /// Bits of `RENDER_*` in shaders/model_bindings.wgsl.
+    /// Bits of `RENDER_*` (shaders/frame.wgsl, generated).
     pub fn bits(self) -> u32 {
+        use crate::shader_interface::frame::*;
         [
-            self.diffuse,
-            self.specular,
-            self.emission,
-            self.rim,
-            self.vertex_color,
-            self.vertex_color_scale,
-            self.shadows,
+            (self.diffuse, RENDER_DIFFUSE),
+            (self.specular, RENDER_SPECULAR),
+            (self.emission, RENDER_EMISSION),
+            (self.rim, RENDER_RIM),
+            (self.vertex_color, RENDER_VERTEX_COLOR),
+            (self.vertex_color_scale, RENDER_VERTEX_COLOR_SCALE),
+            (self.shadows, RENDER_SHADOWS),
         ]
         .iter()
-        .enumerate()
-        .fold(0, |m, (i, on)| if *on { m | (1 << i) } else { m })
+        .fold(0, |m, (on, bit)| if *on { m | bit } else { m })
     }
 }

@@ -84,6 +84,8 @@ pub struct RenderSettings {
     pub toggles: super::Toggles,
     /// Elapsed seconds, for UV scrolling and sprite sheets.
     pub time_seconds: f32,
+    /// The floor grid overlay (y = 0 around the orbit target; not the game's).
+    pub grid: bool,
 }
 
 impl Default for RenderSettings {
@@ -100,6 +102,7 @@ impl Default for RenderSettings {
             transition: None,
             toggles: Default::default(),
             time_seconds: 0.0,
+            grid: false,
         }
     }
 }

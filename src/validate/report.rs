@@ -1,9 +1,10 @@
 //! Validation of a whole [`ShaderSet`]: what `validate-shaders`, the tests and shader hot
-//! reload run. Cheap (CPU only): the built-in set validates and writes all four back ends in
+//! reload run (every registered program). Cheap (CPU only): the built-in set validates and writes all four back ends in
 //! well under a second in a debug build.
 use super::backends::{self, BACKENDS};
 use super::bindings::{self, PipelineInterface};
-use super::shaders::{parse_and_validate, Composed, Diagnostic, ModuleSpec, ShaderSet, Stage};
+use super::shaders::{self, Diagnostic, ProgramEntry, ShaderSet, Stage};
+use crate::shader_interface::compose;
 
 /// What to check beyond naga's parse and validation.
 #[derive(Clone, Copy, Default)]
@@ -26,9 +27,9 @@ pub struct BackendResult {
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct ModuleReport {
     pub name: String,
-    /// The piece files, in concatenation order.
+    /// The file (an importable module's, or a program's entry file).
     pub files: Vec<String>,
-    /// True for an include piece validated on its own.
+    /// True for an importable module (`#define_import_path`) composed on its own.
     pub include: bool,
     pub entry_points: Vec<String>,
     pub backends: Vec<BackendResult>,
@@ -53,127 +54,220 @@ impl Report {
     }
 }
 
-fn check_module(
-    set: &ShaderSet,
-    spec: &ModuleSpec,
-    caps: naga::valid::Capabilities,
-    checks: &Checks,
-    include: bool,
-) -> ModuleReport {
-    let composed = Composed::new(set, spec);
-    let mut report = ModuleReport {
-        name: spec.name.clone(),
-        files: spec
-            .pieces
-            .iter()
-            .map(|&i| set.pieces[i].display())
-            .collect(),
+fn empty_report(name: &str, files: Vec<String>, include: bool) -> ModuleReport {
+    ModuleReport {
+        name: name.to_string(),
+        files,
         include,
         entry_points: Vec::new(),
         backends: Vec::new(),
         errors: Vec::new(),
         skipped: None,
-    };
-    let (module, info) = match parse_and_validate(&composed, caps) {
-        Ok(m) => m,
-        Err(d) => {
-            report.errors.push(d);
-            return report;
+    }
+}
+
+/// The import path a naga_oil "import not found" error names, if that is what it is.
+fn missing_import(error: &naga_oil::compose::ComposerError) -> Option<&str> {
+    match &error.inner {
+        naga_oil::compose::ComposerErrorInner::ImportNotFound(what, _) => Some(what),
+        _ => None,
+    }
+}
+
+/// Whether `import` (`smush::common` or `smush::common::Item`) is in module `module`.
+fn names_module(import: &str, module: &str) -> bool {
+    import == module
+        || import
+            .strip_prefix(module)
+            .is_some_and(|r| r.starts_with("::"))
+}
+
+fn check_program(
+    set: &ShaderSet,
+    program: &ProgramEntry,
+    module: &naga::Module,
+    caps: naga::valid::Capabilities,
+    checks: &Checks,
+    report: &mut ModuleReport,
+) {
+    let file = &set.files[program.file];
+    let info = match naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps)
+        .validate(module)
+    {
+        Ok(i) => i,
+        Err(e) => {
+            report.errors.push(Diagnostic::general(
+                Stage::Validate,
+                &program.name,
+                std::path::Path::new(&file.path),
+                shaders::undecorate(&e.as_inner().to_string()),
+            ));
+            return;
         }
     };
     report.entry_points = module.entry_points.iter().map(|e| e.name.clone()).collect();
     let pipelines: Vec<&PipelineInterface> = checks
         .pipelines
         .iter()
-        .filter(|p| p.module == spec.name)
+        .filter(|p| p.module == program.name)
         .collect();
-    if !include && !pipelines.is_empty() {
-        for issue in bindings::check(&module, &info, &pipelines, checks.strict_bindings) {
-            report.errors.push(if issue.span.is_defined() {
-                composed.diagnostic(
-                    Stage::Bindings,
-                    &issue.message,
-                    &[(issue.span, "declared here".to_string())],
-                    Vec::new(),
-                )
-            } else {
-                composed.plain(Stage::Bindings, None, issue.message)
-            });
+    if !pipelines.is_empty() {
+        for issue in bindings::check(module, &info, &pipelines, checks.strict_bindings) {
+            report.errors.push(binding_diagnostic(set, program, issue));
         }
     }
     if checks.backends {
         for (index, ep) in module.entry_points.iter().enumerate() {
             for backend in BACKENDS {
-                let result = backends::write(backend, &module, &info, index);
+                let result = backends::write(backend, module, &info, index);
                 report.backends.push(BackendResult {
                     backend,
                     entry_point: ep.name.clone(),
                     ok: result.is_ok(),
                 });
                 if let Err(why) = result {
-                    report
-                        .errors
-                        .push(composed.plain(backend, Some(&ep.name), why));
+                    let mut d = Diagnostic::general(
+                        backend,
+                        &program.name,
+                        std::path::Path::new(&file.path),
+                        why,
+                    );
+                    d.entry_point = Some(ep.name.clone());
+                    report.errors.push(d);
                 }
             }
         }
     }
-    report
 }
 
-/// Cheap (CPU only): validates every include piece with the pieces it builds on (the ones a
-/// module puts before it), once, so an error in one is reported once; then every module that
-/// does not use a broken include.
-pub fn validate_set(set: &ShaderSet, caps: naga::valid::Capabilities, checks: &Checks) -> Report {
-    let mut modules = Vec::new();
-    let mut broken: Vec<usize> = Vec::new();
-    let mut checked: Vec<usize> = Vec::new();
-    for module in &set.modules {
-        for k in 0..module.pieces.len().saturating_sub(1) {
-            let i = module.pieces[k];
-            if checked.contains(&i) {
-                continue;
-            }
-            checked.push(i);
-            // An include after a broken one is not checked again (its error is already reported).
-            if module.pieces[..k].iter().any(|p| broken.contains(p)) {
-                continue;
-            }
-            let spec = ModuleSpec {
-                name: set.pieces[i].name.clone(),
-                pieces: module.pieces[..=k].to_vec(),
-            };
-            let r = check_module(set, &spec, caps, checks, true);
-            if !r.errors.is_empty() {
-                broken.push(i);
-            }
-            modules.push(r);
-        }
+/// A binding issue located at its global's declaration (in the file that declares it).
+fn binding_diagnostic(
+    set: &ShaderSet,
+    program: &ProgramEntry,
+    issue: bindings::BindingIssue,
+) -> Diagnostic {
+    let message = shaders::undecorate(&issue.message);
+    let located = issue
+        .global
+        .as_deref()
+        .and_then(|g| shaders::locate_global(set, program, g));
+    let Some((file, line, column)) = located else {
+        return Diagnostic::general(
+            Stage::Bindings,
+            &program.name,
+            std::path::Path::new(&set.files[program.file].path),
+            message,
+        );
+    };
+    let f = &set.files[file];
+    let start = f
+        .source
+        .lines()
+        .take(line as usize - 1)
+        .map(|l| l.len() + 1)
+        .sum::<usize>()
+        + column as usize
+        - 1;
+    let end = f.source[start..]
+        .find('\n')
+        .map_or(f.source.len(), |e| start + e);
+    let mut files = codespan_reporting::files::SimpleFiles::new();
+    let id = files.add(f.path.clone(), f.source.clone());
+    let d = codespan_reporting::diagnostic::Diagnostic::error()
+        .with_message(&message)
+        .with_labels(vec![codespan_reporting::diagnostic::Label::primary(
+            id,
+            start..end,
+        )
+        .with_message("declared here")]);
+    let snippet = codespan_reporting::term::emit_into_string(
+        &codespan_reporting::term::Config::default(),
+        &files,
+        &d,
+    )
+    .unwrap_or_default();
+    Diagnostic {
+        stage: Stage::Bindings,
+        module: program.name.clone(),
+        file: f.path.clone(),
+        line: Some(line),
+        column: Some(column),
+        entry_point: None,
+        message,
+        snippet,
     }
-    for spec in &set.modules {
-        let bad: Vec<String> = spec
-            .pieces
-            .iter()
-            .filter(|i| broken.contains(i))
-            .map(|&i| set.pieces[i].name.clone())
-            .collect();
-        if bad.is_empty() {
-            modules.push(check_module(set, spec, caps, checks, false));
-        } else {
-            modules.push(ModuleReport {
-                name: spec.name.clone(),
-                files: spec
-                    .pieces
-                    .iter()
-                    .map(|&i| set.pieces[i].display())
-                    .collect(),
-                include: false,
-                entry_points: Vec::new(),
-                backends: Vec::new(),
-                errors: Vec::new(),
-                skipped: Some(format!("not checked: {} has errors", bad.join(", "))),
-            });
+}
+
+/// Cheap (CPU only): composes every importable module once (an error in one is reported once,
+/// in its file; modules and programs that import it are skipped), then every program: naga
+/// validation, the binding check against the renderer's layouts and blocks, the back ends.
+pub fn validate_set(set: &ShaderSet, caps: naga::valid::Capabilities, checks: &Checks) -> Report {
+    let (mut composer, failures) = compose::composer(&set.files, caps);
+    let mut modules = Vec::new();
+    // Import paths of modules that failed (theirs or an import's error).
+    let mut broken: Vec<String> = Vec::new();
+    for i in set.modules() {
+        let f = &set.files[i];
+        let mut r = empty_report(&f.name, vec![f.path.clone()], true);
+        for failure in failures.iter().filter(|x| x.file == Some(i)) {
+            match missing_import(&failure.error) {
+                Some(m) if broken.iter().any(|b| names_module(m, b)) => {
+                    r.skipped = Some(format!("not checked: {m} has errors"));
+                }
+                _ => r.errors.push(shaders::compose_diagnostic(
+                    set,
+                    &composer,
+                    &f.name,
+                    &failure.error,
+                )),
+            }
         }
+        if r.skipped.is_some() || !r.errors.is_empty() {
+            broken.extend(f.import_path());
+        }
+        modules.push(r);
+    }
+    for program in &set.programs {
+        let f = &set.files[program.file];
+        let mut r = empty_report(&program.name, vec![f.path.clone()], false);
+        match compose::compose(&mut composer, f) {
+            Ok(module) => check_program(set, program, &module, caps, checks, &mut r),
+            Err(e) => match missing_import(&e) {
+                Some(m) if broken.iter().any(|b| names_module(m, b)) => {
+                    r.skipped = Some(format!("not checked: {m} has errors"));
+                }
+                _ => {
+                    let d = shaders::compose_diagnostic(set, &composer, &program.name, &e);
+                    // An error inside an imported module (naga_oil finds type errors only
+                    // when a program uses it) belongs to that module: reported there once,
+                    // and every program importing it is skipped.
+                    let owner = set
+                        .file_by_path(&d.file)
+                        .filter(|&i| i != program.file && set.files[i].import_path().is_some());
+                    match owner.and_then(|i| {
+                        modules
+                            .iter_mut()
+                            .find(|m: &&mut ModuleReport| m.name == set.files[i].name)
+                    }) {
+                        Some(module) => {
+                            let known = module
+                                .errors
+                                .iter()
+                                .any(|x| x.line == d.line && x.message == d.message);
+                            r.skipped = Some(format!("not checked: {} has errors", module.name));
+                            if !known {
+                                module.errors.push(Diagnostic {
+                                    module: module.name.clone(),
+                                    ..d
+                                });
+                            }
+                        }
+                        None => r.errors.push(d),
+                    }
+                }
+            },
+        }
+        modules.push(r);
     }
     Report {
         ok: modules.iter().all(|m| m.errors.is_empty()),

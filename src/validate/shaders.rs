@@ -1,131 +1,105 @@
-//! naga validation of the WGSL, the way wgpu validates it, with errors mapped back to the piece
-//! file they come from.
+//! naga validation of the WGSL, the way wgpu validates it, with errors mapped back to the file
+//! they come from.
 //!
-//! A module is the plain concatenation of its pieces (`common.wgsl` + `model.wgsl`, ...), so
-//! a byte offset in the composed source maps to one piece by its start offset. Errors print as
-//! naga's annotated snippets (codespan), but each label points into its own piece file, so a
-//! modder sees `model.wgsl:120:5`, not a line of the composed text.
+//! A set is the files of `shaders/` (or a user's folder over them) and the registered programs.
+//! Each program is composed from its entry file and the modules it `#import`s with naga_oil
+//! (the same code build.rs uses), which keeps the offset of every module, so an error prints as
+//! naga's annotated snippet in its own file: a modder sees `model.wgsl:120:5`.
 //!
-//! Everything here is CPU only (no `Device`); parsing and validating a module takes a few ms.
+//! Everything here is CPU only (no `Device`); composing and validating a program takes a few ms.
 use crate::error::{Error, Result};
+pub use crate::shader_interface::compose::WgslFile;
 use codespan_reporting::diagnostic::{Diagnostic as CsDiagnostic, Label};
 use codespan_reporting::files::SimpleFiles;
+use naga_oil::compose::{ComposerError, ComposerErrorInner};
 use std::path::{Path, PathBuf};
 
-/// One WGSL file: a module of its own or an include piece.
+/// A program to build from a set: its name and its entry file (index into [`ShaderSet::files`]).
 #[derive(Clone, Debug)]
-pub struct Piece {
-    /// File name, as in `shaders/` (`model.wgsl`).
+pub struct ProgramEntry {
     pub name: String,
-    /// Where it was read from; `None` = the built-in copy.
-    pub path: Option<PathBuf>,
-    pub source: String,
+    pub file: usize,
 }
 
-impl Piece {
-    /// The name errors use: the path it was read from, else `shaders/NAME`.
-    pub fn display(&self) -> String {
-        match &self.path {
-            Some(p) => p.display().to_string(),
-            None => format!("shaders/{}", self.name),
-        }
-    }
-}
-
-/// A module the renderer (or a user) builds: the pieces it is concatenated from, in order.
-#[derive(Clone, Debug)]
-pub struct ModuleSpec {
-    /// `model`, `bloom`, `post`, or the file stem of an extra file.
-    pub name: String,
-    /// Indices into [`ShaderSet::pieces`]; all but the last are include pieces.
-    pub pieces: Vec<usize>,
-}
-
-/// A set of WGSL pieces and the modules made from them.
+/// WGSL files and the programs made from them. Files with a `#define_import_path` are modules
+/// the others import; every other file is a program's entry.
 #[derive(Clone, Debug, Default)]
 pub struct ShaderSet {
-    pub pieces: Vec<Piece>,
-    pub modules: Vec<ModuleSpec>,
+    pub files: Vec<WgslFile>,
+    pub programs: Vec<ProgramEntry>,
 }
 
 impl ShaderSet {
-    /// Cheap: a set from `(module name, [(file name, source)])` lists, pieces shared by name.
-    pub fn from_parts(modules: &[(&str, &[(&str, &str)])]) -> Self {
-        let mut set = ShaderSet::default();
-        for (name, pieces) in modules {
-            let indices = pieces
-                .iter()
-                .map(|(file, src)| set.piece_index(file, None, src))
-                .collect();
-            set.modules.push(ModuleSpec {
-                name: name.to_string(),
-                pieces: indices,
-            });
-        }
-        set
+    /// Cheap: the built-in files and every registered program (the shader registry).
+    pub fn builtin() -> Self {
+        let files = crate::shader_interface::registry::builtin_files();
+        let programs = crate::shader_interface::programs::PROGRAMS
+            .iter()
+            .filter_map(|p| {
+                let file = files.iter().position(|f| f.name == p.file)?;
+                Some(ProgramEntry {
+                    name: p.name.to_string(),
+                    file,
+                })
+            })
+            .collect();
+        ShaderSet { files, programs }
     }
 
-    fn piece_index(&mut self, name: &str, path: Option<PathBuf>, source: &str) -> usize {
-        if let Some(i) = self.pieces.iter().position(|p| p.name == name) {
-            return i;
-        }
-        self.pieces.push(Piece {
-            name: name.to_string(),
-            path,
-            source: source.to_string(),
-        });
-        self.pieces.len() - 1
-    }
-
-    /// Reads `dir` over `base` (the built-in set): a file of the same name replaces the
-    /// built-in piece, a missing one keeps it (so a modder can override only `model.wgsl`),
-    /// and every other `*.wgsl` in `dir` becomes a module of its own. Errors name the file.
+    /// Reads `dir` over `base`: a file of the same name replaces the built-in one, a missing
+    /// one keeps it (so a modder can override only `model.wgsl`); another file is a module
+    /// others may import (it has `#define_import_path`) or a program of its own. Errors name
+    /// the file.
     pub fn from_dir(dir: &Path, base: &ShaderSet) -> Result<Self> {
         let entries = std::fs::read_dir(dir).map_err(|e| Error::file(dir, e))?;
-        let mut files: Vec<PathBuf> = entries
+        let mut paths: Vec<PathBuf> = entries
             .filter_map(|e| e.ok().map(|e| e.path()))
             .filter(|p| p.is_file() && p.extension().is_some_and(|x| x == "wgsl"))
             .collect();
-        files.sort();
+        paths.sort();
         let mut set = base.clone();
-        for path in files {
+        for path in paths {
             let source = std::fs::read_to_string(&path).map_err(|e| Error::file(&path, e))?;
             let name = path
                 .file_name()
                 .map(|n| n.to_string_lossy().into_owned())
                 .unwrap_or_default();
-            match set.pieces.iter_mut().find(|p| p.name == name) {
-                Some(p) => {
-                    p.source = source;
-                    p.path = Some(path);
-                }
+            let file = WgslFile {
+                name: name.clone(),
+                path: path.display().to_string(),
+                source,
+            };
+            match set.files.iter().position(|f| f.name == name) {
+                Some(i) => set.files[i] = file,
                 None => {
-                    let stem = name.trim_end_matches(".wgsl").to_string();
-                    let i = set.piece_index(&name, Some(path), &source);
-                    set.modules.push(ModuleSpec {
-                        name: stem,
-                        pieces: vec![i],
-                    });
+                    let program = file.import_path().is_none();
+                    set.files.push(file);
+                    if program {
+                        set.programs.push(ProgramEntry {
+                            name: name.trim_end_matches(".wgsl").to_string(),
+                            file: set.files.len() - 1,
+                        });
+                    }
                 }
             }
         }
         Ok(set)
     }
 
-    pub fn module(&self, name: &str) -> Option<&ModuleSpec> {
-        self.modules.iter().find(|m| m.name == name)
+    pub fn program(&self, name: &str) -> Option<&ProgramEntry> {
+        self.programs.iter().find(|m| m.name == name)
     }
 
-    /// Include pieces: those some module concatenates before its own file.
-    pub fn includes(&self) -> Vec<usize> {
-        let mut v: Vec<usize> = self
-            .modules
-            .iter()
-            .flat_map(|m| m.pieces[..m.pieces.len().saturating_sub(1)].iter().copied())
-            .collect();
-        v.sort();
-        v.dedup();
-        v
+    /// Cheap: the files that are importable modules.
+    pub fn modules(&self) -> Vec<usize> {
+        (0..self.files.len())
+            .filter(|&i| self.files[i].import_path().is_some())
+            .collect()
+    }
+
+    /// The index of the file whose path naga_oil reports.
+    pub fn file_by_path(&self, path: &str) -> Option<usize> {
+        self.files.iter().position(|f| f.path == path)
     }
 }
 
@@ -220,137 +194,6 @@ impl std::fmt::Display for ShaderErrors {
 
 impl std::error::Error for ShaderErrors {}
 
-/// A module concatenated from its pieces, with the byte offset each piece starts at.
-pub struct Composed<'a> {
-    pub set: &'a ShaderSet,
-    pub spec: &'a ModuleSpec,
-    pub source: String,
-    starts: Vec<usize>,
-}
-
-impl<'a> Composed<'a> {
-    pub fn new(set: &'a ShaderSet, spec: &'a ModuleSpec) -> Self {
-        let mut source = String::new();
-        let mut starts = Vec::new();
-        for &i in &spec.pieces {
-            starts.push(source.len());
-            let src = &set.pieces[i].source;
-            source.push_str(src);
-            if !src.ends_with('\n') {
-                source.push('\n');
-            }
-        }
-        Composed {
-            set,
-            spec,
-            source,
-            starts,
-        }
-    }
-
-    /// (position in `spec.pieces`, byte offset inside that piece) of a composed offset.
-    fn locate(&self, offset: usize) -> (usize, usize) {
-        let k = self
-            .starts
-            .iter()
-            .rposition(|&s| s <= offset)
-            .unwrap_or_default();
-        let len = self.set.pieces[self.spec.pieces[k]].source.len();
-        (k, (offset - self.starts[k]).min(len))
-    }
-
-    fn last_file(&self) -> String {
-        self.spec
-            .pieces
-            .last()
-            .map(|&i| self.set.pieces[i].display())
-            .unwrap_or_default()
-    }
-
-    /// A diagnostic whose labels are composed-source spans, rendered over the piece files.
-    pub fn diagnostic(
-        &self,
-        stage: Stage,
-        message: &str,
-        labels: &[(naga::Span, String)],
-        notes: Vec<String>,
-    ) -> Diagnostic {
-        let mut files = SimpleFiles::new();
-        let ids: Vec<usize> = self
-            .spec
-            .pieces
-            .iter()
-            .map(|&i| {
-                let p = &self.set.pieces[i];
-                files.add(p.display(), p.source.clone())
-            })
-            .collect();
-        let mut cs_labels = Vec::new();
-        let mut first = None;
-        for (span, text) in labels {
-            let Some(range) = span.to_range() else {
-                continue;
-            };
-            let (k, start) = self.locate(range.start);
-            let (k2, end) = self.locate(range.end.max(range.start));
-            let end = if k2 == k { end.max(start) } else { start };
-            first.get_or_insert((k, start));
-            cs_labels.push(Label::primary(ids[k], start..end).with_message(text.clone()));
-        }
-        let (file, line, column) = match first {
-            Some((k, off)) => {
-                let piece = &self.set.pieces[self.spec.pieces[k]];
-                let (l, c) = line_column(&piece.source, off);
-                (piece.display(), Some(l), Some(c))
-            }
-            None => (self.last_file(), None, None),
-        };
-        let snippet = if cs_labels.is_empty() {
-            String::new()
-        } else {
-            let d = CsDiagnostic::error()
-                .with_message(message)
-                .with_labels(cs_labels)
-                .with_notes(notes.clone());
-            codespan_reporting::term::emit_into_string(
-                &codespan_reporting::term::Config::default(),
-                &files,
-                &d,
-            )
-            .unwrap_or_default()
-        };
-        let mut message = message.to_string();
-        for n in notes {
-            message.push_str("\n  ");
-            message.push_str(&n);
-        }
-        Diagnostic {
-            stage,
-            module: self.spec.name.clone(),
-            file,
-            line,
-            column,
-            entry_point: None,
-            message,
-            snippet,
-        }
-    }
-
-    /// An error with no source location (a back end, the device).
-    pub fn plain(&self, stage: Stage, entry_point: Option<&str>, message: String) -> Diagnostic {
-        Diagnostic {
-            stage,
-            module: self.spec.name.clone(),
-            file: self.last_file(),
-            line: None,
-            column: None,
-            entry_point: entry_point.map(str::to_string),
-            message,
-            snippet: String::new(),
-        }
-    }
-}
-
 /// 1-based line and column (in characters) of a byte offset.
 fn line_column(source: &str, offset: usize) -> (u32, u32) {
     let mut offset = offset.min(source.len());
@@ -373,27 +216,160 @@ pub fn default_capabilities() -> naga::valid::Capabilities {
     )
 }
 
-/// Cheap (CPU only): parses and validates one module with naga.
-pub fn parse_and_validate(
-    composed: &Composed,
-    caps: naga::valid::Capabilities,
-) -> std::result::Result<(naga::Module, naga::valid::ModuleInfo), Diagnostic> {
-    let module = naga::front::wgsl::parse_str(&composed.source).map_err(|e| {
-        let labels: Vec<(naga::Span, String)> =
-            e.labels().map(|(s, t)| (s, t.to_string())).collect();
-        let notes = e.notes().map(|n| format!("note: {n}")).collect();
-        composed.diagnostic(Stage::Parse, e.message(), &labels, notes)
-    })?;
-    let mut validator = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps);
-    let info = validator.validate(&module).map_err(|e| {
-        let labels: Vec<(naga::Span, String)> = e.spans().cloned().collect();
-        let mut notes = Vec::new();
-        let mut source: &dyn std::error::Error = e.as_inner();
-        while let Some(next) = source.source() {
-            notes.push(next.to_string());
-            source = next;
+/// A naga_oil error as a diagnostic in the file it points into. `composer` must be the one
+/// that produced it.
+pub fn compose_diagnostic(
+    set: &ShaderSet,
+    composer: &naga_oil::compose::Composer,
+    program: &str,
+    error: &ComposerError,
+) -> Diagnostic {
+    let path = error.source.path(composer).clone();
+    let source = error.source.source(composer).into_owned();
+    let shift = error.source.offset();
+    let map = |r: std::ops::Range<usize>| {
+        let mask = (1usize << 21) - 1;
+        ((r.start & mask).saturating_sub(shift))..((r.end & mask).saturating_sub(shift))
+    };
+    let mut notes = Vec::new();
+    let (message, labels): (String, Vec<(std::ops::Range<usize>, String)>) = match &error.inner {
+        ComposerErrorInner::WgslParseError(e) => {
+            notes.extend(e.notes().map(|n| format!("note: {n}")));
+            (
+                e.message().to_string(),
+                e.labels()
+                    .filter_map(|(s, t)| s.to_range().map(|r| (map(r), t.to_string())))
+                    .collect(),
+            )
         }
-        composed.diagnostic(Stage::Validate, &e.as_inner().to_string(), &labels, notes)
-    })?;
-    Ok((module, info))
+        ComposerErrorInner::ShaderValidationError(e)
+        | ComposerErrorInner::HeaderValidationError(e) => {
+            let mut source_err: &dyn std::error::Error = e.as_inner();
+            while let Some(next) = source_err.source() {
+                notes.push(next.to_string());
+                source_err = next;
+            }
+            (
+                e.as_inner().to_string(),
+                e.spans()
+                    .filter_map(|(s, t)| s.to_range().map(|r| (map(r), t.clone())))
+                    .collect(),
+            )
+        }
+        ComposerErrorInner::ImportNotFound(what, pos) => (
+            format!("import `{what}` not found (no file in the set has that #define_import_path)"),
+            vec![(*pos..*pos, "imported here".to_string())],
+        ),
+        other => (other.to_string(), Vec::new()),
+    };
+    let message = undecorate(&message);
+    let notes: Vec<String> = notes.iter().map(|n| undecorate(n)).collect();
+    let file = set
+        .file_by_path(&path)
+        .map(|i| set.files[i].path.clone())
+        .unwrap_or(path);
+    let first = labels.first().map(|(r, _)| line_column(&source, r.start));
+    let snippet = if labels.is_empty() {
+        String::new()
+    } else {
+        let mut files = SimpleFiles::new();
+        let id = files.add(file.clone(), source.clone());
+        let len = source.len();
+        let d = CsDiagnostic::error()
+            .with_message(&message)
+            .with_labels(
+                labels
+                    .iter()
+                    .map(|(r, t)| {
+                        Label::primary(id, r.start.min(len)..r.end.min(len).max(r.start.min(len)))
+                            .with_message(undecorate(t))
+                    })
+                    .collect(),
+            )
+            .with_notes(notes.clone());
+        codespan_reporting::term::emit_into_string(
+            &codespan_reporting::term::Config::default(),
+            &files,
+            &d,
+        )
+        .unwrap_or_default()
+    };
+    let mut full = message;
+    for n in notes {
+        full.push_str("\n  ");
+        full.push_str(&n);
+    }
+    Diagnostic {
+        stage: match error.inner {
+            ComposerErrorInner::ShaderValidationError(_)
+            | ComposerErrorInner::HeaderValidationError(_) => Stage::Validate,
+            _ => Stage::Parse,
+        },
+        module: program.to_string(),
+        file,
+        line: first.map(|(l, _)| l),
+        column: first.map(|(_, c)| c),
+        entry_point: None,
+        message: full,
+        snippet,
+    }
+}
+
+/// Names naga_oil decorated (`ItemX_naga_oil_mod_X<base32 module>X`) as `module::Item`.
+pub fn undecorate(text: &str) -> String {
+    const PRE: &str = "X_naga_oil_mod_X";
+    let mut out = String::new();
+    let mut rest = text;
+    while let Some(i) = rest.find(PRE) {
+        let after = &rest[i + PRE.len()..];
+        let end = after
+            .find(|c: char| !c.is_ascii_alphanumeric())
+            .unwrap_or(after.len());
+        let encoded = after[..end].strip_suffix('X').unwrap_or(&after[..end]);
+        // The item name is the identifier right before the marker.
+        let head = &rest[..i];
+        let start = head
+            .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .map_or(0, |p| p + 1);
+        match data_encoding::BASE32_NOPAD.decode(encoded.as_bytes()) {
+            Ok(bytes) => {
+                out.push_str(&head[..start]);
+                out.push_str(&String::from_utf8_lossy(&bytes));
+                out.push_str("::");
+                out.push_str(&head[start..]);
+            }
+            Err(_) => out.push_str(&rest[..i + PRE.len() + end]),
+        }
+        rest = &after[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The file and 1-based line/column of the declaration of global `name` (undecorated) in
+/// `set`, for binding issues (their naga spans are in the composed module).
+pub fn locate_global(
+    set: &ShaderSet,
+    program: &ProgramEntry,
+    name: &str,
+) -> Option<(usize, u32, u32)> {
+    let plain = undecorate(name);
+    let item = plain.rsplit("::").next().unwrap_or(&plain);
+    let module = plain.rsplit_once("::").map(|(m, _)| m.to_string());
+    let candidates: Vec<usize> = match &module {
+        Some(m) => (0..set.files.len())
+            .filter(|&i| set.files[i].import_path().as_deref() == Some(m.as_str()))
+            .collect(),
+        None => vec![program.file],
+    };
+    for i in candidates {
+        let src = &set.files[i].source;
+        for pattern in [format!("> {item}:"), format!("var {item}:")] {
+            if let Some(pos) = src.find(&pattern) {
+                let (l, c) = line_column(src, pos);
+                return Some((i, l, c));
+            }
+        }
+    }
+    None
 }

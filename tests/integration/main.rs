@@ -5,6 +5,7 @@ mod cli;
 mod common;
 mod folder_cli;
 mod formulas;
+mod frame_passes;
 mod gltf_import;
 mod golden;
 mod material_model;

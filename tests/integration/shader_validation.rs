@@ -25,8 +25,8 @@ fn full_checks(pipelines: &[smush_viewer::validate::bindings::PipelineInterface]
 /// A copy of the built-in shaders in a temp folder.
 fn shader_copy(name: &str) -> PathBuf {
     let dir = temp_dir(name);
-    for p in &builtin_set().pieces {
-        std::fs::write(dir.join(&p.name), &p.source).unwrap();
+    for f in &builtin_set().files {
+        std::fs::write(dir.join(&f.name), &f.source).unwrap();
     }
     dir
 }
@@ -64,8 +64,98 @@ fn builtin_shaders_validate_and_write_spirv_msl_hlsl_glsl_for_every_entry_point(
         assert!(m.backends.iter().all(|b| b.ok), "{name}");
     }
     assert_eq!(report.module("bloom").unwrap().entry_points.len(), 4);
-    // common.wgsl is validated on its own as an include piece.
+    // common.wgsl is composed on its own as an importable module.
     assert!(report.module("common.wgsl").unwrap().include);
+    // Every registered program was checked, none skipped.
+    for p in smush_viewer::shader_interface::programs::PROGRAMS {
+        let m = report.module(p.name).unwrap();
+        assert!(
+            m.skipped.is_none() && !m.entry_points.is_empty(),
+            "{}",
+            p.name
+        );
+        assert!(!m.backends.is_empty(), "{}", p.name);
+    }
+}
+
+/// Every file in shaders/ is in the registry's set: an importable module or a registered
+/// program's entry file; an unmodified copy of the folder validates.
+#[test]
+fn every_file_in_shaders_is_registered_and_a_copy_of_the_folder_validates() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
+    let set = builtin_set();
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".wgsl"))
+        .collect();
+    names.sort();
+    let mut built_in: Vec<String> = set.files.iter().map(|f| f.name.clone()).collect();
+    built_in.sort();
+    assert_eq!(names, built_in);
+    for f in &set.files {
+        let is_program = smush_viewer::shader_interface::programs::PROGRAMS
+            .iter()
+            .any(|p| p.file == f.name);
+        assert!(
+            is_program ^ f.import_path().is_some(),
+            "{}: neither a registered program nor an importable module",
+            f.name
+        );
+    }
+    let report = validate_dir(&dir);
+    let errors: Vec<String> = report.errors().map(|e| e.to_string()).collect();
+    assert!(report.ok, "{}", errors.join("\n"));
+    let copy = shader_copy("unmodified_copy");
+    let report = validate_dir(&copy);
+    assert!(report.ok, "{:?}", report.errors().collect::<Vec<_>>());
+}
+
+/// The hand-packed vertex buffer (unorm colour sets) gives every input of the model program's
+/// vertex stage at its location, and the check notices a wrong one.
+#[test]
+fn the_vertex_layout_matches_the_model_programs_inputs() {
+    use smush_viewer::validate::bindings::check_vertex_layout;
+    let source = smush_viewer::shader_interface::layouts::MODEL.source;
+    let module = naga::front::wgsl::parse_str(source).unwrap();
+    let attributes = smush_viewer::gpu::mesh::VERTEX_ATTRIBUTES;
+    assert!(check_vertex_layout(&module, "vs_main", &attributes).is_empty());
+    let mut wrong = attributes;
+    wrong[2].format = wgpu::VertexFormat::Float32x2;
+    let issues = check_vertex_layout(&module, "vs_main", &wrong);
+    assert_eq!(issues.len(), 1, "{issues:?}");
+    assert!(issues[0].contains("@location(2)"), "{issues:?}");
+    let missing = &attributes[..14];
+    assert!(check_vertex_layout(&module, "vs_main", missing)
+        .iter()
+        .any(|i| i.contains("@location(14)")));
+}
+
+/// Swapping two vec4 fields of the frame block keeps every size: the field comparison still
+/// catches it (the renderer would write the eye into what the shader reads as the light).
+#[test]
+fn swapped_fields_of_a_block_are_reported() {
+    let dir = shader_copy("swapped_fields");
+    let frame = dir.join("frame.wgsl");
+    let src = std::fs::read_to_string(&frame).unwrap();
+    let swapped = src.replacen(
+        "    eye: vec4<f32>,\n    // xyz = direction toward the light.\n    light_direction: vec4<f32>,",
+        "    light_direction: vec4<f32>,\n    // xyz = direction toward the light.\n    eye: vec4<f32>,",
+        1,
+    );
+    assert_ne!(swapped, src, "frame.wgsl changed: update this test");
+    std::fs::write(&frame, swapped).unwrap();
+    let report = validate_dir(&dir);
+    let msgs: Vec<String> = report
+        .errors()
+        .filter(|e| e.stage == Stage::Bindings)
+        .map(|e| e.message.clone())
+        .collect();
+    assert!(
+        msgs.iter()
+            .any(|m| m.contains("`light_direction: vec4<f32>`") && m.contains("`eye: vec4<f32>`")),
+        "{msgs:#?}"
+    );
 }
 
 #[test]
@@ -87,7 +177,10 @@ fn every_wgsl_binding_matches_the_rust_bind_group_layouts() {
     // The layout entries really are compared: the model pipeline has all four groups (frame,
     // mesh, material, shadow) and none is empty (strict mode above fails on any entry the WGSL
     // does not declare).
-    let model = interfaces.iter().find(|p| p.label == "model").unwrap();
+    let model = interfaces
+        .iter()
+        .find(|p| p.label == "model shaded")
+        .unwrap();
     assert_eq!(model.groups.len(), 4);
     assert!(model.groups.iter().all(|g| !g.is_empty()));
 }
@@ -96,7 +189,10 @@ fn every_wgsl_binding_matches_the_rust_bind_group_layouts() {
 #[test]
 fn binding_check_reports_a_wrong_dimension_size_or_missing_binding() {
     let mut interfaces = pipeline_interfaces();
-    let model = interfaces.iter_mut().find(|p| p.label == "model").unwrap();
+    let model = interfaces
+        .iter_mut()
+        .find(|p| p.label == "model shaded")
+        .unwrap();
     // texture0 (group 2, binding 1) as a cube; the frame block 16 bytes too large.
     for e in model.groups[2].iter_mut() {
         if e.binding == 1 {
@@ -112,7 +208,10 @@ fn binding_check_reports_a_wrong_dimension_size_or_missing_binding() {
         *min_binding_size = wgpu::BufferSize::new(min_binding_size.unwrap().get() + 16);
     }
     // The post layout loses its LUT binding.
-    let post = interfaces.iter_mut().find(|p| p.label == "post").unwrap();
+    let post = interfaces
+        .iter_mut()
+        .find(|p| p.label == "post post")
+        .unwrap();
     post.groups[0].retain(|e| e.binding != 3);
     let report = validate_set(
         &builtin_set(),

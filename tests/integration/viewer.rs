@@ -257,7 +257,12 @@ fn view_shader_dir_reloads_broken_then_fixed_shaders() {
     use smush_viewer::app::shader_reload::ShaderReload;
     let dir = crate::common::temp_dir("view_shader_dir");
     let model = dir.join("model.wgsl");
-    let builtin = smush_viewer::gpu::shaders::MODEL.1;
+    let builtin = smush_viewer::shader_interface::registry::builtin_files()
+        .into_iter()
+        .find(|f| f.name == "model.wgsl")
+        .expect("model.wgsl is built in")
+        .source;
+    let builtin = builtin.as_str();
     std::fs::write(&model, builtin).expect("write");
     let mut r = crate::common::renderer();
     let mut reload = ShaderReload::new(&dir, &mut r).expect("watch");

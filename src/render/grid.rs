@@ -1,0 +1,138 @@
+//! The floor grid overlay (shaders/grid.wgsl): the y = 0 plane around the orbit target, drawn
+//! after the model passes against the scene's depth, so models hide it. Not the game's; the
+//! viewer's View → Floor grid and `render --grid` turn it on.
+use crate::gpu::{DEPTH_FORMAT, HDR_FORMAT};
+use crate::scene::Camera;
+use crate::shader_interface::layouts::GRID;
+use crate::shader_interface::registry;
+use std::collections::HashMap;
+
+/// The grid block (shaders/grid.wgsl, generated).
+pub use crate::shader_interface::bindings::grid::GridUniforms;
+
+impl GridUniforms {
+    /// A plane centred under the camera's target, sized to the view distance, a line per unit
+    /// (a power of ten of the distance, so lines neither vanish nor crowd).
+    pub fn new(camera: &Camera) -> Self {
+        let half = (camera.distance * 4.0).max(1.0);
+        let spacing = 10f32.powf((camera.distance.max(1e-3) / 10.0).log10().floor());
+        GridUniforms {
+            center: [camera.target.x, 0.0, camera.target.z, half],
+            params: [spacing, 0.8, 0.0, 0.0],
+        }
+    }
+}
+
+/// One view's grid block and its bind group.
+pub struct GridBindings {
+    pub(super) buffer: wgpu::Buffer,
+    pub(super) bind_group: wgpu::BindGroup,
+}
+
+pub struct GridPass {
+    module: wgpu::ShaderModule,
+    layout: wgpu::PipelineLayout,
+    grid_layout: wgpu::BindGroupLayout,
+    /// One pipeline per sample count (the frame is multisampled when a material needs it).
+    pipelines: HashMap<u32, wgpu::RenderPipeline>,
+}
+
+impl GridPass {
+    /// Costly: the module and layouts; pipelines are built on first use per sample count.
+    /// `frame_layout` is the model program's group 0 (the view's frame bind group).
+    pub fn new(device: &wgpu::Device, frame_layout: &wgpu::BindGroupLayout) -> Self {
+        let grid_layout = GRID.bind_group_layout(device, 1);
+        let layout =
+            registry::pipeline_layout(device, &GRID, "grid", &[frame_layout, &grid_layout]);
+        GridPass {
+            module: GRID.create_module(device),
+            layout,
+            grid_layout,
+            pipelines: HashMap::new(),
+        }
+    }
+
+    /// Costly: a view's grid block.
+    pub fn bindings(&self, device: &wgpu::Device) -> GridBindings {
+        let buffer = crate::gpu::counters::buffer(
+            device,
+            &wgpu::BufferDescriptor {
+                label: Some("grid uniforms"),
+                size: std::mem::size_of::<GridUniforms>() as u64,
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            },
+        );
+        let bind_group = crate::gpu::counters::bind_group(
+            device,
+            &wgpu::BindGroupDescriptor {
+                label: Some("grid"),
+                layout: &self.grid_layout,
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: buffer.as_entire_binding(),
+                }],
+            },
+        );
+        GridBindings { buffer, bind_group }
+    }
+
+    /// Costly the first time for a sample count (pipeline compile), cheap after.
+    pub fn prepare(&mut self, device: &wgpu::Device, samples: u32) {
+        if self.pipelines.contains_key(&samples) {
+            return;
+        }
+        let p = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("grid"),
+            layout: Some(&self.layout),
+            vertex: wgpu::VertexState {
+                module: &self.module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: Default::default(),
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(false),
+                depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: wgpu::MultisampleState {
+                count: samples,
+                ..Default::default()
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &self.module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: HDR_FORMAT,
+                    blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        self.pipelines.insert(samples, p);
+    }
+
+    /// Cheap: records the grid into an open model-target pass (after [`Self::prepare`]).
+    pub fn draw(
+        &self,
+        pass: &mut wgpu::RenderPass,
+        frame: &wgpu::BindGroup,
+        view: &GridBindings,
+        samples: u32,
+    ) {
+        let Some(pipeline) = self.pipelines.get(&samples) else {
+            return;
+        };
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, frame, &[]);
+        pass.set_bind_group(1, &view.bind_group, &[]);
+        pass.draw(0..6, 0..1);
+    }
+}

@@ -1,0 +1,94 @@
+//! The shader programs, registered once: each is one entry file in `shaders/` and the
+//! pipelines the renderer builds from it (their entry points). `build.rs` composes every
+//! program from this table, generates its Rust interface and embeds its WGSL; the renderer,
+//! `validate-shaders`, hot reload and the tests all read the same table. Plain data (no
+//! dependencies), so `build.rs` includes this file too.
+
+/// One pipeline built from a program.
+#[derive(Clone, Copy, Debug)]
+pub struct PipelineSpec {
+    pub name: &'static str,
+    pub entry_points: &'static [&'static str],
+}
+
+/// One shader program: an entry file and its pipelines.
+#[derive(Clone, Copy, Debug)]
+pub struct ProgramSpec {
+    /// The program's name (`model`), also its generated module's name.
+    pub name: &'static str,
+    /// Its entry file in `shaders/`; the modules it imports are found by `#define_import_path`.
+    pub file: &'static str,
+    pub pipelines: &'static [PipelineSpec],
+}
+
+impl ProgramSpec {
+    pub fn pipeline(&self, name: &str) -> Option<&'static PipelineSpec> {
+        self.pipelines.iter().find(|p| p.name == name)
+    }
+}
+
+const fn pipeline(name: &'static str, entry_points: &'static [&'static str]) -> PipelineSpec {
+    PipelineSpec { name, entry_points }
+}
+
+pub const PROGRAMS: &[ProgramSpec] = &[
+    ProgramSpec {
+        name: "model",
+        file: "model.wgsl",
+        pipelines: &[
+            pipeline("shaded", &["vs_main", "fs_main"]),
+            pipeline("debug", &["vs_main", "fs_debug"]),
+        ],
+    },
+    ProgramSpec {
+        name: "bloom",
+        file: "bloom.wgsl",
+        pipelines: &[
+            pipeline("threshold", &["vs_main", "fs_threshold"]),
+            pipeline("blur", &["vs_main", "fs_blur"]),
+            pipeline("combine", &["vs_main", "fs_combine"]),
+        ],
+    },
+    ProgramSpec {
+        name: "post",
+        file: "post.wgsl",
+        pipelines: &[pipeline("post", &["vs_main", "fs_main"])],
+    },
+    ProgramSpec {
+        name: "prefilter",
+        file: "prefilter.wgsl",
+        pipelines: &[
+            pipeline("equirect", &["equirect_to_cube"]),
+            pipeline("downsample", &["downsample"]),
+            pipeline("prefilter", &["prefilter"]),
+        ],
+    },
+    ProgramSpec {
+        name: "shadow_depth",
+        file: "shadow_depth.wgsl",
+        pipelines: &[pipeline("depth", &["vs_depth"])],
+    },
+    ProgramSpec {
+        name: "shadow_moments",
+        file: "shadow_moments.wgsl",
+        pipelines: &[pipeline("moments", &["vs_main", "fs_moments"])],
+    },
+    ProgramSpec {
+        name: "grid",
+        file: "grid.wgsl",
+        pipelines: &[pipeline("grid", &["vs_main", "fs_main"])],
+    },
+    ProgramSpec {
+        name: "shadow_probe",
+        file: "shadow_probe.wgsl",
+        pipelines: &[
+            pipeline("points", &["probe_points"]),
+            pipeline("vsm", &["probe_vsm"]),
+        ],
+    },
+];
+
+/// Cheap: the program registered under `name`.
+pub fn program(name: &str) -> Option<&'static ProgramSpec> {
+    PROGRAMS.iter().find(|p| p.name == name)
+}

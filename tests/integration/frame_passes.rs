@@ -1,0 +1,184 @@
+//! The frame as passes: several views of different sizes in one submit, the compute slot
+//! running before the model passes, the floor grid in the overlay slot, the per-pass profile.
+use crate::common::{
+    add_quad, assert_no_gpu_errors, front_ortho, renderer, settings, unlit_material,
+};
+use glam::{Vec2, Vec3};
+use smush_viewer::render::{ComputeJob, Renderer};
+use smush_viewer::scene::{Camera, Projection, RenderPass, Scene};
+use std::sync::Arc;
+
+fn quad_scene(color: [u8; 3]) -> Scene {
+    let mut scene = Scene::default();
+    let m = unlit_material(&mut scene, "unlit", RenderPass::Opaque, color, 255);
+    add_quad(&mut scene, m, Vec3::ZERO, Vec2::splat(2.0));
+    scene
+}
+
+#[test]
+fn two_views_of_different_sizes_render_in_one_submit() {
+    let mut r = renderer();
+    let scene = quad_scene([200, 60, 10]);
+    let gpu = r.upload_scene(&scene);
+    let cam = front_ortho(1.0);
+    let s = settings(8, 8);
+    let mut a = r.create_view(32, 32, gpu.sample_count);
+    let mut b = r.create_view(64, 16, gpu.sample_count);
+    let ca = r.encode_frame(&mut a, &gpu, &cam, &s).unwrap();
+    let cb = r.encode_frame(&mut b, &gpu, &cam, &s).unwrap();
+    r.context().queue.submit([ca, cb]);
+    let ia = r.read_view_output(&a).unwrap();
+    let ib = r.read_view_output(&b).unwrap();
+    assert_eq!(ia.dimensions(), (32, 32));
+    assert_eq!(ib.dimensions(), (64, 16));
+    // Both show the quad (the camera fills each view's height with it).
+    for img in [&ia, &ib] {
+        let (w, h) = img.dimensions();
+        let p = img.get_pixel(w / 2, h / 2).0;
+        assert!(p[0] > 150 && p[2] < 60, "{p:?}");
+    }
+    // The same frame through the renderer's own view gives the same pixels.
+    r.render_frame(&gpu, &cam, &settings(32, 32)).unwrap();
+    assert_eq!(r.read_output().unwrap(), ia);
+    assert_no_gpu_errors(&r);
+}
+
+/// Writes CustomVector3 (emission colour) of one material's block: green only.
+struct WriteEmission {
+    pipeline: wgpu::ComputePipeline,
+    bind_group: wgpu::BindGroup,
+}
+
+impl ComputeJob for WriteEmission {
+    fn label(&self) -> &str {
+        "write emission"
+    }
+    fn encode(&self, pass: &mut wgpu::ComputePass<'_>) {
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.dispatch_workgroups(1, 1, 1);
+    }
+}
+
+fn write_emission_job(r: &Renderer, block: &wgpu::Buffer) -> WriteEmission {
+    let device = &r.context().device;
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("write emission"),
+        source: wgpu::ShaderSource::Wgsl(
+            "@group(0) @binding(0) var<storage, read_write> block: array<vec4<f32>>;\n\
+             @compute @workgroup_size(1) fn main() { block[3] = vec4<f32>(0.0, 1.0, 0.0, 1.0); }"
+                .into(),
+        ),
+    });
+    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some("write emission"),
+        layout: None,
+        module: &module,
+        entry_point: Some("main"),
+        compilation_options: Default::default(),
+        cache: None,
+    });
+    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: None,
+        layout: &pipeline.get_bind_group_layout(0),
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: block.as_entire_binding(),
+        }],
+    });
+    WriteEmission {
+        pipeline,
+        bind_group,
+    }
+}
+
+#[test]
+fn the_compute_slot_runs_before_the_model_passes_of_the_same_frame() {
+    let mut r = renderer();
+    let scene = quad_scene([200, 200, 200]);
+    let mut gpu = r.upload_scene(&scene);
+    let (cam, s) = (front_ortho(1.0), settings(16, 16));
+    r.render_frame(&gpu, &cam, &s).unwrap();
+    let before = r.read_hdr().unwrap()[8 * 16 + 8];
+    assert!(before[0] > 0.3 && before[1] > 0.3, "{before:?}");
+    let job = write_emission_job(&r, &gpu.materials[0].buffer);
+    gpu.compute.push(Arc::new(job));
+    r.render_frame(&gpu, &cam, &s).unwrap();
+    let after = r.read_hdr().unwrap()[8 * 16 + 8];
+    // Emission = Texture5 × CustomVector3: only green is left, in this very frame.
+    assert!(after[0] < 0.01 && after[2] < 0.01, "{after:?}");
+    assert!((after[1] - before[1]).abs() < 0.02, "{before:?} {after:?}");
+    assert_no_gpu_errors(&r);
+}
+
+/// A camera almost straight above the origin, orthographic, showing x and z in [−2, 2].
+fn top_down() -> Camera {
+    Camera {
+        target: Vec3::ZERO,
+        yaw_degrees: 0.0,
+        pitch_degrees: 89.0,
+        distance: 10.0,
+        projection: Projection::Orthographic { half_height: 2.0 },
+        near: 0.1,
+        far: 100.0,
+    }
+}
+
+/// Grey grid pixels (alpha > 0.05, r ≈ g ≈ b) in columns `xs` of a `w`-wide HDR image.
+fn grid_pixels(hdr: &[[f32; 4]], w: usize, xs: std::ops::Range<usize>) -> usize {
+    hdr.chunks(w)
+        .flat_map(|row| row[xs.clone()].iter())
+        .filter(|p| p[3] > 0.05 && (p[0] - p[1]).abs() < 0.01 && (p[1] - p[2]).abs() < 0.01)
+        .count()
+}
+
+#[test]
+fn the_floor_grid_overlay_draws_lines_that_models_hide() {
+    let mut r = renderer();
+    // An opaque red quad lying 0.5 above the floor over x < 0.
+    let mut scene = quad_scene([220, 30, 30]);
+    for p in &mut scene.meshes[0].positions {
+        *p = Vec3::new(p.x * 0.5 - 1.0, 0.5, -p.y);
+    }
+    if let Some(n) = &mut scene.meshes[0].normals {
+        n.iter_mut().for_each(|n| *n = Vec3::Y);
+    }
+    let gpu = r.upload_scene(&scene);
+    let cam = top_down();
+    let mut s = settings(64, 64);
+    s.bloom = false;
+    let mut render = |grid: bool| {
+        s.grid = grid;
+        r.render_frame(&gpu, &cam, &s).unwrap();
+        r.read_hdr().unwrap()
+    };
+    let off = render(false);
+    let on = render(true);
+    assert_eq!(grid_pixels(&off, 64, 0..64), 0);
+    // Lines every unit: x = 0, 1, 2 and z = −2..2 cross the uncovered half.
+    assert!(
+        grid_pixels(&on, 64, 36..64) > 60,
+        "{}",
+        grid_pixels(&on, 64, 36..64)
+    );
+    // The quad hides the floor under it: no grid pixel there, and the quad is unchanged.
+    assert_eq!(grid_pixels(&on, 64, 4..28), 0);
+    assert_eq!(on[32 * 64 + 16], off[32 * 64 + 16]);
+    assert_no_gpu_errors(&r);
+}
+
+#[test]
+fn the_profile_names_every_pass_that_ran_and_draws_the_same_frame() {
+    let mut r = renderer();
+    let scene = quad_scene([200, 60, 10]);
+    let gpu = r.upload_scene(&scene);
+    let (cam, s) = (front_ortho(1.0), settings(32, 32));
+    r.render_frame(&gpu, &cam, &s).unwrap();
+    let frame = r.read_output().unwrap();
+    let times = r.profile_frame(&gpu, &cam, &s).unwrap();
+    let names: Vec<&str> = times.iter().map(|(n, _)| *n).collect();
+    assert_eq!(names, ["shadow", "opaque+far+sort", "bloom", "post"]);
+    assert!(times.iter().all(|(_, ms)| *ms >= 0.0 && ms.is_finite()));
+    assert_eq!(r.read_output().unwrap(), frame);
+    assert_no_gpu_errors(&r);
+}
