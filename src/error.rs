@@ -1,8 +1,16 @@
 //! Errors the library reports. Every error that comes from user data names the file and the reason.
+//!
+//! Each subsystem has its own enum with typed causes, defined next to its code; `Error` wraps
+//! each one transparently (one line per subsystem), so `?` lifts them and the message is the
+//! subsystem's own.
 use std::path::PathBuf;
 
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
+    #[error(transparent)]
+    Scene(#[from] crate::scene::SceneError),
+    #[error(transparent)]
+    App(#[from] crate::app::AppError),
     #[error("{path}: {reason}")]
     File { path: PathBuf, reason: String },
     #[error("no Vulkan adapter found{detail}.\n  fix: install a Vulkan driver, e.g. on Debian/Ubuntu `sudo apt-get install mesa-vulkan-drivers` (software lavapipe),\n       or pick another backend/adapter with WGPU_BACKEND / WGPU_ADAPTER_NAME")]

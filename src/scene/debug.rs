@@ -1,4 +1,5 @@
 //! Debug views and other render toggles (`render --debug-mode NAME`, the viewer's settings).
+use super::SceneError;
 
 /// What the model shader outputs. Codes match `DEBUG_*` in shaders/model.wgsl.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -87,14 +88,17 @@ impl DebugMode {
     }
 
     /// Parses a mode name (case-insensitive), as listed by [`DebugMode::all`].
-    pub fn parse(s: &str) -> Result<Self, String> {
+    pub fn parse(s: &str) -> Result<Self, SceneError> {
         let lower = s.to_ascii_lowercase();
         DebugMode::all()
             .into_iter()
             .find(|m| m.name() == lower)
             .ok_or_else(|| {
                 let names: Vec<String> = DebugMode::all().iter().map(|m| m.name()).collect();
-                format!("unknown debug mode '{s}'; one of: {}", names.join(", "))
+                SceneError::UnknownDebugMode {
+                    given: s.to_string(),
+                    known: names.join(", "),
+                }
             })
     }
 }
@@ -118,21 +122,27 @@ impl Transition {
         }
     }
 
-    pub fn parse(s: &str) -> Result<Self, String> {
+    /// Parses `ink`, `metal-box` (or `metal`), `gold`, `ditto`; case, `-`, `_` and spaces ignored.
+    pub fn from_name(s: &str) -> Result<Self, SceneError> {
         match s.to_ascii_lowercase().replace(['-', '_', ' '], "").as_str() {
             "ink" => Ok(Transition::Ink),
             "metalbox" | "metal" => Ok(Transition::MetalBox),
             "gold" => Ok(Transition::Gold),
             "ditto" => Ok(Transition::Ditto),
-            _ => Err(format!(
-                "unknown transition '{s}'; one of ink, metal-box, gold, ditto"
-            )),
+            _ => Err(SceneError::UnknownTransition(s.to_string())),
         }
+    }
+
+    /// [`Transition::from_name`] with the message as a string, for `src/cli/render_cmd.rs`'s
+    /// `parse_transition`, which still collects strings. Transitional (issue 10): goes once that
+    /// caller uses `from_name`.
+    pub fn parse(s: &str) -> Result<Self, String> {
+        Self::from_name(s).map_err(|e| e.to_string())
     }
 }
 
 /// Parses a channel mask like `r`, `rgb`, `a` into bits (R = 1, G = 2, B = 4, A = 8).
-pub fn parse_channel_mask(s: &str) -> Result<u8, String> {
+pub fn parse_channel_mask(s: &str) -> Result<u8, SceneError> {
     let mut m = 0;
     for c in s.to_ascii_lowercase().chars() {
         m |= match c {
@@ -140,11 +150,11 @@ pub fn parse_channel_mask(s: &str) -> Result<u8, String> {
             'g' => 2,
             'b' => 4,
             'a' => 8,
-            _ => return Err(format!("channel mask '{s}': use letters r, g, b, a")),
+            _ => return Err(SceneError::BadChannelMask(s.to_string())),
         };
     }
     if m == 0 {
-        return Err("empty channel mask".into());
+        return Err(SceneError::EmptyChannelMask);
     }
     Ok(m)
 }

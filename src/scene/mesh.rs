@@ -1,4 +1,5 @@
 //! Meshes with the game's named vertex attributes.
+use super::SceneError;
 use glam::{Mat4, Vec2, Vec3, Vec4};
 
 /// Texture coordinate attributes, by their names in the game.
@@ -92,13 +93,15 @@ impl Mesh {
 
     /// Checks that every attribute and index fits the vertex count. Loaders call this so the GPU
     /// never sees out-of-range data.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), SceneError> {
         let n = self.positions.len();
         let check = |name: &str, len: Option<usize>| match len {
-            Some(l) if l != n => Err(format!(
-                "mesh {}: {name} has {l} values for {n} vertices",
-                self.name
-            )),
+            Some(l) if l != n => Err(SceneError::AttributeLength {
+                mesh: self.name.clone(),
+                attribute: name.to_string(),
+                len: l,
+                vertices: n,
+            }),
             _ => Ok(()),
         };
         check("Normal0", self.normals.as_ref().map(|v| v.len()))?;
@@ -109,20 +112,27 @@ impl Mesh {
         for (i, c) in self.color_sets.iter().enumerate() {
             check(&format!("colorSet{}", i + 1), c.as_ref().map(|v| v.len()))?;
         }
-        if self.indices.len() % 3 != 0 {
-            return Err(format!(
-                "mesh {}: index count {} is not a multiple of 3",
-                self.name,
-                self.indices.len()
-            ));
+        if !self.indices.len().is_multiple_of(3) {
+            return Err(SceneError::IndexCount {
+                mesh: self.name.clone(),
+                count: self.indices.len(),
+            });
         }
-        if let Some(bad) = self.indices.iter().find(|&&i| i as usize >= n) {
-            return Err(format!(
-                "mesh {}: index {bad} out of range for {n} vertices",
-                self.name
-            ));
+        if let Some(&bad) = self.indices.iter().find(|&&i| i as usize >= n) {
+            return Err(SceneError::IndexOutOfRange {
+                mesh: self.name.clone(),
+                index: bad,
+                vertices: n,
+            });
         }
         Ok(())
+    }
+
+    /// [`Mesh::check`] with the message as a string, for `src/render/view_builder.rs`, which
+    /// still collects warnings as strings. Transitional (issue 10): goes once that caller uses
+    /// `check`.
+    pub fn validate(&self) -> Result<(), String> {
+        self.check().map_err(|e| e.to_string())
     }
 
     /// Fills `tangents` from positions, normals and map1 when missing (per-triangle UV

@@ -1,6 +1,7 @@
 //! Plain CPU scene data: no wgpu here. Loaders produce it, `gpu` uploads it, the editor edits it.
 pub mod camera;
 pub mod debug;
+pub mod error;
 pub mod material;
 pub mod mesh;
 pub mod param_docs;
@@ -10,6 +11,7 @@ pub mod texture;
 
 pub use camera::{Camera, Projection};
 pub use debug::{DebugMode, Toggles, Transition};
+pub use error::SceneError;
 pub use material::{Material, RenderPass, ShaderLabel};
 pub use mesh::{ColorSet, Mesh, UvSet};
 pub use settings::{Background, Light, RenderSettings};

@@ -1,4 +1,5 @@
 //! Render settings and the light.
+use super::SceneError;
 use glam::Vec3;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -10,15 +11,13 @@ pub enum Background {
 
 impl Background {
     /// Parses `transparent` or `#rrggbb` (sRGB hex, as a colour picker shows it).
-    pub fn parse(s: &str) -> Result<Self, String> {
+    pub fn parse(s: &str) -> Result<Self, SceneError> {
         if s.eq_ignore_ascii_case("transparent") {
             return Ok(Background::Transparent);
         }
         let hex = s.strip_prefix('#').unwrap_or(s);
         if hex.len() != 6 || !hex.chars().all(|c| c.is_ascii_hexdigit()) {
-            return Err(format!(
-                "background '{s}' is neither 'transparent' nor '#rrggbb'"
-            ));
+            return Err(SceneError::BadBackground(s.to_string()));
         }
         let byte = |i: usize| u8::from_str_radix(&hex[i..i + 2], 16).unwrap_or(0);
         let c = Vec3::new(byte(0) as f32, byte(2) as f32, byte(4) as f32) / 255.0;

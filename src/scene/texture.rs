@@ -1,4 +1,5 @@
 //! CPU texture data as loaded from PNG, glTF or nutexb.
+use super::SceneError;
 
 /// The formats the renderer uploads. sRGB vs linear is a property of the data's format, as in
 /// the game; a slot that expects the other one still samples it as stored (see the guide's
@@ -160,7 +161,7 @@ impl TextureData {
 impl TextureData {
     /// The same texture decoded to RGBA8 (sRGB kept) or, for BC6H, to RGBA16 float: what a device
     /// without BC support uploads. Costly (CPU decode of every mip and layer).
-    pub fn decoded(&self) -> Result<TextureData, String> {
+    pub fn decode(&self) -> Result<TextureData, SceneError> {
         use image_dds::ImageFormat as F;
         use TextureFormat as T;
         let image_format = match self.format {
@@ -198,9 +199,13 @@ impl TextureData {
             image_format,
             data: self.data.as_slice(),
         };
+        let decode_error = |source| SceneError::Decode {
+            format: self.format,
+            source,
+        };
         let mut out = self.clone();
         if matches!(self.format, T::Bc6hUfloat | T::Bc6hSfloat) {
-            let f = surface.decode_rgbaf32().map_err(|e| e.to_string())?;
+            let f = surface.decode_rgbaf32().map_err(decode_error)?;
             out.format = T::Rgba16Float;
             out.data = f
                 .data
@@ -208,7 +213,7 @@ impl TextureData {
                 .flat_map(|v| half::f16::from_f32(*v).to_le_bytes())
                 .collect();
         } else {
-            let rgba = surface.decode_rgba8().map_err(|e| e.to_string())?;
+            let rgba = surface.decode_rgba8().map_err(decode_error)?;
             out.format = if self.format.is_srgb() {
                 T::Rgba8Srgb
             } else {
@@ -219,10 +224,17 @@ impl TextureData {
         Ok(out)
     }
 
+    /// [`TextureData::decode`] with the message as a string, for `src/render/prefilter.rs`'s
+    /// `mip0_linear`, which still wraps it in `Error::Other`. Transitional (issue 10): goes once
+    /// that caller uses `decode`.
+    pub fn decoded(&self) -> Result<TextureData, String> {
+        self.decode().map_err(|e| e.to_string())
+    }
+
     /// Mip 0 of every layer (or the whole volume) as straight RGBA8 bytes, for checks on the
     /// CPU (brightness advice). Costly for block formats.
-    pub fn base_rgba8(&self) -> Result<Vec<u8>, String> {
-        let d = self.decoded()?;
+    pub fn base_rgba8(&self) -> Result<Vec<u8>, SceneError> {
+        let d = self.decode()?;
         let (layers, depth) = match d.dimension {
             TextureDimension::D3 => (1, d.depth_or_layers),
             _ => (d.depth_or_layers, 1),
@@ -240,7 +252,13 @@ impl TextureData {
                 };
                 let len = d.format.mip_bytes(w, h, dd);
                 if mip == 0 {
-                    let bytes = d.data.get(offset..offset + len).ok_or("short data")?;
+                    let bytes = d
+                        .data
+                        .get(offset..offset + len)
+                        .ok_or(SceneError::ShortData {
+                            format: d.format,
+                            len: d.data.len(),
+                        })?;
                     match d.format {
                         TextureFormat::Rgba16Float => out.extend(bytes.chunks_exact(2).map(|c| {
                             (half::f16::from_le_bytes([c[0], c[1]])
