@@ -10,6 +10,7 @@ pub mod camera;
 pub mod convert;
 pub mod dialogs;
 pub mod document;
+pub mod error;
 pub mod history;
 pub mod material_panel;
 mod menu;
@@ -22,6 +23,7 @@ pub mod state;
 pub mod viewport;
 pub mod watch;
 
+pub use error::AppError;
 pub use state::{NoHost, Viewer, ViewportHost};
 
 use crate::gpu::GpuContext;
@@ -84,7 +86,7 @@ struct ViewerApp {
     frames: u64,
     shot_requested: bool,
     /// Set by the screenshot callback: the result to report at exit.
-    shot_result: Arc<std::sync::Mutex<Option<Result<(), String>>>>,
+    shot_result: Arc<std::sync::Mutex<Option<Result<(), AppError>>>>,
 }
 
 impl eframe::App for ViewerApp {
@@ -116,17 +118,20 @@ impl eframe::App for ViewerApp {
     }
 }
 
-fn save_color_image(img: &egui::ColorImage, path: &std::path::Path) -> Result<(), String> {
-    let [w, h] = img.size;
+fn save_color_image(img: &egui::ColorImage, path: &std::path::Path) -> Result<(), AppError> {
+    let [width, height] = img.size;
     let bytes: Vec<u8> = img
         .pixels
         .iter()
         .flat_map(|c| c.to_srgba_unmultiplied())
         .collect();
-    let rgba = image::RgbaImage::from_raw(w as u32, h as u32, bytes)
-        .ok_or_else(|| "screenshot size mismatch".to_string())?;
-    rgba.save(path)
-        .map_err(|e| format!("{}: {e}", path.display()))
+    let len = bytes.len();
+    let rgba = image::RgbaImage::from_raw(width as u32, height as u32, bytes)
+        .ok_or(AppError::ScreenshotSize { width, height, len })?;
+    rgba.save(path).map_err(|source| AppError::Image {
+        path: path.to_path_buf(),
+        source,
+    })
 }
 
 fn wgpu_configuration() -> egui_wgpu::WgpuConfiguration {
@@ -172,7 +177,7 @@ pub fn run(options: ViewOptions) -> i32 {
                 rs.queue.clone(),
                 rs.adapter.get_info(),
             );
-            let mut renderer = Renderer::new(ctx).map_err(|e| e.to_string())?;
+            let mut renderer = Renderer::new(ctx)?;
             let mut viewer = Viewer::new(&mut renderer, &options.inputs);
             if let Some(dir) = &options.shader_dir {
                 match shader_reload::ShaderReload::new(dir, &mut renderer) {

@@ -1,7 +1,8 @@
 //! Material presets: a few built-in ones plus the user's `presets.json`
 //! (`$XDG_CONFIG_HOME/smush_viewer/presets.json`, else `~/.config/smush_viewer/presets.json`).
 //! A preset sets only the parameters it lists; applying it is one undo step.
-use crate::error::{Error, Result};
+use super::AppError;
+use crate::error::Result;
 use crate::scene::Material;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -119,18 +120,33 @@ pub fn user_file() -> Option<PathBuf> {
 /// Reads the user presets; a missing file is an empty list, a broken one an error naming it.
 pub fn load_user(path: &std::path::Path) -> Result<Vec<Preset>> {
     match std::fs::read_to_string(path) {
-        Ok(text) => serde_json::from_str(&text)
-            .map_err(|e| Error::file(path, format!("not a presets file: {e}"))),
+        Ok(text) => serde_json::from_str(&text).map_err(|source| {
+            AppError::Presets {
+                path: path.to_path_buf(),
+                source,
+            }
+            .into()
+        }),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(Vec::new()),
-        Err(e) => Err(Error::file(path, e)),
+        Err(source) => Err(AppError::Io {
+            path: path.to_path_buf(),
+            source,
+        }
+        .into()),
     }
 }
 
 pub fn save_user(path: &std::path::Path, presets: &[Preset]) -> Result<()> {
     if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| Error::file(dir, e))?;
+        std::fs::create_dir_all(dir).map_err(|source| AppError::Io {
+            path: dir.to_path_buf(),
+            source,
+        })?;
     }
-    let text = serde_json::to_string_pretty(presets).map_err(|e| Error::file(path, e))?;
+    let text = serde_json::to_string_pretty(presets).map_err(|source| AppError::Presets {
+        path: path.to_path_buf(),
+        source,
+    })?;
     crate::load::save::write_atomic(path, text.as_bytes())
 }
 
@@ -151,7 +167,7 @@ mod tests {
         let p = Preset::from_material("mine", &m);
         let dir = std::env::temp_dir().join(format!("smush_presets_{}", std::process::id()));
         let file = dir.join("presets.json");
-        save_user(&file, &[p.clone()]).unwrap();
+        save_user(&file, std::slice::from_ref(&p)).unwrap();
         let back = load_user(&file).unwrap();
         assert_eq!(back, vec![p]);
         let mut other = Material::new(

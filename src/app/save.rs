@@ -5,7 +5,8 @@
 //! ssbh_data_json's format, which
 //! `render --materials` and `view` read back. Parameters the editor does not model
 //! (`Material::extra`) are written back unchanged.
-use crate::error::{Error, Result};
+use super::AppError;
+use crate::error::Result;
 use crate::load::matl_json::{to_matl, write_json};
 use crate::load::save::{save_numatb, save_numdlb_renames};
 use crate::scene::Material;
@@ -38,10 +39,7 @@ impl MaterialSaver for JsonSaver {
             let path = dir.join("model.numatb");
             let modl = dir.join("model.numdlb");
             if !renames.is_empty() && !modl.is_file() {
-                return Err(Error::file(
-                    &modl,
-                    "missing: a renamed material needs the mesh assignments to follow",
-                ));
+                return Err(AppError::RenameWithoutMeshes(modl).into());
             }
             save_numatb(&path, materials, renames)?;
             if renames.is_empty() {
@@ -51,9 +49,7 @@ impl MaterialSaver for JsonSaver {
             return Ok(vec![path, modl]);
         }
         if !renames.is_empty() {
-            return Err(Error::Other(
-                "material labels can be renamed only in a model folder (model.numdlb)".into(),
-            ));
+            return Err(AppError::RenameNeedsModelFolder.into());
         }
         let path = json_path(model);
         write_json(&path, &to_matl(materials, None))?;

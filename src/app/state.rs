@@ -7,6 +7,7 @@ use super::material_panel::MaterialPanel;
 use super::save::{JsonSaver, MaterialSaver};
 use super::settings_panel::ViewOptions;
 use super::watch::FileWatcher;
+use super::AppError;
 use crate::render::Renderer;
 use crate::scene::{Material, Scene};
 use std::path::{Path, PathBuf};
@@ -189,7 +190,7 @@ impl Viewer {
     }
 
     fn poll_watcher(&mut self) {
-        let Some(w) = &self.watcher else { return };
+        let Some(w) = &mut self.watcher else { return };
         let now = std::time::Instant::now();
         self.written
             .retain(|(_, t)| now.duration_since(*t).as_secs_f32() < 2.0);
@@ -285,14 +286,14 @@ impl Viewer {
 
     pub fn save(&mut self, doc: usize) -> crate::Result<PathBuf> {
         let Some(d) = self.docs.get_mut(doc) else {
-            return Err(crate::Error::Other("no document".into()));
+            return Err(AppError::NoDocument(doc).into());
         };
         if d.path.is_none() && d.save_as.is_none() {
             // The demo has no file: ask once where its materials JSON goes.
             let name = format!("{}.materials.json", d.title());
             match self.dialogs.save_file("materials JSON", "json", &name) {
                 Some(p) => d.save_as = Some(p),
-                None => return Err(crate::Error::Other("save cancelled".into())),
+                None => return Err(AppError::SaveCancelled.into()),
             }
         }
         let renames = d.renames();
@@ -306,7 +307,7 @@ impl Viewer {
         files
             .into_iter()
             .next()
-            .ok_or_else(|| crate::Error::Other("nothing was written".into()))
+            .ok_or_else(|| AppError::NothingWritten.into())
     }
 
     pub fn save_all(&mut self) -> crate::Result<()> {

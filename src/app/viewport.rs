@@ -83,7 +83,7 @@ pub fn screenshot(
     path: &std::path::Path,
 ) -> crate::Result<()> {
     let Some(doc) = v.docs.get_mut(v.active) else {
-        return Err(crate::Error::Other("nothing to screenshot".into()));
+        return Err(super::AppError::NothingToScreenshot.into());
     };
     // The shot shows the model as rendered, without the hover tint (the next frame restores it).
     renderer.set_highlight(&mut doc.gpu, None);
