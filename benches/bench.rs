@@ -13,6 +13,8 @@
 //!   cube nutexb): read + convert, upload, first 512×512 frame (median of 5, fresh renderer
 //!   pipelines warm); then 50 sample folders (4 meshes, 4 materials) rendered at 256×256 by one
 //!   `smush-viewer render DIR -o OUT` process.
+// Test and tool code: a panic here is a failed run, not a crash in front of a user.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 use glam::{Vec3, Vec4};
 use smush_viewer::gpu::GpuContext;
 use smush_viewer::load::demo::{demo_scene, pbr_material, sphere};

@@ -1,6 +1,8 @@
 //! Writes N small glTF models (a UV sphere with one material each, varying colour, metalness
 //! and roughness) into a folder: `cargo run --example make_gltf_batch -- OUT_DIR N`.
 //! The benchmarks use it for batch throughput; it is also a quick way to get test input.
+// Test and tool code: a panic here is a failed run, not a crash in front of a user.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 use std::io::Write;
 
 /// Positions, map1 UVs and u16 indices of the library's demo sphere (unit radius).

@@ -10,6 +10,8 @@
 //! nusktb/numshexb plus BC7 and RGBA8 nutexb textures including a cube map. Materials use a
 //! real program (SFX_PBS_010000080a008269) with every parameter it reads. The second form
 //! converts a PNG to a mipmapped BC7 nutexb (sRGB, or unorm with `--linear` for NOR/PRM maps).
+// Test and tool code: a panic here is a failed run, not a crash in front of a user.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 use smush_viewer::load::sample_folder::{png_to_nutexb, SampleFolder};
 use std::path::PathBuf;
 

@@ -1,6 +1,8 @@
 //! Times the specular cube prefilter (64×64 source → 64×64, 7 mips) and the shadow pass
 //! (1024² depth + 512² moments) on the demo scene, GPU waited, median of 15 after a warm-up.
 //! `cargo run --example prefilter_shadow_timing` (add `--release` for release numbers).
+// Test and tool code: a panic here is a failed run, not a crash in front of a user.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 use smush_viewer::render::prefilter::Prefilter;
 use smush_viewer::render::shadow::ShadowPass;
 use std::time::Instant;

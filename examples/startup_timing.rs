@@ -1,6 +1,8 @@
 //! Prints where process start-up time goes: device, renderer (shader modules + fullscreen
 //! pipelines), scene upload, first frame (model pipelines) and readback.
 //! `MESA_SHADER_CACHE_DISABLE=true cargo run --release --example startup_timing`
+// Test and tool code: a panic here is a failed run, not a crash in front of a user.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 use std::time::Instant;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

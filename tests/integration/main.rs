@@ -1,5 +1,7 @@
 //! Integration tests on a real device (Mesa lavapipe in CI). All GPU tests share one renderer
 //! (pipelines compile once); every test fails on any wgpu validation error.
+// Test and tool code: a panic here is a failed run, not a crash in front of a user.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 mod check;
 mod cli;
 mod common;
