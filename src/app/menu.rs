@@ -6,132 +6,10 @@ use crate::render::Renderer;
 pub fn menu_bar(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     egui::Panel::top("menu").show(ui, |ui| {
         egui::MenuBar::new().ui(ui, |ui| {
-            ui.menu_button("File", |ui| {
-                if ui.button("Open file…").clicked() {
-                    ui.close();
-                    for f in v.dialogs.open_files().unwrap_or_default() {
-                        v.open(&f);
-                    }
-                }
-                if ui.button("Open folder…").clicked() {
-                    ui.close();
-                    if let Some(d) = v.dialogs.open_folder() {
-                        v.open(&d);
-                    }
-                }
-                ui.menu_button("Recent", |ui| {
-                    if v.recent.is_empty() {
-                        ui.weak("(none)");
-                    }
-                    for r in v.recent.clone() {
-                        if ui.button(r.display().to_string()).clicked() {
-                            v.open(&r);
-                        }
-                    }
-                });
-                ui.separator();
-                if ui
-                    .add(egui::Button::new("Save").shortcut_text("Ctrl+S"))
-                    .clicked()
-                {
-                    let r = v.save(v.active).map(|_| ());
-                    v.report(r);
-                }
-                if ui
-                    .add(egui::Button::new("Save all").shortcut_text("Ctrl+Shift+S"))
-                    .clicked()
-                {
-                    let r = v.save_all();
-                    v.report(r);
-                }
-                ui.separator();
-                if ui.button("Screenshot of the viewport…").clicked() {
-                    ui.close();
-                    if let Some(p) = v.dialogs.save_file("PNG", "png", "screenshot.png") {
-                        let r = super::viewport::screenshot(v, renderer, &p);
-                        v.report(r);
-                    }
-                }
-                ui.horizontal(|ui| {
-                    ui.add(
-                        egui::DragValue::new(&mut v.options.shot_width)
-                            .range(1..=8192)
-                            .suffix(" px"),
-                    );
-                    ui.label("×");
-                    ui.add(
-                        egui::DragValue::new(&mut v.options.shot_height)
-                            .range(1..=8192)
-                            .suffix(" px"),
-                    );
-                    ui.checkbox(&mut v.options.shot_transparent, "transparent");
-                });
-                ui.separator();
-                if ui.button("Quit").clicked() {
-                    if v.any_modified() {
-                        v.prompt = Some(Prompt::Close);
-                    } else {
-                        ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
-                    }
-                }
-            });
-            ui.menu_button("Edit", |ui| {
-                if ui
-                    .add_enabled(
-                        v.history.can_undo(),
-                        egui::Button::new("Undo").shortcut_text("Ctrl+Z"),
-                    )
-                    .clicked()
-                {
-                    v.undo(renderer);
-                }
-                if ui
-                    .add_enabled(
-                        v.history.can_redo(),
-                        egui::Button::new("Redo").shortcut_text("Ctrl+Shift+Z"),
-                    )
-                    .clicked()
-                {
-                    v.redo(renderer);
-                }
-            });
-            ui.menu_button("View", |ui| {
-                if ui
-                    .add(egui::Button::new("Frame all").shortcut_text("F"))
-                    .clicked()
-                {
-                    v.camera.frame_all();
-                }
-                for (name, p) in [
-                    ("Front", ViewPreset::Front),
-                    ("Side", ViewPreset::Side),
-                    ("Back", ViewPreset::Back),
-                ] {
-                    if ui.button(name).clicked() {
-                        v.camera.preset(p);
-                    }
-                }
-                ui.checkbox(&mut v.camera.ortho, "Orthographic");
-                v.redraw = true;
-            });
-            if v.docs.len() > 1 {
-                let titles: Vec<String> = v.docs.iter().map(|d| d.title()).collect();
-                let before = v.active;
-                egui::ComboBox::from_id_salt("document")
-                    .selected_text(titles.get(v.active).cloned().unwrap_or_default())
-                    .show_ui(ui, |ui| {
-                        for (i, t) in titles.iter().enumerate() {
-                            ui.selectable_value(&mut v.active, i, t);
-                        }
-                    })
-                    .response
-                    .accessible_name("Document");
-                if v.active != before {
-                    v.camera.set_bounds(v.docs[v.active].scene.bounds());
-                    v.panel.selected = None;
-                    v.redraw = true;
-                }
-            }
+            ui.menu_button("File", |ui| file_menu(v, ui, renderer));
+            ui.menu_button("Edit", |ui| edit_menu(v, ui, renderer));
+            ui.menu_button("View", |ui| view_menu(v, ui));
+            document_picker(v, ui);
             if let Some(d) = v.doc() {
                 ui.label(format!(
                     "{}{}",
@@ -141,4 +19,150 @@ pub fn menu_bar(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
             }
         });
     });
+}
+
+fn file_menu(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
+    open_items(v, ui);
+    ui.separator();
+    if ui
+        .add(egui::Button::new("Save").shortcut_text("Ctrl+S"))
+        .clicked()
+    {
+        let r = v.save(v.active).map(|_| ());
+        v.report(r);
+    }
+    if ui
+        .add(egui::Button::new("Save all").shortcut_text("Ctrl+Shift+S"))
+        .clicked()
+    {
+        let r = v.save_all();
+        v.report(r);
+    }
+    ui.separator();
+    screenshot_items(v, ui, renderer);
+    ui.separator();
+    if ui.button("Quit").clicked() {
+        if v.any_modified() {
+            v.prompt = Some(Prompt::Close);
+        } else {
+            ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+    }
+}
+
+/// Open file / folder by dialog, and the recent list.
+fn open_items(v: &mut Viewer, ui: &mut egui::Ui) {
+    if ui.button("Open file…").clicked() {
+        ui.close();
+        for f in v.dialogs.open_files().unwrap_or_default() {
+            v.open(&f);
+        }
+    }
+    if ui.button("Open folder…").clicked() {
+        ui.close();
+        if let Some(d) = v.dialogs.open_folder() {
+            v.open(&d);
+        }
+    }
+    ui.menu_button("Recent", |ui| {
+        if v.recent.is_empty() {
+            ui.weak("(none)");
+        }
+        for r in v.recent.clone() {
+            if ui.button(r.display().to_string()).clicked() {
+                v.open(&r);
+            }
+        }
+    });
+}
+
+/// The screenshot command and its size and background options.
+fn screenshot_items(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
+    if ui.button("Screenshot of the viewport…").clicked() {
+        ui.close();
+        if let Some(p) = v.dialogs.save_file("PNG", "png", "screenshot.png") {
+            let r = super::viewport::screenshot(v, renderer, &p);
+            v.report(r);
+        }
+    }
+    ui.horizontal(|ui| {
+        ui.add(
+            egui::DragValue::new(&mut v.options.shot_width)
+                .range(1..=8192)
+                .suffix(" px"),
+        );
+        ui.label("×");
+        ui.add(
+            egui::DragValue::new(&mut v.options.shot_height)
+                .range(1..=8192)
+                .suffix(" px"),
+        );
+        ui.checkbox(&mut v.options.shot_transparent, "transparent");
+    });
+}
+
+fn edit_menu(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
+    if ui
+        .add_enabled(
+            v.history.can_undo(),
+            egui::Button::new("Undo").shortcut_text("Ctrl+Z"),
+        )
+        .clicked()
+    {
+        v.undo(renderer);
+    }
+    if ui
+        .add_enabled(
+            v.history.can_redo(),
+            egui::Button::new("Redo").shortcut_text("Ctrl+Shift+Z"),
+        )
+        .clicked()
+    {
+        v.redo(renderer);
+    }
+}
+
+fn view_menu(v: &mut Viewer, ui: &mut egui::Ui) {
+    if ui
+        .add(egui::Button::new("Frame all").shortcut_text("F"))
+        .clicked()
+    {
+        v.camera.frame_all();
+    }
+    for (name, p) in [
+        ("Front", ViewPreset::Front),
+        ("Side", ViewPreset::Side),
+        ("Back", ViewPreset::Back),
+    ] {
+        if ui.button(name).clicked() {
+            v.camera.preset(p);
+        }
+    }
+    ui.checkbox(&mut v.camera.ortho, "Orthographic");
+    v.redraw = true;
+}
+
+/// With several models open: which one the panel edits and the viewport shows.
+fn document_picker(v: &mut Viewer, ui: &mut egui::Ui) {
+    if v.docs.len() <= 1 {
+        return;
+    }
+    let titles: Vec<String> = v.docs.iter().map(|d| d.title()).collect();
+    let before = v.active;
+    egui::ComboBox::from_id_salt("document")
+        .selected_text(titles.get(v.active).cloned().unwrap_or_default())
+        .show_ui(ui, |ui| {
+            for (i, t) in titles.iter().enumerate() {
+                ui.selectable_value(&mut v.active, i, t);
+            }
+        })
+        .response
+        .accessible_name("Document");
+    if v.active != before {
+        if let Some(d) = v.docs.get(v.active) {
+            v.camera.set_bounds(d.scene.bounds());
+        }
+        v.panel.selected = None;
+        v.redraw = true;
+    }
 }

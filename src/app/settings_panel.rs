@@ -1,9 +1,12 @@
 //! The render settings panel: debug mode, channel mask, shading toggles, transitions, LUT,
 //! background and light, all stored in the same `RenderSettings` that `render` uses.
+use super::camera::OrbitCamera;
+use super::dialogs::Dialogs;
 use super::state::Viewer;
 use crate::render::Renderer;
 use crate::scene::{Background, DebugMode, RenderSettings, Transition};
 use glam::Vec3;
+use std::path::PathBuf;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ViewOptions {
@@ -46,32 +49,54 @@ impl Default for ViewOptions {
 /// Returns whether anything changed that needs a new frame.
 pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
     let before = v.options.clone();
-    let o = &mut v.options;
     ui.heading("Render settings");
+    debug_controls(&mut v.options.settings, ui);
+    toggle_controls(&mut v.options.settings, ui);
+    transition_controls(&mut v.options, ui);
+    ui.separator();
+    let lut_action = lut_controls(&v.options, &*v.dialogs, ui);
+    background_controls(&mut v.options.settings, ui);
+    light_controls(&mut v.options, ui);
+    ui.separator();
+    let camera_changed = camera_controls(&mut v.camera, ui);
+    if let Some(choice) = lut_action {
+        apply_lut(v, renderer, choice);
+        return true;
+    }
+    v.options != before || camera_changed
+}
+
+/// Debug mode and channel mask.
+fn debug_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
     egui::ComboBox::from_label("Debug mode")
-        .selected_text(o.settings.debug_mode.name())
+        .selected_text(s.debug_mode.name())
         .show_ui(ui, |ui| {
             for m in DebugMode::all() {
-                ui.selectable_value(&mut o.settings.debug_mode, m, m.name());
+                ui.selectable_value(&mut s.debug_mode, m, m.name());
             }
         });
     ui.horizontal(|ui| {
         ui.label("Channels");
         for (bit, n) in [(1u8, "R"), (2, "G"), (4, "B"), (8, "A")] {
-            let mut on = o.settings.channel_mask & bit != 0;
+            let mut on = s.channel_mask & bit != 0;
             if ui.checkbox(&mut on, n).changed() {
-                o.settings.channel_mask = if on {
-                    o.settings.channel_mask | bit
+                s.channel_mask = if on {
+                    s.channel_mask | bit
                 } else {
-                    o.settings.channel_mask & !bit
+                    s.channel_mask & !bit
                 };
-                if o.settings.channel_mask == 0 {
-                    o.settings.channel_mask = 15;
+                // No channel at all shows nothing: back to all of them.
+                if s.channel_mask == 0 {
+                    s.channel_mask = 15;
                 }
             }
         }
     });
-    let t = &mut o.settings.toggles;
+}
+
+/// The shading terms, bloom and colour grading on or off.
+fn toggle_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
+    let t = &mut s.toggles;
     ui.checkbox(&mut t.diffuse, "Diffuse");
     ui.checkbox(&mut t.specular, "Specular");
     ui.checkbox(&mut t.emission, "Emission");
@@ -79,11 +104,11 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
     ui.checkbox(&mut t.vertex_color, "Vertex colour");
     ui.checkbox(&mut t.vertex_color_scale, "Vertex colour scaling");
     ui.checkbox(&mut t.shadows, "Shadows");
-    ui.checkbox(&mut o.settings.bloom, "Bloom");
-    ui.checkbox(
-        &mut o.settings.post_processing,
-        "Colour grading (post-processing)",
-    );
+    ui.checkbox(&mut s.bloom, "Bloom");
+    ui.checkbox(&mut s.post_processing, "Colour grading (post-processing)");
+}
+
+fn transition_controls(o: &mut ViewOptions, ui: &mut egui::Ui) {
     ui.horizontal(|ui| {
         ui.checkbox(&mut o.transition_on, "Transition");
         egui::ComboBox::from_label("Kind")
@@ -103,7 +128,15 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
     o.settings.transition = o
         .transition_on
         .then_some((o.transition_kind, o.transition_threshold));
-    ui.separator();
+}
+
+/// The LUT in use and its buttons. Returns the user's choice: `Some(Some(path))` to load a
+/// file, `Some(None)` for the identity, `None` when nothing was clicked.
+fn lut_controls(
+    o: &ViewOptions,
+    dialogs: &dyn Dialogs,
+    ui: &mut egui::Ui,
+) -> Option<Option<PathBuf>> {
     ui.horizontal(|ui| {
         ui.label("LUT");
         let name = o
@@ -115,31 +148,50 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
         ui.add(egui::Label::new(egui::RichText::new(&name).weak()).truncate())
             .on_hover_text(name);
     });
-    let mut lut_action = None;
-    let dialogs = &v.dialogs;
+    let mut action = None;
     ui.horizontal(|ui| {
         if ui.button("Load LUT…").clicked() {
-            lut_action = dialogs.open_file("LUT", &["png", "cube"]).map(Some);
+            action = dialogs.open_file("LUT", &["png", "cube"]).map(Some);
         }
         if ui.button("Identity").clicked() {
-            lut_action = Some(None);
+            action = Some(None);
         }
     });
+    action
+}
+
+/// Loads the chosen LUT (or the identity) into the renderer; a bad file keeps the old one and
+/// says why in the status line.
+fn apply_lut(v: &mut Viewer, renderer: &mut Renderer, choice: Option<PathBuf>) {
+    let r = match &choice {
+        Some(p) => crate::load::lut::load(p).and_then(|t| renderer.set_lut(&t)),
+        None => renderer.set_lut(&crate::load::lut::identity()),
+    };
+    match r {
+        Ok(()) => v.options.lut_path = choice,
+        Err(e) => v.status = format!("error: {e}"),
+    }
+}
+
+fn background_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
     ui.horizontal(|ui| {
         ui.label("Background");
-        let mut transparent = o.settings.background == Background::Transparent;
+        let mut transparent = s.background == Background::Transparent;
         ui.checkbox(&mut transparent, "transparent");
-        let mut rgb = match o.settings.background {
+        let mut rgb = match s.background {
             Background::Color(c) => c.to_array(),
             Background::Transparent => [0.033; 3],
         };
         let r = ui.color_edit_button_rgb(&mut rgb);
-        o.settings.background = if transparent && !r.changed() {
+        s.background = if transparent && !r.changed() {
             Background::Transparent
         } else {
             Background::Color(Vec3::from_array(rgb))
         };
     });
+}
+
+fn light_controls(o: &mut ViewOptions, ui: &mut egui::Ui) {
     ui.label("Light");
     ui.add(egui::Slider::new(&mut o.light_yaw, -180.0..=180.0).text("yaw°"));
     ui.add(egui::Slider::new(&mut o.light_pitch, -89.0..=89.0).text("pitch°"));
@@ -147,23 +199,13 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
     let (y, p) = (o.light_yaw.to_radians(), o.light_pitch.to_radians());
     // The shader's N·L takes the direction toward the light: the direction it is seen in.
     o.settings.light.direction = Vec3::new(y.sin() * p.cos(), p.sin(), y.cos() * p.cos());
-    ui.separator();
+}
+
+/// Returns whether the camera changed.
+fn camera_controls(cam: &mut OrbitCamera, ui: &mut egui::Ui) -> bool {
     ui.label("Camera");
-    let cam = &mut v.camera;
     let cam_before = cam.clone();
     ui.checkbox(&mut cam.ortho, "Orthographic");
     ui.add(egui::Slider::new(&mut cam.fov, 10.0..=120.0).text("field of view°"));
-    let camera_changed = *cam != cam_before;
-    if let Some(choice) = lut_action {
-        let r = match &choice {
-            Some(p) => crate::load::lut::load(p).and_then(|t| renderer.set_lut(&t)),
-            None => renderer.set_lut(&crate::load::lut::identity()),
-        };
-        match r {
-            Ok(()) => v.options.lut_path = choice,
-            Err(e) => v.status = format!("error: {e}"),
-        }
-        return true;
-    }
-    v.options != before || camera_changed
+    *cam != cam_before
 }

@@ -36,6 +36,21 @@ impl MaterialPanel {
     fn presets_file(&self) -> Option<std::path::PathBuf> {
         self.presets_path.clone().or_else(presets::user_file)
     }
+
+    /// Reads the user presets once; a broken file says why in the status line and counts as
+    /// none.
+    fn load_user_presets(&mut self, status: &mut String) {
+        if self.user_presets.is_some() {
+            return;
+        }
+        let list = self.presets_file().map(|f| {
+            presets::load_user(&f).unwrap_or_else(|e| {
+                *status = format!("presets: {e}");
+                Vec::new()
+            })
+        });
+        self.user_presets = Some(list.unwrap_or_default());
+    }
 }
 
 /// Which widget changed (the undo coalescing key).
@@ -60,7 +75,47 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
         ui.text_edit_singleline(&mut v.panel.filter)
             .accessible_name("Filter materials");
     });
-    let filter = v.panel.filter.to_lowercase();
+    if let Some(i) = material_list(ui, doc, &mut v.panel) {
+        v.panel.selected = Some(i);
+    }
+    ui.separator();
+    let Some(index) = v.panel.selected.filter(|&i| i < doc.scene.materials.len()) else {
+        ui.weak("Select a material to edit it.");
+        return;
+    };
+    let original = doc.scene.materials[index].clone();
+    let mut m = original.clone();
+    let mut folder_textures: Vec<String> = doc.scene.textures.keys().cloned().collect();
+    folder_textures.sort();
+    v.panel.load_user_presets(&mut v.status);
+    let rename_blocked = doc.rename_blocked();
+    let mut changed = Changed(None);
+    let typed = egui::ScrollArea::vertical()
+        .id_salt("material editor")
+        .show(ui, |ui| {
+            presets_ui(v, ui, &mut m, &mut changed);
+            let typed = label_row(ui, &m, index, rename_blocked, &mut v.panel.label_draft);
+            params::editor(ui, &mut m, &folder_textures, &mut changed);
+            typed
+        })
+        .inner;
+    if let Some(text) = typed {
+        apply_typed_label(v, index, text, &mut m, &mut changed);
+    }
+    if m != original {
+        let key = changed.0.unwrap_or_else(|| "edit".into());
+        v.edit_material(renderer, index, m, &format!("{index}:{key}"));
+    }
+}
+
+/// The filtered material list with mesh counts; hovering one marks it for the viewport tint.
+/// Returns the material clicked.
+fn material_list(
+    ui: &mut egui::Ui,
+    doc: &super::document::Document,
+    panel: &mut MaterialPanel,
+) -> Option<usize> {
+    let filter = panel.filter.to_lowercase();
     let mut clicked = None;
     egui::ScrollArea::vertical()
         .id_salt("material list")
@@ -80,9 +135,9 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
                     meshes.len(),
                     if meshes.len() == 1 { "" } else { "es" }
                 );
-                let r = ui.selectable_label(v.panel.selected == Some(i), text);
+                let r = ui.selectable_label(panel.selected == Some(i), text);
                 if r.hovered() {
-                    v.panel.hovered = Some(i);
+                    panel.hovered = Some(i);
                 }
                 let names: Vec<&str> = meshes
                     .iter()
@@ -98,61 +153,29 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
                 }
             }
         });
-    if let Some(i) = clicked {
-        v.panel.selected = Some(i);
-    }
-    ui.separator();
-    let Some(index) = v.panel.selected.filter(|&i| i < doc.scene.materials.len()) else {
-        ui.weak("Select a material to edit it.");
+    clicked
+}
+
+/// A label typed in the editor: applied when valid, else kept as a draft with the reason.
+fn apply_typed_label(
+    v: &mut Viewer,
+    index: usize,
+    text: String,
+    m: &mut Material,
+    changed: &mut Changed,
+) {
+    let Some(doc) = v.docs.get(v.active) else {
         return;
     };
-    let original = doc.scene.materials[index].clone();
-    let mut m = original.clone();
-    let folder_textures: Vec<String> = {
-        let mut t: Vec<String> = doc.scene.textures.keys().cloned().collect();
-        t.sort();
-        t
-    };
-    if v.panel.user_presets.is_none() {
-        v.panel.user_presets = Some(
-            v.panel
-                .presets_file()
-                .map(|f| {
-                    presets::load_user(&f).unwrap_or_else(|e| {
-                        v.status = format!("presets: {e}");
-                        Vec::new()
-                    })
-                })
-                .unwrap_or_default(),
-        );
-    }
-    let rename_blocked = doc.rename_blocked();
-    let mut changed = Changed(None);
-    let typed = egui::ScrollArea::vertical()
-        .id_salt("material editor")
-        .show(ui, |ui| {
-            presets_ui(v, ui, &mut m, &mut changed);
-            let typed = label_row(ui, &m, index, rename_blocked, &mut v.panel.label_draft);
-            params::editor(ui, &mut m, &folder_textures, &mut changed);
-            typed
-        })
-        .inner;
-    if let Some(text) = typed {
-        let materials = &v.docs[v.active].scene.materials;
-        match label_problem(materials, index, &text) {
-            Some(why) => v.panel.label_draft = Some((index, text, why)),
-            None => {
-                v.panel.label_draft = None;
-                if text != m.label {
-                    m.label = text;
-                    changed.0 = Some("label".into());
-                }
+    match label_problem(&doc.scene.materials, index, &text) {
+        Some(why) => v.panel.label_draft = Some((index, text, why)),
+        None => {
+            v.panel.label_draft = None;
+            if text != m.label {
+                m.label = text;
+                changed.0 = Some("label".into());
             }
         }
-    }
-    if m != original {
-        let key = changed.0.unwrap_or_else(|| "edit".into());
-        v.edit_material(renderer, index, m, &format!("{index}:{key}"));
     }
 }
 

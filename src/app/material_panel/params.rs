@@ -6,7 +6,7 @@ use super::Changed;
 use crate::scene::param_docs::{self, ParamDoc};
 use crate::scene::params::{boolean_default, float_default, vector_default};
 use crate::scene::{Material, RenderPass};
-use crate::shader_db::{ParamKind, ShaderDatabase};
+use crate::shader_db::{ParamKind, Program, ShaderDatabase};
 
 pub(super) fn doc_label(
     ui: &mut egui::Ui,
@@ -41,56 +41,10 @@ pub(super) fn editor(
     changed: &mut Changed,
 ) {
     let program = ShaderDatabase::get().program(&m.shader.program).cloned();
-    ui.horizontal(|ui| {
-        ui.label("Shader");
-        let mut program_name = m.shader.program.clone();
-        let r = ui
-            .text_edit_singleline(&mut program_name)
-            .accessible_name("Shader label");
-        if r.changed() {
-            m.shader.program = program_name;
-            changed.0 = Some("shader".into());
-        }
-        if program.is_none() {
-            ui.colored_label(egui::Color32::RED, "not in the program table")
-                .on_hover_text("Drawn with the red checkerboard, as the game does.");
-        }
-    });
-    ui.horizontal(|ui| {
-        ui.label("Render pass");
-        let mut pass = m.shader.render_pass();
-        egui::ComboBox::from_id_salt("pass")
-            .selected_text(pass.tag())
-            .show_ui(ui, |ui| {
-                for p in RenderPass::ALL {
-                    ui.selectable_value(&mut pass, p, p.tag());
-                }
-            })
-            .response
-            .accessible_name("Render pass");
-        if pass != m.shader.render_pass() {
-            m.shader.pass = Some(pass);
-            changed.0 = Some("pass".into());
-        }
-    });
-    ui.horizontal(|ui| {
-        if ui
-            .button("Add missing required")
-            .on_hover_text("Adds every parameter the program reads with its no-effect default")
-            .clicked()
-        {
-            add_missing(m, program.as_ref());
-            changed.0 = Some("add missing".into());
-        }
-        if ui
-            .button("Remove unused")
-            .on_hover_text("Removes the parameters the program never reads")
-            .clicked()
-        {
-            remove_unused(m, program.as_ref());
-            changed.0 = Some("remove unused".into());
-        }
-    });
+    shader_row(ui, m, program.is_some(), changed);
+    pass_row(ui, m, changed);
+    fit_buttons(ui, m, program.as_ref(), changed);
+    // Without a program entry every parameter counts as read (nothing is greyed or hidden).
     let reads = |kind: ParamKind, i: usize| -> Option<u8> {
         match &program {
             Some(p) => p.reads(kind, i),
@@ -115,32 +69,9 @@ pub(super) fn editor(
         .show(ui, |ui| {
             for i in 0..m.floats.len() {
                 let used = reads(ParamKind::Float, i).is_some();
-                if m.floats[i].is_none() && !used {
-                    continue;
+                if m.floats[i].is_some() || used {
+                    float_row(ui, m, i, used, changed);
                 }
-                let name = format!("CustomFloat{i}");
-                ui.horizontal(|ui| {
-                    doc_label(ui, &name, param_docs::float(i), used);
-                    match &mut m.floats[i] {
-                        Some(f) => {
-                            let r = ui
-                                .add(egui::DragValue::new(f).speed(0.01))
-                                .accessible_name(name.clone());
-                            changed.mark(&r, || name.clone());
-                            if ui.small_button("remove").clicked() {
-                                m.floats[i] = None;
-                                changed.0 = Some(name.clone());
-                            }
-                        }
-                        None => {
-                            ui.weak("missing (reads 0)");
-                            if ui.small_button("add").clicked() {
-                                m.floats[i] = Some(float_default(i));
-                                changed.0 = Some(name.clone());
-                            }
-                        }
-                    }
-                });
             }
         });
     egui::CollapsingHeader::new("CustomBoolean")
@@ -149,34 +80,129 @@ pub(super) fn editor(
         .show(ui, |ui| {
             for i in 0..m.booleans.len() {
                 let used = reads(ParamKind::Boolean, i).is_some();
-                if m.booleans[i].is_none() && !used {
-                    continue;
+                if m.booleans[i].is_some() || used {
+                    boolean_row(ui, m, i, used, changed);
                 }
-                let name = format!("CustomBoolean{i}");
-                ui.horizontal(|ui| match &mut m.booleans[i] {
-                    Some(b) => {
-                        let r = ui.checkbox(b, "").accessible_name(name.clone());
-                        changed.mark(&r, || name.clone());
-                        doc_label(ui, &name, param_docs::boolean(i), used);
-                        if ui.small_button("remove").clicked() {
-                            m.booleans[i] = None;
-                            changed.0 = Some(name.clone());
-                        }
-                    }
-                    None => {
-                        doc_label(ui, &name, param_docs::boolean(i), used);
-                        ui.weak("missing (reads false)");
-                        if ui.small_button("add").clicked() {
-                            m.booleans[i] = Some(boolean_default(i));
-                            changed.0 = Some(name.clone());
-                        }
-                    }
-                });
             }
         });
     super::states::textures_ui(ui, m, &reads, folder_textures, changed);
     super::states::blend_ui(ui, m, changed);
     super::states::raster_ui(ui, m, changed);
+}
+
+/// The shader label, editable, flagged when the program table does not know it.
+fn shader_row(ui: &mut egui::Ui, m: &mut Material, known: bool, changed: &mut Changed) {
+    ui.horizontal(|ui| {
+        ui.label("Shader");
+        let mut program_name = m.shader.program.clone();
+        let r = ui
+            .text_edit_singleline(&mut program_name)
+            .accessible_name("Shader label");
+        if r.changed() {
+            m.shader.program = program_name;
+            changed.0 = Some("shader".into());
+        }
+        if !known {
+            ui.colored_label(egui::Color32::RED, "not in the program table")
+                .on_hover_text("Drawn with the red checkerboard, as the game does.");
+        }
+    });
+}
+
+fn pass_row(ui: &mut egui::Ui, m: &mut Material, changed: &mut Changed) {
+    ui.horizontal(|ui| {
+        ui.label("Render pass");
+        let mut pass = m.shader.render_pass();
+        egui::ComboBox::from_id_salt("pass")
+            .selected_text(pass.tag())
+            .show_ui(ui, |ui| {
+                for p in RenderPass::ALL {
+                    ui.selectable_value(&mut pass, p, p.tag());
+                }
+            })
+            .response
+            .accessible_name("Render pass");
+        if pass != m.shader.render_pass() {
+            m.shader.pass = Some(pass);
+            changed.0 = Some("pass".into());
+        }
+    });
+}
+
+/// "Add missing required" and "Remove unused", from the program's parameter list.
+fn fit_buttons(
+    ui: &mut egui::Ui,
+    m: &mut Material,
+    program: Option<&Program>,
+    changed: &mut Changed,
+) {
+    ui.horizontal(|ui| {
+        if ui
+            .button("Add missing required")
+            .on_hover_text("Adds every parameter the program reads with its no-effect default")
+            .clicked()
+        {
+            add_missing(m, program);
+            changed.0 = Some("add missing".into());
+        }
+        if ui
+            .button("Remove unused")
+            .on_hover_text("Removes the parameters the program never reads")
+            .clicked()
+        {
+            remove_unused(m, program);
+            changed.0 = Some("remove unused".into());
+        }
+    });
+}
+
+fn float_row(ui: &mut egui::Ui, m: &mut Material, i: usize, used: bool, changed: &mut Changed) {
+    let name = format!("CustomFloat{i}");
+    ui.horizontal(|ui| {
+        doc_label(ui, &name, param_docs::float(i), used);
+        match &mut m.floats[i] {
+            Some(f) => {
+                let r = ui
+                    .add(egui::DragValue::new(f).speed(0.01))
+                    .accessible_name(name.clone());
+                changed.mark(&r, || name.clone());
+                if ui.small_button("remove").clicked() {
+                    m.floats[i] = None;
+                    changed.0 = Some(name.clone());
+                }
+            }
+            None => {
+                ui.weak("missing (reads 0)");
+                if ui.small_button("add").clicked() {
+                    m.floats[i] = Some(float_default(i));
+                    changed.0 = Some(name.clone());
+                }
+            }
+        }
+    });
+}
+
+fn boolean_row(ui: &mut egui::Ui, m: &mut Material, i: usize, used: bool, changed: &mut Changed) {
+    let name = format!("CustomBoolean{i}");
+    ui.horizontal(|ui| match &mut m.booleans[i] {
+        Some(b) => {
+            let r = ui.checkbox(b, "").accessible_name(name.clone());
+            changed.mark(&r, || name.clone());
+            doc_label(ui, &name, param_docs::boolean(i), used);
+            if ui.small_button("remove").clicked() {
+                m.booleans[i] = None;
+                changed.0 = Some(name.clone());
+            }
+        }
+        None => {
+            doc_label(ui, &name, param_docs::boolean(i), used);
+            ui.weak("missing (reads false)");
+            if ui.small_button("add").clicked() {
+                m.booleans[i] = Some(boolean_default(i));
+                changed.0 = Some(name.clone());
+            }
+        }
+    });
 }
 
 fn vector_row(

@@ -4,10 +4,10 @@
 use super::params::doc_label;
 use super::Changed;
 use crate::scene::material::{
-    blend_presets, BlendFactor, CullMode, FillMode, MagFilter, MinFilter, WrapMode,
+    blend_presets, BlendFactor, CullMode, FillMode, MagFilter, MinFilter, SamplerData, WrapMode,
 };
 use crate::scene::param_docs;
-use crate::scene::params::TEXTURE_COUNT;
+use crate::scene::params::{TextureSlot, TEXTURE_COUNT};
 use crate::scene::Material;
 use crate::shader_db::ParamKind;
 
@@ -117,34 +117,7 @@ fn texture_row(
     ui.horizontal(|ui| {
         doc_label(ui, &name, param_docs::texture(i), used);
         let slot = crate::load::program_params::slot_from_index(i);
-        let mut current = m.textures[i].clone();
-        let shown = current
-            .clone()
-            .unwrap_or_else(|| "(missing: slot default)".into());
-        egui::ComboBox::from_id_salt(("texture", i))
-            .selected_text(shown)
-            .width(180.0)
-            .show_ui(ui, |ui| {
-                for t in folder {
-                    ui.selectable_value(&mut current, Some(t.clone()), t);
-                }
-                ui.separator();
-                if let Some(s) = slot {
-                    let d = s.default_texture().to_string();
-                    ui.selectable_value(&mut current, Some(d.clone()), d);
-                }
-                for d in [
-                    "/common/shader/sfxpbs/default_white",
-                    "/common/shader/sfxpbs/default_black",
-                    "/common/shader/sfxpbs/default_gray",
-                    crate::scene::params::REPLACE_CUBEMAP,
-                ] {
-                    ui.selectable_value(&mut current, Some(d.to_string()), d);
-                }
-                ui.selectable_value(&mut current, None, "(none)");
-            })
-            .response
-            .accessible_name(name.clone());
+        let current = texture_combo(ui, &name, i, m.textures[i].clone(), slot, folder);
         if current != m.textures[i] {
             if current.is_some() && m.samplers[i].is_none() {
                 m.samplers[i] = Some(crate::scene::material::default_sampler(
@@ -158,68 +131,96 @@ fn texture_row(
     if let Some(mut s) = m.samplers[i].clone() {
         egui::CollapsingHeader::new(format!("Sampler{i}"))
             .id_salt(("sampler", i))
-            .show(ui, |ui| {
-                let wraps = [
-                    (WrapMode::Repeat, "Repeat"),
-                    (WrapMode::ClampToEdge, "Clamp to edge"),
-                    (WrapMode::MirroredRepeat, "Mirrored repeat"),
-                    (WrapMode::ClampToBorder, "Clamp to border"),
-                ];
-                let sampler = format!("Sampler{i}");
-                enum_combo(
-                    ui,
-                    "Wrap S",
-                    &format!("{sampler} wrap S"),
-                    &mut s.wraps,
-                    &wraps,
-                );
-                enum_combo(
-                    ui,
-                    "Wrap T",
-                    &format!("{sampler} wrap T"),
-                    &mut s.wrapt,
-                    &wraps,
-                );
-                enum_combo(
-                    ui,
-                    "Wrap R",
-                    &format!("{sampler} wrap R"),
-                    &mut s.wrapr,
-                    &wraps,
-                );
-                enum_combo(
-                    ui,
-                    "Min filter",
-                    &format!("{sampler} min filter"),
-                    &mut s.min_filter,
-                    &[
-                        (MinFilter::Nearest, "Nearest"),
-                        (MinFilter::LinearMipmapLinear, "Linear mipmap linear"),
-                        (MinFilter::LinearMipmapLinear2, "Linear mipmap linear 2"),
-                    ],
-                );
-                enum_combo(
-                    ui,
-                    "Mag filter",
-                    &format!("{sampler} mag filter"),
-                    &mut s.mag_filter,
-                    &[
-                        (MagFilter::Nearest, "Nearest"),
-                        (MagFilter::Linear, "Linear"),
-                        (MagFilter::Linear2, "Linear 2"),
-                    ],
-                );
-                ui.horizontal(|ui| {
-                    ui.label("LOD bias");
-                    ui.add(egui::DragValue::new(&mut s.lod_bias).speed(0.01))
-                        .accessible_name(format!("{sampler} LOD bias"));
-                });
-            });
+            .show(ui, |ui| sampler_editor(ui, &format!("Sampler{i}"), &mut s));
         if Some(&s) != m.samplers[i].as_ref() {
             m.samplers[i] = Some(s);
             changed.0 = Some(format!("Sampler{i}"));
         }
     }
+}
+
+/// The texture picker of slot `i`: the folder's textures, the slot's default, the game's
+/// shared defaults, or none. Returns the choice (the current one when nothing was picked).
+fn texture_combo(
+    ui: &mut egui::Ui,
+    name: &str,
+    i: usize,
+    mut current: Option<String>,
+    slot: Option<TextureSlot>,
+    folder: &[String],
+) -> Option<String> {
+    let shown = current
+        .clone()
+        .unwrap_or_else(|| "(missing: slot default)".into());
+    egui::ComboBox::from_id_salt(("texture", i))
+        .selected_text(shown)
+        .width(180.0)
+        .show_ui(ui, |ui| {
+            for t in folder {
+                ui.selectable_value(&mut current, Some(t.clone()), t);
+            }
+            ui.separator();
+            if let Some(s) = slot {
+                let d = s.default_texture().to_string();
+                ui.selectable_value(&mut current, Some(d.clone()), d);
+            }
+            for d in [
+                "/common/shader/sfxpbs/default_white",
+                "/common/shader/sfxpbs/default_black",
+                "/common/shader/sfxpbs/default_gray",
+                crate::scene::params::REPLACE_CUBEMAP,
+            ] {
+                ui.selectable_value(&mut current, Some(d.to_string()), d);
+            }
+            ui.selectable_value(&mut current, None, "(none)");
+        })
+        .response
+        .accessible_name(name);
+    current
+}
+
+/// Wrap modes, filters and LOD bias of one sampler; `sampler` ("Sampler5") names the boxes.
+fn sampler_editor(ui: &mut egui::Ui, sampler: &str, s: &mut SamplerData) {
+    let wraps = [
+        (WrapMode::Repeat, "Repeat"),
+        (WrapMode::ClampToEdge, "Clamp to edge"),
+        (WrapMode::MirroredRepeat, "Mirrored repeat"),
+        (WrapMode::ClampToBorder, "Clamp to border"),
+    ];
+    for (label, axis, wrap) in [
+        ("Wrap S", "S", &mut s.wraps),
+        ("Wrap T", "T", &mut s.wrapt),
+        ("Wrap R", "R", &mut s.wrapr),
+    ] {
+        enum_combo(ui, label, &format!("{sampler} wrap {axis}"), wrap, &wraps);
+    }
+    enum_combo(
+        ui,
+        "Min filter",
+        &format!("{sampler} min filter"),
+        &mut s.min_filter,
+        &[
+            (MinFilter::Nearest, "Nearest"),
+            (MinFilter::LinearMipmapLinear, "Linear mipmap linear"),
+            (MinFilter::LinearMipmapLinear2, "Linear mipmap linear 2"),
+        ],
+    );
+    enum_combo(
+        ui,
+        "Mag filter",
+        &format!("{sampler} mag filter"),
+        &mut s.mag_filter,
+        &[
+            (MagFilter::Nearest, "Nearest"),
+            (MagFilter::Linear, "Linear"),
+            (MagFilter::Linear2, "Linear 2"),
+        ],
+    );
+    ui.horizontal(|ui| {
+        ui.label("LOD bias");
+        ui.add(egui::DragValue::new(&mut s.lod_bias).speed(0.01))
+            .accessible_name(format!("{sampler} LOD bias"));
+    });
 }
 
 fn factor_combo(ui: &mut egui::Ui, label: &str, f: &mut BlendFactor) {
