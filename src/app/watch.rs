@@ -1,7 +1,14 @@
 //! Reload from disk: watches the folders of the open models (notify) and reports which open
 //! document a changed file belongs to (the model itself, its materials JSON, or any file in
 //! its folder such as a texture).
+//!
+//! One write can raise several events, some arriving after the viewer already reloaded (an
+//! atomic save is a create, a rename and metadata changes). A file is reported only when its
+//! content differs from the last time it was reported, so those late events neither reload
+//! twice nor ask about a reload when the model was edited meanwhile.
 use notify::{RecursiveMode, Watcher};
+use std::collections::HashMap;
+use std::hash::{Hash, Hasher};
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{channel, Receiver};
 
@@ -9,6 +16,8 @@ pub struct FileWatcher {
     watcher: notify::RecommendedWatcher,
     events: Receiver<notify::Result<notify::Event>>,
     folders: Vec<PathBuf>,
+    /// Content hash of each file when it was last reported.
+    reported: HashMap<PathBuf, u64>,
 }
 
 impl FileWatcher {
@@ -21,6 +30,7 @@ impl FileWatcher {
             watcher,
             events,
             folders: Vec::new(),
+            reported: HashMap::new(),
         })
     }
 
@@ -44,8 +54,10 @@ impl FileWatcher {
         Ok(())
     }
 
-    /// Files changed since the last call (created, modified or renamed into place).
-    pub fn changed(&self) -> Vec<PathBuf> {
+    /// Files changed since the last call (created, modified or renamed into place) whose
+    /// content is not what it was when last reported. A file that cannot be read (removed) is
+    /// reported.
+    pub fn changed(&mut self) -> Vec<PathBuf> {
         let mut out = Vec::new();
         while let Ok(e) = self.events.try_recv() {
             let Ok(e) = e else { continue };
@@ -65,8 +77,23 @@ impl FileWatcher {
                 }
             }
         }
+        out.retain(|p| match content_hash(p) {
+            Some(h) => self.reported.insert(p.clone(), h) != Some(h),
+            None => {
+                self.reported.remove(p);
+                true
+            }
+        });
         out
     }
+}
+
+/// Not a security hash: only tells "same bytes as last time" apart from a real change.
+fn content_hash(path: &Path) -> Option<u64> {
+    let bytes = std::fs::read(path).ok()?;
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    bytes.hash(&mut h);
+    Some(h.finish())
 }
 
 /// Whether a changed file belongs to the document opened from `model`.
