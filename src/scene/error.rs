@@ -69,7 +69,10 @@ mod tests {
         ));
         // Lifted into the crate's error, the message is the subsystem's own.
         let e: crate::Error = Background::parse("#12").unwrap_err().into();
-        assert!(matches!(e, crate::Error::Scene(SceneError::BadBackground(_))));
+        assert!(matches!(
+            e,
+            crate::Error::Scene(SceneError::BadBackground(_))
+        ));
         assert_eq!(
             e.to_string(),
             "background '#12' is neither 'transparent' nor '#rrggbb'"
@@ -85,7 +88,14 @@ mod tests {
         m.uvs[0] = Some(vec![Vec2::ZERO; 2]);
         let e = m.check().unwrap_err();
         assert!(
-            matches!(&e, SceneError::AttributeLength { len: 2, vertices: 3, .. }),
+            matches!(
+                &e,
+                SceneError::AttributeLength {
+                    len: 2,
+                    vertices: 3,
+                    ..
+                }
+            ),
             "{e:?}"
         );
         assert_eq!(e.to_string(), "mesh body: map1 has 2 values for 3 vertices");
