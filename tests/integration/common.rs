@@ -1,6 +1,8 @@
 use glam::{Vec2, Vec3, Vec4};
+use smush_viewer::gpu::shaders::builtin_set;
 use smush_viewer::gpu::GpuContext;
 use smush_viewer::load::demo::{pbr_material, quad};
+use smush_viewer::load::{builtin, lut};
 use smush_viewer::render::Renderer;
 use smush_viewer::scene::params::{cv, TextureSlot};
 use smush_viewer::scene::{
@@ -8,10 +10,95 @@ use smush_viewer::scene::{
 };
 use smush_viewer::shader_db::known;
 use std::sync::{Mutex, MutexGuard, OnceLock};
+use std::time::{Duration, Instant};
+
+/// Renderer-wide state a test may change. Every test expects the defaults: the identity LUT,
+/// the built-in stage cube and the built-in shaders.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shared {
+    Lut,
+    StageCube,
+    Shaders,
+}
+
+impl Shared {
+    /// Puts the default back.
+    fn restore(self, r: &mut Renderer) -> Result<(), String> {
+        match self {
+            Shared::Lut => r.set_lut(&lut::identity()).map_err(|e| e.to_string()),
+            Shared::StageCube => builtin::stage_cube()
+                .and_then(|c| r.set_stage_cube(&c))
+                .map_err(|e| e.to_string()),
+            Shared::Shaders => r.reload_shaders(&builtin_set()).map_err(|e| e.to_string()),
+        }
+    }
+}
+
+/// The renderer and what a test declared it changes (restored when its guard drops).
+pub struct SharedState {
+    renderer: Renderer,
+    changed: Vec<Shared>,
+}
+
+/// The shared renderer, locked for one test. State declared with
+/// [`SharedRenderer::restoring`] is put back when the guard drops, also when the test panics,
+/// so a failing test cannot leave a wrong LUT, cube or shader for the next one. What could not
+/// be restored stays marked and is retried before the next test gets the renderer.
+pub struct SharedRenderer(MutexGuard<'static, SharedState>);
+
+impl SharedRenderer {
+    /// Declares that this test changes `what`, before changing it.
+    pub fn restoring(mut self, what: Shared) -> Self {
+        if !self.0.changed.contains(&what) {
+            self.0.changed.push(what);
+        }
+        self
+    }
+
+    /// Restores everything marked changed; returns what failed.
+    fn restore_all(&mut self) -> Vec<String> {
+        let state = &mut *self.0;
+        let mut failed = Vec::new();
+        state
+            .changed
+            .retain(|what| match what.restore(&mut state.renderer) {
+                Ok(()) => false,
+                Err(e) => {
+                    failed.push(format!("restoring {what:?}: {e}"));
+                    true
+                }
+            });
+        // Errors the restore raised belong to no test.
+        state.renderer.context().take_errors();
+        failed
+    }
+}
+
+impl std::ops::Deref for SharedRenderer {
+    type Target = Renderer;
+    fn deref(&self) -> &Renderer {
+        &self.0.renderer
+    }
+}
+
+impl std::ops::DerefMut for SharedRenderer {
+    fn deref_mut(&mut self) -> &mut Renderer {
+        &mut self.0.renderer
+    }
+}
+
+impl Drop for SharedRenderer {
+    fn drop(&mut self) {
+        let failed = self.restore_all();
+        if !failed.is_empty() && !std::thread::panicking() {
+            panic!("{}", failed.join("\n"));
+        }
+    }
+}
 
 /// The shared renderer. Panics (failing the test) when no adapter exists: CI must have one.
-pub fn renderer() -> MutexGuard<'static, Renderer> {
-    static R: OnceLock<Mutex<Renderer>> = OnceLock::new();
+pub fn renderer() -> SharedRenderer {
+    static R: OnceLock<Mutex<SharedState>> = OnceLock::new();
     let m = R.get_or_init(|| {
         let ctx = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
         let r = Renderer::new(ctx).unwrap_or_else(|e| panic!("{e}"));
@@ -20,12 +107,35 @@ pub fn renderer() -> MutexGuard<'static, Renderer> {
             errors.is_empty(),
             "creating the renderer reported wgpu errors: {errors:#?}"
         );
-        Mutex::new(r)
+        Mutex::new(SharedState {
+            renderer: r,
+            changed: Vec::new(),
+        })
     });
-    let guard = m.lock().unwrap_or_else(|p| p.into_inner());
+    let mut guard = SharedRenderer(m.lock().unwrap_or_else(|p| p.into_inner()));
+    // A restore that failed after an earlier test: try again, and fail this test if the
+    // renderer still is not in its default state.
+    let failed = guard.restore_all();
+    assert!(failed.is_empty(), "{}", failed.join("\n"));
     // Errors left by a test that panicked belong to that test, not this one.
     guard.context().take_errors();
     guard
+}
+
+/// Calls `condition` until it holds or `timeout` has passed; returns whether it held. For what
+/// arrives from other threads (file events, background loads, watchers): waits on the event,
+/// never for a fixed time. Checks every 20 ms.
+pub fn wait_until(timeout: Duration, mut condition: impl FnMut() -> bool) -> bool {
+    let start = Instant::now();
+    loop {
+        if condition() {
+            return true;
+        }
+        if start.elapsed() >= timeout {
+            return false;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
 }
 
 /// Fails the test on any wgpu validation error reported so far.

@@ -41,7 +41,7 @@ fn graded_lut() -> TextureData {
 }
 
 fn check_post(lut_data: &TextureData) {
-    let mut r = renderer();
+    let mut r = renderer().restoring(Shared::Lut);
     r.set_lut(lut_data).expect("lut");
     let colors = test_colors();
     let (w, h) = (colors.len() as u32, 1);
@@ -50,7 +50,8 @@ fn check_post(lut_data: &TextureData) {
     s.bloom = false;
     let img = r.post_process_pixels(w, h, &hdr, &s).expect("post");
     assert_no_gpu_errors(&r);
-    r.set_lut(&lut::identity()).expect("lut");
+    // Identity LUT back, and the renderer free for other tests while this one compares.
+    drop(r);
     for (i, c) in colors.iter().enumerate() {
         let expected = twin::encode_srgb8(twin::post_processing(f16(*c), lut_data));
         let got = img.get_pixel(i as u32, 0);

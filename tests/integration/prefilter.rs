@@ -331,7 +331,7 @@ fn rendering_reads_the_prefiltered_cube_through_replace_cubemap() {
         [1.0, 0.2, 1.0, 0.5],
     );
     add_quad(&mut scene, m, Vec3::ZERO, Vec2::splat(1.0));
-    let mut r = renderer();
+    let mut r = renderer().restoring(Shared::StageCube);
     let mut pixel_for = |c: f32| {
         let ctx = r.context();
         let cube = Prefilter::new(&ctx.device)
@@ -347,8 +347,8 @@ fn rendering_reads_the_prefiltered_cube_through_replace_cubemap() {
         pixel(&hdr, 16, 8, 8)
     };
     let (p1, p2, p3) = (pixel_for(0.5), pixel_for(1.0), pixel_for(2.0));
-    let default_cube = smush_viewer::load::builtin::stage_cube().expect("stage cube");
-    r.set_stage_cube(&default_cube).expect("restore");
+    // The built-in stage cube back before the checks.
+    drop(r);
     for ch in 0..3 {
         assert!(p2[ch] > p1[ch] && p3[ch] > p2[ch], "{p1:?} {p2:?} {p3:?}");
         let slope = (p3[ch] - p1[ch]) / (p2[ch] - p1[ch]);

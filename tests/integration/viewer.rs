@@ -7,7 +7,6 @@ use egui_kittest::Harness;
 use glam::{Vec2, Vec3, Vec4};
 use smush_viewer::app::{NoHost, Viewer};
 use smush_viewer::gpu::counters;
-use smush_viewer::render::Renderer;
 use smush_viewer::scene::params::cv;
 use smush_viewer::scene::{Background, RenderPass, Scene};
 
@@ -20,7 +19,7 @@ fn glow_scene() -> Scene {
     scene
 }
 
-type State = (Viewer, std::sync::MutexGuard<'static, Renderer>);
+type State = (Viewer, SharedRenderer);
 
 fn cv3(h: &Harness<'_, State>) -> Vec4 {
     h.state().0.docs[0].scene.materials[0].vector(cv::EMISSION_COLOR)
@@ -49,9 +48,22 @@ fn panel_edits_are_live_cheap_and_undoable() {
 
     h.get_by_label_contains("glow").click();
     h.run();
-    let base = gpu_counts(&h);
+    let (dragged, dragged_px) = drag_cv3_x(&mut h, before_px);
+    let b4 = type_float_and_toggle_boolean(&mut h);
+    undo_all_then_redo_the_drag(&mut h, b4, before_px);
+    assert_eq!(cv3(&h), dragged, "redo");
+    assert_eq!(
+        center_pixel(&h.state().1),
+        dragged_px,
+        "redo restores the pixels"
+    );
+    assert_no_gpu_errors(&h.state().1);
+}
 
-    // Drag CustomVector3.x to the right: one coalesced undo step, value up, red up.
+/// Drags CustomVector3.x to the right: one coalesced undo step, value up, red up, no new GPU
+/// objects. Returns the value and the centre pixel after the drag.
+fn drag_cv3_x(h: &mut Harness<'_, State>, before_px: [u8; 4]) -> (Vec4, [u8; 4]) {
+    let base = gpu_counts(h);
     let start = h.get_by_label("CustomVector3.x").rect().center();
     h.drag_at(start);
     h.step();
@@ -61,12 +73,12 @@ fn panel_edits_are_live_cheap_and_undoable() {
     }
     h.drop_at(start + egui::vec2(40.0, 0.0));
     h.run();
-    let v = cv3(&h);
+    let v = cv3(h);
     assert!(v.x > 0.45, "CustomVector3.x after the drag: {v}");
     assert_eq!((v.y, v.z), (0.25, 0.25), "only X was dragged");
     assert_eq!(h.state().0.history.undo_len(), 1, "a drag is one undo step");
     assert_eq!(
-        gpu_counts(&h),
+        gpu_counts(h),
         base,
         "a CustomVector drag created a pipeline, bind group or buffer"
     );
@@ -80,9 +92,12 @@ fn panel_edits_are_live_cheap_and_undoable() {
         dragged_px[1].abs_diff(before_px[1]) <= 1,
         "{before_px:?} → {dragged_px:?}"
     );
-    let base = gpu_counts(&h);
+    (v, dragged_px)
+}
 
-    // Type a CustomFloat, toggle a CustomBoolean.
+/// Types CustomFloat8 = 0.75 and toggles CustomBoolean4; returns CustomBoolean4 before.
+fn type_float_and_toggle_boolean(h: &mut Harness<'_, State>) -> Option<bool> {
+    let base = gpu_counts(h);
     let f = h.get_by_label("CustomFloat8");
     f.focus();
     h.run();
@@ -99,8 +114,14 @@ fn panel_edits_are_live_cheap_and_undoable() {
         b4.map(|b| !b)
     );
     assert!(h.state().0.docs[0].is_modified());
+    assert_eq!(gpu_counts(h), base, "float/bool edits created GPU objects");
+    b4
+}
 
-    // Undo three times (boolean, float, vector), then redo the vector.
+/// Undoes three times (boolean, float, vector) back to the saved state and pixels, then redoes
+/// the vector; neither creates GPU objects.
+fn undo_all_then_redo_the_drag(h: &mut Harness<'_, State>, b4: Option<bool>, before_px: [u8; 4]) {
+    let base = gpu_counts(h);
     for _ in 0..3 {
         h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
         h.run();
@@ -108,32 +129,21 @@ fn panel_edits_are_live_cheap_and_undoable() {
     let m = h.state().0.docs[0].scene.materials[0].clone();
     assert_eq!(m.booleans[4], b4);
     assert_ne!(m.floats[8], Some(0.75));
-    assert_eq!(cv3(&h), Vec4::new(0.25, 0.25, 0.25, 1.0));
+    assert_eq!(cv3(h), Vec4::new(0.25, 0.25, 0.25, 1.0));
     assert!(
         !h.state().0.docs[0].is_modified(),
         "undo back to the saved state"
     );
-    assert_eq!(
-        gpu_counts(&h),
-        base,
-        "float/bool edits or undo created GPU objects"
-    );
+    assert_eq!(gpu_counts(h), base, "undo created GPU objects");
     let undone_px = center_pixel(&h.state().1);
     assert_eq!(undone_px, before_px, "undo restores the pixels");
-    let base = gpu_counts(&h);
+    let base = gpu_counts(h);
     h.key_press_modifiers(
         egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
         egui::Key::Z,
     );
     h.run();
-    assert_eq!(cv3(&h), v, "redo");
-    assert_eq!(gpu_counts(&h), base);
-    assert_eq!(
-        center_pixel(&h.state().1),
-        dragged_px,
-        "redo restores the pixels"
-    );
-    assert_no_gpu_errors(&h.state().1);
+    assert_eq!(gpu_counts(h), base);
 }
 
 #[test]
@@ -259,21 +269,20 @@ fn view_shader_dir_reloads_broken_then_fixed_shaders() {
     let model = dir.join("model.wgsl");
     let builtin = smush_viewer::gpu::shaders::MODEL.1;
     std::fs::write(&model, builtin).expect("write");
-    let mut r = crate::common::renderer();
+    // The folder's shaders replace the built-in ones: the guard puts them back.
+    let mut r = crate::common::renderer().restoring(crate::common::Shared::Shaders);
     let mut reload = ShaderReload::new(&dir, &mut r).expect("watch");
     assert!(reload.error.is_none(), "{:?}", reload.error);
-    // Polls until a reload happened (switched, or failed with an error).
+    // Polls until a reload happened (switched, or failed with an error); returns whether the
+    // pipelines switched.
     let wait = |reload: &mut ShaderReload, r: &mut smush_viewer::render::Renderer| {
         reload.error = None;
-        let start = std::time::Instant::now();
-        while start.elapsed() < std::time::Duration::from_secs(10) {
-            let changed = reload.poll(r);
-            if changed || reload.error.is_some() {
-                return changed;
-            }
-            std::thread::sleep(std::time::Duration::from_millis(20));
-        }
-        false
+        let mut changed = false;
+        crate::common::wait_until(std::time::Duration::from_secs(10), || {
+            changed = reload.poll(r);
+            changed || reload.error.is_some()
+        });
+        changed
     };
     std::fs::write(&model, builtin.replace("fn fs_main(", "fn fs_main(broken")).expect("write");
     assert!(
@@ -285,8 +294,5 @@ fn view_shader_dir_reloads_broken_then_fixed_shaders() {
     std::fs::write(&model, builtin).expect("write");
     assert!(wait(&mut reload, &mut r), "the fixed shader is picked up");
     assert!(reload.error.is_none());
-    // Back to the built-in shaders for the other tests.
-    r.reload_shaders(&smush_viewer::gpu::shaders::builtin_set())
-        .expect("builtin");
     crate::common::assert_no_gpu_errors(&r);
 }

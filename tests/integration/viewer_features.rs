@@ -15,13 +15,21 @@ use smush_viewer::scene::params::cv;
 use smush_viewer::scene::{RenderPass, Scene};
 use smush_viewer::shader_db::ShaderDatabase;
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
-pub type State = (Viewer, std::sync::MutexGuard<'static, Renderer>);
+pub type State = (Viewer, SharedRenderer);
 
 pub fn harness(make: impl FnOnce(&mut Renderer) -> Viewer) -> Harness<'static, State> {
+    harness_on(renderer(), make)
+}
+
+/// [`harness`] on a renderer guard the test chose, e.g. `renderer().restoring(Shared::Lut)`
+/// for a test that changes renderer-wide state through the panel.
+pub fn harness_on(
+    mut guard: SharedRenderer,
+    make: impl FnOnce(&mut Renderer) -> Viewer,
+) -> Harness<'static, State> {
     std::env::set_var("SMUSH_VIEWER_NO_STATE", "1");
-    let mut guard = renderer();
     let mut viewer = make(&mut guard);
     viewer.options.settings.bloom = false;
     let mut h = Harness::builder()
@@ -42,15 +50,13 @@ pub fn settle(h: &mut Harness<'_, State>) {
 
 /// Steps until `done` holds (background loads, file events), failing after 10 s.
 pub fn step_until(h: &mut Harness<'_, State>, what: &str, done: impl Fn(&Viewer) -> bool) {
-    let start = Instant::now();
-    while !done(&h.state().0) {
-        assert!(
-            start.elapsed() < Duration::from_secs(10),
-            "timed out: {what}"
-        );
-        std::thread::sleep(Duration::from_millis(20));
-        h.step();
-    }
+    let held = wait_until(Duration::from_secs(10), || {
+        done(&h.state().0) || {
+            h.step();
+            false
+        }
+    });
+    assert!(held, "timed out: {what}");
     settle(h);
 }
 
@@ -344,36 +350,7 @@ fn add_missing_and_remove_unused_follow_the_shader_database() {
     h.get_by_label("Add missing required").click();
     settle(&mut h);
     let added = h.state().0.docs[0].scene.materials[0].clone();
-    for i in 0..added.vectors.len() {
-        if program.reads_vector(i) {
-            assert!(
-                added.vectors[i].is_some(),
-                "CustomVector{i} is read but missing"
-            );
-        }
-        if before.vectors[i].is_some() {
-            assert_eq!(
-                added.vectors[i], before.vectors[i],
-                "CustomVector{i} changed"
-            );
-        }
-    }
-    for i in 0..added.floats.len() {
-        assert_eq!(
-            added.floats[i].is_some(),
-            program.reads_float(i) || i == unread_f
-        );
-    }
-    for i in 0..added.booleans.len() {
-        assert_eq!(added.booleans[i].is_some(), program.reads_boolean(i));
-    }
-    for i in 0..added.textures.len() {
-        assert_eq!(
-            added.textures[i].is_some(),
-            program.reads_texture(i),
-            "texture {i}"
-        );
-    }
+    assert_every_read_parameter_added(&added, &before, &program, unread_f);
     assert_eq!(
         added.vectors[unread_v], before.vectors[unread_v],
         "adding keeps extras"
@@ -408,6 +385,79 @@ fn add_missing_and_remove_unused_follow_the_shader_database() {
     assert_no_gpu_errors(&h.state().1);
 }
 
+/// After "add missing": every parameter the program reads is there, and what the material had
+/// (also the float it never reads, `unread_f`) is unchanged.
+fn assert_every_read_parameter_added(
+    added: &smush_viewer::scene::Material,
+    before: &smush_viewer::scene::Material,
+    program: &smush_viewer::shader_db::Program,
+    unread_f: usize,
+) {
+    for i in 0..added.vectors.len() {
+        if program.reads_vector(i) {
+            assert!(
+                added.vectors[i].is_some(),
+                "CustomVector{i} is read but missing"
+            );
+        }
+        if before.vectors[i].is_some() {
+            assert_eq!(
+                added.vectors[i], before.vectors[i],
+                "CustomVector{i} changed"
+            );
+        }
+    }
+    for i in 0..added.floats.len() {
+        assert_eq!(
+            added.floats[i].is_some(),
+            program.reads_float(i) || i == unread_f
+        );
+    }
+    for i in 0..added.booleans.len() {
+        assert_eq!(added.booleans[i].is_some(), program.reads_boolean(i));
+    }
+    for i in 0..added.textures.len() {
+        assert_eq!(
+            added.textures[i].is_some(),
+            program.reads_texture(i),
+            "texture {i}"
+        );
+    }
+}
+
+#[test]
+fn the_file_watcher_reports_a_file_again_only_when_its_content_changed() {
+    use smush_viewer::app::watch::FileWatcher;
+    let dir = temp_dir("watch_content");
+    let (a, b) = (dir.join("a.json"), dir.join("b.json"));
+    std::fs::write(&a, "1").unwrap();
+    let mut w = FileWatcher::new().unwrap();
+    w.watch(&a).unwrap();
+    let mut seen: Vec<PathBuf> = Vec::new();
+    let reported = |w: &mut FileWatcher, seen: &mut Vec<PathBuf>, p: &Path| {
+        wait_until(Duration::from_secs(10), || {
+            seen.extend(w.changed());
+            seen.iter().any(|s| s == p)
+        })
+    };
+    std::fs::write(&a, "2").unwrap();
+    assert!(reported(&mut w, &mut seen, &a), "a change is reported");
+    seen.clear();
+    // The same bytes again (what the late events of one save look like), then another file:
+    // events arrive in order, so when b's is in, a's was delivered and dropped.
+    std::fs::write(&a, "2").unwrap();
+    std::fs::write(&b, "x").unwrap();
+    assert!(reported(&mut w, &mut seen, &b));
+    assert!(
+        !seen.contains(&a),
+        "unchanged content was reported: {seen:?}"
+    );
+    seen.clear();
+    std::fs::write(&a, "3").unwrap();
+    assert!(reported(&mut w, &mut seen, &a), "a real change is reported");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn a_model_changed_on_disk_reloads_or_asks_when_edited() {
     let dir = temp_dir("reload_disk");
@@ -426,12 +476,10 @@ fn a_model_changed_on_disk_reloads_or_asks_when_edited() {
     });
     assert_eq!(h.state().0.prompt, None);
     assert!(!h.state().0.docs[0].is_modified());
-    // Late events of that write settle before editing.
-    std::thread::sleep(Duration::from_millis(300));
-    step_until(&mut h, "late reloads", |v| !v.is_loading());
-    assert_eq!(cv3(&h.state().0, 0), Some(outside));
 
-    // Edited: a change on disk asks instead of dropping the edits.
+    // Edited at once: late events of that same write (an atomic save raises several) find
+    // the content already loaded and ask nothing; a change on disk asks instead of dropping
+    // the edits.
     let mine = Vec4::new(0.9, 0.1, 0.1, 1.0);
     edit_cv3(&mut h, mine);
     on_disk[0].vectors[cv::EMISSION_COLOR] = Some(Vec4::new(0.3, 0.3, 0.3, 1.0));

@@ -2,7 +2,9 @@
 //! egui_kittest like a user: each test checks the values the widgets set and, where the
 //! renderer shows them, the viewport pixels.
 use crate::common::*;
-use crate::viewer_features::{click, harness, one_quad, pick, settle, step_until, Answers, State};
+use crate::viewer_features::{
+    click, harness, harness_on, one_quad, pick, settle, step_until, Answers, State,
+};
 use egui::accesskit::Role;
 use egui::{pos2, vec2, Modifiers, PointerButton, Pos2};
 use egui_kittest::kittest::{NodeT, Queryable};
@@ -12,8 +14,9 @@ use smush_viewer::app::presets::{self, Preset};
 use smush_viewer::app::Viewer;
 use smush_viewer::load::demo::pbr_material;
 use smush_viewer::scene::params::cv;
-use smush_viewer::scene::{Background, DebugMode, RenderPass, Scene, Transition};
+use smush_viewer::scene::{Background, DebugMode, Material, RenderPass, Scene, Transition};
 use smush_viewer::shader_db::known;
+use std::path::Path;
 
 /// A point inside the viewport (between the 380-point material panel and the settings panel),
 /// away from every panel and so from the material list's hover tint.
@@ -144,32 +147,6 @@ fn lit_quad() -> Scene {
     );
     add_quad(&mut scene, m, Vec3::ZERO, Vec2::splat(4.0));
     scene
-}
-
-/// The shared renderer keeps its LUT across tests: whatever happens, put the identity back.
-struct IdentityLutOnDrop(Harness<'static, State>);
-
-impl std::ops::Deref for IdentityLutOnDrop {
-    type Target = Harness<'static, State>;
-    fn deref(&self) -> &Self::Target {
-        &self.0
-    }
-}
-
-impl std::ops::DerefMut for IdentityLutOnDrop {
-    fn deref_mut(&mut self) -> &mut Self::Target {
-        &mut self.0
-    }
-}
-
-impl Drop for IdentityLutOnDrop {
-    fn drop(&mut self) {
-        let _ = self
-            .0
-            .state_mut()
-            .1
-            .set_lut(&smush_viewer::load::lut::identity());
-    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -426,7 +403,10 @@ fn load_lut_goes_through_the_dialog_and_identity_restores() {
         file: Some(lut.clone()),
         ..Answers::default()
     };
-    let mut h = IdentityLutOnDrop(harness(|r| Viewer::with_scene(r, one_quad())));
+    // The LUT is the shared renderer's: the guard puts the identity back whatever happens.
+    let mut h = harness_on(renderer().restoring(Shared::Lut), |r| {
+        Viewer::with_scene(r, one_quad())
+    });
     h.state_mut().0.dialogs = Box::new(answers.clone());
     let graded = frame(&h);
     let grey = center(&graded);
@@ -514,15 +494,22 @@ fn presets_apply_builtin_values_and_save_the_current_material_to_the_user_file()
     click(&mut h, "Presets");
     h.hover_at(VIEWPORT);
     settle(&mut h);
-    let before = mat(&h, 0);
-    let plain = frame(&h);
+    apply_a_builtin_preset(&mut h);
+    let glow = save_the_current_material_as_a_preset(&mut h, &file);
+    apply_the_user_preset_to_the_other_material(&mut h, &glow);
+    assert_no_gpu_errors(&h.state().1);
+    let _ = std::fs::remove_dir_all(&dir);
+}
 
-    // A built-in preset sets exactly its parameters, as one undo step.
+/// A built-in preset sets exactly its parameters, as one undo step, and the pixels follow.
+fn apply_a_builtin_preset(h: &mut Harness<'_, State>) {
+    let before = mat(h, 0);
+    let plain = frame(h);
     let strong = presets::builtin()
         .into_iter()
         .find(|p| p.name == "Strong bloom emission")
         .unwrap();
-    click(&mut h, &strong.name);
+    click(h, &strong.name);
     let mut expected = before.clone();
     for (&i, v) in &strong.vectors {
         expected.vectors[i] = Some(Vec4::from_array(*v));
@@ -530,45 +517,52 @@ fn presets_apply_builtin_values_and_save_the_current_material_to_the_user_file()
     for (&i, v) in &strong.floats {
         expected.floats[i] = Some(*v);
     }
-    assert_eq!(mat(&h, 0), expected);
+    assert_eq!(mat(h, 0), expected);
     assert_eq!(
-        mat(&h, 0).vectors[cv::EMISSION_COLOR],
+        mat(h, 0).vectors[cv::EMISSION_COLOR],
         Some(Vec4::new(4.0, 4.0, 4.0, 1.0))
     );
     assert_eq!(h.state().0.history.undo_len(), 1);
     h.hover_at(VIEWPORT);
-    settle(&mut h);
-    let strong_px = center(&frame(&h));
+    settle(h);
+    let strong_px = center(&frame(h));
     assert!(
         strong_px[0] > center(&plain)[0] + 20,
         "emission ×4: {:?} → {strong_px:?}",
         center(&plain)
     );
+}
 
-    // Save the current material as "mine": written to the user file, offered as a button.
+/// Saves the current material as "mine": written to the user file, nothing edited. Returns
+/// the material saved.
+fn save_the_current_material_as_a_preset(h: &mut Harness<'_, State>, file: &Path) -> Material {
     h.get_by_label("Preset name").focus();
-    settle(&mut h);
+    settle(h);
     h.get_by_label("Preset name").type_text("mine");
-    settle(&mut h);
-    click(&mut h, "Save current as preset");
-    let saved = presets::load_user(&file).expect("the presets file");
-    let glow = mat(&h, 0);
+    settle(h);
+    click(h, "Save current as preset");
+    let saved = presets::load_user(file).expect("the presets file");
+    let glow = mat(h, 0);
     assert_eq!(saved, vec![Preset::from_material("mine", &glow)]);
-    assert!(std::fs::read_to_string(&file).unwrap().contains("\"mine\""));
+    assert!(std::fs::read_to_string(file).unwrap().contains("\"mine\""));
     assert!(
         h.state().0.status.contains("presets.json"),
         "{}",
         h.state().0.status
     );
     assert_eq!(h.state().0.history.undo_len(), 1, "saving edits nothing");
+    glow
+}
 
-    // Applied to the other material: glow's parameters and shader, its own textures.
+/// The user preset ("mine", offered as a button) applied to the other material: glow's
+/// parameters and shader, its own textures; undo takes back only that step.
+fn apply_the_user_preset_to_the_other_material(h: &mut Harness<'_, State>, glow: &Material) {
     h.get_by_label_contains("other").click();
-    settle(&mut h);
-    let other = mat(&h, 1);
-    let before_other = frame(&h);
-    click(&mut h, "mine");
-    let got = mat(&h, 1);
+    settle(h);
+    let other = mat(h, 1);
+    let before_other = frame(h);
+    click(h, "mine");
+    let got = mat(h, 1);
     assert_eq!(got.shader, glow.shader);
     assert_eq!(got.textures, other.textures, "a preset carries no textures");
     for i in 0..got.vectors.len() {
@@ -591,18 +585,16 @@ fn presets_apply_builtin_values_and_save_the_current_material_to_the_user_file()
     }
     assert_eq!(h.state().0.history.undo_len(), 2);
     h.hover_at(VIEWPORT);
-    settle(&mut h);
+    settle(h);
     assert!(
-        changed_pixels(&before_other, &frame(&h)) > 20,
+        changed_pixels(&before_other, &frame(h)) > 20,
         "the other quad got brighter"
     );
     // Undo takes back only that step.
     h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
-    settle(&mut h);
-    assert_eq!(mat(&h, 1), other);
-    assert_eq!(mat(&h, 0), glow);
-    assert_no_gpu_errors(&h.state().1);
-    let _ = std::fs::remove_dir_all(&dir);
+    settle(h);
+    assert_eq!(mat(h, 1), other);
+    assert_eq!(&mat(h, 0), glow);
 }
 
 // ---------------------------------------------------------------------------------------------
