@@ -876,7 +876,7 @@ fn custom_float16_depth_offset_pulls_a_mesh_forward() {
 }
 
 #[test]
-fn projection_light_emission_layer_and_baked_ao() {
+fn projection_light_texture13_scales_specular() {
     let unlit = |s: &mut RenderSettings| s.light.intensity = 0.0;
     // Texture13 multiplies specular: a white metal reflecting a constant 0.5 cube.
     const PROJECTION: &str = "SFX_PBS_3600008001008249";
@@ -909,7 +909,11 @@ fn projection_light_emission_layer_and_baked_ao() {
         3e-3,
         "cube reflection × Texture13",
     );
+}
 
+#[test]
+fn emission_layer_texture14_over_texture5_by_its_alpha() {
+    let unlit = |s: &mut RenderSettings| s.light.intensity = 0.0;
     // Texture14 layers over Texture5 by its alpha.
     const EMISSION_LAYER: &str = "SFX_PBS_0100000010008100";
     let mut scene = Scene::default();
@@ -935,7 +939,11 @@ fn projection_light_emission_layer_and_baked_ao() {
         3e-3,
         "Texture14 emission layer",
     );
+}
 
+#[test]
+fn baked_ao_texture3_scales_the_ambient() {
+    let unlit = |s: &mut RenderSettings| s.light.intensity = 0.0;
     // Texture3 (baked AO, bake1) scales the ambient: irradiance × AO map × albedo / π.
     const BAKED_AO: &str = "SFX_PBS_0000000000020240";
     let ambient = |ao: f32| {

@@ -41,7 +41,6 @@ fn texture_sampler_blend_and_raster_editors_work_through_the_panel() {
         Some(Vec4::new(0.25, 0.25, 0.25, 1.0));
     add_quad(&mut scene, grey, Vec3::ZERO, Vec2::splat(4.0));
     let mut h = harness(|r| Viewer::with_scene(r, scene));
-    let emi = TextureSlot::Emi.index();
     h.get_by_label_contains("glow").click();
     settle(&mut h);
     // Off the list, so the hover tint is not in the pixels.
@@ -53,11 +52,22 @@ fn texture_sampler_blend_and_raster_editors_work_through_the_panel() {
         "the emissive quad is drawn, grey: {lit:?}"
     );
 
-    // Texture5 → default_black: one bind group (this material's), no buffer, no pipeline.
-    click(&mut h, "Textures and samplers");
+    let emi = TextureSlot::Emi.index();
+    texture_edit_rebinds_one_material(&mut h, emi, lit);
+    sampler_edits(&mut h, emi);
+    blend_edits(&mut h, lit);
+    raster_edits(&mut h);
+    assert!(h.state().0.docs[0].is_modified());
+    assert_no_gpu_errors(&h.state().1);
+}
+
+/// Texture5 → default_black: one bind group (this material's), no buffer, no pipeline; undo
+/// restores the pixels.
+fn texture_edit_rebinds_one_material(h: &mut Harness<'_, State>, emi: usize, lit: [u8; 4]) {
+    click(h, "Textures and samplers");
     let (pipes, base) = (h.state().1.pipeline_count(), counters::counts());
-    pick(&mut h, &format!("Texture{emi}"), BLACK);
-    assert_eq!(glow(&h).textures[emi].as_deref(), Some(BLACK));
+    pick(h, &format!("Texture{emi}"), BLACK);
+    assert_eq!(glow(h).textures[emi].as_deref(), Some(BLACK));
     let after = counters::counts();
     assert_eq!(after.bind_groups, base.bind_groups + 1, "one bind group");
     assert_eq!(after.buffers, base.buffers, "no buffer for a texture edit");
@@ -65,15 +75,17 @@ fn texture_sampler_blend_and_raster_editors_work_through_the_panel() {
     let dark = center_pixel(&h.state().1);
     assert!(dark[0] < 5 && dark[1] < 5, "emission now black: {dark:?}");
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
-    settle(&mut h);
-    assert_ne!(glow(&h).textures[emi].as_deref(), Some(BLACK), "undo");
+    settle(h);
+    assert_ne!(glow(h).textures[emi].as_deref(), Some(BLACK), "undo");
     assert_eq!(center_pixel(&h.state().1), lit, "undo restores the pixels");
+}
 
-    // Sampler5: wrap S and LOD bias.
-    click(&mut h, &format!("Sampler{emi}"));
+/// Sampler5: wrap S (rebinds, no buffer) and LOD bias.
+fn sampler_edits(h: &mut Harness<'_, State>, emi: usize) {
+    click(h, &format!("Sampler{emi}"));
     let base = counters::counts();
-    pick(&mut h, &format!("Sampler{emi} wrap S"), "Clamp to edge");
-    let s = glow(&h).samplers[emi].clone().expect("sampler");
+    pick(h, &format!("Sampler{emi} wrap S"), "Clamp to edge");
+    let s = glow(h).samplers[emi].clone().expect("sampler");
     assert_eq!(s.wraps, WrapMode::ClampToEdge);
     let after = counters::counts();
     assert_eq!(
@@ -84,22 +96,25 @@ fn texture_sampler_blend_and_raster_editors_work_through_the_panel() {
     assert_eq!(after.buffers, base.buffers);
     let bias = format!("Sampler{emi} LOD bias");
     h.get_by_label(&bias).focus();
-    settle(&mut h);
+    settle(h);
     h.get_by_label(&bias).type_text("2");
     h.key_press(egui::Key::Enter);
-    settle(&mut h);
-    let s = glow(&h).samplers[emi].clone().expect("sampler");
+    settle(h);
+    let s = glow(h).samplers[emi].clone().expect("sampler");
     assert!(
         (s.lod_bias - 2.0).abs() < 1e-6,
         "typed LOD bias: {}",
         s.lod_bias
     );
+}
 
-    // BlendState0: a preset, then a raw factor, then alpha to coverage.
-    click(&mut h, "BlendState0");
+/// BlendState0: a preset, then a raw factor (pixels over the blue quad), then alpha to
+/// coverage.
+fn blend_edits(h: &mut Harness<'_, State>, lit: [u8; 4]) {
+    click(h, "BlendState0");
     let base = counters::counts();
-    click(&mut h, "Additive");
-    let b = glow(&h).blend();
+    click(h, "Additive");
+    let b = glow(h).blend();
     let add = blend_presets::additive();
     assert_eq!(
         (b.source_color, b.destination_color),
@@ -115,31 +130,31 @@ fn texture_sampler_blend_and_raster_editors_work_through_the_panel() {
         added[2] as i32 > lit[2] as i32 + 50 && added[0].abs_diff(lit[0]) < 8,
         "additive over the blue quad: {lit:?} → {added:?}"
     );
-    pick(&mut h, "BlendState0 source colour", "Zero");
-    assert_eq!(glow(&h).blend().source_color, BlendFactor::Zero);
+    pick(h, "BlendState0 source colour", "Zero");
+    assert_eq!(glow(h).blend().source_color, BlendFactor::Zero);
     let zero = center_pixel(&h.state().1);
     assert!(
         zero[0] < 5 && zero[2] > 100,
         "zero × source + the blue quad: {zero:?}"
     );
-    click(&mut h, "Alpha to coverage");
-    assert!(glow(&h).blend().alpha_sample_to_coverage);
+    click(h, "Alpha to coverage");
+    assert!(glow(h).blend().alpha_sample_to_coverage);
+}
 
-    // RasterizerState0: fill, cull and depth bias.
-    click(&mut h, "RasterizerState0");
-    pick(&mut h, "RasterizerState0 fill", "Line");
-    assert_eq!(glow(&h).rasterizer().fill_mode, FillMode::Line);
-    pick(&mut h, "RasterizerState0 cull", "None");
-    assert_eq!(glow(&h).rasterizer().cull_mode, CullMode::Disabled);
+/// RasterizerState0: fill, cull and depth bias.
+fn raster_edits(h: &mut Harness<'_, State>) {
+    click(h, "RasterizerState0");
+    pick(h, "RasterizerState0 fill", "Line");
+    assert_eq!(glow(h).rasterizer().fill_mode, FillMode::Line);
+    pick(h, "RasterizerState0 cull", "None");
+    assert_eq!(glow(h).rasterizer().cull_mode, CullMode::Disabled);
     let depth = "RasterizerState0 depth bias";
     h.get_by_label(depth).focus();
-    settle(&mut h);
+    settle(h);
     h.get_by_label(depth).type_text("0.5");
     h.key_press(egui::Key::Enter);
-    settle(&mut h);
-    assert!((glow(&h).rasterizer().depth_bias - 0.5).abs() < 1e-6);
-    assert!(h.state().0.docs[0].is_modified());
-    assert_no_gpu_errors(&h.state().1);
+    settle(h);
+    assert!((glow(h).rasterizer().depth_bias - 0.5).abs() < 1e-6);
 }
 
 #[test]
