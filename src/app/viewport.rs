@@ -97,7 +97,10 @@ pub fn screenshot(
         .camera
         .camera(settings.width as f32 / settings.height as f32);
     let img = renderer.render(&doc.gpu, &camera, &settings)?;
-    img.save(path).map_err(|e| crate::Error::file(path, e))?;
+    img.save(path).map_err(|source| super::AppError::Image {
+        path: path.to_path_buf(),
+        source,
+    })?;
     v.redraw = true;
     v.status = format!("screenshot saved to {}", path.display());
     Ok(())

@@ -8,7 +8,7 @@ use glam::{Vec2, Vec3, Vec4};
 use smush_viewer::app::dialogs::Dialogs;
 use smush_viewer::app::save::{JsonSaver, MaterialSaver};
 use smush_viewer::app::state::Prompt;
-use smush_viewer::app::{NoHost, Viewer};
+use smush_viewer::app::{AppError, NoHost, Viewer};
 use smush_viewer::load::sample_folder::SampleFolder;
 use smush_viewer::render::Renderer;
 use smush_viewer::scene::params::cv;
@@ -629,5 +629,53 @@ fn viewport_screenshot_uses_the_chosen_size_and_transparent_background() {
         255,
         "opaque background"
     );
+    // A folder that does not exist: the typed error names the file, nothing panics.
+    let bad = dir.join("missing").join("shot.png");
+    let e = smush_viewer::app::viewport::screenshot(&mut s.0, &mut s.1, &bad).unwrap_err();
+    assert!(
+        matches!(&e, smush_viewer::Error::App(AppError::Image { path, .. }) if *path == bad),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("shot.png"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn viewer_errors_without_a_document_or_a_model_folder_are_typed() {
+    let mut h = harness(|r| Viewer::with_scene(r, Scene::default()));
+    let s = h.state_mut();
+    s.0.docs.clear();
+    let path = temp_dir("no_doc").join("shot.png");
+    let e = smush_viewer::app::viewport::screenshot(&mut s.0, &mut s.1, &path).unwrap_err();
+    assert!(
+        matches!(e, smush_viewer::Error::App(AppError::NothingToScreenshot)),
+        "{e:?}"
+    );
+    assert!(!path.exists());
+    let e = s.0.save(3).unwrap_err();
+    assert!(
+        matches!(e, smush_viewer::Error::App(AppError::NoDocument(3))),
+        "{e:?}"
+    );
+    // A rename in a model that is not a model folder: refused, nothing written.
+    let dir = temp_dir("rename_json");
+    let m = smush_viewer::load::demo::pbr_material(
+        &mut Scene::default(),
+        "a",
+        smush_viewer::shader_db::known::PBR,
+        RenderPass::Opaque,
+        [1, 2, 3, 255],
+        [0.0, 0.5, 1.0, 0.0],
+    );
+    let renames = [("a".to_string(), "b".to_string())];
+    let e = JsonSaver.save(Some(&dir), &[m], &renames).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            smush_viewer::Error::App(AppError::RenameNeedsModelFolder)
+        ),
+        "{e:?}"
+    );
+    assert!(!dir.join("materials.json").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
