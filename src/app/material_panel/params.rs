@@ -272,16 +272,21 @@ fn vector_row(
         }
     });
     if i == crate::scene::params::cv::CONSTANT_PRM {
-        egui::CollapsingHeader::new("Converters")
-            .id_salt("cv47 converters")
-            .show(ui, |ui| {
-                let (mut spec, mut rough) = (value.w, value.y);
-                if crate::app::convert::ui(ui, Some(&mut spec), Some(&mut rough)) {
-                    value.w = spec;
-                    value.y = rough;
-                    changed.0 = Some(format!("{name}.convert"));
-                }
-            });
+        prm_converters(ui, &name, &mut value, changed);
     }
     m.vectors[i] = Some(value);
+}
+
+/// CustomVector47 (constant PRM): the guide's specular and roughness converters.
+fn prm_converters(ui: &mut egui::Ui, name: &str, value: &mut glam::Vec4, changed: &mut Changed) {
+    egui::CollapsingHeader::new("Converters")
+        .id_salt("cv47 converters")
+        .show(ui, |ui| {
+            let (mut spec, mut rough) = (value.w, value.y);
+            if crate::app::convert::ui(ui, Some(&mut spec), Some(&mut rough)) {
+                value.w = spec;
+                value.y = rough;
+                changed.0 = Some(format!("{name}.convert"));
+            }
+        });
 }
