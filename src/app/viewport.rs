@@ -83,7 +83,7 @@ pub fn screenshot(
     path: &std::path::Path,
 ) -> crate::Result<()> {
     let Some(doc) = v.docs.get_mut(v.active) else {
-        return Err(crate::Error::Other("nothing to screenshot".into()));
+        return Err(super::AppError::NothingToScreenshot.into());
     };
     // The shot shows the model as rendered, without the hover tint (the next frame restores it).
     renderer.set_highlight(&mut doc.gpu, None);
@@ -97,7 +97,10 @@ pub fn screenshot(
         .camera
         .camera(settings.width as f32 / settings.height as f32);
     let img = renderer.render(&doc.gpu, &camera, &settings)?;
-    img.save(path).map_err(|e| crate::Error::file(path, e))?;
+    img.save(path).map_err(|source| super::AppError::Image {
+        path: path.to_path_buf(),
+        source,
+    })?;
     v.redraw = true;
     v.status = format!("screenshot saved to {}", path.display());
     Ok(())
