@@ -11,6 +11,8 @@ pub enum Error {
     Scene(#[from] crate::scene::SceneError),
     #[error(transparent)]
     App(#[from] crate::app::AppError),
+    #[error(transparent)]
+    Render(#[from] crate::render::RenderError),
     #[error("{path}: {reason}")]
     File { path: PathBuf, reason: String },
     #[error("no Vulkan adapter found{detail}.\n  fix: install a Vulkan driver, e.g. on Debian/Ubuntu `sudo apt-get install mesa-vulkan-drivers` (software lavapipe),\n       or pick another backend/adapter with WGPU_BACKEND / WGPU_ADAPTER_NAME")]

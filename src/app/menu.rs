@@ -139,6 +139,8 @@ fn view_menu(v: &mut Viewer, ui: &mut egui::Ui) {
         }
     }
     ui.checkbox(&mut v.camera.ortho, "Orthographic");
+    // The overlay slot's floor grid (y = 0 around the orbit target; `render --grid`).
+    ui.checkbox(&mut v.options.settings.grid, "Floor grid");
     v.redraw = true;
 }
 

@@ -76,9 +76,7 @@ pub fn upload(
             && data.height.is_multiple_of(4)
             && data.dimension != TextureDimension::D3;
         if !native {
-            let decoded = data
-                .decoded()
-                .map_err(|e| format!("texture {label}: {e}"))?;
+            let decoded = data.decode().map_err(|e| format!("texture {label}: {e}"))?;
             return upload(device, queue, &decoded, label);
         }
     }
@@ -295,10 +293,13 @@ fn unreachable_texture(device: &wgpu::Device) -> Arc<GpuTexture> {
     })
 }
 
+/// The fields of a material sampler that change the wgpu sampler, as numbers.
+type SamplerKey = (u32, u32, u32, u32, u32, u32);
+
 /// Samplers keyed by the fields that change the wgpu sampler; cheap to look up, costly once.
 #[derive(Default)]
 pub struct SamplerCache {
-    samplers: HashMap<(u32, u32, u32, u32, u32, u32), Arc<wgpu::Sampler>>,
+    samplers: HashMap<SamplerKey, Arc<wgpu::Sampler>>,
 }
 
 impl SamplerCache {

@@ -157,9 +157,8 @@ pub fn parse_cube(text: &str) -> std::result::Result<TextureData, String> {
         for g in 0..SIZE {
             for r in 0..SIZE {
                 let v = sample(r as f32 / 15.0, g as f32 / 15.0, b as f32 / 15.0);
-                for c in 0..3 {
-                    let n = v[c].clamp(0.0, 1.0);
-                    data.push((n * 255.0).round() as u8);
+                for c in &v[..3] {
+                    data.push((c.clamp(0.0, 1.0) * 255.0).round() as u8);
                 }
                 data.push(255);
             }

@@ -173,13 +173,13 @@ impl BloomPass {
             &[(0, &bindings.steps[0])],
             &chain[0].view,
         );
-        for level in 1..5 {
+        for (step, target) in bindings.steps[1..5].iter().zip(&chain[1..5]) {
             fullscreen::draw(
                 encoder,
                 "bloom blur",
                 &self.blur,
-                &[(0, &bindings.steps[level])],
-                &chain[level].view,
+                &[(0, step)],
+                &target.view,
             );
         }
         fullscreen::draw(

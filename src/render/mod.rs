@@ -4,6 +4,7 @@
 pub mod bloom;
 pub mod draw_lists;
 pub mod edit;
+pub mod error;
 pub mod frame;
 pub mod fullscreen;
 pub mod grid;
@@ -18,6 +19,7 @@ pub mod targets;
 pub mod view;
 pub mod view_builder;
 
+pub use error::RenderError;
 pub use passes::{ComputeJob, FramePass};
 pub use view::View;
 pub use view_builder::{GpuScene, Renderer};

@@ -9,7 +9,8 @@
 //! built by 2×2 box averages, then each output mip takes [`SAMPLE_COUNT`] GGX importance
 //! samples per texel, each read from the source mip matching its solid angle. The CPU twin is
 //! [`crate::twin::prefilter`].
-use crate::error::{Error, Result};
+use super::error::RenderError;
+use crate::error::Result;
 use crate::gpu::textures::GpuTexture;
 use crate::scene::settings::srgb_to_linear;
 use crate::scene::{TextureData, TextureDimension, TextureFormat};
@@ -96,16 +97,18 @@ impl Prefilter {
         cube: &TextureData,
     ) -> Result<GpuTexture> {
         if cube.dimension != TextureDimension::Cube || cube.depth_or_layers != 6 {
-            return Err(Error::Other(format!(
-                "a cube map needs 6 layers, got {:?} with {}",
-                cube.dimension, cube.depth_or_layers
-            )));
+            return Err(RenderError::NotACube {
+                dimension: cube.dimension,
+                layers: cube.depth_or_layers,
+            }
+            .into());
         }
         if cube.width != cube.height || cube.width == 0 {
-            return Err(Error::Other(format!(
-                "cube faces must be square, got {}x{}",
-                cube.width, cube.height
-            )));
+            return Err(RenderError::NotSquare {
+                width: cube.width,
+                height: cube.height,
+            }
+            .into());
         }
         check_size(device, cube.width)?;
         let size = cube.width;
@@ -154,17 +157,21 @@ impl Prefilter {
         image: &TextureData,
     ) -> Result<GpuTexture> {
         if image.dimension != TextureDimension::D2 || image.width < 2 || image.height < 1 {
-            return Err(Error::Other(format!(
-                "a panorama must be a 2D image, got {:?} {}x{}",
-                image.dimension, image.width, image.height
-            )));
+            return Err(RenderError::NotAPanorama {
+                dimension: image.dimension,
+                width: image.width,
+                height: image.height,
+            }
+            .into());
         }
         let limit = device.limits().max_texture_dimension_2d;
         if image.width > limit || image.height > limit {
-            return Err(Error::Other(format!(
-                "panorama {}x{} exceeds the device's texture limit {limit}; downscale it",
-                image.width, image.height
-            )));
+            return Err(RenderError::PanoramaTooLarge {
+                width: image.width,
+                height: image.height,
+                limit,
+            }
+            .into());
         }
         let pixels = mip0_linear(image, 0)?;
         let half_data: Vec<u8> = pixels
@@ -180,8 +187,12 @@ impl Prefilter {
             dimension: TextureDimension::D2,
             data: half_data,
         };
-        let panorama = crate::gpu::textures::upload(device, queue, &panorama, "panorama")
-            .map_err(Error::Other)?;
+        let panorama = crate::gpu::textures::upload(device, queue, &panorama, "panorama").map_err(
+            |reason| RenderError::Upload {
+                name: "panorama".into(),
+                reason,
+            },
+        )?;
         let size = (image.width / 4)
             .next_power_of_two()
             .clamp(16, MAX_SOURCE_SIZE);
@@ -351,9 +362,7 @@ fn bind(binding: u32, resource: wgpu::BindingResource<'_>) -> wgpu::BindGroupEnt
 fn check_size(device: &wgpu::Device, size: u32) -> Result<()> {
     let limit = device.limits().max_texture_dimension_2d;
     if size > limit {
-        return Err(Error::Other(format!(
-            "cube face size {size} exceeds the device limit {limit}"
-        )));
+        return Err(RenderError::CubeTooLarge { size, limit }.into());
     }
     Ok(())
 }
@@ -381,7 +390,7 @@ fn source_texture(device: &wgpu::Device, size: u32) -> wgpu::Texture {
 /// Mip 0 of one layer as linear RGBA f32 (sRGB data decoded, alpha kept).
 pub fn mip0_linear(data: &TextureData, layer: u32) -> Result<Vec<[f32; 4]>> {
     // Block-compressed and other formats are decoded to RGBA first.
-    let decoded = data.decoded().map_err(Error::Other)?;
+    let decoded = data.decode()?;
     let data = &decoded;
     if !matches!(
         data.format,
@@ -390,17 +399,14 @@ pub fn mip0_linear(data: &TextureData, layer: u32) -> Result<Vec<[f32; 4]>> {
             | TextureFormat::Rgba16Float
             | TextureFormat::Rgba32Float
     ) {
-        return Err(Error::Other(format!(
-            "cannot read {:?} texels",
-            data.format
-        )));
+        return Err(RenderError::Texels(data.format).into());
     }
     if data.data.len() < data.expected_len() {
-        return Err(Error::Other(format!(
-            "{} bytes of texture data, expected {}",
-            data.data.len(),
-            data.expected_len()
-        )));
+        return Err(RenderError::ShortTexture {
+            got: data.data.len(),
+            want: data.expected_len(),
+        }
+        .into());
     }
     let bpp = data.format.bytes_per_pixel();
     let layer_len = data.expected_len() / data.depth_or_layers.max(1) as usize;
@@ -449,9 +455,7 @@ pub fn read_cube_mip(
     mip: u32,
 ) -> Result<Vec<Vec<[f32; 4]>>> {
     if cube.texture.format() != FORMAT || mip >= cube.texture.mip_level_count() {
-        return Err(Error::Other(format!(
-            "read_cube_mip: needs an Rgba16Float cube with mip {mip}"
-        )));
+        return Err(RenderError::CubeMip(mip).into());
     }
     let size = (cube.texture.width() >> mip).max(1);
     let unpadded = size * 8;

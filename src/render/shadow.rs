@@ -9,10 +9,11 @@
 //! casts, alpha-blended passes do not (the game's per-mesh `shadow caster` flag lives in
 //! model.xmb, not loaded here), both faces are
 //! drawn (single-sided cloth still casts), no alpha test in the depth pass.
+use super::error::RenderError;
 use super::readback;
 use super::targets::Target;
 use super::GpuScene;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::scene::Light;
 use crate::shader_interface::layouts::{MODEL, SHADOW_DEPTH, SHADOW_MOMENTS};
 use glam::{Mat4, Vec3};
@@ -332,7 +333,12 @@ impl ShadowPass {
     ) -> Result<Vec<[f32; 2]>> {
         let bytes = readback::read_target(device, queue, &self.moments, 4)?;
         if bytes.len() != (MOMENTS_SIZE * MOMENTS_SIZE * 4) as usize {
-            return Err(Error::Other("shadow moments readback size mismatch".into()));
+            return Err(RenderError::Readback {
+                what: "shadow moments",
+                got: bytes.len(),
+                want: (MOMENTS_SIZE * MOMENTS_SIZE * 4) as usize,
+            }
+            .into());
         }
         Ok(bytes
             .chunks_exact(4)

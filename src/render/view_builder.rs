@@ -2,6 +2,7 @@
 //! runs frames.
 use super::bloom::BloomPass;
 use super::draw_lists::DrawLists;
+use super::error::RenderError;
 use super::frame::FrameUniforms;
 use super::passes::{ComputeJob, FrameCtx, FRAME};
 use super::post::{PostPass, PostUniforms};
@@ -89,18 +90,17 @@ impl Renderer {
             );
             (model, fs.join())
         });
-        let (bloom, post) = fullscreen
-            .map_err(|_| Error::Other("creating the post-processing pipelines failed".into()))?;
+        let (bloom, post) = fullscreen.map_err(|_| RenderError::PipelineThread)?;
         let defaults =
             DefaultTextures::new(device, &ctx.queue, &crate::load::builtin::stage_cube()?)
-                .map_err(Error::Other)?;
+                .map_err(|reason| upload_error("default textures", reason))?;
         let lut = upload(
             device,
             &ctx.queue,
             &crate::load::lut::identity(),
             "identity lut",
         )
-        .map_err(Error::Other)?;
+        .map_err(|reason| upload_error("identity lut", reason))?;
         let grid = super::grid::GridPass::new(device, &frame_layout);
         Ok(Renderer {
             ctx,
@@ -132,7 +132,8 @@ impl Renderer {
 
     /// Costly: replaces the colour grading LUT (a 16³ 3D texture).
     pub fn set_lut(&mut self, lut: &TextureData) -> Result<()> {
-        self.lut = upload(&self.ctx.device, &self.ctx.queue, lut, "lut").map_err(Error::Other)?;
+        self.lut = upload(&self.ctx.device, &self.ctx.queue, lut, "lut")
+            .map_err(|reason| upload_error("lut", reason))?;
         self.lut_generation += 1;
         Ok(())
     }
@@ -140,7 +141,7 @@ impl Renderer {
     /// Costly: replaces `#replace_cubemap`. Scenes uploaded before keep the old cube.
     pub fn set_stage_cube(&mut self, cube: &TextureData) -> Result<()> {
         let t = upload(&self.ctx.device, &self.ctx.queue, cube, "#replace_cubemap")
-            .map_err(Error::Other)?;
+            .map_err(|reason| upload_error("#replace_cubemap", reason))?;
         self.defaults.set_stage_cube(t);
         Ok(())
     }
@@ -202,8 +203,8 @@ impl Renderer {
         let mut meshes = Vec::new();
         let mut bounds: Option<(glam::Vec3, glam::Vec3)> = None;
         for mesh in &scene.meshes {
-            if let Err(e) = mesh.validate() {
-                warnings.push(e);
+            if let Err(e) = mesh.check() {
+                warnings.push(e.to_string());
                 continue;
             }
             let material = mesh
@@ -368,7 +369,7 @@ impl Renderer {
         let (w, h) = self.check_size(settings)?;
         self.ensure_targets(w, h, scene.sample_count);
         let Some(mut view) = self.sized.take() else {
-            return Err(Error::Other("render targets missing".into()));
+            return Err(RenderError::NothingRendered.into());
         };
         let result = self.encode_frame(&mut view, scene, camera, settings);
         self.sized = Some(view);
@@ -380,9 +381,12 @@ impl Renderer {
         let (w, h) = (settings.width.max(1), settings.height.max(1));
         let limit = self.ctx.device.limits().max_texture_dimension_2d;
         if w > limit || h > limit {
-            return Err(Error::Other(format!(
-                "image size {w}x{h} exceeds the device limit {limit}"
-            )));
+            return Err(RenderError::TooLarge {
+                width: w,
+                height: h,
+                limit,
+            }
+            .into());
         }
         Ok((w, h))
     }
@@ -398,11 +402,11 @@ impl Renderer {
         settings: &'a RenderSettings,
     ) -> Result<FrameCtx<'a>> {
         if view.samples() != scene.sample_count {
-            return Err(Error::Other(format!(
-                "the view has {} samples, the scene needs {}",
-                view.samples(),
-                scene.sample_count
-            )));
+            return Err(RenderError::SampleCount {
+                view: view.samples(),
+                scene: scene.sample_count,
+            }
+            .into());
         }
         rebind_post(
             &self.post,
@@ -511,7 +515,7 @@ impl Renderer {
         let (w, h) = self.check_size(settings)?;
         self.ensure_targets(w, h, scene.sample_count);
         let Some(mut view) = self.sized.take() else {
-            return Err(Error::Other("render targets missing".into()));
+            return Err(RenderError::NothingRendered.into());
         };
         // The shadow map is part of what is measured: draw it again.
         self.shadow_key = None;
@@ -549,26 +553,28 @@ impl Renderer {
     /// Reads the last frame's output.
     pub fn read_output(&self) -> Result<image::RgbaImage> {
         let Some(sized) = &self.sized else {
-            return Err(Error::Other("nothing rendered yet".into()));
+            return Err(RenderError::NothingRendered.into());
         };
         let t = &sized.targets.output;
-        let bytes = readback::read_target(&self.ctx.device, &self.ctx.queue, t, 4)?;
-        image::RgbaImage::from_raw(t.width, t.height, bytes)
-            .ok_or_else(|| Error::Other("readback size mismatch".into()))
+        image_of(
+            t,
+            readback::read_target(&self.ctx.device, &self.ctx.queue, t, 4)?,
+        )
     }
 
     /// Costly: reads a view's output (sRGB RGBA8), after its frame was submitted.
     pub fn read_view_output(&self, view: &View) -> Result<image::RgbaImage> {
         let t = &view.targets.output;
-        let bytes = readback::read_target(&self.ctx.device, &self.ctx.queue, t, 4)?;
-        image::RgbaImage::from_raw(t.width, t.height, bytes)
-            .ok_or_else(|| Error::Other("readback size mismatch".into()))
+        image_of(
+            t,
+            readback::read_target(&self.ctx.device, &self.ctx.queue, t, 4)?,
+        )
     }
 
     /// Reads the last frame's HDR colour (premultiplied linear RGBA, after `_near`).
     pub fn read_hdr(&self) -> Result<Vec<[f32; 4]>> {
         let Some(sized) = &self.sized else {
-            return Err(Error::Other("nothing rendered yet".into()));
+            return Err(RenderError::NothingRendered.into());
         };
         Ok(readback::decode_rgba16f(&readback::read_target(
             &self.ctx.device,
@@ -581,7 +587,7 @@ impl Renderer {
     /// Reads the combined bloom (1/4 resolution, linear).
     pub fn read_bloom(&self) -> Result<(u32, u32, Vec<[f32; 4]>)> {
         let Some(sized) = &self.sized else {
-            return Err(Error::Other("nothing rendered yet".into()));
+            return Err(RenderError::NothingRendered.into());
         };
         let t = &sized.targets.bloom[5];
         Ok((
@@ -609,7 +615,7 @@ impl Renderer {
     ) -> Result<image::RgbaImage> {
         self.write_hdr(width, height, hdr)?;
         let Some(sized) = &self.sized else {
-            return Err(Error::Other("render targets missing".into()));
+            return Err(RenderError::NothingRendered.into());
         };
         self.post.write_uniforms(
             &self.ctx.queue,
@@ -639,7 +645,7 @@ impl Renderer {
     ) -> Result<(u32, u32, Vec<[f32; 4]>)> {
         self.write_hdr(width, height, hdr)?;
         let Some(sized) = &self.sized else {
-            return Err(Error::Other("render targets missing".into()));
+            return Err(RenderError::NothingRendered.into());
         };
         let mut encoder = self.ctx.device.create_command_encoder(&Default::default());
         self.bloom
@@ -660,10 +666,12 @@ impl Renderer {
 
     fn write_hdr(&mut self, width: u32, height: u32, hdr: &[[f32; 4]]) -> Result<()> {
         if hdr.len() != (width * height) as usize {
-            return Err(Error::Other(format!(
-                "{} pixels for {width}x{height}",
-                hdr.len()
-            )));
+            return Err(RenderError::PixelCount {
+                got: hdr.len(),
+                width,
+                height,
+            }
+            .into());
         }
         let samples = self.sized.as_ref().map(|s| s.targets.samples).unwrap_or(1);
         self.ensure_targets(width, height, samples);
@@ -678,7 +686,7 @@ impl Renderer {
             );
         }
         let Some(sized) = &self.sized else {
-            return Err(Error::Other("render targets missing".into()));
+            return Err(RenderError::NothingRendered.into());
         };
         let bytes: Vec<u8> = hdr
             .iter()
@@ -724,4 +732,25 @@ fn rebind_post(
         );
         view.lut_generation = generation;
     }
+}
+
+fn upload_error(name: &str, reason: String) -> Error {
+    RenderError::Upload {
+        name: name.into(),
+        reason,
+    }
+    .into()
+}
+
+/// The output target's bytes as an image; a wrong byte count is a readback error.
+fn image_of(t: &super::targets::Target, bytes: Vec<u8>) -> Result<image::RgbaImage> {
+    let got = bytes.len();
+    image::RgbaImage::from_raw(t.width, t.height, bytes).ok_or_else(|| {
+        RenderError::Readback {
+            what: "output",
+            got,
+            want: (t.width * t.height * 4) as usize,
+        }
+        .into()
+    })
 }

@@ -90,11 +90,16 @@ fn import_of(import: &str, module: &str) -> bool {
             .is_some_and(|r| r.starts_with("::"))
 }
 
-/// Composes one entry file into a validated naga module.
-pub fn compose(composer: &mut Composer, file: &WgslFile) -> Result<naga::Module, ComposerError> {
-    composer.make_naga_module(NagaModuleDescriptor {
-        source: &file.source,
-        file_path: &file.path,
-        ..Default::default()
-    })
+/// Composes one entry file into a validated naga module (the error is boxed: it is large).
+pub fn compose(
+    composer: &mut Composer,
+    file: &WgslFile,
+) -> Result<naga::Module, Box<ComposerError>> {
+    composer
+        .make_naga_module(NagaModuleDescriptor {
+            source: &file.source,
+            file_path: &file.path,
+            ..Default::default()
+        })
+        .map_err(Box::new)
 }

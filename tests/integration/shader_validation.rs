@@ -467,14 +467,7 @@ fn shader_watcher_reports_a_wgsl_change_once_and_ignores_other_files() {
     let mut w = ShaderWatcher::new(&dir).unwrap();
     assert!(!w.poll());
     let wait = |w: &mut ShaderWatcher| {
-        let start = std::time::Instant::now();
-        while start.elapsed() < std::time::Duration::from_secs(3) {
-            if w.poll() {
-                return true;
-            }
-            std::thread::sleep(std::time::Duration::from_millis(20));
-        }
-        false
+        crate::common::wait_until(std::time::Duration::from_secs(3), || w.poll())
     };
     std::fs::write(dir.join("notes.txt"), "x").unwrap();
     assert!(!wait(&mut w), "a .txt change triggered a reload");

@@ -781,6 +781,40 @@ fn view_menu(h: &mut Harness<'_, State>, item: &str) {
 }
 
 #[test]
+fn view_menu_floor_grid_draws_the_overlay_and_turns_off_again() {
+    let mut h = harness(|r| Viewer::with_scene(r, two_depths()));
+    h.hover_at(VIEWPORT);
+    settle(&mut h);
+    // Orbit above the floor (at pitch 0 the y = 0 plane is edge-on).
+    drag(
+        &mut h,
+        PointerButton::Primary,
+        Modifiers::NONE,
+        VIEWPORT,
+        VIEWPORT + vec2(0.0, 60.0),
+    );
+    settle(&mut h);
+    assert!(h.state().0.camera.pitch.abs() > 5.0);
+    let plain = frame(&h);
+    view_menu(&mut h, "Floor grid");
+    assert!(h.state().0.options.settings.grid);
+    h.key_press(egui::Key::Escape);
+    h.hover_at(VIEWPORT);
+    settle(&mut h);
+    let grid = frame(&h);
+    assert!(
+        changed_pixels(&plain, &grid) > 50,
+        "the grid lines show in the viewport"
+    );
+    view_menu(&mut h, "Floor grid");
+    assert!(!h.state().0.options.settings.grid);
+    h.key_press(egui::Key::Escape);
+    h.hover_at(VIEWPORT);
+    settle(&mut h);
+    assert_same(&frame(&h), &plain, "the grid is gone");
+}
+
+#[test]
 fn view_menu_presets_orthographic_and_field_of_view() {
     let mut h = harness(|r| Viewer::with_scene(r, two_depths()));
     h.hover_at(VIEWPORT);
