@@ -13,6 +13,8 @@ pub enum Error {
     Validation(String),
     #[error("{0}")]
     Other(String),
+    #[error(transparent)]
+    Load(#[from] crate::load::LoadError),
 }
 
 impl Error {

@@ -2,8 +2,11 @@
 pub mod builtin;
 pub mod demo;
 pub mod environment;
+pub mod error;
+pub mod fuzz;
 pub mod gltf;
 pub mod lut;
+pub mod matl_floats;
 pub mod matl_json;
 pub mod model_folder;
 pub mod nutexb;
@@ -12,13 +15,25 @@ pub mod sample_folder;
 pub mod save;
 pub mod stage;
 
-use crate::error::{Error, Result};
+pub use error::LoadError;
+
+use crate::error::Result;
 use crate::scene::Scene;
 use std::path::Path;
 
 /// Loads one model from a path: `.gltf`/`.glb` files or a model folder (a directory holding
-/// `model.numshb`).
+/// `model.numshb`). Never panics: a bug in a loader becomes this input's error.
 pub fn load_model(path: &Path) -> Result<Scene> {
+    error::catch_panic(path, "loading", || load_model_unguarded(path))
+}
+
+fn load_model_unguarded(path: &Path) -> Result<Scene> {
+    if !path.exists() {
+        return Err(LoadError::NotFound {
+            path: path.to_path_buf(),
+        }
+        .into());
+    }
     if path.is_dir() && model_folder::is_model_folder(path) {
         return model_folder::load(path);
     }
@@ -28,30 +43,33 @@ pub fn load_model(path: &Path) -> Result<Scene> {
         .map(|e| e.to_ascii_lowercase());
     match ext.as_deref() {
         Some("gltf") | Some("glb") => gltf::load(path),
-        _ if path.is_dir() => Err(Error::file(
-            path,
-            "not a model folder (no model.numshb); pass a model folder, .gltf or .glb",
-        )),
-        _ => Err(Error::file(
-            path,
-            "unsupported file type (expected .gltf or .glb)",
-        )),
+        _ if path.is_dir() => Err(LoadError::NotModelFolder {
+            path: path.to_path_buf(),
+            reason: model_folder::missing_mesh_reason(path),
+        }
+        .into()),
+        _ => Err(LoadError::Unsupported {
+            path: path.to_path_buf(),
+        }
+        .into()),
     }
 }
 
 /// Finds the models below a directory (sorted, so batch output is stable): `.gltf`/`.glb`
 /// files and model folders. A model folder is one model: the search does not descend into it.
 pub fn find_models(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
-    if model_folder::is_model_folder(dir) {
+    if model_folder::is_model_folder(dir) || model_folder::lacks_mesh_file(dir) {
         return Ok(vec![dir.to_path_buf()]);
     }
     let mut out = Vec::new();
     let mut stack = vec![dir.to_path_buf()];
     while let Some(d) = stack.pop() {
-        let entries = std::fs::read_dir(&d).map_err(|e| Error::file(&d, e))?;
+        let entries = std::fs::read_dir(&d).map_err(LoadError::io(&d))?;
         for entry in entries.flatten() {
             let p = entry.path();
-            if p.is_dir() && model_folder::is_model_folder(&p) {
+            if p.is_dir()
+                && (model_folder::is_model_folder(&p) || model_folder::lacks_mesh_file(&p))
+            {
                 out.push(p);
             } else if p.is_dir() {
                 stack.push(p);
@@ -68,4 +86,61 @@ pub fn find_models(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
     }
     out.sort();
     Ok(out)
+}
+
+/// Fails when the scene would render nothing: no mesh with a material and triangles. The
+/// reason quotes the first warning (often the missing file that caused it).
+pub fn ensure_drawable(scene: &Scene, path: &Path) -> std::result::Result<(), LoadError> {
+    let drawable = scene
+        .meshes
+        .iter()
+        .any(|m| m.material.is_some() && !m.indices.is_empty());
+    if drawable {
+        return Ok(());
+    }
+    let reason = match scene.warnings.first() {
+        Some(w) if scene.meshes.is_empty() => format!("no mesh can be drawn ({w})"),
+        Some(w) => format!("no mesh has a material ({w})"),
+        None if scene.meshes.is_empty() => "the model has no meshes".to_string(),
+        None => "no mesh has a material".to_string(),
+    };
+    Err(LoadError::NothingToDraw {
+        path: path.to_path_buf(),
+        reason,
+    })
+}
+
+/// What `render` would otherwise draw wrongly without a word: materials some mesh uses whose
+/// program is not in the game's table (drawn as a checkerboard) or whose shader label has no
+/// render pass suffix.
+pub fn shader_warnings(scene: &Scene) -> Vec<String> {
+    let db = crate::shader_db::ShaderDatabase::get();
+    let mut out = Vec::new();
+    for m in &scene.materials {
+        if !scene
+            .meshes
+            .iter()
+            .any(|mesh| mesh.material.as_ref() == Some(&m.label))
+        {
+            continue;
+        }
+        if db.program(&m.shader.program).is_none() {
+            out.push(format!(
+                "{}: material '{}': shader label '{}' is not in the game's program table; \
+                 drawn as a checkerboard",
+                scene.name,
+                m.label,
+                m.shader.to_label()
+            ));
+        } else if m.shader.pass.is_none() {
+            out.push(format!(
+                "{}: material '{}': shader label '{}' has no render pass suffix \
+                 (_opaque, _far, _sort, _near); drawn in the opaque pass",
+                scene.name,
+                m.label,
+                m.shader.to_label()
+            ));
+        }
+    }
+    out
 }

@@ -27,7 +27,7 @@ fn b64(bytes: &[u8]) -> String {
 
 /// A unit quad facing +Z: positions, normals, uvs, colours, u16 indices; returns the bytes and
 /// the (offset, length) of each part.
-fn quad_buffer() -> (Vec<u8>, [(usize, usize); 5]) {
+pub fn quad_buffer() -> (Vec<u8>, [(usize, usize); 5]) {
     let f = |v: &[f32]| v.iter().flat_map(|x| x.to_le_bytes()).collect::<Vec<u8>>();
     let parts = [
         f(&[
@@ -52,7 +52,7 @@ fn quad_buffer() -> (Vec<u8>, [(usize, usize); 5]) {
     (buf, ranges)
 }
 
-fn gltf_json(
+pub fn gltf_json(
     buffer_uri: Option<&str>,
     buffer_len: usize,
     r: &[(usize, usize); 5],
@@ -102,7 +102,7 @@ fn write_gltf(dir: &Path, texture_file: &str) -> std::path::PathBuf {
     path
 }
 
-fn glb(json: &str, bin: &[u8]) -> Vec<u8> {
+pub fn glb(json: &str, bin: &[u8]) -> Vec<u8> {
     let mut j = json.as_bytes().to_vec();
     while j.len() % 4 != 0 {
         j.push(b' ');

@@ -1,0 +1,157 @@
+//! Why a model could not be loaded. Every variant names the file; the message is one line
+//! (parsers such as binrw print many-line, coloured traces: [`one_line`] keeps the first
+//! line without colour, the full text goes to the debug log, shown with `-v`).
+use std::path::{Path, PathBuf};
+
+/// Longest reason kept in a one-line message (characters).
+const MAX_REASON: usize = 240;
+
+#[derive(Debug, thiserror::Error)]
+pub enum LoadError {
+    #[error("{}: no such file or directory", path.display())]
+    NotFound { path: PathBuf },
+    #[error("{}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{}: unsupported file type (expected .gltf, .glb or a model folder holding model.numshb)", path.display())]
+    Unsupported { path: PathBuf },
+    #[error("{}: not a model folder: {reason}", path.display())]
+    NotModelFolder { path: PathBuf, reason: String },
+    #[error("{}: not a valid glTF: {}", path.display(), one_line(source))]
+    Gltf {
+        path: PathBuf,
+        #[source]
+        source: gltf::Error,
+    },
+    /// The file parsed but its content breaks a rule (an accessor of the wrong type, a cycle).
+    #[error("{}: {reason}", path.display())]
+    Invalid { path: PathBuf, reason: String },
+    /// Loaded, but nothing the user asked for would be drawn.
+    #[error("{}: nothing to draw: {reason}", path.display())]
+    NothingToDraw { path: PathBuf, reason: String },
+    /// A bug in a loader or a crate it uses, caught so that one input cannot stop a batch.
+    #[error("{}: internal error while {stage} ({message}); please report it with this file", path.display())]
+    Panic {
+        path: PathBuf,
+        stage: &'static str,
+        message: String,
+    },
+}
+
+impl LoadError {
+    pub fn io(path: &Path) -> impl FnOnce(std::io::Error) -> LoadError + '_ {
+        move |source| {
+            if source.kind() == std::io::ErrorKind::NotFound {
+                LoadError::NotFound {
+                    path: path.to_path_buf(),
+                }
+            } else {
+                LoadError::Io {
+                    path: path.to_path_buf(),
+                    source,
+                }
+            }
+        }
+    }
+
+    pub fn invalid(path: &Path, reason: impl std::fmt::Display) -> LoadError {
+        LoadError::Invalid {
+            path: path.to_path_buf(),
+            reason: reason.to_string(),
+        }
+    }
+
+    /// The file the error is about.
+    pub fn path(&self) -> &Path {
+        match self {
+            LoadError::NotFound { path }
+            | LoadError::Io { path, .. }
+            | LoadError::Unsupported { path }
+            | LoadError::NotModelFolder { path, .. }
+            | LoadError::Gltf { path, .. }
+            | LoadError::Invalid { path, .. }
+            | LoadError::NothingToDraw { path, .. }
+            | LoadError::Panic { path, .. } => path,
+        }
+    }
+}
+
+/// An error's text as one short line without terminal colour codes: the first non-empty line,
+/// cut at [`MAX_REASON`] characters. The full text is logged at debug level (`-v`).
+pub fn one_line(e: &dyn std::fmt::Display) -> String {
+    let full = strip_ansi(&e.to_string());
+    let first = full
+        .lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty())
+        .unwrap_or("")
+        .trim_end_matches(':');
+    let more = full.trim().len() > first.len();
+    if more {
+        log::debug!("full error: {full}");
+    }
+    let mut out: String = first.chars().take(MAX_REASON).collect();
+    if more || first.chars().count() > MAX_REASON {
+        out.push_str(" …");
+    }
+    out
+}
+
+/// Removes terminal escape sequences (binrw colours its traces).
+pub fn strip_ansi(s: &str) -> String {
+    anstream::adapter::strip_str(s).to_string()
+}
+
+/// A caught panic's message.
+pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic".to_string()
+    }
+}
+
+/// Runs `f`, turning a panic into [`LoadError::Panic`] for `path`: the last line of defence so
+/// that a bug on one input is that input's error and a batch goes on.
+pub fn catch_panic<T>(
+    path: &Path,
+    stage: &'static str,
+    f: impl FnOnce() -> crate::Result<T>,
+) -> crate::Result<T> {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)) {
+        Ok(r) => r,
+        Err(payload) => Err(LoadError::Panic {
+            path: path.to_path_buf(),
+            stage,
+            message: one_line(&panic_message(payload.as_ref())),
+        }
+        .into()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_line_keeps_the_first_line_without_colour() {
+        let trace = "\u{1b}[1mbad magic\u{1b}[0m at 0x4:\n  ╭─ trace\n  │ 0: frame\n";
+        assert_eq!(one_line(&trace), "bad magic at 0x4 …");
+        let long = "x".repeat(1000);
+        assert_eq!(one_line(&long).chars().count(), MAX_REASON + 2);
+        assert_eq!(one_line(&"plain"), "plain");
+    }
+
+    #[test]
+    fn a_panic_becomes_the_inputs_error() {
+        let e = catch_panic::<()>(Path::new("m.glb"), "loading", || panic!("boom"))
+            .expect_err("panic caught");
+        let text = e.to_string();
+        assert!(text.contains("m.glb") && text.contains("boom"), "{text}");
+    }
+}
