@@ -1,6 +1,6 @@
 //! `smush-viewer matl export|import`: materials as ssbh_data_json JSON.
 use crate::error::Error;
-use crate::load::matl_json::{read_json, write_json};
+use crate::load::matl_json::{read_json_checked, write_json};
 use crate::load::model_folder::MATL_FILE;
 use crate::load::save::write_atomic;
 use clap::Subcommand;
@@ -37,14 +37,18 @@ fn numatb_path(p: &Path) -> PathBuf {
 
 fn export(input: &Path, output: &Path) -> crate::Result<usize> {
     let path = numatb_path(input);
-    let data =
-        MatlData::from_file(&path).map_err(|e| Error::file(&path, format!("cannot read: {e}")))?;
+    let data = MatlData::from_file(&path).map_err(|e| {
+        Error::file(
+            &path,
+            format!("cannot read: {}", crate::load::error::one_line(&e)),
+        )
+    })?;
     write_json(output, &data)?;
     Ok(data.entries.len())
 }
 
 fn import(input: &Path, output: &Path) -> crate::Result<usize> {
-    let data = read_json(input)?;
+    let data = read_json_checked(input)?;
     let path = numatb_path(output);
     let mut buf = std::io::Cursor::new(Vec::new());
     data.write(&mut buf)

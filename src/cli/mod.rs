@@ -1,8 +1,17 @@
 //! The command line (clap). Exit codes: 0 success, 1 some input failed (the rest were still
-//! rendered), 2 no usable GPU adapter or bad arguments.
+//! rendered) or nothing the user asked for was produced, 2 no usable GPU adapter or bad
+//! arguments, 101 an internal error outside any input (a bug).
+//!
+//! Errors are one line on stderr (no colour when stderr is not a terminal); `-v` adds the
+//! debug log with full parser traces.
+mod batch;
 mod check_cmd;
+pub mod error;
+mod logging;
 mod matl_cmd;
+mod output;
 mod render_cmd;
+mod render_run;
 mod stage_opt;
 mod validate_cmd;
 mod view_cmd;
@@ -18,6 +27,9 @@ use clap::{Parser, Subcommand};
     about = "Viewer and material editor for Super Smash Bros. Ultimate models"
 )]
 pub struct Cli {
+    /// More log output: -v this tool's debug log (full error traces), -vv everything.
+    #[arg(short, long, global = true, action = clap::ArgAction::Count)]
+    pub verbose: u8,
     #[command(subcommand)]
     pub command: Command,
 }
@@ -25,7 +37,7 @@ pub struct Cli {
 #[derive(Subcommand)]
 pub enum Command {
     /// Render models (or the built-in demo scene) to PNG files, headless.
-    Render(render_cmd::RenderArgs),
+    Render(Box<render_cmd::RenderArgs>),
     /// Validate WGSL shaders with naga (all back ends, bindings); exit code 1 on any error.
     ValidateShaders(validate_cmd::ValidateArgs),
     /// Open the interactive viewer and live material editor.
@@ -38,22 +50,45 @@ pub enum Command {
 }
 
 pub fn main() -> i32 {
-    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
+    crate::gpu::context::quiet_headless_env();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
+            logging::init(0);
             let code = if e.use_stderr() { 2 } else { 0 };
             let _ = e.print();
             return code;
         }
     };
-    match cli.command {
-        Command::Render(args) => render_cmd::run(args),
+    logging::init(cli.verbose);
+    install_panic_hook();
+    let command = cli.command;
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| dispatch(command))) {
+        Ok(code) => code,
+        Err(payload) => {
+            let msg = crate::load::error::panic_message(payload.as_ref());
+            eprintln!("error: internal error: {msg} (a bug; please report it with the input)");
+            101
+        }
+    }
+}
+
+fn dispatch(command: Command) -> i32 {
+    match command {
+        Command::Render(args) => render_cmd::run(*args),
         Command::ValidateShaders(args) => validate_cmd::run(args),
         Command::View(args) => view_cmd::run(args),
         Command::Check(args) => check_cmd::run(args),
         Command::Matl(cmd) => matl_cmd::run(cmd),
     }
+}
+
+/// Panics are caught and reported as one error line (per input in a batch); the hook only
+/// logs where it happened, at debug level (`-v`).
+fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        log::debug!("panic: {info}");
+    }));
 }
 
 /// The `render` arguments a plain `smush-viewer render -o out.png --width W --height H` gets:

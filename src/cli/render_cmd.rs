@@ -1,32 +1,33 @@
 //! `smush-viewer render [INPUT...] -o OUT`.
-use crate::error::Error;
-use crate::gpu::GpuContext;
-use crate::load;
-use crate::render::Renderer;
 use crate::scene::{Background, Camera, DebugMode, Projection, RenderSettings, Scene, Transition};
 use clap::Args;
 use glam::Vec3;
 use std::path::{Path, PathBuf};
 
+pub use super::render_run::run;
+
 #[derive(Args, Debug, Clone)]
 pub struct RenderArgs {
-    /// Models (.gltf/.glb) or directories searched for them. None: the built-in demo scene.
+    /// Models (.gltf/.glb), model folders, or directories searched for them. None: the
+    /// built-in demo scene.
     pub inputs: Vec<PathBuf>,
-    /// Output PNG for one model; output directory for several models or a directory input.
+    /// One model and a .png/.jpg name: that image. Otherwise a directory receiving one
+    /// NAME.png per model. An image name for several models is refused.
     #[arg(short, long)]
     pub output: PathBuf,
-    #[arg(long, default_value_t = 1280)]
+    #[arg(long, default_value_t = 1280, value_parser = clap::value_parser!(u32).range(1..=MAX_SIZE))]
     pub width: u32,
-    #[arg(long, default_value_t = 720)]
+    #[arg(long, default_value_t = 720, value_parser = clap::value_parser!(u32).range(1..=MAX_SIZE))]
     pub height: u32,
-    /// yaw,pitch,distance in degrees and model units (yaw 0 pitch 0: on +Z looking toward −Z).
-    #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
+    /// yaw,pitch,distance in degrees and model units (yaw 0 pitch 0: on +Z looking toward −Z);
+    /// the distance must be above 0.
+    #[arg(long, value_parser = parse_camera, allow_hyphen_values = true)]
     pub camera: Option<Vec3>,
     /// Orbit target x,y,z (default: the bounds centre).
     #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
     pub target: Option<Vec3>,
-    /// Vertical field of view in degrees.
-    #[arg(long, default_value_t = DEFAULT_FOV)]
+    /// Vertical field of view in degrees (above 0, below 180).
+    #[arg(long, default_value_t = DEFAULT_FOV, value_parser = parse_fov)]
     pub fov: f32,
     /// Orthographic projection.
     #[arg(long)]
@@ -55,6 +56,16 @@ pub struct RenderArgs {
     pub cubemap: Option<PathBuf>,
     #[command(flatten)]
     pub shading: ShadingArgs,
+    /// Render only slice I of N (0-based) of the sorted input list, for fanning a batch out
+    /// over machines (see the README).
+    #[arg(long, value_name = "I/N", value_parser = super::batch::parse_shard)]
+    pub shard: Option<(usize, usize)>,
+    /// Write one JSON line per input: input, output, status, error, ms.
+    #[arg(long, value_name = "FILE.jsonl")]
+    pub manifest: Option<PathBuf>,
+    /// Print nothing on success (errors still go to stderr).
+    #[arg(short, long)]
+    pub quiet: bool,
 }
 
 /// Render settings shared by `render` and `view`.
@@ -141,22 +152,50 @@ impl RenderArgs {
             materials: None,
             shading: ShadingArgs::default(),
             cubemap: None,
+            shard: None,
+            manifest: None,
+            quiet: false,
         }
     }
 }
 
 pub const DEFAULT_FOV: f32 = 30.0;
 pub const DEFAULT_BACKGROUND: &str = "#333333";
+/// The largest output side (the 2D texture limit of common adapters, lavapipe included).
+const MAX_SIZE: i64 = 16384;
 
-fn parse_vec3(s: &str) -> Result<Vec3, String> {
+fn three_numbers(s: &str, names: &str) -> Result<Vec3, String> {
+    let bad = || format!("'{s}': expected three numbers {names}");
     let v: Vec<f32> = s
         .split(',')
         .map(|p| p.trim().parse::<f32>())
         .collect::<Result<_, _>>()
-        .map_err(|_| format!("'{s}': expected three numbers x,y,z"))?;
+        .map_err(|_| bad())?;
     match v.as_slice() {
         [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok(Vec3::new(*x, *y, *z)),
-        _ => Err(format!("'{s}': expected three numbers x,y,z")),
+        _ => Err(bad()),
+    }
+}
+
+fn parse_vec3(s: &str) -> Result<Vec3, String> {
+    three_numbers(s, "x,y,z")
+}
+
+fn parse_camera(s: &str) -> Result<Vec3, String> {
+    let c = three_numbers(s, "yaw,pitch,distance")?;
+    if c.z <= 0.0 {
+        return Err(format!(
+            "'{s}': the distance {} must be above 0 (the camera would sit inside the target)",
+            c.z
+        ));
+    }
+    Ok(c)
+}
+
+fn parse_fov(s: &str) -> Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(f) if f > 0.0 && f < 180.0 => Ok(f),
+        _ => Err(format!("'{s}': expected degrees above 0 and below 180")),
     }
 }
 
@@ -198,161 +237,6 @@ pub fn settings_for(args: &RenderArgs) -> RenderSettings {
     };
     args.shading.apply(&mut s);
     s
-}
-
-fn load_input(path: &Path, args: &RenderArgs) -> crate::Result<Scene> {
-    let mut scene = load::load_model(path)?;
-    if let Some(m) = &args.materials {
-        load::matl_json::apply_overrides(&mut scene, m)?;
-    }
-    Ok(scene)
-}
-
-fn render_one(
-    renderer: &mut Renderer,
-    scene: &Scene,
-    args: &RenderArgs,
-    out: &Path,
-) -> crate::Result<()> {
-    let gpu = renderer.upload_scene(scene);
-    for w in scene.warnings.iter().chain(gpu.warnings.iter()) {
-        log::warn!("{w}");
-    }
-    let camera = camera_for(scene, args);
-    let image = renderer.render(&gpu, &camera, &settings_for(args))?;
-    renderer.context().check_errors()?;
-    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| Error::file(dir, e))?;
-    }
-    image.save(out).map_err(|e| Error::file(out, e))
-}
-
-pub fn run(mut args: RenderArgs) -> i32 {
-    // Expand directories into the models below them.
-    let mut inputs = Vec::new();
-    let mut batch = args.inputs.len() > 1;
-    let mut failed = 0usize;
-    for p in &args.inputs {
-        if p.is_dir() {
-            batch = true;
-            match load::find_models(p) {
-                Ok(found) => inputs.extend(found.into_iter().map(|f| (Some(p.clone()), f))),
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    failed += 1;
-                }
-            }
-        } else {
-            inputs.push((None, p.clone()));
-        }
-    }
-
-    let ctx = match GpuContext::new() {
-        Ok(c) => c,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return 2;
-        }
-    };
-    let mut renderer = match Renderer::new(ctx) {
-        Ok(r) => r,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return 2;
-        }
-    };
-    if let Some(dir) = &args.stage_render {
-        match super::stage_opt::apply(&mut renderer, dir) {
-            Ok(light) => args.light = light,
-            Err(e) => {
-                eprintln!("error: {e}");
-                return 1;
-            }
-        }
-    }
-    if let Some(lut) = &args.lut {
-        if let Err(e) = load::lut::load(lut).and_then(|l| renderer.set_lut(&l)) {
-            eprintln!("error: {e}");
-            return 1;
-        }
-    }
-
-    if let Some(path) = &args.cubemap {
-        if let Err(e) = set_cubemap(&mut renderer, path) {
-            eprintln!("error: {e}");
-            return 1;
-        }
-    }
-
-    if args.inputs.is_empty() {
-        let mut scene = load::demo::demo_scene();
-        if let Some(m) = &args.materials {
-            if let Err(e) = load::matl_json::apply_overrides(&mut scene, m) {
-                eprintln!("error: {e}");
-                return 1;
-            }
-        }
-        return match render_one(&mut renderer, &scene, &args, &args.output) {
-            Ok(()) => 0,
-            Err(e) => {
-                eprintln!("error: {e}");
-                1
-            }
-        };
-    }
-
-    if !batch {
-        let (_, path) = &inputs[0];
-        return match load_input(path, &args)
-            .and_then(|s| render_one(&mut renderer, &s, &args, &args.output))
-        {
-            Ok(()) => failed.min(1) as i32,
-            Err(e) => {
-                eprintln!("error: {e}");
-                1
-            }
-        };
-    }
-
-    if let Err(e) = std::fs::create_dir_all(&args.output) {
-        eprintln!("error: {}: {e}", args.output.display());
-        return 1;
-    }
-    let bar = indicatif::ProgressBar::new(inputs.len() as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {elapsed_precise} {msg}")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-    );
-    for (root, path) in &inputs {
-        let out = args.output.join(output_name(root.as_deref(), path));
-        bar.set_message(path.display().to_string());
-        if let Err(e) =
-            load_input(path, &args).and_then(|s| render_one(&mut renderer, &s, &args, &out))
-        {
-            bar.suspend(|| eprintln!("error: {e}"));
-            failed += 1;
-        }
-        bar.inc(1);
-    }
-    bar.finish_and_clear();
-    if failed > 0 {
-        eprintln!("{failed} of {} inputs failed", inputs.len());
-        1
-    } else {
-        0
-    }
-}
-
-/// Loads and prefilters `--cubemap`; errors name the file.
-fn set_cubemap(renderer: &mut Renderer, path: &Path) -> crate::Result<()> {
-    let env = load::environment::load(path)?;
-    let ctx = renderer.context();
-    let cube = crate::render::prefilter::Prefilter::new(&ctx.device)
-        .from_environment(&ctx.device, &ctx.queue, &env)
-        .map_err(|e| Error::file(path, e))?;
-    ctx.check_errors().map_err(|e| Error::file(path, e))?;
-    renderer.set_stage_cube_texture(cube);
-    Ok(())
 }
 
 /// `dir/sub/model.glb` under root `dir` → `sub_model.png`; a plain file → `model.png`; a model

@@ -30,16 +30,25 @@ pub fn run(args: ValidateArgs) -> i32 {
         },
         None => builtin,
     };
-    let interfaces = pipeline_interfaces();
-    let report = validate_set(
-        &set,
-        default_capabilities(),
-        &Checks {
-            backends: true,
-            pipelines: &interfaces,
-            strict_bindings: args.dir.is_none(),
-        },
-    );
+    let strict_bindings = args.dir.is_none();
+    let report = match on_big_stack(move || {
+        let interfaces = pipeline_interfaces();
+        validate_set(
+            &set,
+            default_capabilities(),
+            &Checks {
+                backends: true,
+                pipelines: &interfaces,
+                strict_bindings,
+            },
+        )
+    }) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 1;
+        }
+    };
     if args.json {
         match serde_json::to_string_pretty(&report) {
             Ok(s) => println!("{s}"),
@@ -56,6 +65,25 @@ pub fn run(args: ValidateArgs) -> i32 {
     } else {
         1
     }
+}
+
+/// Stack for naga: [`crate::validate::wgsl_guard`] keeps expressions small enough for 2 MiB;
+/// the margin covers naga versions that need more per level.
+const VALIDATION_STACK: usize = 64 << 20;
+
+/// Runs `f` on a thread with [`VALIDATION_STACK`] of stack; a panic in naga is an error.
+fn on_big_stack<T: Send + 'static>(f: impl FnOnce() -> T + Send + 'static) -> Result<T, String> {
+    let handle = std::thread::Builder::new()
+        .name("validate-shaders".into())
+        .stack_size(VALIDATION_STACK)
+        .spawn(f)
+        .map_err(|e| format!("cannot start the validation thread: {e}"))?;
+    handle.join().map_err(|p| {
+        format!(
+            "internal error in shader validation: {}",
+            crate::load::error::panic_message(p.as_ref())
+        )
+    })
 }
 
 fn print_text(report: &Report) {

@@ -22,7 +22,23 @@ pub struct ViewArgs {
     pub shader_dir: Option<PathBuf>,
 }
 
+/// With `--screenshot` nobody watches the window: an input that cannot be loaded (or draws
+/// nothing) is an error and exit code 1 before the window opens, as in `render`.
+fn check_inputs(inputs: &[PathBuf]) -> Result<(), crate::Error> {
+    for path in inputs {
+        let scene = crate::load::load_model(path)?;
+        crate::load::ensure_drawable(&scene, path)?;
+    }
+    Ok(())
+}
+
 pub fn run(args: ViewArgs) -> i32 {
+    if args.screenshot.is_some() {
+        if let Err(e) = check_inputs(&args.inputs) {
+            eprintln!("error: {e}");
+            return 1;
+        }
+    }
     crate::app::run(crate::app::ViewOptions {
         inputs: args.inputs,
         screenshot: args.screenshot.map(|p| (p, args.after_frames)),

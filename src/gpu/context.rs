@@ -36,52 +36,11 @@ impl GpuContext {
         desc.backends = backends;
         desc.flags = wgpu::InstanceFlags::from_build_config().with_env();
         let instance = wgpu::Instance::new(desc);
-        let adapters = instance.enumerate_adapters(backends).await;
-        let wanted = std::env::var("WGPU_ADAPTER_NAME")
-            .ok()
-            .map(|s| s.to_lowercase());
-        let names: Vec<String> = adapters.iter().map(|a| a.get_info().name).collect();
-        let adapter = match &wanted {
-            Some(w) => adapters
-                .into_iter()
-                .find(|a| a.get_info().name.to_lowercase().contains(w)),
-            None => {
-                // Prefer a real GPU, then anything (lavapipe reports DeviceType::Cpu).
-                let mut sorted = adapters;
-                sorted.sort_by_key(|a| match a.get_info().device_type {
-                    wgpu::DeviceType::DiscreteGpu => 0,
-                    wgpu::DeviceType::IntegratedGpu => 1,
-                    wgpu::DeviceType::VirtualGpu => 2,
-                    wgpu::DeviceType::Cpu => 3,
-                    wgpu::DeviceType::Other => 4,
-                });
-                sorted.into_iter().next()
-            }
-        };
-        let Some(adapter) = adapter else {
-            let detail = match (&wanted, names.is_empty()) {
-                (Some(w), false) => format!(
-                    " matching WGPU_ADAPTER_NAME='{w}' (found: {})",
-                    names.join(", ")
-                ),
-                (Some(w), true) => {
-                    format!(" matching WGPU_ADAPTER_NAME='{w}' (backends {backends:?})")
-                }
-                (None, _) => format!(" (backends {backends:?})"),
-            };
-            return Err(Error::NoAdapter { detail });
-        };
+        let adapter = pick_adapter(&instance, backends).await?;
         let adapter_info = adapter.get_info();
-        let features = adapter.features() & REQUESTED_FEATURES;
         let downlevel = adapter.get_downlevel_capabilities().flags;
-        if !downlevel.contains(wgpu::DownlevelFlags::VERTEX_STORAGE) {
-            // The parameter blocks are storage buffers (see the `gpu::pipelines` module docs).
-            return Err(Error::Device(format!(
-                "{} ({:?}) has no storage buffers in vertex shaders; use the Vulkan, Metal or \
-                 DX12 backend (WGPU_BACKEND)",
-                adapter_info.name, adapter_info.backend
-            )));
-        }
+        check_usable(&adapter_info, downlevel)?;
+        let features = adapter.features() & REQUESTED_FEATURES;
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
                 label: Some("smush_viewer"),
@@ -91,14 +50,7 @@ impl GpuContext {
             })
             .await
             .map_err(|e| Error::Device(e.to_string()))?;
-        let errors = Arc::new(Mutex::new(Vec::new()));
-        let sink = errors.clone();
-        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
-            log::error!("wgpu: {e}");
-            if let Ok(mut v) = sink.lock() {
-                v.push(e.to_string());
-            }
-        }));
+        let errors = capture_errors(&device);
         Ok(GpuContext {
             device,
             queue,
@@ -120,14 +72,7 @@ impl GpuContext {
         queue: wgpu::Queue,
         adapter_info: wgpu::AdapterInfo,
     ) -> Self {
-        let errors = Arc::new(Mutex::new(Vec::new()));
-        let sink = errors.clone();
-        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
-            log::error!("wgpu: {e}");
-            if let Ok(mut v) = sink.lock() {
-                v.push(e.to_string());
-            }
-        }));
+        let errors = capture_errors(&device);
         GpuContext {
             device,
             queue,
@@ -159,6 +104,99 @@ impl GpuContext {
     /// Blocks until all submitted GPU work is done.
     pub fn wait_idle(&self) {
         let _ = self.device.poll(wgpu::PollType::wait_indefinitely());
+    }
+}
+
+/// `WGPU_ADAPTER_NAME` (substring, case-insensitive) or the best adapter: a real GPU, then
+/// anything (lavapipe reports DeviceType::Cpu).
+async fn pick_adapter(
+    instance: &wgpu::Instance,
+    backends: wgpu::Backends,
+) -> Result<wgpu::Adapter> {
+    let adapters = instance.enumerate_adapters(backends).await;
+    let wanted = std::env::var("WGPU_ADAPTER_NAME")
+        .ok()
+        .map(|s| s.to_lowercase());
+    let names: Vec<String> = adapters.iter().map(|a| a.get_info().name).collect();
+    let adapter = match &wanted {
+        Some(w) => adapters
+            .into_iter()
+            .find(|a| a.get_info().name.to_lowercase().contains(w)),
+        None => {
+            let mut sorted = adapters;
+            sorted.sort_by_key(|a| match a.get_info().device_type {
+                wgpu::DeviceType::DiscreteGpu => 0,
+                wgpu::DeviceType::IntegratedGpu => 1,
+                wgpu::DeviceType::VirtualGpu => 2,
+                wgpu::DeviceType::Cpu => 3,
+                wgpu::DeviceType::Other => 4,
+            });
+            sorted.into_iter().next()
+        }
+    };
+    adapter.ok_or_else(|| {
+        let detail = match (&wanted, names.is_empty()) {
+            (Some(w), false) => format!(
+                " matching WGPU_ADAPTER_NAME='{w}' (found: {})",
+                names.join(", ")
+            ),
+            (Some(w), true) => {
+                format!(" matching WGPU_ADAPTER_NAME='{w}' (backends {backends:?})")
+            }
+            (None, _) => format!(" (backends {backends:?})"),
+        };
+        Error::NoAdapter { detail }
+    })
+}
+
+/// Refuses adapters the renderer cannot run on, before a device is made.
+fn check_usable(info: &wgpu::AdapterInfo, downlevel: wgpu::DownlevelFlags) -> Result<()> {
+    if info.backend == wgpu::Backend::Gl {
+        // wgpu's GL backend lacks what the pipelines need and fails with a page of
+        // validation errors: as unusable as no adapter at all.
+        return Err(Error::NoAdapter {
+            detail: format!(
+                " (WGPU_BACKEND picked the OpenGL adapter {}; the renderer needs Vulkan, Metal \
+                 or DX12: unset WGPU_BACKEND or set it to vulkan)",
+                info.name
+            ),
+        });
+    }
+    if !downlevel.contains(wgpu::DownlevelFlags::VERTEX_STORAGE) {
+        // The parameter blocks are storage buffers (see the `gpu::pipelines` module docs).
+        return Err(Error::Device(format!(
+            "{} ({:?}) has no storage buffers in vertex shaders; use the Vulkan, Metal or \
+             DX12 backend (WGPU_BACKEND)",
+            info.name, info.backend
+        )));
+    }
+    Ok(())
+}
+
+/// Errors wgpu reports outside an error scope, logged and kept for [`GpuContext::take_errors`].
+fn capture_errors(device: &wgpu::Device) -> Arc<Mutex<Vec<String>>> {
+    let errors = Arc::new(Mutex::new(Vec::new()));
+    let sink = errors.clone();
+    device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+        log::error!("wgpu: {e}");
+        if let Ok(mut v) = sink.lock() {
+            v.push(e.to_string());
+        }
+    }));
+    errors
+}
+
+/// Call once at start-up, before any thread exists. Without a usable `XDG_RUNTIME_DIR`
+/// (containers, CI) Mesa's Vulkan device-select layer tries to reach a Wayland compositor and
+/// libwayland prints `error: XDG_RUNTIME_DIR is invalid or not set` for every instance; the
+/// layer only orders GPUs by the compositor's, so it is switched off (`NODEVICE_SELECT=1`)
+/// when there is no compositor to ask. An explicit `NODEVICE_SELECT` is left alone.
+pub fn quiet_headless_env() {
+    let runtime_dir_ok = std::env::var_os("XDG_RUNTIME_DIR")
+        .map(std::path::PathBuf::from)
+        .is_some_and(|d| d.is_absolute() && d.is_dir());
+    if !runtime_dir_ok && std::env::var_os("NODEVICE_SELECT").is_none() {
+        std::env::set_var("NODEVICE_SELECT", "1");
     }
 }
 

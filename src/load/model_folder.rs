@@ -57,6 +57,21 @@ pub fn is_model_folder(dir: &Path) -> bool {
     dir.join(MESH_FILE).is_file()
 }
 
+/// A folder that holds a model's other files but not `model.numshb`: searches report it as a
+/// broken model instead of skipping it without a word.
+pub fn lacks_mesh_file(dir: &Path) -> bool {
+    !is_model_folder(dir) && [MODL_FILE, MATL_FILE].iter().any(|f| dir.join(f).is_file())
+}
+
+/// Why a directory is not a model folder, for the error message.
+pub fn missing_mesh_reason(dir: &Path) -> String {
+    if lacks_mesh_file(dir) {
+        format!("{MESH_FILE} is missing (the folder has the model's other files)")
+    } else {
+        format!("no {MESH_FILE} here; pass a model folder, .gltf or .glb")
+    }
+}
+
 /// Reads one ssbh file when it exists. `Ok(None)` = absent; unreadable files go to `errors`.
 fn read_opt<T>(
     dir: &Path,
@@ -82,7 +97,8 @@ fn read_opt<T>(
     match read(&path) {
         Ok(v) => Some(v),
         Err(e) => {
-            errors.push(Error::file(&path, format!("cannot read: {e}")));
+            let reason = crate::load::error::one_line(&e);
+            errors.push(Error::file(&path, format!("cannot read: {reason}")));
             None
         }
     }
@@ -116,8 +132,8 @@ pub fn read_folder(dir: &Path) -> Result<ModelFolder> {
             .map(|s| s.to_string_lossy().to_ascii_lowercase())
             .unwrap_or_default();
         let tex = nutexb::read(&path).map_err(|e| match e {
-            Error::File { reason, .. } => reason,
-            other => other.to_string(),
+            Error::File { reason, .. } => crate::load::error::one_line(&reason),
+            other => crate::load::error::one_line(&other),
         });
         if let Err(reason) = &tex {
             errors.push(Error::file(&path, reason));
@@ -254,6 +270,62 @@ fn hidden_objects(mesh: &MeshData, meshex: Option<&MeshExData>) -> Vec<bool> {
     hidden
 }
 
+/// The material label numdlb assigns to a mesh object.
+fn modl_label(folder: &ModelFolder, o: &MeshObjectData) -> Option<String> {
+    folder.modl.as_ref().and_then(|modl| {
+        modl.entries
+            .iter()
+            .find(|e| e.mesh_object_name == o.name && e.mesh_object_subindex == o.subindex)
+            .map(|e| e.material_label.clone())
+    })
+}
+
+/// Why a mesh object gets no material (and is not drawn), naming the missing file; `None`
+/// when `label` names a material of the scene.
+fn material_problem(
+    folder: &ModelFolder,
+    scene: &Scene,
+    o: &MeshObjectData,
+    label: Option<&str>,
+) -> Option<String> {
+    let modl_path = folder.path(MODL_FILE);
+    let modl = modl_path.display();
+    match label {
+        Some(l) if scene.material(l).is_some() => None,
+        Some(l) if folder.matl.is_none() => Some(format!(
+            "{modl}: mesh {} names material '{l}', but {} is missing or unreadable; the mesh is \
+             not drawn",
+            o.name,
+            folder.path(MATL_FILE).display()
+        )),
+        Some(l) => Some(format!(
+            "{modl}: mesh {} names material '{l}', which {MATL_FILE} lacks; the mesh is not drawn",
+            o.name
+        )),
+        None if folder.modl.is_none() => Some(format!(
+            "{modl}: is missing or unreadable, so mesh {} has no material; it is not drawn",
+            o.name
+        )),
+        None => Some(format!(
+            "{modl}: mesh {} (subindex {}) has no material entry; it is not drawn",
+            o.name, o.subindex
+        )),
+    }
+}
+
+/// A mesh parented to a bone without skin weights sits at that bone's world transform.
+fn place_at_parent_bone(folder: &ModelFolder, o: &MeshObjectData, m: &mut Mesh) {
+    if !o.bone_influences.is_empty() || o.parent_bone_name.is_empty() {
+        return;
+    }
+    let Some(skel) = &folder.skel else { return };
+    if let Some(b) = skel.bones.iter().find(|b| b.name == o.parent_bone_name) {
+        if let Ok(t) = skel.calculate_world_transform(b) {
+            m.transform = Mat4::from_cols_array_2d(&t);
+        }
+    }
+}
+
 /// Builds the scene the game would draw from a read folder.
 pub fn to_scene(folder: &ModelFolder) -> Scene {
     let mut scene = Scene {
@@ -279,42 +351,17 @@ pub fn to_scene(folder: &ModelFolder) -> Scene {
         return scene;
     };
     let hidden = hidden_objects(mesh, folder.meshex.as_ref());
-    let modl_path = folder.path(MODL_FILE);
     for (index, o) in mesh.objects.iter().enumerate() {
         if hidden[index] {
             continue;
         }
         let mut m = convert_object(o);
-        let label = folder.modl.as_ref().and_then(|modl| {
-            modl.entries
-                .iter()
-                .find(|e| e.mesh_object_name == o.name && e.mesh_object_subindex == o.subindex)
-                .map(|e| e.material_label.clone())
-        });
-        match &label {
-            Some(l) if scene.material(l).is_some() => m.material = Some(l.clone()),
-            Some(l) => scene.warnings.push(format!(
-                "{}: mesh {} names material '{l}', which {} lacks; the mesh is not drawn",
-                modl_path.display(),
-                o.name,
-                MATL_FILE
-            )),
-            None => scene.warnings.push(format!(
-                "{}: mesh {} (subindex {}) has no material entry; it is not drawn",
-                modl_path.display(),
-                o.name,
-                o.subindex
-            )),
+        let label = modl_label(folder, o);
+        match material_problem(folder, &scene, o, label.as_deref()) {
+            Some(warning) => scene.warnings.push(warning),
+            None => m.material = label.clone(),
         }
-        if o.bone_influences.is_empty() && !o.parent_bone_name.is_empty() {
-            if let Some(skel) = &folder.skel {
-                if let Some(b) = skel.bones.iter().find(|b| b.name == o.parent_bone_name) {
-                    if let Ok(t) = skel.calculate_world_transform(b) {
-                        m.transform = Mat4::from_cols_array_2d(&t);
-                    }
-                }
-            }
-        }
+        place_at_parent_bone(folder, o, &mut m);
         if label.as_deref().is_some_and(|l| l.starts_with("RENORMAL_")) {
             let entry = folder
                 .adj
@@ -325,6 +372,11 @@ pub fn to_scene(folder: &ModelFolder) -> Scene {
             }
         }
         match m.validate() {
+            Ok(()) if m.indices.is_empty() => scene.warnings.push(format!(
+                "{}: mesh {} has no triangles; it is skipped",
+                folder.path(MESH_FILE).display(),
+                o.name
+            )),
             Ok(()) => scene.meshes.push(m),
             Err(e) => scene.warnings.push(format!(
                 "{}: {e}; the mesh is skipped",

@@ -1,6 +1,11 @@
-//! Saving without losing data: write a temporary file in the same folder, then rename it over
-//! the target (a crash leaves either the old or the new file, never half of one); the first save
-//! keeps the original as `NAME.bak`, later saves leave that backup alone.
+//! Saving without losing data: write a temporary file in the same folder, fsync it, rename it
+//! over the target and fsync the folder (a crash or a full disk leaves either the old or the
+//! new file, never half of one). The first save keeps the original as `NAME.bak`, written the
+//! same way (so a failed copy never leaves a truncated backup that later saves would keep);
+//! later saves leave that backup alone. The new file gets the original's permissions.
+//!
+//! Symlinks are followed: saving through `model.numatb -> ../shared/model.numatb` replaces the
+//! link's target (the link stays a link) and keeps the backup next to the target.
 use crate::error::{Error, Result};
 use crate::load::matl_json::to_matl;
 use crate::scene::Material;
@@ -16,18 +21,49 @@ pub fn backup_path(path: &Path) -> PathBuf {
     path.with_file_name(name)
 }
 
-/// Writes `bytes` to `path` atomically (temp file + rename), keeping the original once as
-/// `path.bak`.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = match path.parent() {
+fn parent_dir(path: &Path) -> PathBuf {
+    match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
-    };
+    }
+}
+
+/// Flushes a folder's entries (the rename) to disk. Not every platform can open a folder;
+/// there the rename is as durable as the OS makes it.
+fn sync_dir(dir: &Path) {
+    if let Ok(d) = std::fs::File::open(dir) {
+        let _ = d.sync_all();
+    }
+}
+
+/// Symlinks resolved to the file they name (see the module docs); other paths as given.
+fn resolve(path: &Path) -> PathBuf {
+    match std::fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => {
+            std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf())
+        }
+        _ => path.to_path_buf(),
+    }
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same folder and a rename, without
+/// a backup (rendered images, exported JSON). `perms` (the replaced file's) is applied first.
+pub fn replace_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let path = resolve(path);
+    let perms = std::fs::metadata(&path).ok().map(|m| m.permissions());
+    replace_with(&path, bytes, perms)
+}
+
+fn replace_with(path: &Path, bytes: &[u8], perms: Option<std::fs::Permissions>) -> Result<()> {
+    let dir = parent_dir(path);
     let name = path.file_name().unwrap_or_default().to_string_lossy();
     let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
     let write = || -> std::io::Result<()> {
         let mut f = std::fs::File::create(&tmp)?;
         f.write_all(bytes)?;
+        if let Some(p) = &perms {
+            f.set_permissions(p.clone())?;
+        }
         f.sync_all()
     };
     if let Err(e) = write() {
@@ -37,17 +73,31 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
             format!("cannot write the temporary file: {e}"),
         ));
     }
-    let bak = backup_path(path);
-    if path.exists() && !bak.exists() {
-        if let Err(e) = std::fs::copy(path, &bak) {
-            let _ = std::fs::remove_file(&tmp);
-            return Err(Error::file(&bak, format!("cannot keep the original: {e}")));
-        }
-    }
-    std::fs::rename(&tmp, path).map_err(|e| {
+    if let Err(e) = std::fs::rename(&tmp, path) {
         let _ = std::fs::remove_file(&tmp);
-        Error::file(path, format!("cannot replace the file: {e}"))
-    })
+        return Err(Error::file(path, format!("cannot replace the file: {e}")));
+    }
+    sync_dir(&dir);
+    Ok(())
+}
+
+/// Writes `bytes` to `path` atomically (temp file + rename), keeping the original once as
+/// `path.bak` (itself written atomically, with the original's permissions).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let path = resolve(path);
+    let meta = std::fs::metadata(&path).ok();
+    let bak = backup_path(&path);
+    if meta.is_some() && !bak.exists() {
+        let original = std::fs::read(&path).map_err(|e| Error::file(&path, e))?;
+        let perms = meta.as_ref().map(|m| m.permissions());
+        replace_with(&bak, &original, perms).map_err(|e| match e {
+            Error::File { reason, .. } => {
+                Error::file(&bak, format!("cannot keep the original: {reason}"))
+            }
+            other => other,
+        })?;
+    }
+    replace_with(&path, bytes, meta.map(|m| m.permissions()))
 }
 
 /// Saves materials to a `model.numatb` through ssbh_data, atomically. The file being replaced
@@ -78,8 +128,12 @@ pub fn save_numatb(
 /// Rewrites the mesh → material assignment of a `model.numdlb` after materials were renamed
 /// (old, new label), atomically with its `.bak`; everything else is written back as read.
 pub fn save_numdlb_renames(path: &Path, renames: &[(String, String)]) -> Result<()> {
-    let mut modl =
-        ModlData::from_file(path).map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
+    let mut modl = ModlData::from_file(path).map_err(|e| {
+        Error::file(
+            path,
+            format!("cannot read: {}", crate::load::error::one_line(&e)),
+        )
+    })?;
     for e in &mut modl.entries {
         e.material_label = renamed(&e.material_label, renames);
     }

@@ -1,19 +1,23 @@
 //! Integration tests on a real device (Mesa lavapipe in CI). All GPU tests share one renderer
 //! (pipelines compile once); every test fails on any wgpu validation error.
+mod bad_input;
 mod check;
 mod cli;
 mod common;
 mod folder_cli;
 mod formulas;
+mod fuzz_corpus;
 mod gltf_import;
 mod golden;
 mod material_model;
+mod materials_io;
 mod model_folder;
 mod passes;
 mod prefilter;
 mod shader_validation;
 mod shading;
 mod shadow;
+mod shards;
 mod viewer;
 mod viewer_features;
 mod viewer_panels;

@@ -1,0 +1,31 @@
+//! Errors of the command line itself. Each knows its exit code: 2 for arguments that cannot
+//! work and for a missing GPU (nothing was tried), 1 for inputs that failed.
+use std::path::PathBuf;
+
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// `-o` cannot mean what the inputs need (one image for many models, an unknown extension).
+    #[error("-o {}: {reason}", path.display())]
+    Output { path: PathBuf, reason: String },
+    /// The inputs named exist but hold no model.
+    #[error("{}: no models found (.gltf, .glb or model folders holding model.numshb)", path.display())]
+    NoModels { path: PathBuf },
+    #[error("--manifest {}: {source}", path.display())]
+    Manifest {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error(transparent)]
+    Lib(#[from] crate::Error),
+}
+
+impl CliError {
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            CliError::Output { .. } => 2,
+            CliError::Lib(crate::Error::NoAdapter { .. } | crate::Error::Device(_)) => 2,
+            _ => 1,
+        }
+    }
+}
