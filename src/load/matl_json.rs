@@ -123,6 +123,18 @@ fn merged<T: Clone>(
     all
 }
 
+/// The typed parameters of one kind that are set, with their ids.
+fn typed<T>(kind: char, n: usize, get: impl Fn(usize) -> Option<T>) -> Vec<ParamData<T>> {
+    (0..n)
+        .filter_map(|i| {
+            Some(ParamData {
+                param_id: param_id(kind, i)?,
+                data: get(i)?,
+            })
+        })
+        .collect()
+}
+
 /// The reverse of [`from_entry`]: the material as ssbh_data writes it. `original` (the entry
 /// read from disk, when there is one) only fixes the order of the parameters.
 pub fn to_entry(m: &Material, original: Option<&MatlEntryData>) -> MatlEntryData {
@@ -140,52 +152,13 @@ pub fn to_entry(m: &Material, original: Option<&MatlEntryData>) -> MatlEntryData
     };
     let extra = m.extra.as_ref().unwrap_or(&empty);
     let orig = original.unwrap_or(&empty);
-    let typed = |kind: char, n: usize, get: &dyn Fn(usize) -> bool| -> Vec<(usize, ParamId)> {
-        (0..n)
-            .filter(|&i| get(i))
-            .filter_map(|i| param_id(kind, i).map(|id| (i, id)))
-            .collect()
-    };
-    let vectors = typed('v', VECTOR_COUNT, &|i| m.vectors[i].is_some())
-        .into_iter()
-        .map(|(i, param_id)| {
-            let v = m.vector(i);
-            ParamData {
-                param_id,
-                data: ssbh_data::Vector4::new(v.x, v.y, v.z, v.w),
-            }
-        })
-        .collect();
-    let floats = typed('f', FLOAT_COUNT, &|i| m.floats[i].is_some())
-        .into_iter()
-        .map(|(i, param_id)| ParamData {
-            param_id,
-            data: m.float(i),
-        })
-        .collect();
-    let booleans = typed('b', BOOLEAN_COUNT, &|i| m.booleans[i].is_some())
-        .into_iter()
-        .map(|(i, param_id)| ParamData {
-            param_id,
-            data: m.boolean(i),
-        })
-        .collect();
-    let textures = typed('t', TEXTURE_COUNT, &|i| m.textures[i].is_some())
-        .into_iter()
-        .filter_map(|(i, param_id)| {
-            m.textures[i]
-                .clone()
-                .map(|data| ParamData { param_id, data })
-        })
-        .collect();
-    let samplers = typed('s', TEXTURE_COUNT, &|i| m.samplers[i].is_some())
-        .into_iter()
-        .filter_map(|(i, param_id)| {
-            m.samplers[i]
-                .clone()
-                .map(|data| ParamData { param_id, data })
-        })
-        .collect();
+    let vectors = typed('v', VECTOR_COUNT, |i| {
+        m.vectors[i].map(|v| ssbh_data::Vector4::new(v.x, v.y, v.z, v.w))
+    });
+    let floats = typed('f', FLOAT_COUNT, |i| m.floats[i]);
+    let booleans = typed('b', BOOLEAN_COUNT, |i| m.booleans[i]);
+    let textures = typed('t', TEXTURE_COUNT, |i| m.textures[i].clone());
+    let samplers = typed('s', TEXTURE_COUNT, |i| m.samplers[i].clone());
     let blend = m
         .blend_state
         .clone()
@@ -235,23 +208,55 @@ pub fn to_matl(materials: &[Material], original: Option<&MatlData>) -> MatlData 
     }
 }
 
-/// Writes an ssbh_data_json material file (pretty JSON), atomically.
+/// Writes an ssbh_data_json material file (pretty JSON), atomically. Non-finite numbers are
+/// written as `"NaN"`, `"inf"`, `"-inf"` ([`super::matl_floats`]).
 pub fn write_json(path: &Path, data: &MatlData) -> Result<()> {
-    let text = serde_json::to_string_pretty(data).map_err(|e| Error::file(path, e))?;
+    let text = super::matl_floats::to_value(data)
+        .and_then(|v| serde_json::to_string_pretty(&v))
+        .map_err(|e| Error::file(path, e))?;
     crate::load::save::write_atomic(path, text.as_bytes())
 }
 
-/// Reads an ssbh_data_json material file.
+/// Reads an ssbh_data_json material file (non-finite numbers as in [`write_json`]).
 pub fn read_json(path: &Path) -> Result<MatlData> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::file(path, e))?;
-    serde_json::from_str(&text)
+    let text = std::fs::read_to_string(path).map_err(super::LoadError::io(path))?;
+    super::matl_floats::from_str(&text)
         .map_err(|e| Error::file(path, format!("not an ssbh_data_json material file: {e}")))
+}
+
+/// Reads a material file and checks its labels ([`check_labels`]): what `matl import` and
+/// `--materials` accept.
+pub fn read_json_checked(path: &Path) -> Result<MatlData> {
+    let data = read_json(path)?;
+    check_labels(&data).map_err(|e| super::LoadError::invalid(path, e))?;
+    Ok(data)
+}
+
+/// Material labels must be non-empty and unique (the game and this tool would each pick a
+/// different one of two equal labels), and a file must hold at least one material.
+pub fn check_labels(data: &MatlData) -> std::result::Result<(), String> {
+    if data.entries.is_empty() {
+        return Err("no materials (entries is empty)".to_string());
+    }
+    let mut seen = std::collections::HashSet::new();
+    for (i, e) in data.entries.iter().enumerate() {
+        if e.material_label.trim().is_empty() {
+            return Err(format!("entry {i} has an empty material_label"));
+        }
+        if !seen.insert(e.material_label.as_str()) {
+            return Err(format!(
+                "material_label '{}' is used more than once (entry {i}); labels must be unique",
+                e.material_label
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// `--materials FILE.json`: replaces the scene's materials by label. Labels not in the scene
 /// are reported as warnings (and added, so a mesh renamed to them can use them).
 pub fn apply_overrides(scene: &mut Scene, path: &Path) -> Result<usize> {
-    let data = read_json(path)?;
+    let data = read_json_checked(path)?;
     let mut replaced = 0;
     for e in &data.entries {
         let m = from_entry(e);

@@ -77,8 +77,18 @@ fn light_of(tracks: &[ssbh_data::anim_data::TrackData]) -> Light {
 
 /// The lights of a `light00.nuanmb`.
 pub fn read_lights(path: &Path, out: &mut StageRender) -> Result<()> {
-    let anim =
-        AnimData::from_file(path).map_err(|e| Error::file(path, format!("cannot read: {e}")))?;
+    let anim = AnimData::from_file(path).map_err(|e| {
+        Error::file(
+            path,
+            format!("cannot read: {}", crate::load::error::one_line(&e)),
+        )
+    })?;
+    lights_from(&anim, out);
+    Ok(())
+}
+
+/// The lights of a parsed `light00.nuanmb` (LightChr, LightStg*, scene attributes).
+pub fn lights_from(anim: &AnimData, out: &mut StageRender) {
     for node in anim.groups.iter().flat_map(|g| &g.nodes) {
         if node.name == "LightChr" {
             out.chr_light = Some(light_of(&node.tracks));
@@ -95,7 +105,6 @@ pub fn read_lights(path: &Path, out: &mut StageRender) -> Result<()> {
             }
         }
     }
-    Ok(())
 }
 
 /// A `color_grading_lut.nutexb` as the renderer's 16³ RGBA8 unorm LUT.

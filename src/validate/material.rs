@@ -53,6 +53,7 @@ pub fn check_folder(folder: &ModelFolder, r: &mut CheckReport) {
         );
     }
     for (file, what) in [
+        (MESH_FILE, "meshes"),
         (MODL_FILE, "mesh → material assignments"),
         (MATL_FILE, "materials"),
     ] {
@@ -104,6 +105,8 @@ fn check_material(
     r: &mut CheckReport,
 ) {
     let path = folder.path(MATL_FILE);
+    check_values(m, &path, r);
+    check_label(m, &path, r);
     let Some(program) = ShaderDatabase::get().program(&m.shader.program) else {
         r.push(
             Severity::Error,
@@ -149,6 +152,106 @@ fn check_material(
         }
     }
     super::texture::check_textures(folder, m, program, stats, r);
+}
+
+/// Above this magnitude a material number is almost surely a typo or garbage: the game's
+/// largest real values are in the hundreds, and 1e38 turns whole frames white.
+pub const ABSURD_VALUE: f32 = 1.0e5;
+
+/// Every material number (typed and unmodelled) with its parameter name.
+fn numbers(m: &Material) -> Vec<(String, f32)> {
+    let mut out = Vec::new();
+    for (i, v) in m.vectors.iter().enumerate() {
+        if let Some(v) = v {
+            out.extend(v.to_array().map(|c| (format!("CustomVector{i}"), c)));
+        }
+    }
+    for (i, f) in m.floats.iter().enumerate() {
+        if let Some(f) = f {
+            out.push((format!("CustomFloat{i}"), *f));
+        }
+    }
+    if let Some(extra) = &m.extra {
+        for p in &extra.vectors {
+            let d = p.data;
+            out.extend([d.x, d.y, d.z, d.w].map(|c| (format!("{:?}", p.param_id), c)));
+        }
+        for p in &extra.floats {
+            out.push((format!("{:?}", p.param_id), p.data));
+        }
+    }
+    out
+}
+
+/// NaN / infinity (error: black or white frames) and absurd magnitudes (warning).
+fn check_values(m: &Material, path: &std::path::Path, r: &mut CheckReport) {
+    let mut non_finite: Vec<String> = Vec::new();
+    let mut absurd: Vec<String> = Vec::new();
+    for (name, v) in numbers(m) {
+        if !v.is_finite() {
+            non_finite.push(format!("{name} = {v}"));
+        } else if v.abs() > ABSURD_VALUE {
+            absurd.push(format!("{name} = {v:e}"));
+        }
+    }
+    non_finite.dedup();
+    absurd.dedup();
+    if !non_finite.is_empty() {
+        r.push(
+            Severity::Error,
+            "non-finite-value",
+            path,
+            subject(m),
+            format!(
+                "{} is not a number: the shading turns black or white",
+                non_finite.join(", ")
+            ),
+            "set a finite value (in JSON: a number, not \"NaN\" or \"inf\")",
+        );
+    }
+    if !absurd.is_empty() {
+        r.push(
+            Severity::Warning,
+            "absurd-value",
+            path,
+            subject(m),
+            format!(
+                "{} is beyond ±{ABSURD_VALUE:e}: the shading overflows",
+                absurd.join(", ")
+            ),
+            "use the value's intended range (colours 0..1, most parameters below 100)",
+        );
+    }
+}
+
+/// Empty labels and shader labels without a render pass suffix.
+fn check_label(m: &Material, path: &std::path::Path, r: &mut CheckReport) {
+    if m.label.trim().is_empty() {
+        r.push(
+            Severity::Error,
+            "empty-label",
+            path,
+            subject(m),
+            "the material label is empty: no mesh can name it",
+            "give the material a label and assign it in model.numdlb",
+        );
+    }
+    if m.shader.pass.is_none() {
+        r.push(
+            Severity::Error,
+            "missing-pass",
+            path,
+            subject(m),
+            format!(
+                "shader label '{}' does not end in a render pass (_opaque, _far, _sort, _near)",
+                m.shader.to_label()
+            ),
+            format!(
+                "use {}_opaque (or the pass the mesh belongs to)",
+                m.shader.program
+            ),
+        );
+    }
 }
 
 fn check_params(m: &Material, p: &Program, path: &std::path::Path, r: &mut CheckReport) {
@@ -315,8 +418,39 @@ fn check_mesh_material(
     m: &Material,
     r: &mut CheckReport,
 ) {
-    let mesh_path = folder.path(MESH_FILE);
     let mesh = convert_object(o);
+    check_clamped_uvs(folder, o, &mesh, m, r);
+    if m.label.starts_with("RENORMAL_") {
+        let has = folder
+            .adj
+            .as_ref()
+            .is_some_and(|a| a.entries.iter().any(|e| e.mesh_object_index == index));
+        if !has {
+            r.push(
+                Severity::Warning,
+                "renormal-no-adjb",
+                &folder.path(ADJ_FILE),
+                object_label(o),
+                format!(
+                    "material '{}' is RENORMAL_ but model.adjb has no entry for this mesh: its normals break in game",
+                    m.label
+                ),
+                "regenerate model.adjb (ssbh_editor: Add missing adjb entries)",
+            );
+        }
+    }
+    check_colorset1(folder, o, &mesh, r);
+}
+
+/// Clamping samplers whose slot's UV set leaves [UV_MIN, UV_MAX].
+fn check_clamped_uvs(
+    folder: &ModelFolder,
+    o: &MeshObjectData,
+    mesh: &crate::scene::Mesh,
+    m: &Material,
+    r: &mut CheckReport,
+) {
+    let mesh_path = folder.path(MESH_FILE);
     let program = ShaderDatabase::get().program(&m.shader.program);
     for (slot, s) in m.samplers.iter().enumerate() {
         let Some(s) = s else { continue };
@@ -350,25 +484,16 @@ fn check_mesh_material(
             );
         }
     }
-    if m.label.starts_with("RENORMAL_") {
-        let has = folder
-            .adj
-            .as_ref()
-            .is_some_and(|a| a.entries.iter().any(|e| e.mesh_object_index == index));
-        if !has {
-            r.push(
-                Severity::Warning,
-                "renormal-no-adjb",
-                &folder.path(ADJ_FILE),
-                object_label(o),
-                format!(
-                    "material '{}' is RENORMAL_ but model.adjb has no entry for this mesh: its normals break in game",
-                    m.label
-                ),
-                "regenerate model.adjb (ssbh_editor: Add missing adjb entries)",
-            );
-        }
-    }
+}
+
+/// colorSet1 above 0.5: the game doubles it.
+fn check_colorset1(
+    folder: &ModelFolder,
+    o: &MeshObjectData,
+    mesh: &crate::scene::Mesh,
+    r: &mut CheckReport,
+) {
+    let mesh_path = folder.path(MESH_FILE);
     if let Some(cs1) = mesh.color_sets[0].as_ref() {
         let max = cs1
             .iter()

@@ -47,6 +47,13 @@ fn expects_srgb(slot: TextureSlot) -> Option<bool> {
     }
 }
 
+/// What the texture rules of one material report against.
+struct Ctx<'a> {
+    folder: &'a ModelFolder,
+    path: std::path::PathBuf,
+    subject: String,
+}
+
 pub fn check_textures(
     folder: &ModelFolder,
     m: &Material,
@@ -54,132 +61,177 @@ pub fn check_textures(
     stats: &mut TexelStats,
     r: &mut CheckReport,
 ) {
-    let path = folder.path(MATL_FILE);
-    let subject = format!("material '{}'", m.label);
+    let ctx = Ctx {
+        folder,
+        path: folder.path(MATL_FILE),
+        subject: format!("material '{}'", m.label),
+    };
     for (i, name) in m.textures.iter().enumerate() {
         let (Some(name), Some(slot)) = (name, slot_from_index(i)) else {
             continue;
         };
-        if !program.reads_texture(i) {
-            continue;
+        if program.reads_texture(i) {
+            check_texture(&ctx, i, slot, name, stats, r);
         }
-        let key = texture_key(name);
-        let wrong_dimension = |r: &mut CheckReport, what: &str| {
-            r.push(
-                Severity::Error,
-                "texture-dimension",
-                &path,
-                subject.clone(),
-                format!(
-                    "Texture{i} ({slot:?}) expects a {} but '{name}' is {what}",
-                    if slot.is_cube() {
-                        "cube map"
-                    } else {
-                        "2D texture"
-                    }
-                ),
-                if slot.is_cube() {
-                    format!("assign a 6-layer cube map (or {REPLACE_CUBEMAP}) to Texture{i}")
-                } else {
-                    format!("assign a 2D texture to Texture{i}")
-                },
-            )
-        };
-        if name.eq_ignore_ascii_case(REPLACE_CUBEMAP) {
-            if !slot.is_cube() {
-                wrong_dimension(r, "the stage cube map");
-            }
-            continue;
-        }
-        if default_texture_rgba(&key).is_some() {
+    }
+}
+
+fn wrong_dimension(
+    ctx: &Ctx,
+    i: usize,
+    slot: TextureSlot,
+    name: &str,
+    what: &str,
+    r: &mut CheckReport,
+) {
+    r.push(
+        Severity::Error,
+        "texture-dimension",
+        &ctx.path,
+        ctx.subject.clone(),
+        format!(
+            "Texture{i} ({slot:?}) expects a {} but '{name}' is {what}",
             if slot.is_cube() {
-                wrong_dimension(r, "a 2D default texture");
+                "cube map"
+            } else {
+                "2D texture"
             }
-            continue;
+        ),
+        if slot.is_cube() {
+            format!("assign a 6-layer cube map (or {REPLACE_CUBEMAP}) to Texture{i}")
+        } else {
+            format!("assign a 2D texture to Texture{i}")
+        },
+    )
+}
+
+/// The rules for the texture `name` in slot `i`.
+fn check_texture(
+    ctx: &Ctx,
+    i: usize,
+    slot: TextureSlot,
+    name: &str,
+    stats: &mut TexelStats,
+    r: &mut CheckReport,
+) {
+    let key = texture_key(name);
+    if name.eq_ignore_ascii_case(REPLACE_CUBEMAP) {
+        if !slot.is_cube() {
+            wrong_dimension(ctx, i, slot, name, "the stage cube map", r);
         }
-        let Some((file, tex)) = folder.textures.get(&key) else {
-            r.push(
-                Severity::Error,
-                "missing-texture",
-                &path,
-                subject.clone(),
-                format!(
-                    "Texture{i} names '{name}', which matches no .nutexb in the folder and no default texture"
-                ),
-                format!(
-                    "add {key}.nutexb to the folder, or use a default such as {}",
-                    slot.default_texture()
-                ),
-            );
-            continue;
-        };
-        // Unreadable files are already reported as such.
-        let Ok(tex) = tex else { continue };
-        let is_cube = tex.dimension == TextureDimension::Cube;
-        if is_cube != slot.is_cube() || tex.dimension == TextureDimension::D3 {
-            wrong_dimension(r, &format!("a {:?} texture", tex.dimension));
-            continue;
+        return;
+    }
+    if default_texture_rgba(&key).is_some() {
+        if slot.is_cube() {
+            wrong_dimension(ctx, i, slot, name, "a 2D default texture", r);
         }
-        if let Some(want) = expects_srgb(slot) {
-            if want != tex.format.is_srgb() {
-                r.push(
-                    Severity::Warning,
-                    "srgb-mismatch",
-                    file,
-                    subject.clone(),
-                    format!(
-                        "Texture{i} ({slot:?}) should be {} but '{name}' is {:?}: it renders {}",
-                        if want { "sRGB" } else { "linear (unorm)" },
-                        tex.format,
-                        if want {
-                            "too bright and washed out"
-                        } else {
-                            "too dark"
-                        }
-                    ),
-                    format!(
-                        "re-export {key}.nutexb as {}",
-                        if want {
-                            "an sRGB format (e.g. BC7 sRGB)"
-                        } else {
-                            "a unorm format (e.g. BC7 unorm)"
-                        }
-                    ),
-                );
+        return;
+    }
+    let Some((file, tex)) = ctx.folder.textures.get(&key) else {
+        r.push(
+            Severity::Error,
+            "missing-texture",
+            &ctx.path,
+            ctx.subject.clone(),
+            format!(
+                "Texture{i} names '{name}', which matches no .nutexb in the folder and no default texture"
+            ),
+            format!(
+                "add {key}.nutexb to the folder, or use a default such as {}",
+                slot.default_texture()
+            ),
+        );
+        return;
+    };
+    // Unreadable files are already reported as such.
+    let Ok(tex) = tex else { return };
+    let is_cube = tex.dimension == TextureDimension::Cube;
+    if is_cube != slot.is_cube() || tex.dimension == TextureDimension::D3 {
+        let what = format!("a {:?} texture", tex.dimension);
+        wrong_dimension(ctx, i, slot, name, &what, r);
+        return;
+    }
+    if let Some(want) = expects_srgb(slot) {
+        if want != tex.format.is_srgb() {
+            srgb_mismatch(ctx, file, (i, slot, name), want, tex.format, r);
+        }
+    }
+    check_brightness(ctx, file, slot, name, stats, r);
+}
+
+fn srgb_mismatch(
+    ctx: &Ctx,
+    file: &std::path::Path,
+    (i, slot, name): (usize, TextureSlot, &str),
+    want: bool,
+    format: crate::scene::TextureFormat,
+    r: &mut CheckReport,
+) {
+    let key = texture_key(name);
+    r.push(
+        Severity::Warning,
+        "srgb-mismatch",
+        file,
+        ctx.subject.clone(),
+        format!(
+            "Texture{i} ({slot:?}) should be {} but '{name}' is {format:?}: it renders {}",
+            if want { "sRGB" } else { "linear (unorm)" },
+            if want {
+                "too bright and washed out"
+            } else {
+                "too dark"
             }
-        }
-        if slot == TextureSlot::Col {
-            if let Some((bright, _)) = stats.get(folder, &key) {
-                if bright > COL_BRIGHT_SHARE {
-                    r.push(
-                        Severity::Warning,
-                        "bright-col",
-                        file,
-                        subject.clone(),
-                        format!(
-                            "{:.0}% of the Col texels of '{name}' are brighter than {COL_BRIGHT}/255: they read as pure white in game",
-                            bright * 100.0
-                        ),
-                        format!("darken the albedo so its brightest texels stay near {COL_BRIGHT}/255"),
-                    );
-                }
+        ),
+        format!(
+            "re-export {key}.nutexb as {}",
+            if want {
+                "an sRGB format (e.g. BC7 sRGB)"
+            } else {
+                "a unorm format (e.g. BC7 unorm)"
             }
-        }
-        if slot == TextureSlot::Prm {
-            if let Some((_, spec)) = stats.get(folder, &key) {
-                if spec > PRM_SPECULAR_HIGH {
-                    r.push(
-                        Severity::Warning,
-                        "bright-prm-specular",
-                        file,
-                        subject.clone(),
-                        format!(
-                            "the PRM specular (alpha) of '{name}' averages {spec:.2}, well above the usual 0.16: the model looks wet or plastic"
-                        ),
-                        "lower the PRM alpha to about 0.16 (41/255) except for gems and similar",
-                    );
-                }
-            }
-        }
+        ),
+    );
+}
+
+/// The guide's brightness advice for Col (bright texels) and PRM (specular) maps.
+fn check_brightness(
+    ctx: &Ctx,
+    file: &std::path::Path,
+    slot: TextureSlot,
+    name: &str,
+    stats: &mut TexelStats,
+    r: &mut CheckReport,
+) {
+    if slot != TextureSlot::Col && slot != TextureSlot::Prm {
+        return; // decoding is costly: only the two slots with advice
+    }
+    let key = texture_key(name);
+    let Some((bright, spec)) = stats.get(ctx.folder, &key) else {
+        return;
+    };
+    if slot == TextureSlot::Col && bright > COL_BRIGHT_SHARE {
+        r.push(
+            Severity::Warning,
+            "bright-col",
+            file,
+            ctx.subject.clone(),
+            format!(
+                "{:.0}% of the Col texels of '{name}' are brighter than {COL_BRIGHT}/255: they read as pure white in game",
+                bright * 100.0
+            ),
+            format!("darken the albedo so its brightest texels stay near {COL_BRIGHT}/255"),
+        );
+    }
+    if slot == TextureSlot::Prm && spec > PRM_SPECULAR_HIGH {
+        r.push(
+            Severity::Warning,
+            "bright-prm-specular",
+            file,
+            ctx.subject.clone(),
+            format!(
+                "the PRM specular (alpha) of '{name}' averages {spec:.2}, well above the usual 0.16: the model looks wet or plastic"
+            ),
+            "lower the PRM alpha to about 0.16 (41/255) except for gems and similar",
+        );
     }
 }
