@@ -9,6 +9,7 @@ pub mod material;
 pub mod report;
 pub mod shaders;
 pub mod texture;
+pub mod wgsl_guard;
 
 pub use check::{check_path, CheckReport, Finding, Severity};
 pub use report::{validate_set, Checks, Report};

@@ -378,6 +378,8 @@ pub fn parse_and_validate(
     composed: &Composed,
     caps: naga::valid::Capabilities,
 ) -> std::result::Result<(naga::Module, naga::valid::ModuleInfo), Diagnostic> {
+    super::wgsl_guard::check(&composed.source)
+        .map_err(|m| composed.plain(Stage::Parse, None, m))?;
     let module = naga::front::wgsl::parse_str(&composed.source).map_err(|e| {
         let labels: Vec<(naga::Span, String)> =
             e.labels().map(|(s, t)| (s, t.to_string())).collect();
