@@ -1,0 +1,105 @@
+//! Entry points from bytes, one per input format, shared by the `cargo fuzz` targets (`fuzz/`)
+//! and the corpus replay test (`tests/integration/fuzz_corpus.rs`). Each runs the same code a
+//! user's file goes through and returns `Err` for bad input; a panic, hang or unbounded
+//! allocation in any of them is a bug.
+use crate::load::model_folder::{to_scene, ModelFolder};
+use ssbh_data::SsbhData;
+use std::io::Cursor;
+use std::path::Path;
+
+/// The input kinds, named as the fuzz targets and the corpus folders are.
+pub const KINDS: [&str; 10] = [
+    "gltf",
+    "numshb",
+    "numdlb",
+    "numatb",
+    "nusktb",
+    "adjb",
+    "nuanmb",
+    "nutexb",
+    "matl_json",
+    "wgsl",
+];
+
+/// Runs the entry point of `kind` on `data`; `Ok` or `Err` are both fine, the error text is
+/// for humans. Unknown kinds are an `Err`.
+pub fn run(kind: &str, data: &[u8]) -> Result<(), String> {
+    match kind {
+        "gltf" => gltf(data),
+        "numshb" | "numdlb" | "numatb" | "nusktb" | "adjb" => ssbh(kind, data),
+        "nuanmb" => nuanmb(data),
+        "nutexb" => crate::load::nutexb::parse(data).map(drop),
+        "matl_json" => matl_json(data),
+        "wgsl" => wgsl(data),
+        _ => Err(format!("unknown input kind '{kind}'")),
+    }
+}
+
+/// A `.glb`/`.gltf` with embedded data only, through the whole loader.
+pub fn gltf(data: &[u8]) -> Result<(), String> {
+    crate::load::gltf::load_bytes(Path::new("fuzz.glb"), data, None)
+        .map(drop)
+        .map_err(|e| e.to_string())
+}
+
+fn read<T: SsbhData>(data: &[u8]) -> Result<T, String> {
+    T::read(&mut Cursor::new(data)).map_err(|e| crate::load::error::one_line(&e))
+}
+
+/// One model-folder file, parsed by ssbh_data and built into a scene next to a one-mesh
+/// folder (so the mesh ↔ material ↔ skeleton code paths run on it).
+pub fn ssbh(kind: &str, data: &[u8]) -> Result<(), String> {
+    let mut folder = ModelFolder::default();
+    match kind {
+        "numshb" => folder.mesh = Some(read(data)?),
+        "numdlb" => folder.modl = Some(read(data)?),
+        "numatb" => {
+            let matl: ssbh_data::matl_data::MatlData = read(data)?;
+            // Saving converts back: run the round trip too.
+            let materials: Vec<_> = matl
+                .entries
+                .iter()
+                .map(crate::load::matl_json::from_entry)
+                .collect();
+            let _ = crate::load::matl_json::to_matl(&materials, Some(&matl));
+            folder.matl = Some(matl);
+        }
+        "nusktb" => {
+            let skel: ssbh_data::skel_data::SkelData = read(data)?;
+            for b in &skel.bones {
+                let _ = skel.calculate_world_transform(b);
+            }
+            folder.skel = Some(skel);
+        }
+        "adjb" => folder.adj = Some(read(data)?),
+        _ => return Err(format!("unknown ssbh kind '{kind}'")),
+    }
+    let scene = to_scene(&folder);
+    crate::load::ensure_drawable(&scene, Path::new("fuzz")).map_err(|e| e.to_string())
+}
+
+/// A `light00.nuanmb`: parsed and read for lights as `--stage-render` does.
+pub fn nuanmb(data: &[u8]) -> Result<(), String> {
+    let anim: ssbh_data::anim_data::AnimData = read(data)?;
+    let mut out = crate::load::stage::StageRender::default();
+    crate::load::stage::lights_from(&anim, &mut out);
+    Ok(())
+}
+
+/// Material JSON as `matl import` / `--materials` read it, converted to materials.
+pub fn matl_json(data: &[u8]) -> Result<(), String> {
+    let text = std::str::from_utf8(data).map_err(|e| e.to_string())?;
+    let matl = crate::load::matl_floats::from_str(text).map_err(|e| e.to_string())?;
+    crate::load::matl_json::check_labels(&matl)?;
+    for e in &matl.entries {
+        let m = crate::load::matl_json::from_entry(e);
+        let _ = crate::load::matl_json::to_entry(&m, Some(e));
+    }
+    Ok(())
+}
+
+/// WGSL through the guard and naga's parser and validator, as `validate-shaders` runs it.
+pub fn wgsl(data: &[u8]) -> Result<(), String> {
+    let text = std::str::from_utf8(data).map_err(|e| e.to_string())?;
+    crate::validate::wgsl_guard::validate_source(text)
+}
