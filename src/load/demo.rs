@@ -150,10 +150,16 @@ pub fn demo_scene() -> Scene {
             scene.meshes.push(s);
         }
     }
-    let x = 2.5 * SPACING + 0.4;
+    add_special_spheres(&mut scene);
+    add_alpha_plane(&mut scene);
+    scene
+}
 
+/// The skin, emissive and hair spheres right of the grid.
+fn add_special_spheres(scene: &mut Scene) {
+    let x = 2.5 * SPACING + 0.4;
     let mut skin = pbr_material(
-        &mut scene,
+        scene,
         "skin",
         known::SKIN,
         RenderPass::Opaque,
@@ -165,20 +171,20 @@ pub fn demo_scene() -> Scene {
     scene.materials.push(skin);
 
     let mut emissive = pbr_material(
-        &mut scene,
+        scene,
         "emissive",
         known::EMISSIVE,
         RenderPass::Opaque,
         [40, 40, 40, 255],
         [0.0, 0.5, 1.0, 0.16],
     );
-    let emi = col_texture(&mut scene, [255, 190, 60, 255]);
+    let emi = col_texture(scene, [255, 190, 60, 255]);
     emissive.textures[TextureSlot::Emi.index()] = Some(emi);
     emissive.vectors[cv::EMISSION_COLOR] = Some(Vec4::new(3.0, 3.0, 3.0, 1.0));
     scene.materials.push(emissive);
 
     let mut hair = pbr_material(
-        &mut scene,
+        scene,
         "hair",
         known::HAIR,
         RenderPass::Opaque,
@@ -199,9 +205,12 @@ pub fn demo_scene() -> Scene {
         s.material = Some(label.into());
         scene.meshes.push(s);
     }
+}
 
+/// The straight-alpha plane in front of the grid.
+fn add_alpha_plane(scene: &mut Scene) {
     let mut glass = pbr_material(
-        &mut scene,
+        scene,
         "alpha_plane",
         known::PBR_EMISSIVE_UV,
         RenderPass::Sort,
@@ -222,5 +231,4 @@ pub fn demo_scene() -> Scene {
     );
     plane.material = Some("alpha_plane".into());
     scene.meshes.push(plane);
-    scene
 }

@@ -56,6 +56,12 @@ pub fn from_strip(img: &image::RgbaImage) -> std::result::Result<TextureData, St
 /// Parses an Adobe/Resolve `.cube` 3D LUT (LUT_3D_SIZE N, red fastest, values 0..1 unless
 /// the default domain) and resamples it to 16³ with trilinear interpolation.
 pub fn parse_cube(text: &str) -> std::result::Result<TextureData, String> {
+    let (size, values) = read_cube(text)?;
+    Ok(resample_cube(size, &values))
+}
+
+/// The `.cube` file's size and its size³ entries, red fastest.
+fn read_cube(text: &str) -> std::result::Result<(usize, Vec<[f32; 3]>), String> {
     let mut size = 0usize;
     let mut min = [0.0f32; 3];
     let mut max = [1.0f32; 3];
@@ -126,6 +132,11 @@ pub fn parse_cube(text: &str) -> std::result::Result<TextureData, String> {
             size * size * size
         ));
     }
+    Ok((size, values))
+}
+
+/// Trilinear resampling of a size³ LUT to the 16³ one the shaders read.
+fn resample_cube(size: usize, values: &[[f32; 3]]) -> TextureData {
     let at = |r: usize, g: usize, b: usize| values[r + g * size + b * size * size];
     let sample = |x: f32, y: f32, z: f32| -> [f32; 3] {
         let s = (size - 1) as f32;
@@ -157,15 +168,12 @@ pub fn parse_cube(text: &str) -> std::result::Result<TextureData, String> {
         for g in 0..SIZE {
             for r in 0..SIZE {
                 let v = sample(r as f32 / 15.0, g as f32 / 15.0, b as f32 / 15.0);
-                for c in 0..3 {
-                    let n = v[c].clamp(0.0, 1.0);
-                    data.push((n * 255.0).round() as u8);
-                }
+                data.extend(v.iter().map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8));
                 data.push(255);
             }
         }
     }
-    Ok(lut_texture(data))
+    lut_texture(data)
 }
 
 /// Loads `--lut FILE`: a 256×16 strip image, a `.cube` file or a `color_grading_lut.nutexb`.

@@ -106,6 +106,77 @@ fn solid_rgba(size: u32, rgba: [u8; 4]) -> Vec<u8> {
     rgba.repeat((size * size) as usize)
 }
 
+/// The numdlb: mesh *i* uses material *i* mod the material count.
+fn sample_modl(objects: &[MeshObjectData], mats: &[Material]) -> ModlData {
+    ModlData {
+        major_version: 1,
+        minor_version: 7,
+        model_name: "model".into(),
+        skeleton_file_name: "model.nusktb".into(),
+        material_file_names: vec!["model.numatb".into()],
+        animation_file_name: None,
+        mesh_file_name: "model.numshb".into(),
+        entries: objects
+            .iter()
+            .enumerate()
+            .map(|(i, o)| ModlEntryData {
+                mesh_object_name: o.name.clone(),
+                mesh_object_subindex: o.subindex,
+                material_label: mats[i % mats.len()].label.clone(),
+            })
+            .collect(),
+    }
+}
+
+/// Two bones: the root and the one unskinned sample meshes hang from.
+fn sample_skel() -> SkelData {
+    let bone = |name: &str, t: [f32; 3], parent: Option<usize>| BoneData {
+        name: name.into(),
+        transform: glam::Mat4::from_translation(t.into()).to_cols_array_2d(),
+        parent_index: parent,
+        billboard_type: BillboardType::Disabled,
+    };
+    SkelData {
+        major_version: 1,
+        minor_version: 0,
+        bones: vec![
+            bone("Trans", [0.0; 3], None),
+            bone(SAMPLE_BONE, SAMPLE_BONE_OFFSET, Some(0)),
+        ],
+    }
+}
+
+/// The folder's textures: BC7 Col and PRM, an RGBA emission map and a cube map.
+fn sample_textures() -> Result<Vec<(String, TextureData)>> {
+    let bc = |rgba: [u8; 4], f: TextureFormat| {
+        nutexb::encode_rgba8(16, 16, 1, &solid_rgba(16, rgba), f).map_err(Error::Other)
+    };
+    let mut cube = Vec::new();
+    for face in 0..6u8 {
+        cube.extend(solid_rgba(8, [40 + face * 30, 120, 200 - face * 30, 255]));
+    }
+    Ok(vec![
+        (
+            "sample_col".into(),
+            bc([0, 0, 0, 255], TextureFormat::Bc7Srgb)?,
+        ),
+        (
+            "sample_prm".into(),
+            bc([0, 255, 255, 0], TextureFormat::Bc7Unorm)?,
+        ),
+        (
+            "sample_emi".into(),
+            nutexb::encode_rgba8(8, 8, 1, &solid_rgba(8, [255; 4]), TextureFormat::Rgba8Srgb)
+                .map_err(Error::Other)?,
+        ),
+        (
+            "sample_cube".into(),
+            nutexb::encode_rgba8(8, 8, 6, &cube, TextureFormat::Rgba8Unorm)
+                .map_err(Error::Other)?,
+        ),
+    ])
+}
+
 impl SampleFolder {
     /// The emission colour of material `j`: distinct, well inside (0, 1).
     pub fn color(j: usize) -> Vec4 {
@@ -135,65 +206,9 @@ impl SampleFolder {
         let mats: Vec<Material> = (0..materials)
             .map(|j| sample_material(&format!("sample_mat{j}"), Self::color(j)))
             .collect();
-        let modl = ModlData {
-            major_version: 1,
-            minor_version: 7,
-            model_name: "model".into(),
-            skeleton_file_name: "model.nusktb".into(),
-            material_file_names: vec!["model.numatb".into()],
-            animation_file_name: None,
-            mesh_file_name: "model.numshb".into(),
-            entries: objects
-                .iter()
-                .enumerate()
-                .map(|(i, o)| ModlEntryData {
-                    mesh_object_name: o.name.clone(),
-                    mesh_object_subindex: o.subindex,
-                    material_label: mats[i % materials].label.clone(),
-                })
-                .collect(),
-        };
-        let bone = |name: &str, t: [f32; 3], parent: Option<usize>| BoneData {
-            name: name.into(),
-            transform: glam::Mat4::from_translation(t.into()).to_cols_array_2d(),
-            parent_index: parent,
-            billboard_type: BillboardType::Disabled,
-        };
-        let skel = SkelData {
-            major_version: 1,
-            minor_version: 0,
-            bones: vec![
-                bone("Trans", [0.0; 3], None),
-                bone(SAMPLE_BONE, SAMPLE_BONE_OFFSET, Some(0)),
-            ],
-        };
-        let bc = |rgba: [u8; 4], f: TextureFormat| {
-            nutexb::encode_rgba8(16, 16, 1, &solid_rgba(16, rgba), f).map_err(Error::Other)
-        };
-        let mut cube = Vec::new();
-        for face in 0..6u8 {
-            cube.extend(solid_rgba(8, [40 + face * 30, 120, 200 - face * 30, 255]));
-        }
-        let textures = vec![
-            (
-                "sample_col".into(),
-                bc([0, 0, 0, 255], TextureFormat::Bc7Srgb)?,
-            ),
-            (
-                "sample_prm".into(),
-                bc([0, 255, 255, 0], TextureFormat::Bc7Unorm)?,
-            ),
-            (
-                "sample_emi".into(),
-                nutexb::encode_rgba8(8, 8, 1, &solid_rgba(8, [255; 4]), TextureFormat::Rgba8Srgb)
-                    .map_err(Error::Other)?,
-            ),
-            (
-                "sample_cube".into(),
-                nutexb::encode_rgba8(8, 8, 6, &cube, TextureFormat::Rgba8Unorm)
-                    .map_err(Error::Other)?,
-            ),
-        ];
+        let modl = sample_modl(&objects, &mats);
+        let skel = sample_skel();
+        let textures = sample_textures()?;
         let meshex = MeshExData::from_mesh_objects(&objects);
         Ok(SampleFolder {
             mesh: MeshData {
