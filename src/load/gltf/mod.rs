@@ -171,13 +171,13 @@ impl Loader<'_> {
             let Some(mesh) = node.mesh() else { continue };
             for prim in mesh.primitives() {
                 let key = (mesh.index(), prim.index());
-                if !cache.contains_key(&key) {
-                    let read = self.load_primitive(&mesh, &prim)?;
-                    cache.insert(key, read);
-                }
-                let Some(Some(part)) = cache.get(&key) else {
-                    continue;
+                let part = match cache.entry(key) {
+                    std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
+                    std::collections::hash_map::Entry::Vacant(e) => {
+                        e.insert(self.load_primitive(&mesh, &prim)?)
+                    }
                 };
+                let Some(part) = part else { continue };
                 if merge {
                     let label = part.material.clone().unwrap_or_default();
                     let into = merged.entry(label.clone()).or_insert_with(|| {
