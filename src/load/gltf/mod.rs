@@ -37,6 +37,7 @@ fn read_document(path: &Path, bytes: &[u8]) -> Result<gltf::Gltf, LoadError> {
         path: path.to_path_buf(),
         source,
     };
+    validate::glb_header(bytes).map_err(|e| LoadError::invalid(path, e))?;
     let unchecked = gltf::Gltf::from_slice_without_validation(bytes).map_err(gltf_err)?;
     validate::position_indices(unchecked.document.as_json())
         .map_err(|e| LoadError::invalid(path, e))?;

@@ -6,6 +6,25 @@ use gltf::accessor::{DataType, Dimensions};
 use gltf::json;
 use gltf::Semantic;
 
+/// A GLB header whose total length is shorter than the header itself (the crate subtracts
+/// without a check). Text glTF passes.
+pub fn glb_header(bytes: &[u8]) -> Result<(), String> {
+    if !bytes.starts_with(b"glTF") {
+        return Ok(());
+    }
+    let declared = bytes
+        .get(8..12)
+        .and_then(|b| <[u8; 4]>::try_from(b).ok())
+        .map(u32::from_le_bytes)
+        .ok_or("GLB header truncated (under 12 bytes)")?;
+    if declared < 12 {
+        return Err(format!(
+            "GLB header declares a total length of {declared} bytes, less than the 12-byte header"
+        ));
+    }
+    Ok(())
+}
+
 /// The POSITION indices of every primitive are in range (checked before the crate's
 /// validation, which would panic on them).
 pub fn position_indices(root: &json::Root) -> Result<(), String> {
