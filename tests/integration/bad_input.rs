@@ -365,6 +365,10 @@ fn messages_are_one_line_without_colour_and_name_what_is_missing() {
         !err.contains('\u{1b}') && err.contains("model.numshb"),
         "{err}"
     );
+    assert!(
+        err.contains("bad magic"),
+        "the reason, not the trace's decoration: {err}"
+    );
     let o = run(&["check".as_ref(), "--json".as_ref(), folder.as_os_str()]);
     assert!(!stdout(&o).contains("\\u001b"), "{}", stdout(&o));
     // -v shows the full trace.
