@@ -6,8 +6,10 @@
 //!
 //! Limits (far beyond hand-written or generated game shaders, which stay below a hundred):
 //! [`MAX_OPERATORS`] operators in one statement and [`MAX_NESTING`] levels of `(`/`[`.
-//! Measured on this build: naga needs about 1.1 KB of stack per operator, so a statement at
-//! the limit fits in the 2 MiB of a spawned thread with room to spare.
+//! Measured with naga 30 in this build (`materials_io::probe_naga_stack`): parsing takes about
+//! 0.5 KB of stack per `+` term — 4,000 terms fit in a 2 MiB thread stack, 8,000 do not;
+//! 16,000 fit in 8 MiB, 20,000 do not. The limit leaves a factor of 4 on a 2 MiB test thread,
+//! and `validate-shaders` runs naga on a 64 MiB thread on top.
 
 /// Most operators (`+`, `*`, `==`, `&&`, …) one statement may hold.
 pub const MAX_OPERATORS: usize = 1000;

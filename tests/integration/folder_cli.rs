@@ -235,7 +235,7 @@ fn stage_render_lut_grades_the_cli_output() {
             .status()
             .unwrap();
         assert!(status.success());
-        // One model folder given as a directory: a batch of one, named after the folder.
+        // A name without an extension is a directory: the model's image inside it.
         let entry = std::fs::read_dir(out.join(png))
             .unwrap()
             .flatten()

@@ -264,3 +264,26 @@ fn validate_shaders_refuses_a_20000_term_expression_instead_of_overflowing() {
     assert!(!report.ok);
     assert!(report.errors().any(|e| e.message.contains("operators")));
 }
+
+/// Measures naga's stack use (how `wgsl_guard`'s limits were chosen): run with
+/// `PROBE_TERMS=N PROBE_STACK_KB=S cargo test --test integration -- --ignored --exact
+/// materials_io::probe_naga_stack`; a stack overflow aborts the process.
+#[test]
+#[ignore = "a measurement, run by hand"]
+fn probe_naga_stack() {
+    let var = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<usize>().ok());
+    let (Some(terms), Some(kb)) = (var("PROBE_TERMS"), var("PROBE_STACK_KB")) else {
+        return;
+    };
+    let src = format!(
+        "fn f(x: f32) -> f32 {{ return {}; }}",
+        vec!["x"; terms].join(" + ")
+    );
+    let ok = std::thread::Builder::new()
+        .stack_size(kb << 10)
+        .spawn(move || naga::front::wgsl::parse_str(&src).is_ok())
+        .expect("spawn")
+        .join()
+        .expect("join");
+    assert!(ok);
+}
