@@ -198,18 +198,57 @@ fn binding_diagnostic(
     }
 }
 
+/// A file the WGSL guard refused, located at the line the guard names.
+fn guard_diagnostic(name: &str, f: &compose::WgslFile, why: &str) -> Diagnostic {
+    let line = why
+        .strip_prefix("line ")
+        .and_then(|r| r.split(':').next())
+        .and_then(|n| n.parse().ok());
+    Diagnostic {
+        line,
+        ..Diagnostic::general(Stage::Parse, name, std::path::Path::new(&f.path), why)
+    }
+}
+
 /// Cheap (CPU only): composes every importable module once (an error in one is reported once,
 /// in its file; modules and programs that import it are skipped), then every program: naga
 /// validation, the binding check against the renderer's layouts and blocks, the back ends.
 pub fn validate_set(set: &ShaderSet, caps: naga::valid::Capabilities, checks: &Checks) -> Report {
-    let (mut composer, failures) = compose::composer(&set.files, caps);
+    // Files naga would overflow its stack on are refused before anything parses them
+    // (super::wgsl_guard); they are left out of the composer, so their importers are skipped.
+    let guard: Vec<Option<String>> = set
+        .files
+        .iter()
+        .map(|f| super::wgsl_guard::check(&f.source).err())
+        .collect();
+    let usable: Vec<compose::WgslFile> = set
+        .files
+        .iter()
+        .zip(&guard)
+        .filter(|(_, g)| g.is_none())
+        .map(|(f, _)| f.clone())
+        .collect();
+    let (mut composer, failures) = compose::composer(&usable, caps);
+    // `failures` index `usable`: map back to `set.files`.
+    let usable_index: Vec<usize> = (0..set.files.len())
+        .filter(|&i| guard[i].is_none())
+        .collect();
     let mut modules = Vec::new();
     // Import paths of modules that failed (theirs or an import's error).
     let mut broken: Vec<String> = Vec::new();
     for i in set.modules() {
         let f = &set.files[i];
         let mut r = empty_report(&f.name, vec![f.path.clone()], true);
-        for failure in failures.iter().filter(|x| x.file == Some(i)) {
+        if let Some(why) = &guard[i] {
+            r.errors.push(guard_diagnostic(&f.name, f, why));
+            broken.extend(f.import_path());
+            modules.push(r);
+            continue;
+        }
+        for failure in failures
+            .iter()
+            .filter(|x| x.file.map(|u| usable_index[u]) == Some(i))
+        {
             match missing_import(&failure.error) {
                 Some(m) if broken.iter().any(|b| names_module(m, b)) => {
                     r.skipped = Some(format!("not checked: {m} has errors"));
@@ -230,6 +269,11 @@ pub fn validate_set(set: &ShaderSet, caps: naga::valid::Capabilities, checks: &C
     for program in &set.programs {
         let f = &set.files[program.file];
         let mut r = empty_report(&program.name, vec![f.path.clone()], false);
+        if let Some(why) = &guard[program.file] {
+            r.errors.push(guard_diagnostic(&program.name, f, why));
+            modules.push(r);
+            continue;
+        }
         match compose::compose(&mut composer, f) {
             Ok(module) => check_program(set, program, &module, caps, checks, &mut r),
             Err(e) => match missing_import(&e) {

@@ -182,3 +182,42 @@ fn the_profile_names_every_pass_that_ran_and_draws_the_same_frame() {
     assert_eq!(r.read_output().unwrap(), frame);
     assert_no_gpu_errors(&r);
 }
+
+#[test]
+fn render_grid_and_profile_options_work_from_the_command_line() {
+    let bin = env!("CARGO_BIN_EXE_smush-viewer");
+    let dir = crate::common::temp_dir("cli_grid_profile");
+    let run = |name: &str, extra: &[&str]| {
+        let out = dir.join(name);
+        let o = std::process::Command::new(bin)
+            .args([
+                "render", "--width", "96", "--height", "96", "--camera", "0,35,30",
+            ])
+            .args(extra)
+            .arg("-o")
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        (
+            image::open(&out).unwrap().to_rgba8(),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    let (plain, _) = run("plain.png", &[]);
+    let (grid, stderr) = run("grid.png", &["--grid", "--profile"]);
+    let changed = plain
+        .pixels()
+        .zip(grid.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0.iter()).any(|(x, y)| x.abs_diff(*y) > 8))
+        .count();
+    assert!(changed > 30, "the grid changed {changed} pixels");
+    for pass in ["opaque+far+sort", "bloom", "post", "overlays", "total"] {
+        assert!(stderr.contains(pass), "profile lacks {pass}: {stderr}");
+    }
+}

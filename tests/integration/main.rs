@@ -2,21 +2,25 @@
 //! (pipelines compile once); every test fails on any wgpu validation error.
 // Test and tool code: a panic here is a failed run, not a crash in front of a user.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
+mod bad_input;
 mod check;
 mod cli;
 mod common;
 mod folder_cli;
 mod formulas;
 mod frame_passes;
+mod fuzz_corpus;
 mod gltf_import;
 mod golden;
 mod material_model;
+mod materials_io;
 mod model_folder;
 mod passes;
 mod prefilter;
 mod shader_validation;
 mod shading;
 mod shadow;
+mod shards;
 mod viewer;
 mod viewer_features;
 mod viewer_panels;
