@@ -153,6 +153,8 @@ impl RenderArgs {
             ortho: false,
             background: Background::parse(DEFAULT_BACKGROUND).unwrap_or(Background::Transparent),
             no_bloom: false,
+            grid: false,
+            profile: false,
             lut: None,
             stage_render: None,
             light: None,
