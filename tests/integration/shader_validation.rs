@@ -476,3 +476,33 @@ fn shader_watcher_reports_a_wgsl_change_once_and_ignores_other_files() {
     assert!(!w.poll(), "one change is reported once");
     assert!(ShaderWatcher::new(&dir.join("missing")).is_err());
 }
+
+/// `view --shader-dir` reloads through `reload_shaders_from_dir`: an expression naga would
+/// overflow its stack on is refused with the guard's message, and the renderer keeps drawing.
+#[test]
+fn hot_reload_refuses_a_20000_term_expression_and_keeps_drawing() {
+    let mut guard = renderer();
+    let r = RestoreBuiltin(&mut guard);
+    let mut scene = Scene::default();
+    let m = unlit_material(&mut scene, "unlit", RenderPass::Opaque, [200, 60, 10], 255);
+    add_quad(&mut scene, m, Vec3::ZERO, Vec2::splat(2.0));
+    let (cam, s) = (front_ortho(1.0), settings(16, 16));
+    let gpu = r.0.upload_scene(&scene);
+    r.0.render_frame(&gpu, &cam, &s).unwrap();
+    let good = r.0.read_hdr().unwrap();
+    let dir = shader_copy("reload_bomb");
+    let expr = vec!["x"; 20_000].join(" + ");
+    let model = dir.join("model.wgsl");
+    let src = std::fs::read_to_string(&model).unwrap();
+    std::fs::write(
+        &model,
+        format!("{src}\nfn bomb(x: f32) -> f32 {{\n  return {expr};\n}}\n"),
+    )
+    .unwrap();
+    let err = r.0.reload_shaders_from_dir(&dir).unwrap_err();
+    assert!(err.to_string().contains("operators"), "{err}");
+    assert_eq!(err.0[0].file, model.display().to_string());
+    r.0.render_frame(&gpu, &cam, &s).unwrap();
+    assert_eq!(r.0.read_hdr().unwrap(), good);
+    assert_no_gpu_errors(r.0);
+}
