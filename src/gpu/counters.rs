@@ -40,3 +40,34 @@ pub fn bind_group(device: &wgpu::Device, desc: &wgpu::BindGroupDescriptor) -> wg
     BIND_GROUPS.fetch_add(1, Ordering::Relaxed);
     device.create_bind_group(desc)
 }
+
+/// Costly: a writable parameter block of `size` bytes (read-only storage in the shader, see
+/// `gpu::pipelines`) and a bind group holding it alone at binding 0, both counted.
+pub fn block_bind_group(
+    device: &wgpu::Device,
+    label: &str,
+    layout: &wgpu::BindGroupLayout,
+    size: u64,
+) -> (wgpu::Buffer, wgpu::BindGroup) {
+    let buffer = self::buffer(
+        device,
+        &wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        },
+    );
+    let group = bind_group(
+        device,
+        &wgpu::BindGroupDescriptor {
+            label: Some(label),
+            layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: buffer.as_entire_binding(),
+            }],
+        },
+    );
+    (buffer, group)
+}

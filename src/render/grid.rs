@@ -54,25 +54,11 @@ impl GridPass {
 
     /// Costly: a view's grid block.
     pub fn bindings(&self, device: &wgpu::Device) -> GridBindings {
-        let buffer = crate::gpu::counters::buffer(
+        let (buffer, bind_group) = crate::gpu::counters::block_bind_group(
             device,
-            &wgpu::BufferDescriptor {
-                label: Some("grid uniforms"),
-                size: std::mem::size_of::<GridUniforms>() as u64,
-                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            },
-        );
-        let bind_group = crate::gpu::counters::bind_group(
-            device,
-            &wgpu::BindGroupDescriptor {
-                label: Some("grid"),
-                layout: &self.grid_layout,
-                entries: &[wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: buffer.as_entire_binding(),
-                }],
-            },
+            "grid",
+            &self.grid_layout,
+            std::mem::size_of::<GridUniforms>() as u64,
         );
         GridBindings { buffer, bind_group }
     }

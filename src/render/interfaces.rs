@@ -2,8 +2,8 @@
 //! with: the binding check (validate-shaders, the tests and hot reload) compares the WGSL's
 //! `@group/@binding` declarations with exactly these. All of it comes from the shader
 //! registry (generated from shaders/ at build time). Cheap (plain data, no `Device`).
-use crate::shader_interface::layouts::MODEL;
-use crate::shader_interface::registry;
+use crate::shader_interface::programs::ProgramSpec;
+use crate::shader_interface::registry::{self, ProgramLayout};
 use crate::validate::bindings::{self, PipelineInterface};
 
 /// Every registered pipeline with the layouts the renderer creates it with.
@@ -23,12 +23,8 @@ pub fn pipeline_interfaces() -> Vec<PipelineInterface> {
                 .map(|g| {
                     if !used.contains(&g) {
                         Vec::new()
-                    } else if program.name == "shadow_depth" && g == 1 {
-                        // The shadow pass draws the scene's mesh bind groups: the model
-                        // program's group 1 layout.
-                        MODEL.group(1).to_vec()
                     } else {
-                        program.group(g).to_vec()
+                        layout_of(spec, program, g).to_vec()
                     }
                 })
                 .collect();
@@ -42,4 +38,18 @@ pub fn pipeline_interfaces() -> Vec<PipelineInterface> {
         }
     }
     v
+}
+
+/// The layout entries group `g` of `program` is built with: its own, or the shared program's
+/// ([`crate::shader_interface::programs::ProgramSpec::shared_groups`]).
+fn layout_of(
+    spec: &ProgramSpec,
+    program: &ProgramLayout,
+    g: u32,
+) -> &'static [wgpu::BindGroupLayoutEntry] {
+    spec.shared_groups
+        .iter()
+        .find(|(group, _, _)| *group == g)
+        .and_then(|(_, other, og)| registry::program(other).map(|p| p.group(*og)))
+        .unwrap_or_else(|| program.group(g))
 }

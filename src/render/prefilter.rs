@@ -303,16 +303,15 @@ impl Prefilter {
             dimension: Some(wgpu::TextureViewDimension::Cube),
             ..Default::default()
         });
-        let inputs = |label| {
-            device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some(label),
-                layout: &self.prefilter_layout,
-                entries: &[
-                    bind(0, wgpu::BindingResource::TextureView(&source_view)),
-                    bind(1, wgpu::BindingResource::Sampler(&self.sampler)),
-                ],
-            })
-        };
+        // Every output mip reads the same source cube: one bind group for all of them.
+        let inputs = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("prefilter"),
+            layout: &self.prefilter_layout,
+            entries: &[
+                bind(0, wgpu::BindingResource::TextureView(&source_view)),
+                bind(1, wgpu::BindingResource::Sampler(&self.sampler)),
+            ],
+        });
         for mip in 0..MIP_COUNT {
             let s = BASE_SIZE >> mip;
             let p = Params {
@@ -322,13 +321,7 @@ impl Prefilter {
                 ..base
             };
             let dst = level_view(&output, mip);
-            steps.push((
-                &self.prefilter,
-                out_group(p, &dst),
-                3,
-                inputs("prefilter"),
-                s,
-            ));
+            steps.push((&self.prefilter, out_group(p, &dst), 3, inputs.clone(), s));
         }
         {
             let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {

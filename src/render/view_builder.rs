@@ -317,25 +317,11 @@ impl Renderer {
             &targets.bloom[5].view,
             &self.lut.view,
         );
-        let frame_buffer = crate::gpu::counters::buffer(
+        let (frame_buffer, frame_bind_group) = crate::gpu::counters::block_bind_group(
             device,
-            &wgpu::BufferDescriptor {
-                label: Some("frame uniforms"),
-                size: std::mem::size_of::<FrameUniforms>() as u64,
-                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            },
-        );
-        let frame_bind_group = crate::gpu::counters::bind_group(
-            device,
-            &wgpu::BindGroupDescriptor {
-                label: Some("frame"),
-                layout: &self.frame_layout,
-                entries: &[wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: frame_buffer.as_entire_binding(),
-                }],
-            },
+            "frame",
+            &self.frame_layout,
+            std::mem::size_of::<FrameUniforms>() as u64,
         );
         View {
             targets,

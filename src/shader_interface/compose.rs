@@ -83,7 +83,7 @@ pub fn composer(
 }
 
 /// Whether `import` (`smush::frame` or `smush::frame::Item`) names module `module`.
-fn import_of(import: &str, module: &str) -> bool {
+pub fn import_of(import: &str, module: &str) -> bool {
     import == module
         || import
             .strip_prefix(module)

@@ -19,6 +19,10 @@ pub struct ProgramSpec {
     /// Its entry file in `shaders/`; the modules it imports are found by `#define_import_path`.
     pub file: &'static str,
     pub pipelines: &'static [PipelineSpec],
+    /// Groups built with another program's layout instead of this program's own, as
+    /// (group, program, that program's group): the shadow depth pass draws the scene's mesh bind
+    /// groups, the grid the view's frame bind group. The binding check compares against those.
+    pub shared_groups: &'static [(u32, &'static str, u32)],
 }
 
 impl ProgramSpec {
@@ -39,6 +43,7 @@ pub const PROGRAMS: &[ProgramSpec] = &[
             pipeline("shaded", &["vs_main", "fs_main"]),
             pipeline("debug", &["vs_main", "fs_debug"]),
         ],
+        shared_groups: &[],
     },
     ProgramSpec {
         name: "bloom",
@@ -48,11 +53,13 @@ pub const PROGRAMS: &[ProgramSpec] = &[
             pipeline("blur", &["vs_main", "fs_blur"]),
             pipeline("combine", &["vs_main", "fs_combine"]),
         ],
+        shared_groups: &[],
     },
     ProgramSpec {
         name: "post",
         file: "post.wgsl",
         pipelines: &[pipeline("post", &["vs_main", "fs_main"])],
+        shared_groups: &[],
     },
     ProgramSpec {
         name: "prefilter",
@@ -62,21 +69,25 @@ pub const PROGRAMS: &[ProgramSpec] = &[
             pipeline("downsample", &["downsample"]),
             pipeline("prefilter", &["prefilter"]),
         ],
+        shared_groups: &[],
     },
     ProgramSpec {
         name: "shadow_depth",
         file: "shadow_depth.wgsl",
         pipelines: &[pipeline("depth", &["vs_depth"])],
+        shared_groups: &[(1, "model", 1)],
     },
     ProgramSpec {
         name: "shadow_moments",
         file: "shadow_moments.wgsl",
         pipelines: &[pipeline("moments", &["vs_main", "fs_moments"])],
+        shared_groups: &[],
     },
     ProgramSpec {
         name: "grid",
         file: "grid.wgsl",
         pipelines: &[pipeline("grid", &["vs_main", "fs_main"])],
+        shared_groups: &[(0, "model", 0)],
     },
     ProgramSpec {
         name: "shadow_probe",
@@ -85,6 +96,7 @@ pub const PROGRAMS: &[ProgramSpec] = &[
             pipeline("points", &["probe_points"]),
             pipeline("vsm", &["probe_vsm"]),
         ],
+        shared_groups: &[],
     },
 ];
 

@@ -74,14 +74,6 @@ fn missing_import(error: &naga_oil::compose::ComposerError) -> Option<&str> {
     }
 }
 
-/// Whether `import` (`smush::common` or `smush::common::Item`) is in module `module`.
-fn names_module(import: &str, module: &str) -> bool {
-    import == module
-        || import
-            .strip_prefix(module)
-            .is_some_and(|r| r.starts_with("::"))
-}
-
 fn check_program(
     set: &ShaderSet,
     program: &ProgramEntry,
@@ -250,7 +242,7 @@ pub fn validate_set(set: &ShaderSet, caps: naga::valid::Capabilities, checks: &C
             .filter(|x| x.file.map(|u| usable_index[u]) == Some(i))
         {
             match missing_import(&failure.error) {
-                Some(m) if broken.iter().any(|b| names_module(m, b)) => {
+                Some(m) if broken.iter().any(|b| compose::import_of(m, b)) => {
                     r.skipped = Some(format!("not checked: {m} has errors"));
                 }
                 _ => r.errors.push(shaders::compose_diagnostic(
@@ -277,7 +269,7 @@ pub fn validate_set(set: &ShaderSet, caps: naga::valid::Capabilities, checks: &C
         match compose::compose(&mut composer, f) {
             Ok(module) => check_program(set, program, &module, caps, checks, &mut r),
             Err(e) => match missing_import(&e) {
-                Some(m) if broken.iter().any(|b| names_module(m, b)) => {
+                Some(m) if broken.iter().any(|b| compose::import_of(m, b)) => {
                     r.skipped = Some(format!("not checked: {m} has errors"));
                 }
                 _ => {
