@@ -17,6 +17,7 @@ mod materials_io;
 mod model_folder;
 mod passes;
 mod prefilter;
+mod progress_tty;
 mod shader_validation;
 mod shading;
 mod shadow;
