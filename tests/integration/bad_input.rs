@@ -157,13 +157,49 @@ fn node_cycles_are_found_structurally_and_many_nodes_load_fast() {
         t.elapsed()
     );
     let t = std::time::Instant::now();
-    let o = render_args(&dir.join("all.png"), &[all.as_os_str()]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let (status, peak_kib) = peak_memory_of(
+        bin()
+            .args(["render", "--width", "32", "--height", "32", "-o"])
+            .arg(dir.join("all.png"))
+            .arg(&all),
+    );
+    assert!(status.success(), "render of 100k nodes: {status}");
     assert!(
         t.elapsed().as_secs_f32() < 20.0,
         "render took {:?}",
         t.elapsed()
     );
+    // Issue 13's budget: < 400 MB for the whole process, GPU stack (lavapipe) included.
+    assert!(
+        peak_kib * 1024 < 400_000_000,
+        "peak resident memory {peak_kib} KiB (> 400 MB) for 100k nodes"
+    );
+}
+
+/// Runs `cmd` and samples its peak resident set (`VmHWM` in /proc, KiB) until it exits: the
+/// largest value read, so at most a few milliseconds of the very end can be missed.
+fn peak_memory_of(cmd: &mut Command) -> (std::process::ExitStatus, u64) {
+    let mut child = cmd
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("spawn");
+    let status_file = format!("/proc/{}/status", child.id());
+    let mut peak = 0;
+    loop {
+        if let Ok(text) = std::fs::read_to_string(&status_file) {
+            let hwm = text
+                .lines()
+                .find_map(|l| l.strip_prefix("VmHWM:"))
+                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok());
+            peak = peak.max(hwm.unwrap_or(0));
+        }
+        if let Some(status) = child.try_wait().expect("wait") {
+            assert!(peak > 0, "no memory reading from {status_file}");
+            return (status, peak);
+        }
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
 }
 
 fn render_args(out: &Path, extra: &[&std::ffi::OsStr]) -> Output {
