@@ -59,8 +59,8 @@ pub fn resolve(output: &Path, single: bool) -> Result<Output, CliError> {
     }
 }
 
-/// Encodes `img` for `path`'s extension (PNG unless `.jpg`/`.jpeg`) and writes it atomically,
-/// creating the folder first.
+/// Encodes `img` for `path`'s extension (PNG unless `.jpg`/`.jpeg`) and writes it atomically
+/// (kill-safe, not fsynced: an image can be rendered again), creating the folder first.
 pub fn write_image(img: &image::RgbaImage, path: &Path) -> crate::Result<()> {
     use crate::error::Error;
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -74,7 +74,7 @@ pub fn write_image(img: &image::RgbaImage, path: &Path) -> crate::Result<()> {
         _ => img.write_to(&mut bytes, image::ImageFormat::Png),
     };
     encoded.map_err(|e| Error::file(path, e))?;
-    crate::load::save::replace_atomic(path, &bytes.into_inner())
+    crate::load::save::replace_atomic_unsynced(path, &bytes.into_inner())
 }
 
 #[cfg(test)]

@@ -47,14 +47,38 @@ fn resolve(path: &Path) -> PathBuf {
 }
 
 /// Writes `bytes` to `path` through a temporary file in the same folder and a rename, without
-/// a backup (rendered images, exported JSON). `perms` (the replaced file's) is applied first.
+/// a backup (exported JSON), synced to disk. `perms` (the replaced file's) is applied first.
 pub fn replace_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let path = resolve(path);
     let perms = std::fs::metadata(&path).ok().map(|m| m.permissions());
-    replace_with(&path, bytes, perms)
+    replace_with(&path, bytes, perms, Durability::ToDisk)
 }
 
-fn replace_with(path: &Path, bytes: &[u8], perms: Option<std::fs::Permissions>) -> Result<()> {
+/// [`replace_atomic`] without the two fsyncs, for outputs that can be made again (rendered
+/// images): a killed process still leaves the old file or the new one, never half of one (the
+/// rename is atomic and the page cache outlives the process); only a power cut right after
+/// could lose the new file. The fsyncs cost ≈10 ms an image here, a fifth of a 256² batch's
+/// time per image.
+pub fn replace_atomic_unsynced(path: &Path, bytes: &[u8]) -> Result<()> {
+    let path = resolve(path);
+    let perms = std::fs::metadata(&path).ok().map(|m| m.permissions());
+    replace_with(&path, bytes, perms, Durability::KillSafe)
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Durability {
+    /// Survives a power cut: the file and its folder are fsynced.
+    ToDisk,
+    /// Survives a kill of the process only.
+    KillSafe,
+}
+
+fn replace_with(
+    path: &Path,
+    bytes: &[u8],
+    perms: Option<std::fs::Permissions>,
+    sync: Durability,
+) -> Result<()> {
     let dir = parent_dir(path);
     let name = path.file_name().unwrap_or_default().to_string_lossy();
     let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
@@ -64,7 +88,10 @@ fn replace_with(path: &Path, bytes: &[u8], perms: Option<std::fs::Permissions>) 
         if let Some(p) = &perms {
             f.set_permissions(p.clone())?;
         }
-        f.sync_all()
+        match sync {
+            Durability::ToDisk => f.sync_all(),
+            Durability::KillSafe => Ok(()),
+        }
     };
     if let Err(e) = write() {
         let _ = std::fs::remove_file(&tmp);
@@ -77,7 +104,9 @@ fn replace_with(path: &Path, bytes: &[u8], perms: Option<std::fs::Permissions>) 
         let _ = std::fs::remove_file(&tmp);
         return Err(Error::file(path, format!("cannot replace the file: {e}")));
     }
-    sync_dir(&dir);
+    if sync == Durability::ToDisk {
+        sync_dir(&dir);
+    }
     Ok(())
 }
 
@@ -90,14 +119,19 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     if meta.is_some() && !bak.exists() {
         let original = std::fs::read(&path).map_err(|e| Error::file(&path, e))?;
         let perms = meta.as_ref().map(|m| m.permissions());
-        replace_with(&bak, &original, perms).map_err(|e| match e {
+        replace_with(&bak, &original, perms, Durability::ToDisk).map_err(|e| match e {
             Error::File { reason, .. } => {
                 Error::file(&bak, format!("cannot keep the original: {reason}"))
             }
             other => other,
         })?;
     }
-    replace_with(&path, bytes, meta.map(|m| m.permissions()))
+    replace_with(
+        &path,
+        bytes,
+        meta.map(|m| m.permissions()),
+        Durability::ToDisk,
+    )
 }
 
 /// Saves materials to a `model.numatb` through ssbh_data, atomically. The file being replaced
