@@ -1,5 +1,6 @@
 //! Colour grading LUTs: 16×16×16 RGBA8 unorm 3D textures (material_facts.md 7.2), from a
-//! 256×16 strip PNG (Smush-LUT layout: red = x mod 16, green = x div 16, blue = y) or a `.cube` file.
+//! 256×16 strip PNG (the published neutral strip's layout: red = x mod 16, green = y, blue =
+//! x div 16, one 16×16 tile per blue level) or a `.cube` file.
 use crate::error::{Error, Result};
 use crate::scene::{TextureData, TextureDimension, TextureFormat};
 use std::path::Path;
@@ -18,21 +19,43 @@ fn lut_texture(data: Vec<u8>) -> TextureData {
     }
 }
 
-/// The neutral LUT: value = index · 17.
-pub fn identity() -> TextureData {
+/// The per-axis levels of the published neutral strip (`assets/neutral_lut.png`) and of the
+/// reference viewer's default stage LUT: a slight contrast curve, not index · 17.
+pub const NEUTRAL_LEVELS: [u8; 16] = [
+    0, 15, 30, 46, 64, 82, 101, 121, 140, 158, 176, 193, 209, 224, 240, 255,
+];
+
+/// A separable LUT: texel (r, g, b) = (levels[r], levels[g], levels[b]), red fastest.
+fn separable(levels: &[u8; 16]) -> TextureData {
     let mut data = Vec::with_capacity((SIZE * SIZE * SIZE * 4) as usize);
-    for b in 0..SIZE {
-        for g in 0..SIZE {
-            for r in 0..SIZE {
-                data.extend_from_slice(&[(r * 17) as u8, (g * 17) as u8, (b * 17) as u8, 255]);
+    for b in levels {
+        for g in levels {
+            for r in levels {
+                data.extend_from_slice(&[*r, *g, *b, 255]);
             }
         }
     }
     lut_texture(data)
 }
 
-/// From a 256×16 strip image: pixel (x, y) is red x mod 16, green x div 16, blue y, so the
-/// image bytes are the 3D texture bytes in red-fastest order after reordering rows.
+/// The exact identity LUT (value = index · 17): the default, so that no LUT changes no colour.
+pub fn identity() -> TextureData {
+    separable(&std::array::from_fn(|i| (i * 17) as u8))
+}
+
+/// The published neutral LUT (what `assets/neutral_lut.png` decodes to): each output channel
+/// follows only its own input axis, through [`NEUTRAL_LEVELS`].
+pub fn neutral() -> TextureData {
+    separable(&NEUTRAL_LEVELS)
+}
+
+/// The strip pixel holding LUT texel (r, g, b): tile b (left to right), column r, row g.
+pub fn strip_pixel(r: u32, g: u32, b: u32) -> (u32, u32) {
+    (b * SIZE + r, g)
+}
+
+/// From a 256×16 strip image laid out as [`strip_pixel`] says, reordered to the 3D texture's
+/// red-fastest, then green, then blue texel order.
 pub fn from_strip(img: &image::RgbaImage) -> std::result::Result<TextureData, String> {
     if img.width() != SIZE * SIZE || img.height() != SIZE {
         return Err(format!(
@@ -45,7 +68,8 @@ pub fn from_strip(img: &image::RgbaImage) -> std::result::Result<TextureData, St
     for b in 0..SIZE {
         for g in 0..SIZE {
             for r in 0..SIZE {
-                let p = img.get_pixel(g * SIZE + r, b);
+                let (x, y) = strip_pixel(r, g, b);
+                let p = img.get_pixel(x, y);
                 data.extend_from_slice(&[p[0], p[1], p[2], 255]);
             }
         }

@@ -230,12 +230,12 @@ fn camera_angles_follow_the_documented_convention() {
 fn lut_files_parse_strip_and_cube() {
     use smush_viewer::load::lut;
     let identity = lut::identity();
-    // Strip layout (Smush-LUT): x = red + 16 · green, y = blue.
+    // Strip layout (the published neutral strip): x = red + 16 · blue, y = green.
     let strip = image::RgbaImage::from_fn(256, 16, |x, y| {
         image::Rgba([
             (x % 16 * 17) as u8,
-            (x / 16 * 17) as u8,
             (y * 17) as u8,
+            (x / 16 * 17) as u8,
             255,
         ])
     });

@@ -77,6 +77,81 @@ fn post_processing_matches_twin_graded_lut() {
     check_post(&graded_lut());
 }
 
+/// The shipped neutral strip, decoded by the loader.
+fn shipped_neutral() -> TextureData {
+    let img = image::open(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/neutral_lut.png"
+    ))
+    .expect("asset")
+    .to_rgba8();
+    lut::from_strip(&img).expect("neutral strip")
+}
+
+#[test]
+fn lut_strip_axes_red_column_green_row_blue_tile() {
+    // One strip per axis in which only that channel varies, placed as the published strip
+    // lays it out: red = x mod 16, green = y, blue = x div 16.
+    for axis in 0..3usize {
+        let strip = image::RgbaImage::from_fn(256, 16, |x, y| {
+            let index = [x % 16, y, x / 16][axis];
+            let mut p = [0, 0, 0, 255];
+            p[axis] = (index * 17) as u8;
+            image::Rgba(p)
+        });
+        let t = lut::from_strip(&strip).expect("strip");
+        for (i, texel) in t.data.chunks_exact(4).enumerate() {
+            // Texel order: red fastest, then green, then blue.
+            let index = [i % 16, i / 16 % 16, i / 256][axis];
+            let mut expected = [0, 0, 0, 255];
+            expected[axis] = (index * 17) as u8;
+            assert_eq!(texel, expected, "axis {axis}, texel {i}");
+        }
+    }
+    // The shipped neutral strip decodes to the separable neutral LUT (levels 0, 15, 30, 46, …).
+    let shipped = shipped_neutral();
+    assert!(shipped.data == lut::neutral().data, "shipped neutral strip");
+    assert_eq!(&lut::NEUTRAL_LEVELS[..4], &[0, 15, 30, 46]);
+}
+
+#[test]
+fn neutral_strip_keeps_hues_on_the_gpu() {
+    // Saturated colours through the shipped neutral strip: yellow stays yellow (it turned
+    // magenta when green was read from the tile), and so on for each pair of channels.
+    let neutral = shipped_neutral();
+    let colors = [
+        Vec3::new(0.8, 0.8, 0.0),
+        Vec3::new(0.8, 0.0, 0.8),
+        Vec3::new(0.0, 0.8, 0.8),
+        Vec3::new(0.0, 0.6, 0.0),
+        Vec3::new(0.0, 0.0, 0.6),
+    ];
+    let mut r = renderer().restoring(Shared::Lut);
+    r.set_lut(&neutral).expect("lut");
+    let hdr: Vec<[f32; 4]> = colors.iter().map(|c| [c.x, c.y, c.z, 1.0]).collect();
+    let mut s = settings(colors.len() as u32, 1);
+    s.bloom = false;
+    let img = r
+        .post_process_pixels(colors.len() as u32, 1, &hdr, &s)
+        .expect("post");
+    assert_no_gpu_errors(&r);
+    drop(r);
+    for (i, c) in colors.iter().enumerate() {
+        let got = img.get_pixel(i as u32, 0);
+        for ch in 0..3 {
+            if c[ch] > 0.0 {
+                assert!(got[ch] > 200, "{c:?} came out {:?}", &got.0[..3]);
+            } else {
+                assert!(got[ch] < 30, "{c:?} came out {:?}", &got.0[..3]);
+            }
+        }
+        let expected = twin::encode_srgb8(twin::post_processing(f16(*c), &neutral));
+        for ch in 0..3 {
+            assert!((got[ch] as i32 - expected[ch] as i32).abs() <= 1, "{c:?}");
+        }
+    }
+}
+
 #[test]
 fn post_processing_with_identity_lut_brightens_like_the_guide_says() {
     // The guide: a 180/255 albedo-like value appears almost white after post-processing.
