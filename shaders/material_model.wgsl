@@ -65,6 +65,20 @@ fn blend_layer(base: vec3<f32>, layer: vec3<f32>, factor: f32, additive: bool) -
     return mix(base, layer, clamp(factor, 0.0, 1.0));
 }
 
+// The factor a layer blends by (guide, colorSet5 → Texture Blend): the colorSet5 mask when the
+// program reads colorSet5, else the layer's alpha when the program reads that channel, else 1
+// when it reads the layer's colour (a program that never samples the alpha applies the layer
+// fully), else 0. `channels` is the program's read mask of the layer texture.
+fn layer_factor(alpha: f32, channels: vec4<f32>, mask: f32, masked: bool) -> f32 {
+    if (masked) {
+        return mask;
+    }
+    if (channels.a != 0.0) {
+        return alpha;
+    }
+    return select(0.0, 1.0, any(channels.rgb != vec3<f32>(0.0)));
+}
+
 // Guide, Specular Cube → RoughnessToLod.
 fn roughness_to_lod(roughness: f32) -> f32 {
     let r = max(roughness, 0.01);

@@ -115,6 +115,19 @@ pub fn blend_layer(base: Vec3, layer: Vec3, factor: f32, additive: bool) -> Vec3
     }
 }
 
+/// `channels`: the program's read mask of the layer texture (1 = read), rgba.
+pub fn layer_factor(alpha: f32, channels: Vec4, mask: f32, masked: bool) -> f32 {
+    if masked {
+        mask
+    } else if channels.w != 0.0 {
+        alpha
+    } else if channels.truncate() != Vec3::ZERO {
+        1.0
+    } else {
+        0.0
+    }
+}
+
 pub fn nor_tangent_normal(nor: Vec2) -> Vec3 {
     let x = 2.0 * nor.x - 1.0;
     let y = 2.0 * nor.y - 1.0;

@@ -566,6 +566,66 @@ fn layer_blending_matches_twin() {
 }
 
 #[test]
+fn diffuse_layers_without_alpha_or_color_set5_apply_fully() {
+    // Programs that read Texture10/11 colour but not their alpha, without colorSet5: the layer
+    // applies fully (it used to take the neutral alpha 0 and never showed). The textures' own
+    // alpha is 0 to prove it is not read.
+    let a = [0.2, 0.5, 0.7];
+    let b = [0.9, 0.1, 0.05];
+    // (program, Texture11 alpha in the texture, whether the program reads it)
+    for (program, b_alpha) in [
+        ("SFX_PBS_0300000000008000", 0.25), // T10.xyz, T11.xyzw, T12.xyz
+        ("SFX_PBS_0400000000008000", 0.0),  // T10.xyz, T11.xyz, T12.xyzw
+    ] {
+        let p = smush_viewer::shader_db::ShaderDatabase::get()
+            .program(program)
+            .expect("program");
+        let channels = |slot: usize| {
+            let c = p
+                .params
+                .iter()
+                .find(|q| {
+                    q.kind == smush_viewer::shader_db::ParamKind::Texture
+                        && q.index as usize == slot
+                })
+                .map_or(0, |q| q.channels);
+            Vec4::from_array(std::array::from_fn(|i| ((c >> i) & 1) as f32))
+        };
+        assert_eq!(channels(10).w, 0.0, "{program} reads no Texture10 alpha");
+        let mut scene = Scene::default();
+        let t10 = float_texture(&mut scene, "t10", [a[0], a[1], a[2], 0.0]);
+        let t11 = float_texture(&mut scene, "t11", [b[0], b[1], b[2], b_alpha]);
+        let t12 = float_texture(&mut scene, "t12", [0.3, 0.3, 0.3, 0.0]);
+        let m = material(program, RenderPass::Opaque)
+            .with_texture(TextureSlot::Diffuse, &t10)
+            .with_texture(TextureSlot::Diffuse2, &t11)
+            .with_texture(TextureSlot::Diffuse3, &t12);
+        scene.materials.push(m);
+        let mut q = full_quad(None);
+        for set in smush_viewer::scene::UvSet::ALL {
+            q.uvs[set as usize] = q.uvs[0].clone();
+        }
+        scene.meshes.push(q);
+        let hdr = render(&scene, &settings_with(|s| s.debug_mode = DebugMode::Albedo));
+        let base = Vec3::ONE;
+        let f10 = twin::layer_factor(0.0, channels(10), 0.0, false);
+        assert_eq!(f10, 1.0);
+        let l1 = twin::blend_layer(base, Vec3::from(a), f10, false);
+        let f11 = twin::layer_factor(b_alpha, channels(11), 0.0, false);
+        let l2 = twin::blend_layer(l1, Vec3::from(b), f11, false);
+        close(pixel(&hdr, W, 8, 8), l2.extend(1.0), 2e-3, program);
+    }
+    // The rule itself: colorSet5 wins, then a read alpha, then 1 for a read colour, else 0.
+    assert_eq!(twin::layer_factor(0.3, Vec4::ONE, 0.6, true), 0.6);
+    assert_eq!(twin::layer_factor(0.3, Vec4::ONE, 0.6, false), 0.3);
+    assert_eq!(
+        twin::layer_factor(0.3, Vec4::new(1.0, 1.0, 1.0, 0.0), 0.6, false),
+        1.0
+    );
+    assert_eq!(twin::layer_factor(0.3, Vec4::ZERO, 0.6, false), 0.0);
+}
+
+#[test]
 fn baked_lighting_texture9() {
     const BAKED: &str = "SFX_PBS_0000000000000080"; // Texture0 + Texture9, no lights
     let mut scene = Scene::default();
