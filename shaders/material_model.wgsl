@@ -100,6 +100,16 @@ fn combine_dual_nor(nor1: vec2<f32>, nor2: vec2<f32>) -> vec2<f32> {
     return nor1 + nor2 - vec2<f32>(1.0);
 }
 
+// The specular input (guide, PRM → Specular; Hair Materials → Anisotropic Rotation): PRM alpha,
+// unless CustomBoolean1 is off or the program uses PRM alpha as the anisotropic rotation
+// instead; then the guide's recommended 0.16.
+fn prm_specular(prm_a: f32, use_prm_alpha: bool, anisotropic_rotation: bool) -> f32 {
+    if (use_prm_alpha && !anisotropic_rotation) {
+        return prm_a;
+    }
+    return 0.16;
+}
+
 // Guide, PRM → Specular: f0 = 0.2 · specular for non-metals, albedo for metals.
 fn specular_f0(albedo: vec3<f32>, specular: f32, metalness: f32) -> vec3<f32> {
     return mix(vec3<f32>(specular * 0.2), albedo, metalness);

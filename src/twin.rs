@@ -17,6 +17,15 @@ pub fn roughness_to_lod(roughness: f32) -> f32 {
     ((1.0 / r2) * 2.0 - 2.0).log2() * -0.4545 + 4.0
 }
 
+/// shaders/material_model.wgsl `prm_specular` (guide, PRM → Specular; Hair Materials).
+pub fn prm_specular(prm_a: f32, use_prm_alpha: bool, anisotropic_rotation: bool) -> f32 {
+    if use_prm_alpha && !anisotropic_rotation {
+        prm_a
+    } else {
+        0.16
+    }
+}
+
 /// shaders/model.wgsl `specular_f0` (guide, PRM → Specular).
 pub fn specular_f0(albedo: Vec3, specular: f32, metalness: f32) -> Vec3 {
     Vec3::splat(specular * 0.2).lerp(albedo, metalness)

@@ -878,6 +878,66 @@ fn anisotropic_specular_matches_twin_and_rotates_with_prm_alpha() {
 }
 
 #[test]
+fn anisotropic_rotation_programs_take_the_default_specular() {
+    // On the SFX_PBS_25… programs PRM alpha is the anisotropic rotation instead of specular
+    // (guide, Hair Materials): specular is the recommended 0.16 whatever PRM alpha holds.
+    let db = smush_viewer::shader_db::ShaderDatabase::get();
+    let program = db
+        .find(|p| {
+            p.anisotropic_rotation
+                && p.name.starts_with("SFX_PBS_25")
+                && p.attributes.iter().all(|(a, _)| a == "map1")
+        })
+        .map(|p| p.name.clone())
+        .expect("an anisotropic-rotation program on map1 only");
+    let l = Vec3::new(0.3, 0.2, 1.0).normalize();
+    let run = |prm_a: f32| {
+        let mut scene = Scene::default();
+        let col = float_texture(&mut scene, "col", [0.0, 0.0, 0.0, 1.0]);
+        let prm = float_texture(&mut scene, "prm", [0.0, 0.4, 1.0, prm_a]);
+        let nor = float_texture(&mut scene, "nor", [0.5, 0.5, 1.0, 1.0]);
+        let mut m = material(&program, RenderPass::Opaque)
+            .with_texture(TextureSlot::Col, &col)
+            .with_texture(TextureSlot::Prm, &prm)
+            .with_texture(TextureSlot::Nor, &nor);
+        // Isotropic, so the rotation PRM alpha also sets cannot change the highlight.
+        m.floats[cf::ANISOTROPY] = Some(0.0);
+        m.booleans[cb::INDIRECT_SPECULAR] = Some(false);
+        m.vectors[cv::RIM_COLOR] = Some(Vec4::ZERO);
+        scene.materials.push(m);
+        scene.meshes.push(full_quad(None));
+        let s = settings_with(|s| {
+            s.light.direction = l;
+            s.light.color = Vec3::splat(4.0);
+        });
+        render(&scene, &s)
+    };
+    let (x, y) = (8, 8);
+    let v = pixel_view(x, y);
+    let h = (v + l).normalize();
+    let specular = twin::prm_specular(0.9, true, true);
+    assert_eq!(specular, 0.16);
+    let f0 = twin::specular_f0(Vec3::ZERO, specular, 0.0);
+    let d = twin::ggx_anisotropic(h.z, h.x, h.y, 0.4, 0.0);
+    let e = d
+        * twin::smith_visibility(l.z, v.z, 0.4 * 0.4)
+        * twin::fresnel_schlick(h.dot(v), f0)
+        * l.z
+        * 4.0;
+    for prm_a in [0.1, 0.9] {
+        close(
+            pixel(&run(prm_a), W, x, y),
+            e.extend(1.0),
+            3e-3,
+            &format!("specular with PRM alpha {prm_a}"),
+        );
+    }
+    // Elsewhere PRM alpha still is the specular.
+    assert_eq!(twin::prm_specular(0.9, true, false), 0.9);
+    assert_eq!(twin::prm_specular(0.9, false, false), 0.16);
+}
+
+#[test]
 fn channel_mask_shows_one_channel_as_grey() {
     let mut scene = Scene::default();
     let c = float_texture(&mut scene, "c", [0.2, 0.4, 0.6, 0.8]);
