@@ -18,6 +18,9 @@ struct MaterialUniforms {
     // x = program complexity 0..1 (shader complexity debug mode); y = the viewer's hover
     // highlight, 0 or 1 (never set by `render`).
     info: vec4<f32>,
+    // SamplerN LOD bias for TextureN (N = 0–19, 4 per vector). wgpu samplers have no LOD
+    // bias, so the fragment shader adds it (textureSampleBias, or to the level of cube maps).
+    lod_bias: array<vec4<f32>, 5>,
 };
 
 // Bits of MaterialUniforms.flags.x, from the program table (src/shader_db).

@@ -7,7 +7,7 @@
 #import smush::mesh::ATTR_COLOR_SET1
 #import smush::material::{PROGRAM_DISCARD, PROGRAM_PREMULTIPLIED, PROGRAM_RECEIVES_SHADOW, PROGRAM_SH, PROGRAM_LIGHTING, PROGRAM_ANISOTROPIC_ROTATION, PROGRAM_UNKNOWN, PROGRAM_SKIN, PROGRAM_ANISOTROPIC, PROGRAM_UV_TRANSFORM, PROGRAM_CONSTANT_PRM, PROGRAM_RIM, PROGRAM_ALPHA_FLOOR, PROGRAM_ANGLE_FADE, PROGRAM_ALPHA_OVERRIDE, PROGRAM_DUAL_NORMAL, PROGRAM_SPRITE_SHEET, PROGRAM_UV_TRANSFORM2, PROGRAM_UV_TRANSFORM3}
 #import smush::material_model::{transform_uv, scrolled, sprite_sheet_uv, scale_color_set, blend_layer, layer_factor, roughness_to_lod, nor_tangent_normal, combine_dual_nor, prm_specular, specular_f0, fresnel_schlick, ggx_distribution, ggx_anisotropic, smith_visibility, skin_shading, diffuse_direct, rim_light, angle_fade_alpha, transition_factor}
-#import smush::model_bindings::{frame, mesh, material, texture0, texture1, texture2, texture3, texture4, texture5, texture6, texture7, texture8, texture9, texture10, texture11, texture12, texture13, texture14, texture16, sampler0, sampler1, sampler2, sampler3, sampler4, sampler5, sampler6, sampler7, sampler8, sampler9, sampler10, sampler11, sampler12, sampler13, sampler14, sampler16, cv, cf, cb, program_has, requires_attribute, render_has, texture_channels, read_channels, shadow_at}
+#import smush::model_bindings::{frame, mesh, material, texture0, texture1, texture2, texture3, texture4, texture5, texture6, texture7, texture8, texture9, texture10, texture11, texture12, texture13, texture14, texture16, sampler0, sampler1, sampler2, sampler3, sampler4, sampler5, sampler6, sampler7, sampler8, sampler9, sampler10, sampler11, sampler12, sampler13, sampler14, sampler16, cv, cf, cb, lod_bias, program_has, requires_attribute, render_has, texture_channels, read_channels, shadow_at}
 
 // The textures the pipeline's program family reads (a pipeline-overridable constant, one
 // pipeline per set): the sampling code of every other slot compiles away, which is most of
@@ -157,7 +157,7 @@ fn transition_material(kind: u32) -> Transition {
 // for every sample, and unread slots would only give neutral values anyway.
 fn sample_slot(slot: u32, t: texture_2d<f32>, s: sampler, uv: vec2<f32>, neutral: vec4<f32>, always: bool) -> vec4<f32> {
     if (always || reads_texture(slot)) {
-        return read_channels(slot, textureSample(t, s, uv), neutral);
+        return read_channels(slot, textureSampleBias(t, s, uv, lod_bias(slot)), neutral);
     }
     return neutral;
 }
@@ -230,7 +230,7 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
     let col2 = sample_slot(1u, texture1, sampler1, uv1, vec4<f32>(0.0), all_slots);
     var nor = sample_slot(4u, texture4, sampler4, uv0, vec4<f32>(0.5, 0.5, 1.0, 1.0), all_slots);
     if (program_has(PROGRAM_DUAL_NORMAL)) {
-        let nor2 = textureSample(texture4, sampler4, transform_uv(in.uv01.xy, cv(34u)));
+        let nor2 = textureSampleBias(texture4, sampler4, transform_uv(in.uv01.xy, cv(34u)), lod_bias(4u));
         nor = vec4<f32>(combine_dual_nor(nor.xy, nor2.xy), nor.zw);
     }
     let emi = sample_slot(5u, texture5, sampler5, uv0, vec4<f32>(0.0, 0.0, 0.0, 1.0), all_slots);
@@ -295,7 +295,7 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
     }
     if (reads_texture(8u)) {
         // Diffuse cube (guide, Diffuse Cube): replaces the albedo colour.
-        col = vec4<f32>(textureSampleLevel(texture8, sampler8, r, 0.0).rgb, col.a);
+        col = vec4<f32>(textureSampleLevel(texture8, sampler8, r, lod_bias(8u)).rgb, col.a);
     }
 
     // PRM (guide, PRM).
@@ -349,7 +349,7 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
     }
     if (reads_texture(2u)) {
         // Irradiance cube (Texture2) in place of the SH ambient.
-        ambient_light = textureSampleLevel(texture2, sampler2, vec3<f32>(n.x, -n.y, n.z), 0.0).rgb;
+        ambient_light = textureSampleLevel(texture2, sampler2, vec3<f32>(n.x, -n.y, n.z), lod_bias(2u)).rgb;
     }
     var ambient = ambient_light * ao * baked_ao.rgb;
     if (reads_texture(9u)) {
@@ -380,7 +380,8 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
         }
         if (cb(4u) && reads_texture(7u)) {
             let max_lod = f32(material.flags.w) - 1.0;
-            let lod = clamp(roughness_to_lod(roughness), 0.0, max_lod);
+            // Explicit levels take the sampler's LOD bias too, as on the hardware.
+            let lod = clamp(roughness_to_lod(roughness) + lod_bias(7u), 0.0, max_lod);
             spec = spec + textureSampleLevel(texture7, sampler7, r, lod).rgb * fresnel_schlick(n_dot_v, f0);
         }
         // AO and the NOR cavity occlude specular (guide, PRM and NOR).

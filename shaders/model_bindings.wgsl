@@ -69,6 +69,11 @@ fn cb(i: u32) -> bool {
     return material.custom_boolean[i / 4u][i % 4u] != 0u;
 }
 
+// SamplerN's LOD bias, within the range textureSampleBias accepts.
+fn lod_bias(slot: u32) -> f32 {
+    return clamp(material.lod_bias[slot / 4u][slot % 4u], -16.0, 15.99);
+}
+
 fn program_has(flag: u32) -> bool {
     return (material.flags.x & flag) != 0u;
 }

@@ -69,6 +69,13 @@ const FLOAT_OFFSET: u64 = (VECTOR_COUNT * 16) as u64;
 const BOOLEAN_OFFSET: u64 = FLOAT_OFFSET + (FLOAT_COUNT * 4) as u64;
 /// `info.y`.
 const HIGHLIGHT_OFFSET: u64 = std::mem::offset_of!(MaterialUniforms, info) as u64 + 4;
+/// `lod_bias[0].x`: SamplerN's LOD bias is 4 bytes at `+ 4·N`.
+const LOD_BIAS_OFFSET: u64 = std::mem::offset_of!(MaterialUniforms, lod_bias) as u64;
+
+/// SamplerN's LOD bias as the shader adds it (0 without a sampler).
+pub fn lod_bias(m: &Material, slot: usize) -> f32 {
+    m.samplers[slot].as_ref().map_or(0.0, |s| s.lod_bias)
+}
 
 /// The value the shader sees: the material's, else zero when the program requires it
 /// (the game reads zero), else the no-effect default. An unknown program reads what the material has.
@@ -200,6 +207,9 @@ impl MaterialUniforms {
         for i in 0..BOOLEAN_COUNT {
             u.custom_boolean[i / 4][i % 4] = effective_boolean(m, program, i) as u32;
         }
+        for i in 0..m.samplers.len().min(u.lod_bias.len() * 4) {
+            u.lod_bias[i / 4][i % 4] = lod_bias(m, i);
+        }
         (u.flags, u.channels) = flags_for(program, spec_cube_mips);
         u.info[0] = program.map(|p| p.complexity).unwrap_or(0.0);
         u
@@ -320,6 +330,15 @@ impl GpuMaterial {
             &self.buffer,
             BOOLEAN_OFFSET + (index * 4) as u64,
             bytemuck::bytes_of(&(value as u32)),
+        );
+    }
+
+    /// Cheap (only a `Queue`): writes SamplerN's LOD bias (4 bytes).
+    pub fn write_lod_bias(&self, queue: &wgpu::Queue, slot: usize, value: f32) {
+        queue.write_buffer(
+            &self.buffer,
+            LOD_BIAS_OFFSET + (slot * 4) as u64,
+            bytemuck::bytes_of(&value),
         );
     }
 

@@ -1,6 +1,6 @@
-//! The model pipeline cache, keyed by fixed-function state. A blend, cull, fill or pass change
-//! picks another cached pipeline; creating one is costly (LLVM compile on lavapipe), so each
-//! key is built once per renderer.
+//! The model pipeline cache, keyed by fixed-function state. A blend, cull, fill, depth-bias or
+//! pass change picks another cached pipeline; creating one is costly (LLVM compile on
+//! lavapipe), so each key is built once per renderer.
 //!
 //! Parameter blocks: every block the shaders read (frame, mesh, material, shadow, bloom, post,
 //! prefilter) is bound as a read-only storage buffer, not a uniform buffer. Mesa's lavapipe
@@ -42,6 +42,19 @@ pub struct PipelineKey {
     /// The textures the program reads (bit N = TextureN): the `TEXTURES_READ` override, so
     /// the fragment shader samples only those slots.
     pub textures: u32,
+    /// RasterizerState0 depth bias as wgpu's constant bias (see [`depth_bias_units`]).
+    pub depth_bias: i32,
+}
+
+/// RasterizerState0's depth bias in wgpu's `DepthBiasState::constant` units: the value rounded,
+/// with no slope factor. The game's units are undocumented and ssbh_data exposes only this one
+/// float (Unk4/Unk5 may be the slope and clamp); a constant offset in steps of the depth
+/// format is the polygon-offset meaning graphics APIs share, so a negative value pulls a mesh
+/// towards the camera (depth compare LessEqual) and decides between coplanar meshes
+/// (decals, overlays) the way a modder expects.
+pub fn depth_bias_units(depth_bias: f32) -> i32 {
+    // `as` saturates and maps NaN to 0.
+    depth_bias.round() as i32
 }
 
 impl PipelineKey {
@@ -63,6 +76,7 @@ impl PipelineKey {
             samples,
             debug: false,
             textures,
+            depth_bias: depth_bias_units(raster.depth_bias),
         }
     }
 }
@@ -225,7 +239,11 @@ impl ModelPipelines {
                 depth_write_enabled: Some(key.depth_write),
                 depth_compare: Some(wgpu::CompareFunction::LessEqual),
                 stencil: Default::default(),
-                bias: Default::default(),
+                bias: wgpu::DepthBiasState {
+                    constant: key.depth_bias,
+                    slope_scale: 0.0,
+                    clamp: 0.0,
+                },
             }),
             multisample: wgpu::MultisampleState {
                 count: key.samples,

@@ -4,14 +4,16 @@
 //! - CustomVector/Float/Boolean: one `queue.write_buffer` of 16 or 4 bytes (cheap, only a `Queue`).
 //! - Texture or sampler: that material's bind group is rebuilt over its existing uniform buffer
 //!   (costly: one `create_bind_group`; textures and samplers come from caches).
+//! - Sampler LOD bias alone: one 4-byte `queue.write_buffer` (the shader applies the bias; wgpu
+//!   samplers have none).
 //! - Blend, rasterizer or render pass: another pipeline key; the pipeline is taken from the
 //!   cache or built once on the next frame (costly the first time a key is seen).
 //! - Shader label: the whole uniform block is rewritten (one queue write of the block).
 use super::view_builder::{GpuScene, Renderer};
 use crate::gpu::material::{
-    effective_boolean, effective_float, effective_vector, MaterialUniforms, BOUND_SLOTS,
+    effective_boolean, effective_float, effective_vector, lod_bias, MaterialUniforms, BOUND_SLOTS,
 };
-use crate::scene::material::default_sampler;
+use crate::scene::material::{default_sampler, SamplerData};
 use crate::scene::params::TextureSlot;
 use crate::scene::Material;
 use crate::shader_db::ShaderDatabase;
@@ -25,6 +27,19 @@ pub struct EditCost {
     pub rebound: bool,
     /// Whether the material now uses another pipeline key.
     pub pipeline_changed: bool,
+}
+
+/// Whether two samplers make the same wgpu sampler and differ at most in LOD bias (which the
+/// material block carries, not the sampler).
+fn same_but_lod_bias(a: Option<&SamplerData>, b: Option<&SamplerData>) -> bool {
+    match (a, b) {
+        (Some(a), Some(b)) => {
+            let mut a = a.clone();
+            a.lod_bias = b.lod_bias;
+            a == *b
+        }
+        (a, b) => a == b,
+    }
 }
 
 impl Renderer {
@@ -73,7 +88,12 @@ impl Renderer {
         if index >= scene.materials.len() || old == new {
             return cost;
         }
-        let bindings_changed = old.textures != new.textures || old.samplers != new.samplers;
+        let bindings_changed = old.textures != new.textures
+            || old
+                .samplers
+                .iter()
+                .zip(&new.samplers)
+                .any(|(a, b)| !same_but_lod_bias(a.as_ref(), b.as_ref()));
         let mut spec_mips = None;
         if bindings_changed {
             spec_mips = Some(self.rebind_material(scene, index, new));
@@ -95,6 +115,12 @@ impl Renderer {
             let program = ShaderDatabase::get().program(&new.shader.program);
             let gpu = &scene.materials[index];
             let queue = &self.ctx.queue;
+            for i in 0..new.samplers.len() {
+                if lod_bias(old, i) != lod_bias(new, i) {
+                    gpu.write_lod_bias(queue, i, lod_bias(new, i));
+                    cost.queue_writes += 1;
+                }
+            }
             for i in 0..new.vectors.len() {
                 if old.vectors[i] != new.vectors[i] {
                     gpu.write_vector(queue, i, effective_vector(new, program, i));
