@@ -125,6 +125,8 @@ pub struct GpuMesh {
     pub material: Option<usize>,
     /// World-space bounding-sphere centre, for back-to-front sorting.
     pub center: glam::Vec3,
+    /// Drawn into the shadow map ([`Mesh::cast_shadow`]).
+    pub cast_shadow: bool,
 }
 
 impl GpuMesh {
@@ -183,6 +185,7 @@ impl GpuMesh {
             bind_group,
             material,
             center,
+            cast_shadow: mesh.cast_shadow,
         }
     }
 }

@@ -253,21 +253,22 @@ pub fn renormal(positions: &[Vec3], adjacency: &[i16]) -> Option<Vec<Vec3>> {
     )
 }
 
-/// Which mesh objects numshexb hides (`draw_model` false), by object index.
-fn hidden_objects(mesh: &MeshData, meshex: Option<&MeshExData>) -> Vec<bool> {
-    let mut hidden = vec![false; mesh.objects.len()];
-    let Some(ex) = meshex else { return hidden };
+/// numshexb's flags per mesh object index: (hidden = `draw_model` false, `cast_shadow`).
+/// Without a numshexb every object is drawn and casts.
+fn object_flags(mesh: &MeshData, meshex: Option<&MeshExData>) -> Vec<(bool, bool)> {
+    let mut flags = vec![(false, true); mesh.objects.len()];
+    let Some(ex) = meshex else { return flags };
     // Groups follow the numshb objects in order, one entry flag per object of the group.
     let mut i = 0;
     for g in &ex.mesh_object_groups {
         for f in &g.entry_flags {
-            if let Some(h) = hidden.get_mut(i) {
-                *h = !f.draw_model;
+            if let Some(h) = flags.get_mut(i) {
+                *h = (!f.draw_model, f.cast_shadow);
             }
             i += 1;
         }
     }
-    hidden
+    flags
 }
 
 /// The material label numdlb assigns to a mesh object.
@@ -350,12 +351,14 @@ pub fn to_scene(folder: &ModelFolder) -> Scene {
     let Some(mesh) = &folder.mesh else {
         return scene;
     };
-    let hidden = hidden_objects(mesh, folder.meshex.as_ref());
+    let flags = object_flags(mesh, folder.meshex.as_ref());
     for (index, o) in mesh.objects.iter().enumerate() {
-        if hidden[index] {
+        let (hidden, cast_shadow) = flags[index];
+        if hidden {
             continue;
         }
         let mut m = convert_object(o);
+        m.cast_shadow = cast_shadow;
         let label = modl_label(folder, o);
         match material_problem(folder, &scene, o, label.as_deref()) {
             Some(warning) => scene.warnings.push(warning),

@@ -5,10 +5,11 @@
 //! Rg16Float that shading samples with a linear filter.
 //!
 //! The light's box is orthographic, fitted to the 8 corners of the scene bounds seen along the
-//! light direction. Choices where the facts are silent: every `_opaque` mesh with a material
-//! casts, alpha-blended passes do not (the game's per-mesh `shadow caster` flag lives in
-//! model.xmb, not loaded here), both faces are
-//! drawn (single-sided cloth still casts), no alpha test in the depth pass.
+//! light direction. Every drawn mesh casts whatever its pass (`_sort` glass and hair too), unless
+//! its numshexb `cast_shadow` flag is off: the game decides per mesh, as the reference viewer
+//! does (docs/design.md, Shadows). Choices where the facts are silent: model.xmb's `shadow
+//! caster` is not loaded, both faces are drawn (single-sided cloth still casts), no alpha test
+//! in the depth pass.
 use super::error::RenderError;
 use super::readback;
 use super::targets::Target;
@@ -283,11 +284,9 @@ impl ShadowPass {
             });
             pass.set_pipeline(&self.depth_pipeline);
             pass.set_bind_group(0, &self.depth_bind_group, &[]);
-            // Opaque-pass meshes cast; alpha-blended ones (`_far`/`_sort`/`_near`) do not.
+            // Every drawn mesh casts, in any pass, unless numshexb turned casting off.
             let casts = |m: &&crate::gpu::mesh::GpuMesh| {
-                m.material
-                    .and_then(|i| scene.material_state.get(i))
-                    .is_some_and(|(_, pass)| *pass == crate::scene::RenderPass::Opaque)
+                m.cast_shadow && m.material.is_some_and(|i| i < scene.material_state.len())
             };
             for mesh in scene.meshes.iter().filter(casts) {
                 pass.set_bind_group(1, &mesh.bind_group, &[]);

@@ -61,6 +61,9 @@ pub struct Mesh {
     /// colorSet1..7, raw values in 0..1 (before the per-set scale).
     pub color_sets: [Option<Vec<Vec4>>; 7],
     pub indices: Vec<u32>,
+    /// Drawn into the shadow map (numshexb `cast_shadow`; true without a numshexb), whatever
+    /// its render pass: the game decides casting per mesh, not per pass.
+    pub cast_shadow: bool,
 }
 
 impl Mesh {
@@ -75,6 +78,7 @@ impl Mesh {
             uvs: Default::default(),
             color_sets: Default::default(),
             indices: Vec::new(),
+            cast_shadow: true,
         }
     }
 

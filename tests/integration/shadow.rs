@@ -206,3 +206,52 @@ fn point_behind_an_occluder_is_shadowed_and_a_lit_point_is_not() {
         }
     }
 }
+
+/// Ground at z = 0 and, when `occluder` is given, a quad above it in that pass at z = 1, lit
+/// from +X+Z so its shadow falls beside it: rendered from the front, 32² px over ±2 units.
+fn ground_and_occluder(occluder: Option<(RenderPass, bool)>) -> Vec<[f32; 4]> {
+    let mut r = renderer();
+    let mut scene = Scene::default();
+    add_plane(&mut scene, "ground", Vec3::ZERO, Vec2::splat(3.0));
+    if let Some((pass, casts)) = occluder {
+        let m = pbr_material(
+            &mut scene,
+            "occluder",
+            known::PBR,
+            pass,
+            [200, 200, 200, 255],
+            [0.0, 0.5, 1.0, 0.5],
+        );
+        add_quad(&mut scene, m, Vec3::new(0.5, 0.0, 1.0), Vec2::splat(0.4));
+        if let Some(mesh) = scene.meshes.last_mut() {
+            mesh.cast_shadow = casts;
+        }
+    }
+    let mut s = settings(32, 32);
+    s.bloom = false;
+    s.light.direction = Vec3::new(1.0, 0.0, 1.0).normalize();
+    render_hdr(&mut r, &scene, &front_ortho(2.0), &s)
+}
+
+#[test]
+fn sort_meshes_cast_shadows_unless_numshexb_turns_casting_off() {
+    // The occluder's shadow on the ground is centred on (−0.5, 0): pixel (12, 16).
+    let lum = |img: &[[f32; 4]]| {
+        let p = pixel(img, 32, 12, 16);
+        p[0] + p[1] + p[2]
+    };
+    let open = lum(&ground_and_occluder(None));
+    assert!(open > 0.05, "the ground is lit: {open}");
+    for pass in [RenderPass::Opaque, RenderPass::Sort] {
+        let shadowed = lum(&ground_and_occluder(Some((pass, true))));
+        assert!(
+            shadowed < 0.6 * open,
+            "{pass:?} occluder casts: {shadowed} vs unshadowed {open}"
+        );
+        let off = lum(&ground_and_occluder(Some((pass, false))));
+        assert!(
+            (off - open).abs() < 0.02 * open,
+            "{pass:?} occluder with cast_shadow off: {off} vs {open}"
+        );
+    }
+}
