@@ -342,3 +342,62 @@ fn material_override_json_replaces_by_label() {
         .to_string();
     assert!(err.contains("mat.json"), "{err}");
 }
+
+/// A quad whose base colour is image 0 at `image_uri`, written as `name.gltf` in `dir`.
+fn write_embedded_image_gltf(dir: &Path, name: &str, image_uri: &str) -> std::path::PathBuf {
+    let (buf, ranges) = quad_buffer();
+    let uri = format!(
+        "data:application/octet-stream;base64,{}",
+        base64::encode(&buf)
+    );
+    let material = r#"{"name":"embedded","pbrMetallicRoughness":{"baseColorFactor":[1,1,1,1],
+      "baseColorTexture":{"index":0},"metallicFactor":0.0,"roughnessFactor":1.0}}"#;
+    let images = format!(r#","textures":[{{"source":0}}],"images":[{{"uri":"{image_uri}"}}]"#);
+    let json = gltf_json(Some(&uri), buf.len(), &ranges, material, &images);
+    let path = dir.join(format!("{name}.gltf"));
+    std::fs::write(&path, json).expect("write");
+    path
+}
+
+#[test]
+fn gltf_data_uri_images_are_decoded_and_a_broken_one_warns_once() {
+    let dir = temp_dir("data_uri");
+    let mut png = Vec::new();
+    image::RgbaImage::from_pixel(4, 4, image::Rgba([200, 60, 30, 255]))
+        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+        .expect("png");
+    let uri = format!("data:image/png;base64,{}", base64::encode(&png));
+    let scene = load::load_model(&write_embedded_image_gltf(&dir, "good", &uri)).expect("load");
+    assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
+    let mut s = settings(16, 16);
+    s.bloom = false;
+    s.debug_mode = smush_viewer::scene::DebugMode::Albedo;
+    let hdr = {
+        let mut r = renderer();
+        render_hdr(&mut r, &scene, &front_ortho(1.0), &s)
+    };
+    let lin = smush_viewer::scene::settings::srgb_to_linear;
+    let expected = [lin(200.0 / 255.0), lin(60.0 / 255.0), lin(30.0 / 255.0)];
+    let got = pixel(&hdr, 16, 8, 8);
+    for c in 0..3 {
+        assert!(
+            (got[c] - expected[c]).abs() < 0.01,
+            "embedded PNG colour: {got:?} vs {expected:?}"
+        );
+    }
+    // A broken one: the default texture and one warning naming the problem.
+    for bad in [
+        "data:image/png;base64,@@not base64@@",
+        "data:image/png,rawbytes",
+    ] {
+        let scene = load::load_model(&write_embedded_image_gltf(&dir, "bad", bad))
+            .expect("a broken image is not fatal");
+        let about: Vec<_> = scene
+            .warnings
+            .iter()
+            .filter(|w| w.contains("image 0"))
+            .collect();
+        assert_eq!(about.len(), 1, "{bad}: {:?}", scene.warnings);
+        assert!(about[0].contains("data URI"), "{}", about[0]);
+    }
+}

@@ -96,6 +96,22 @@ fn buffer_error(doc: &gltf::Document, base: Option<&Path>, e: gltf::Error) -> St
     }
 }
 
+/// An image embedded as `data:[<media type>];base64,<data>`: any format the image crate reads
+/// (the media type is not trusted; the bytes say what they are).
+fn decode_data_uri(uri: &str) -> std::result::Result<image::DynamicImage, String> {
+    let rest = uri.strip_prefix("data:").unwrap_or(uri);
+    let (header, payload) = rest
+        .split_once(',')
+        .ok_or("no ',' between the media type and the data")?;
+    if !header.ends_with(";base64") {
+        return Err(format!(
+            "'{header}' is not base64; only base64 data URIs are supported"
+        ));
+    }
+    let bytes = base64::decode(payload.trim()).map_err(|e| format!("bad base64: {e}"))?;
+    image::load_from_memory(&bytes).map_err(|e| e.to_string())
+}
+
 pub(super) struct Loader<'a> {
     path: &'a Path,
     base: Option<&'a Path>,
@@ -127,10 +143,10 @@ impl Loader<'_> {
                         None => Err(format!("image {index}: buffer view out of range")),
                     }
                 }
+                gltf::image::Source::Uri { uri, .. } if uri.starts_with("data:") => {
+                    decode_data_uri(uri).map_err(|e| format!("image {index}: data URI: {e}"))
+                }
                 gltf::image::Source::Uri { uri, .. } => match self.base {
-                    _ if uri.starts_with("data:") => {
-                        Err(format!("image {index}: data URIs are not supported"))
-                    }
                     Some(base) => {
                         let file = base.join(uri);
                         image::open(&file)
