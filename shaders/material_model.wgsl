@@ -65,6 +65,20 @@ fn blend_layer(base: vec3<f32>, layer: vec3<f32>, factor: f32, additive: bool) -
     return mix(base, layer, clamp(factor, 0.0, 1.0));
 }
 
+// The factor a layer blends by (guide, colorSet5 → Texture Blend): the colorSet5 mask when the
+// program reads colorSet5, else the layer's alpha when the program reads that channel, else 1
+// when it reads the layer's colour (a program that never samples the alpha applies the layer
+// fully), else 0. `channels` is the program's read mask of the layer texture.
+fn layer_factor(alpha: f32, channels: vec4<f32>, mask: f32, masked: bool) -> f32 {
+    if (masked) {
+        return mask;
+    }
+    if (channels.a != 0.0) {
+        return alpha;
+    }
+    return select(0.0, 1.0, any(channels.rgb != vec3<f32>(0.0)));
+}
+
 // Guide, Specular Cube → RoughnessToLod.
 fn roughness_to_lod(roughness: f32) -> f32 {
     let r = max(roughness, 0.01);
@@ -84,6 +98,16 @@ fn nor_tangent_normal(nor: vec2<f32>) -> vec3<f32> {
 // (material_facts.md 9.2).
 fn combine_dual_nor(nor1: vec2<f32>, nor2: vec2<f32>) -> vec2<f32> {
     return nor1 + nor2 - vec2<f32>(1.0);
+}
+
+// The specular input (guide, PRM → Specular; Hair Materials → Anisotropic Rotation): PRM alpha,
+// unless CustomBoolean1 is off or the program uses PRM alpha as the anisotropic rotation
+// instead; then the guide's recommended 0.16.
+fn prm_specular(prm_a: f32, use_prm_alpha: bool, anisotropic_rotation: bool) -> f32 {
+    if (use_prm_alpha && !anisotropic_rotation) {
+        return prm_a;
+    }
+    return 0.16;
 }
 
 // Guide, PRM → Specular: f0 = 0.2 · specular for non-metals, albedo for metals.

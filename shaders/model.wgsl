@@ -6,8 +6,8 @@
 #import smush::frame::{TRANSITION_NONE, TRANSITION_DITTO, RENDER_DIFFUSE, RENDER_SPECULAR, RENDER_EMISSION, RENDER_RIM, RENDER_VERTEX_COLOR, RENDER_VERTEX_COLOR_SCALE, RENDER_SHADOWS, DEBUG_SHADED, DEBUG_BASIC, DEBUG_NORMALS, DEBUG_BITANGENTS, DEBUG_UNLIT, DEBUG_ALBEDO, DEBUG_POSITION0, DEBUG_NORMAL0, DEBUG_TANGENT0, DEBUG_COMPLEXITY, DEBUG_TEXTURE, DEBUG_UV, DEBUG_COLOR_SET, DEBUG_COLOR_SET_RAW}
 #import smush::mesh::ATTR_COLOR_SET1
 #import smush::material::{PROGRAM_DISCARD, PROGRAM_PREMULTIPLIED, PROGRAM_RECEIVES_SHADOW, PROGRAM_SH, PROGRAM_LIGHTING, PROGRAM_ANISOTROPIC_ROTATION, PROGRAM_UNKNOWN, PROGRAM_SKIN, PROGRAM_ANISOTROPIC, PROGRAM_UV_TRANSFORM, PROGRAM_CONSTANT_PRM, PROGRAM_RIM, PROGRAM_ALPHA_FLOOR, PROGRAM_ANGLE_FADE, PROGRAM_ALPHA_OVERRIDE, PROGRAM_DUAL_NORMAL, PROGRAM_SPRITE_SHEET, PROGRAM_UV_TRANSFORM2, PROGRAM_UV_TRANSFORM3}
-#import smush::material_model::{transform_uv, scrolled, sprite_sheet_uv, scale_color_set, blend_layer, roughness_to_lod, nor_tangent_normal, combine_dual_nor, specular_f0, fresnel_schlick, ggx_distribution, ggx_anisotropic, smith_visibility, skin_shading, diffuse_direct, rim_light, angle_fade_alpha, transition_factor}
-#import smush::model_bindings::{frame, mesh, material, texture0, texture1, texture2, texture3, texture4, texture5, texture6, texture7, texture8, texture9, texture10, texture11, texture12, texture13, texture14, texture16, sampler0, sampler1, sampler2, sampler3, sampler4, sampler5, sampler6, sampler7, sampler8, sampler9, sampler10, sampler11, sampler12, sampler13, sampler14, sampler16, cv, cf, cb, program_has, requires_attribute, render_has, texture_channels, read_channels, shadow_at}
+#import smush::material_model::{transform_uv, scrolled, sprite_sheet_uv, scale_color_set, blend_layer, layer_factor, roughness_to_lod, nor_tangent_normal, combine_dual_nor, prm_specular, specular_f0, fresnel_schlick, ggx_distribution, ggx_anisotropic, smith_visibility, skin_shading, diffuse_direct, rim_light, angle_fade_alpha, transition_factor}
+#import smush::model_bindings::{frame, mesh, material, texture0, texture1, texture2, texture3, texture4, texture5, texture6, texture7, texture8, texture9, texture10, texture11, texture12, texture13, texture14, texture16, sampler0, sampler1, sampler2, sampler3, sampler4, sampler5, sampler6, sampler7, sampler8, sampler9, sampler10, sampler11, sampler12, sampler13, sampler14, sampler16, cv, cf, cb, lod_bias, program_has, requires_attribute, render_has, texture_channels, read_channels, shadow_at}
 
 // The textures the pipeline's program family reads (a pipeline-overridable constant, one
 // pipeline per set): the sampling code of every other slot compiles away, which is most of
@@ -157,7 +157,7 @@ fn transition_material(kind: u32) -> Transition {
 // for every sample, and unread slots would only give neutral values anyway.
 fn sample_slot(slot: u32, t: texture_2d<f32>, s: sampler, uv: vec2<f32>, neutral: vec4<f32>, always: bool) -> vec4<f32> {
     if (always || reads_texture(slot)) {
-        return read_channels(slot, textureSample(t, s, uv), neutral);
+        return read_channels(slot, textureSampleBias(t, s, uv, lod_bias(slot)), neutral);
     }
     return neutral;
 }
@@ -230,7 +230,7 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
     let col2 = sample_slot(1u, texture1, sampler1, uv1, vec4<f32>(0.0), all_slots);
     var nor = sample_slot(4u, texture4, sampler4, uv0, vec4<f32>(0.5, 0.5, 1.0, 1.0), all_slots);
     if (program_has(PROGRAM_DUAL_NORMAL)) {
-        let nor2 = textureSample(texture4, sampler4, transform_uv(in.uv01.xy, cv(34u)));
+        let nor2 = textureSampleBias(texture4, sampler4, transform_uv(in.uv01.xy, cv(34u)), lod_bias(4u));
         nor = vec4<f32>(combine_dual_nor(nor.xy, nor2.xy), nor.zw);
     }
     let emi = sample_slot(5u, texture5, sampler5, uv0, vec4<f32>(0.0, 0.0, 0.0, 1.0), all_slots);
@@ -274,34 +274,35 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
 
     // Albedo layers (guide, colorSet5 → Texture Blend): Texture1 over Texture0 by colorSet5.a
     // (×3) when the program reads colorSet5, else by its own alpha; diffuse layers likewise
-    // (Texture10 masked by colorSet5 red).
+    // (Texture10 masked by colorSet5 red). A layer whose alpha the program never reads applies
+    // fully (`layer_factor`).
     let uses_cs5 = requires_attribute(ATTR_COLOR_SET1 << 4u);
     if (reads_texture(1u)) {
-        let f = select(col2.a, cs5.a, uses_cs5);
+        let f = layer_factor(col2.a, texture_channels(1u), cs5.a, uses_cs5);
         col = vec4<f32>(blend_layer(col.rgb, col2.rgb, f, cb(11u)), col.a);
     }
     if (reads_texture(10u)) {
-        col = vec4<f32>(blend_layer(col.rgb, diffuse1.rgb, select(diffuse1.a, cs5.r, uses_cs5), cb(11u)), col.a);
+        let f = layer_factor(diffuse1.a, texture_channels(10u), cs5.r, uses_cs5);
+        col = vec4<f32>(blend_layer(col.rgb, diffuse1.rgb, f, cb(11u)), col.a);
     }
     if (reads_texture(11u)) {
-        col = vec4<f32>(blend_layer(col.rgb, diffuse2.rgb, diffuse2.a, cb(11u)), col.a);
+        let f = layer_factor(diffuse2.a, texture_channels(11u), 0.0, false);
+        col = vec4<f32>(blend_layer(col.rgb, diffuse2.rgb, f, cb(11u)), col.a);
     }
     if (reads_texture(12u)) {
+        // Texture12 keeps its own alpha (docs/design.md, Layers).
         col = vec4<f32>(blend_layer(col.rgb, diffuse3.rgb, diffuse3.a, cb(11u)), col.a);
     }
     if (reads_texture(8u)) {
         // Diffuse cube (guide, Diffuse Cube): replaces the albedo colour.
-        col = vec4<f32>(textureSampleLevel(texture8, sampler8, r, 0.0).rgb, col.a);
+        col = vec4<f32>(textureSampleLevel(texture8, sampler8, r, lod_bias(8u)).rgb, col.a);
     }
 
     // PRM (guide, PRM).
     var metalness = prm.r;
     var roughness = prm.g;
     let ao = prm.b;
-    var specular = prm.a;
-    if (!cb(1u)) {
-        specular = 0.16;
-    }
+    var specular = prm_specular(prm.a, cb(1u), program_has(PROGRAM_ANISOTROPIC_ROTATION));
     var albedo = col.rgb * cv(13u).rgb;
 
     // Material transitions: blend the inputs, not the shaded colours (guide, Material Transitions).
@@ -348,7 +349,7 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
     }
     if (reads_texture(2u)) {
         // Irradiance cube (Texture2) in place of the SH ambient.
-        ambient_light = textureSampleLevel(texture2, sampler2, vec3<f32>(n.x, -n.y, n.z), 0.0).rgb;
+        ambient_light = textureSampleLevel(texture2, sampler2, vec3<f32>(n.x, -n.y, n.z), lod_bias(2u)).rgb;
     }
     var ambient = ambient_light * ao * baked_ao.rgb;
     if (reads_texture(9u)) {
@@ -379,7 +380,8 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
         }
         if (cb(4u) && reads_texture(7u)) {
             let max_lod = f32(material.flags.w) - 1.0;
-            let lod = clamp(roughness_to_lod(roughness), 0.0, max_lod);
+            // Explicit levels take the sampler's LOD bias too, as on the hardware.
+            let lod = clamp(roughness_to_lod(roughness) + lod_bias(7u), 0.0, max_lod);
             spec = spec + textureSampleLevel(texture7, sampler7, r, lod).rgb * fresnel_schlick(n_dot_v, f0);
         }
         // AO and the NOR cavity occlude specular (guide, PRM and NOR).
@@ -391,7 +393,7 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
     if (reads_texture(5u)) {
         emission = emi;
         if (reads_texture(14u)) {
-            emission = vec4<f32>(blend_layer(emi.rgb, emi2.rgb, select(emi2.a, cs5.a, uses_cs5), false), emi.a);
+            emission = vec4<f32>(blend_layer(emi.rgb, emi2.rgb, layer_factor(emi2.a, texture_channels(14u), cs5.a, uses_cs5), false), emi.a);
         }
         emission = emission * cv(3u);
     }
