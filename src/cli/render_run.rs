@@ -179,7 +179,7 @@ fn progress_bar(len: usize) -> indicatif::ProgressBar {
 /// Loads, renders and writes one job; a panic anywhere in it is this job's error.
 fn render_job(renderer: &mut Renderer, args: &RenderArgs, job: &Job) -> crate::Result<()> {
     // Errors another input left behind are not this one's.
-    renderer.context().take_errors();
+    renderer.context().clear_errors();
     let scene = match &job.input {
         Some(path) => load_input(path, args)?,
         None => demo_scene(args)?,

@@ -1,4 +1,5 @@
 //! The headless device: a Vulkan adapter without a surface, with validation errors captured.
+use super::error_log::{ErrorLog, GpuError};
 use crate::error::{Error, Result};
 use std::sync::{Arc, Mutex};
 
@@ -20,7 +21,7 @@ pub struct GpuContext {
     /// The adapter's downlevel flags; with `device.features()` they give the naga capabilities
     /// wgpu validates shaders with ([`GpuContext::shader_capabilities`]).
     pub downlevel: wgpu::DownlevelFlags,
-    errors: Arc<Mutex<Vec<String>>>,
+    errors: Arc<Mutex<ErrorLog>>,
 }
 
 impl GpuContext {
@@ -83,21 +84,37 @@ impl GpuContext {
         }
     }
 
-    /// Takes the validation errors reported so far. Tests assert this is empty.
-    pub fn take_errors(&self) -> Vec<String> {
+    /// The errors not handed out before, each once with how often it was reported so far
+    /// (deduplicated: one that recurs every frame comes out once). Tests assert this is empty.
+    pub fn take_errors(&self) -> Vec<GpuError> {
         self.errors
             .lock()
-            .map(|mut v| std::mem::take(&mut *v))
+            .map(|mut log| log.take_new())
             .unwrap_or_default()
     }
 
-    /// Errors so far as a `Result`, for front ends that must fail on any.
+    /// Every distinct error since the last [`GpuContext::clear_errors`], with its count so far
+    /// (also those [`GpuContext::take_errors`] handed out already).
+    pub fn all_errors(&self) -> Vec<GpuError> {
+        self.errors.lock().map(|log| log.all()).unwrap_or_default()
+    }
+
+    /// Forgets the errors so far, so that the next occurrence is reported again: errors another
+    /// input (or test) left behind are not the next one's.
+    pub fn clear_errors(&self) {
+        if let Ok(mut log) = self.errors.lock() {
+            log.clear();
+        }
+    }
+
+    /// Errors not handed out before as a `Result`, for front ends that must fail on any.
     pub fn check_errors(&self) -> Result<()> {
         let errs = self.take_errors();
         if errs.is_empty() {
             Ok(())
         } else {
-            Err(Error::Validation(errs.join("\n")))
+            let lines: Vec<String> = errs.iter().map(ToString::to_string).collect();
+            Err(Error::Validation(lines.join("\n")))
         }
     }
 
@@ -173,14 +190,16 @@ fn check_usable(info: &wgpu::AdapterInfo, downlevel: wgpu::DownlevelFlags) -> Re
     Ok(())
 }
 
-/// Errors wgpu reports outside an error scope, logged and kept for [`GpuContext::take_errors`].
-fn capture_errors(device: &wgpu::Device) -> Arc<Mutex<Vec<String>>> {
-    let errors = Arc::new(Mutex::new(Vec::new()));
+/// Errors wgpu reports outside an error scope, kept for [`GpuContext::take_errors`]; each
+/// distinct message is logged once, when it first occurs.
+fn capture_errors(device: &wgpu::Device) -> Arc<Mutex<ErrorLog>> {
+    let errors = Arc::new(Mutex::new(ErrorLog::default()));
     let sink = errors.clone();
     device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
-        log::error!("wgpu: {e}");
-        if let Ok(mut v) = sink.lock() {
-            v.push(e.to_string());
+        let message = super::error_log::one_line(&e.to_string());
+        let new = sink.lock().map(|mut log| log.record(message.clone()));
+        if new.unwrap_or(true) {
+            log::error!("wgpu: {message}");
         }
     }));
     errors

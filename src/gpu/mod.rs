@@ -3,6 +3,7 @@
 //! those that only need the `Queue` are cheap.
 pub mod context;
 pub mod counters;
+pub mod error_log;
 pub mod hot_reload;
 pub mod material;
 pub mod mesh;
@@ -11,6 +12,7 @@ pub mod shaders;
 pub mod textures;
 
 pub use context::GpuContext;
+pub use error_log::GpuError;
 
 /// HDR colour target format (material_facts.md 9.5).
 pub const HDR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;

@@ -69,7 +69,7 @@ impl SharedRenderer {
                 }
             });
         // Errors the restore raised belong to no test.
-        state.renderer.context().take_errors();
+        state.renderer.context().clear_errors();
         failed
     }
 }
@@ -118,7 +118,7 @@ pub fn renderer() -> SharedRenderer {
     let failed = guard.restore_all();
     assert!(failed.is_empty(), "{}", failed.join("\n"));
     // Errors left by a test that panicked belong to that test, not this one.
-    guard.context().take_errors();
+    guard.context().clear_errors();
     guard
 }
 

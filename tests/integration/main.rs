@@ -12,6 +12,7 @@ mod frame_passes;
 mod fuzz_corpus;
 mod gltf_import;
 mod golden;
+mod gpu_errors;
 mod material_model;
 mod materials_io;
 mod model_folder;
