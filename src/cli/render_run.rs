@@ -271,7 +271,8 @@ fn make_renderer(args: &mut RenderArgs) -> Result<Renderer, CliError> {
 fn set_cubemap(renderer: &mut Renderer, path: &Path) -> crate::Result<()> {
     let env = load::environment::load(path)?;
     let ctx = renderer.context();
-    let cube = crate::render::prefilter::Prefilter::new(&ctx.device)
+    let cube = renderer
+        .prefilter()
         .from_environment(&ctx.device, &ctx.queue, &env)
         .map_err(|e| Error::file(path, e))?;
     ctx.check_errors().map_err(|e| Error::file(path, e))?;

@@ -41,11 +41,21 @@ impl GridPass {
     /// Costly: the module and layouts; pipelines are built on first use per sample count.
     /// `frame_layout` is the model program's group 0 (the view's frame bind group).
     pub fn new(device: &wgpu::Device, frame_layout: &wgpu::BindGroupLayout) -> Self {
+        Self::from_modules(device, frame_layout, &registry::ProgramModules::builtin())
+    }
+
+    /// Costly: as [`GridPass::new`], with the `grid` program's module from `modules` (shader
+    /// hot reload).
+    pub fn from_modules(
+        device: &wgpu::Device,
+        frame_layout: &wgpu::BindGroupLayout,
+        modules: &registry::ProgramModules,
+    ) -> Self {
         let grid_layout = GRID.bind_group_layout(device, 1);
         let layout =
             registry::pipeline_layout(device, &GRID, "grid", &[frame_layout, &grid_layout]);
         GridPass {
-            module: GRID.create_module(device),
+            module: modules.module(device, &GRID),
             layout,
             grid_layout,
             pipelines: HashMap::new(),

@@ -48,7 +48,13 @@ impl Prefilter {
     /// Costly (needs a `Device`): compiles the registry's `prefilter` program (three compute
     /// pipelines).
     pub fn new(device: &wgpu::Device) -> Self {
-        let module = PREFILTER.create_module(device);
+        Self::from_modules(device, &registry::ProgramModules::builtin())
+    }
+
+    /// Costly: as [`Prefilter::new`], with the `prefilter` program's module from `modules`
+    /// ([`super::Renderer::prefilter`] passes the hot-reloaded one).
+    pub fn from_modules(device: &wgpu::Device, modules: &registry::ProgramModules) -> Self {
+        let module = modules.module(device, &PREFILTER);
         let groups: [wgpu::BindGroupLayout; 4] =
             std::array::from_fn(|g| PREFILTER.bind_group_layout(device, g as u32));
         let refs: Vec<&wgpu::BindGroupLayout> = groups.iter().collect();

@@ -16,6 +16,7 @@ use super::GpuScene;
 use crate::error::Result;
 use crate::scene::Light;
 use crate::shader_interface::layouts::{MODEL, SHADOW_DEPTH, SHADOW_MOMENTS};
+use crate::shader_interface::registry::ProgramModules;
 use glam::{Mat4, Vec3};
 
 /// Costly: a bind group whose binding `i` is `resources[i]`.
@@ -43,6 +44,7 @@ fn bind_group(
 /// Costly: the depth-only pipeline (group 0 light block, group 1 the model's mesh group).
 fn depth_pipeline(
     device: &wgpu::Device,
+    module: &wgpu::ShaderModule,
     depth_layout: &wgpu::BindGroupLayout,
     mesh_layout: &wgpu::BindGroupLayout,
 ) -> wgpu::RenderPipeline {
@@ -52,12 +54,11 @@ fn depth_pipeline(
         "depth",
         &[depth_layout, mesh_layout],
     );
-    let module = SHADOW_DEPTH.create_module(device);
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some("shadow depth"),
         layout: Some(&layout),
         vertex: wgpu::VertexState {
-            module: &module,
+            module,
             entry_point: Some("vs_depth"),
             compilation_options: Default::default(),
             buffers: &[Some(crate::gpu::mesh::vertex_layout())],
@@ -187,13 +188,24 @@ impl ShadowPass {
     /// `mesh_layout` must be the layout the scene's mesh bind groups were made with
     /// ([`super::Renderer::mesh_layout`]).
     pub fn new(device: &wgpu::Device, mesh_layout: &wgpu::BindGroupLayout) -> Self {
+        Self::from_modules(device, mesh_layout, &ProgramModules::builtin())
+    }
+
+    /// Costly: as [`ShadowPass::new`], with the `shadow_depth` and `shadow_moments` programs'
+    /// modules from `modules` (shader hot reload).
+    pub fn from_modules(
+        device: &wgpu::Device,
+        mesh_layout: &wgpu::BindGroupLayout,
+        modules: &ProgramModules,
+    ) -> Self {
         let depth_layout = SHADOW_DEPTH.bind_group_layout(device, 0);
         let moments_layout = SHADOW_MOMENTS.bind_group_layout(device, 0);
         let lookup_layout = MODEL.bind_group_layout(device, 3);
-        let depth_pipeline = depth_pipeline(device, &depth_layout, mesh_layout);
+        let depth_module = modules.module(device, &SHADOW_DEPTH);
+        let depth_pipeline = depth_pipeline(device, &depth_module, &depth_layout, mesh_layout);
         let moments_pipeline = super::fullscreen::pipeline(
             device,
-            &SHADOW_MOMENTS.create_module(device),
+            &modules.module(device, &SHADOW_MOMENTS),
             &super::fullscreen::Fullscreen {
                 program: &SHADOW_MOMENTS,
                 pipeline: "moments",

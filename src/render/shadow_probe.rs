@@ -17,8 +17,17 @@ pub struct ShadowProbe {
 
 impl ShadowProbe {
     /// Costly: compiles the registry's `shadow_probe` program (two compute pipelines).
-    pub fn new(device: &wgpu::Device, _shadow: &ShadowPass) -> Self {
-        let module = SHADOW_PROBE.create_module(device);
+    pub fn new(device: &wgpu::Device, shadow: &ShadowPass) -> Self {
+        Self::from_modules(device, shadow, &registry::ProgramModules::builtin())
+    }
+
+    /// Costly: as [`ShadowProbe::new`], with the `shadow_probe` program's module from `modules`.
+    pub fn from_modules(
+        device: &wgpu::Device,
+        _shadow: &ShadowPass,
+        modules: &registry::ProgramModules,
+    ) -> Self {
+        let module = modules.module(device, &SHADOW_PROBE);
         let layout = SHADOW_PROBE.bind_group_layout(device, 0);
         let lookup_layout = SHADOW_PROBE.bind_group_layout(device, 1);
         let pipeline = |name: &str, entry: &str| {

@@ -66,6 +66,8 @@ pub struct Renderer {
     pub(super) shadow: super::shadow::ShadowPass,
     /// (scene id, light direction bits) the shadow map was last drawn for.
     shadow_key: Option<(u64, [u32; 3])>,
+    /// The module of every registered program: built-in until hot reload replaces them.
+    modules: crate::shader_interface::registry::ProgramModules,
 }
 
 impl Renderer {
@@ -118,6 +120,7 @@ impl Renderer {
             sized: None,
             shadow,
             shadow_key: None,
+            modules: Default::default(),
         })
     }
 

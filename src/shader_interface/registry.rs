@@ -99,3 +99,40 @@ pub fn builtin_files() -> Vec<WgslFile> {
         })
         .collect()
 }
+
+/// The shader module each registered program's pipelines are built from: the built-in WGSL, or
+/// the modules hot reload made from a user's folder (every program of the registry, so no pass
+/// keeps an old program). Cheap to clone (wgpu handles).
+#[derive(Clone, Debug, Default)]
+pub struct ProgramModules {
+    replaced: std::collections::HashMap<&'static str, wgpu::ShaderModule>,
+}
+
+impl ProgramModules {
+    /// Cheap: every program from its built-in WGSL.
+    pub fn builtin() -> Self {
+        Self::default()
+    }
+
+    /// Cheap: `program`'s module is `module` from now on.
+    pub fn replace(&mut self, program: &'static str, module: wgpu::ShaderModule) {
+        self.replaced.insert(program, module);
+    }
+
+    /// Costly unless replaced (compiles the built-in WGSL): the module of `program`.
+    pub fn module(&self, device: &wgpu::Device, program: &ProgramLayout) -> wgpu::ShaderModule {
+        match self.replaced.get(program.name) {
+            Some(m) => m.clone(),
+            None => program.create_module(device),
+        }
+    }
+
+    /// Cheap: the programs whose module is not the built-in one, in registration order.
+    pub fn replaced(&self) -> Vec<&'static str> {
+        programs()
+            .iter()
+            .map(|p| p.name)
+            .filter(|n| self.replaced.contains_key(n))
+            .collect()
+    }
+}

@@ -506,3 +506,67 @@ fn hot_reload_refuses_a_20000_term_expression_and_keeps_drawing() {
     assert_eq!(r.0.read_hdr().unwrap(), good);
     assert_no_gpu_errors(r.0);
 }
+
+/// Hot reload goes through the registry: every registered program is replaced, also those
+/// that are not model, bloom or post. Editing the floor grid in a copied shader folder changes
+/// the grid's pixels after the reload, and the built-in shaders bring the old ones back.
+#[test]
+fn hot_reload_replaces_every_registered_program_and_an_edited_grid_changes_the_pixels() {
+    let mut guard = renderer();
+    let r = RestoreBuiltin(&mut guard);
+    let scene = Scene::default();
+    let gpu = r.0.upload_scene(&scene);
+    // Looking down at the floor: nothing but the grid is drawn.
+    let cam = smush_viewer::scene::Camera {
+        target: Vec3::ZERO,
+        yaw_degrees: 0.0,
+        pitch_degrees: 89.0,
+        distance: 10.0,
+        projection: smush_viewer::scene::Projection::Orthographic { half_height: 2.0 },
+        near: 0.1,
+        far: 100.0,
+    };
+    let mut s = settings(48, 48);
+    s.bloom = false;
+    s.grid = true;
+    let render = |r: &mut smush_viewer::render::Renderer| {
+        r.render_frame(&gpu, &cam, &s).unwrap();
+        r.read_hdr().unwrap()
+    };
+    // Line pixels (alpha > 0.05) and how many of them are clearly red.
+    let lines = |hdr: &[[f32; 4]]| {
+        let line: Vec<&[f32; 4]> = hdr.iter().filter(|p| p[3] > 0.05).collect();
+        let red = line.iter().filter(|p| p[0] > 2.0 * p[1] + 0.02).count();
+        (line.len(), red)
+    };
+    let (grey, red) = lines(&render(r.0));
+    assert!(
+        grey > 40 && red == 0,
+        "built-in grid: {grey} line pixels, {red} red"
+    );
+
+    let dir = shader_copy("reload_grid");
+    let grid = dir.join("grid.wgsl");
+    let src = std::fs::read_to_string(&grid).unwrap();
+    let red_grid = src.replace(
+        "return vec4<f32>(vec3<f32>(0.6) * a, a);",
+        "return vec4<f32>(vec3<f32>(0.6, 0.0, 0.0) * a, a);",
+    );
+    assert_ne!(red_grid, src, "grid.wgsl's return moved: update this test");
+    std::fs::write(&grid, red_grid).unwrap();
+    r.0.reload_shaders_from_dir(&dir).unwrap();
+    let registered: Vec<&str> = smush_viewer::shader_interface::programs::PROGRAMS
+        .iter()
+        .map(|p| p.name)
+        .collect();
+    assert_eq!(r.0.reloaded_programs(), registered);
+    let (edited, red) = lines(&render(r.0));
+    assert!(
+        edited > 40 && red == edited,
+        "reloaded grid: {edited} line pixels, {red} red"
+    );
+
+    r.0.reload_shaders(&builtin_set()).unwrap();
+    assert_eq!(lines(&render(r.0)), (grey, 0));
+    assert_no_gpu_errors(r.0);
+}
