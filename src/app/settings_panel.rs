@@ -1,5 +1,6 @@
 //! The render settings panel: debug mode, channel mask, shading toggles, transitions, LUT,
-//! background and light, all stored in the same `RenderSettings` that `render` uses.
+//! background and light, all stored in the same `RenderSettings` that `render` uses; and the
+//! per-pass profile of the viewport's frame (the numbers `render --profile` prints).
 use super::camera::OrbitCamera;
 use super::dialogs::Dialogs;
 use super::state::Viewer;
@@ -59,6 +60,8 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
     light_controls(&mut v.options, ui);
     ui.separator();
     let camera_changed = camera_controls(&mut v.camera, ui);
+    ui.separator();
+    profile_controls(v, ui, renderer);
     if let Some(choice) = lut_action {
         apply_lut(v, renderer, choice);
         return true;
@@ -208,4 +211,56 @@ fn camera_controls(cam: &mut OrbitCamera, ui: &mut egui::Ui) -> bool {
     ui.checkbox(&mut cam.ortho, "Orthographic");
     ui.add(egui::Slider::new(&mut cam.fov, 10.0..=120.0).text("field of view°"));
     *cam != cam_before
+}
+
+/// "Profile frame" measures one frame of the viewport pass by pass, as `render --profile` does
+/// (GPU timestamps where the device has them, else CPU timing; the table says which), and the
+/// last result stays in a table below the button.
+fn profile_controls(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
+    ui.horizontal(|ui| {
+        ui.label("Profile");
+        if ui.button("Profile frame").clicked() {
+            profile_viewport(v, renderer);
+        }
+    });
+    let Some(p) = &v.profile else {
+        return;
+    };
+    ui.add(egui::Label::new(
+        egui::RichText::new(format!("{}×{}, {}", p.width, p.height, p.timing.describe())).weak(),
+    ));
+    egui::Grid::new("profile table")
+        .num_columns(2)
+        .striped(true)
+        .show(ui, |ui| {
+            for (pass, ms) in &p.passes {
+                ui.label(*pass);
+                ui.label(format!("{ms:.2} ms"));
+                ui.end_row();
+            }
+            ui.strong("total");
+            ui.strong(format!("{:.2} ms", p.total_ms()));
+            ui.end_row();
+        });
+}
+
+/// Profiles the active document's frame at the viewport's size; failures go to the status line.
+fn profile_viewport(v: &mut Viewer, renderer: &mut Renderer) {
+    let Some(doc) = v.docs.get(v.active) else {
+        v.status = "profile: nothing to draw".into();
+        return;
+    };
+    let (w, h) = v.viewport_size();
+    let mut settings = v.options.settings.clone();
+    settings.width = w.max(1);
+    settings.height = h.max(1);
+    let camera = v
+        .camera
+        .camera(settings.width as f32 / settings.height as f32);
+    match renderer.profile_frame(&doc.gpu, &camera, &settings) {
+        Ok(p) => v.profile = Some(p),
+        Err(e) => v.status = format!("profile: {e}"),
+    }
+    // The profile drew into the viewport's target; draw the frame again as usual.
+    v.redraw = true;
 }

@@ -58,6 +58,8 @@ pub struct Viewer {
     pub dialogs: Box<dyn super::dialogs::Dialogs>,
     /// `--shader-dir` hot reload, when asked for.
     pub shader_reload: Option<super::shader_reload::ShaderReload>,
+    /// The last "Profile frame" of the settings panel, shown there until the next one.
+    pub profile: Option<crate::render::FrameProfile>,
     loading: Vec<(PathBuf, Receiver<crate::Result<Scene>>)>,
     watcher: Option<FileWatcher>,
     /// Files this process just wrote, with when: their change events are not reloads.
@@ -102,6 +104,7 @@ impl Viewer {
             saver: Box::new(JsonSaver),
             dialogs: Box::new(super::dialogs::RfdDialogs),
             shader_reload: None,
+            profile: None,
             loading: Vec::new(),
             watcher: FileWatcher::new().ok(),
             written: Vec::new(),
@@ -487,6 +490,11 @@ impl Viewer {
     }
 
     /// The viewport's pixel size changed since the last frame.
+    /// The viewport's size in pixels as last drawn ((0, 0) before the first frame).
+    pub fn viewport_size(&self) -> (u32, u32) {
+        self.last_size
+    }
+
     pub(super) fn note_size(&mut self, size: (u32, u32)) -> bool {
         let changed = size != self.last_size;
         self.last_size = size;

@@ -1,9 +1,10 @@
 //! `render --profile`: what each pass of a frame costs, printed after the image is written.
-use crate::render::{GpuScene, Renderer};
+use crate::render::{FrameProfile, GpuScene, Renderer};
 use crate::scene::{Camera, RenderSettings};
 
-/// Costly: one extra frame with each pass submitted alone ([`Renderer::profile_frame`]);
-/// prints one line per pass and the total to stderr (stdout stays for the written files).
+/// Costly: one extra frame measured pass by pass ([`Renderer::profile_frame`]: GPU timestamps
+/// where the adapter has them, else CPU timing); prints one line per pass and the total to
+/// stderr (stdout stays for the written files).
 pub fn print_profile(
     renderer: &mut Renderer,
     label: &str,
@@ -11,15 +12,26 @@ pub fn print_profile(
     camera: &Camera,
     settings: &RenderSettings,
 ) -> crate::Result<()> {
-    let times = renderer.profile_frame(scene, camera, settings)?;
-    eprintln!(
-        "profile {label} ({}x{}, wall time per pass on the device queue):",
-        settings.width, settings.height
-    );
-    for (pass, ms) in &times {
-        eprintln!("  {pass:<16} {ms:>8.2} ms");
-    }
-    let total: f64 = times.iter().map(|(_, ms)| ms).sum();
-    eprintln!("  {:<16} {total:>8.2} ms", "total");
+    let profile = renderer.profile_frame(scene, camera, settings)?;
+    eprint!("{}", table(label, &profile));
     Ok(())
+}
+
+/// The profile as printed: a header naming the timing, one line per pass, the total.
+pub fn table(label: &str, profile: &FrameProfile) -> String {
+    let mut out = format!(
+        "profile {label} ({}x{}, {}):\n",
+        profile.width,
+        profile.height,
+        profile.timing.describe()
+    );
+    for (pass, ms) in &profile.passes {
+        out.push_str(&format!("  {pass:<16} {ms:>8.2} ms\n"));
+    }
+    out.push_str(&format!(
+        "  {:<16} {:>8.2} ms\n",
+        "total",
+        profile.total_ms()
+    ));
+    out
 }

@@ -3,12 +3,14 @@ use super::error_log::{ErrorLog, GpuError};
 use crate::error::{Error, Result};
 use std::sync::{Arc, Mutex};
 
-/// The optional features the renderer asks for (those the adapter has). Shader validation
+/// The optional features the renderer asks for (those the adapter has; timestamp queries time
+/// the per-pass profile). Shader validation
 /// without a device (`validate-shaders`) assumes all of them.
 pub const REQUESTED_FEATURES: wgpu::Features = wgpu::Features::TEXTURE_COMPRESSION_BC
     .union(wgpu::Features::POLYGON_MODE_LINE)
     .union(wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES)
-    .union(wgpu::Features::FLOAT32_FILTERABLE);
+    .union(wgpu::Features::FLOAT32_FILTERABLE)
+    .union(crate::render::view_builder::TIMESTAMP_FEATURES);
 
 /// Device, queue and the errors wgpu reported outside an error scope.
 ///

@@ -22,4 +22,4 @@ pub mod view_builder;
 pub use error::RenderError;
 pub use passes::{ComputeJob, FramePass};
 pub use view::View;
-pub use view_builder::{GpuScene, Renderer};
+pub use view_builder::{FrameProfile, GpuScene, Renderer, Timing};

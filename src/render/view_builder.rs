@@ -21,7 +21,10 @@ use crate::scene::{Camera, Material, RenderPass, RenderSettings, Scene, TextureD
 use std::collections::HashMap;
 use std::sync::Arc;
 
+mod profile;
 mod shader_reload;
+
+pub use profile::{FrameProfile, Timing, TIMESTAMP_FEATURES};
 
 /// A scene on the GPU.
 pub struct GpuScene {
@@ -489,43 +492,6 @@ impl Renderer {
             }
         }
         Ok(encoder.finish())
-    }
-
-    /// Costly: renders one frame of the renderer's view with each pass submitted alone and
-    /// waited for, and returns (pass, milliseconds) in frame order. The times are wall-clock
-    /// per pass on the device queue (lavapipe runs on the CPU, so this is its GPU time; on a
-    /// real GPU it includes one submit's latency). Passes that did not run are left out.
-    pub fn profile_frame(
-        &mut self,
-        scene: &GpuScene,
-        camera: &Camera,
-        settings: &RenderSettings,
-    ) -> Result<Vec<(&'static str, f64)>> {
-        let (w, h) = self.check_size(settings)?;
-        self.ensure_targets(w, h, scene.sample_count);
-        let Some(mut view) = self.sized.take() else {
-            return Err(RenderError::NothingRendered.into());
-        };
-        // The shadow map is part of what is measured: draw it again.
-        self.shadow_key = None;
-        let device = self.ctx.device.clone();
-        let queue = self.ctx.queue.clone();
-        let result = self
-            .frame_ctx(&mut view, scene, camera, settings)
-            .map(|ctx| {
-                let mut times = Vec::new();
-                for pass in FRAME.into_iter().filter(|p| ctx.runs(*p)) {
-                    let mut encoder = device.create_command_encoder(&Default::default());
-                    ctx.encode(pass, &mut encoder);
-                    let start = std::time::Instant::now();
-                    queue.submit([encoder.finish()]);
-                    let _ = device.poll(wgpu::PollType::wait_indefinitely());
-                    times.push((pass.name(), start.elapsed().as_secs_f64() * 1000.0));
-                }
-                times
-            });
-        self.sized = Some(view);
-        result
     }
 
     /// Renders and reads the final image back (sRGB RGBA8).

@@ -4,7 +4,7 @@ use crate::common::{
     add_quad, assert_no_gpu_errors, front_ortho, renderer, settings, unlit_material,
 };
 use glam::{Vec2, Vec3};
-use smush_viewer::render::{ComputeJob, Renderer};
+use smush_viewer::render::{ComputeJob, Renderer, Timing};
 use smush_viewer::scene::{Camera, Projection, RenderPass, Scene};
 use std::sync::Arc;
 
@@ -175,11 +175,28 @@ fn the_profile_names_every_pass_that_ran_and_draws_the_same_frame() {
     let (cam, s) = (front_ortho(1.0), settings(32, 32));
     r.render_frame(&gpu, &cam, &s).unwrap();
     let frame = r.read_output().unwrap();
-    let times = r.profile_frame(&gpu, &cam, &s).unwrap();
-    let names: Vec<&str> = times.iter().map(|(n, _)| *n).collect();
-    assert_eq!(names, ["shadow", "opaque+far+sort", "bloom", "post"]);
-    assert!(times.iter().all(|(_, ms)| *ms >= 0.0 && ms.is_finite()));
-    assert_eq!(r.read_output().unwrap(), frame);
+    // Timestamp queries where the device has them (lavapipe does), and CPU timing on request.
+    let auto = r.profile_frame(&gpu, &cam, &s).unwrap();
+    let want = if r.has_gpu_timing() {
+        Timing::Gpu
+    } else {
+        Timing::Cpu
+    };
+    assert_eq!(auto.timing, want);
+    let cpu = r.profile_frame_with(&gpu, &cam, &s, Timing::Cpu).unwrap();
+    assert_eq!(cpu.timing, Timing::Cpu);
+    for profile in [&auto, &cpu] {
+        let names: Vec<&str> = profile.passes.iter().map(|(n, _)| *n).collect();
+        assert_eq!(names, ["shadow", "opaque+far+sort", "bloom", "post"]);
+        assert!(profile
+            .passes
+            .iter()
+            .all(|(_, ms)| *ms >= 0.0 && ms.is_finite()));
+        assert_eq!((profile.width, profile.height), (32, 32));
+        assert_eq!(r.read_output().unwrap(), frame);
+    }
+    // Timestamps measure work: the frame is not free.
+    assert!(auto.total_ms() > 0.0, "{auto:?}");
     assert_no_gpu_errors(&r);
 }
 
@@ -220,4 +237,23 @@ fn render_grid_and_profile_options_work_from_the_command_line() {
     for pass in ["opaque+far+sort", "bloom", "post", "overlays", "total"] {
         assert!(stderr.contains(pass), "profile lacks {pass}: {stderr}");
     }
+    // The header says how the times were measured (lavapipe has timestamp queries).
+    let header = stderr
+        .lines()
+        .find(|l| l.starts_with("profile "))
+        .unwrap_or_else(|| panic!("no profile header: {stderr}"));
+    assert!(
+        header.contains(Timing::Gpu.describe()) || header.contains(Timing::Cpu.describe()),
+        "{header}"
+    );
+    // Each pass line ends with a non-negative time in milliseconds.
+    let rows: Vec<f64> = stderr
+        .lines()
+        .filter_map(|l| l.trim().strip_suffix(" ms"))
+        .map(|l| l.split_whitespace().last().unwrap().parse().unwrap())
+        .collect();
+    assert!(
+        rows.len() >= 5 && rows.iter().all(|ms| *ms >= 0.0),
+        "{stderr}"
+    );
 }

@@ -888,3 +888,52 @@ fn view_menu_presets_orthographic_and_field_of_view() {
     assert_eq!(h.state().0.camera.fov, 10.0);
     assert_no_gpu_errors(&h.state().1);
 }
+
+/// Settings → "Profile frame": the viewport's frame measured pass by pass, as `render
+/// --profile` does, shown as a table with every pass that ran, its non-negative time and how it
+/// was measured.
+#[test]
+fn profile_frame_button_shows_every_pass_with_its_time() {
+    let mut h = harness(|r| Viewer::with_scene(r, one_quad()));
+    assert!(h.query_by_label("Profile frame").is_some());
+    assert!(
+        h.query_by_label("total").is_none(),
+        "no table before a profile"
+    );
+    click(&mut h, "Profile frame");
+    let profile = h
+        .state()
+        .0
+        .profile
+        .clone()
+        .expect("the button profiled a frame");
+    let names: Vec<&str> = profile.passes.iter().map(|(n, _)| *n).collect();
+    // bloom is off in the harness; the quad is opaque and the frame is graded.
+    for pass in ["opaque+far+sort", "post"] {
+        assert!(names.contains(&pass), "{names:?}");
+    }
+    assert!(!names.contains(&"bloom"), "{names:?}");
+    for pass in &names {
+        assert!(h.query_by_label(pass).is_some(), "no row for {pass}");
+    }
+    assert!(h.query_by_label("total").is_some());
+    // One time per pass plus the total, each a non-negative number of milliseconds.
+    let times: Vec<f64> = h
+        .query_all_by_label_contains(" ms")
+        .filter_map(|n| n.accesskit_node().value())
+        .map(|l| {
+            l.strip_suffix(" ms")
+                .and_then(|t| t.parse().ok())
+                .unwrap_or_else(|| panic!("not a time: {l:?}"))
+        })
+        .collect();
+    assert_eq!(times.len(), names.len() + 1, "{times:?}");
+    assert!(times.iter().all(|t| *t >= 0.0), "{times:?}");
+    let (w, h_px) = h.state().0.viewport_size();
+    assert_eq!((profile.width, profile.height), (w, h_px));
+    let how = profile.timing.describe();
+    assert!(
+        h.query_by_label_contains(how).is_some(),
+        "the table says how it measured ({how})"
+    );
+}
