@@ -13,6 +13,10 @@ pub enum Error {
     App(#[from] crate::app::AppError),
     #[error(transparent)]
     Render(#[from] crate::render::RenderError),
+    /// A file's error whose cause is only text: ssbh_data's readers return a `Box<dyn Error>`
+    /// that is not `Send` (kept as its one-line message), and the model folder, its check report
+    /// and saves list every file's problem this way, ssbh files and textures alike. Causes with
+    /// a type of their own use their subsystem's enum (`LoadError`, `TextureError`, ...).
     #[error("{path}: {reason}")]
     File { path: PathBuf, reason: String },
     #[error("no Vulkan adapter found{detail}.\n  fix: install a Vulkan driver, e.g. on Debian/Ubuntu `sudo apt-get install mesa-vulkan-drivers` (software lavapipe),\n       or pick another backend/adapter with WGPU_BACKEND / WGPU_ADAPTER_NAME")]
@@ -21,8 +25,6 @@ pub enum Error {
     Device(String),
     #[error("GPU validation error: {0}")]
     Validation(String),
-    #[error("{0}")]
-    Other(String),
     #[error(transparent)]
     Load(#[from] crate::load::LoadError),
 }

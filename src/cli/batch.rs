@@ -61,7 +61,7 @@ pub fn expand(args: &[PathBuf]) -> (Vec<Input>, Vec<Failed>) {
     (inputs, failed)
 }
 
-/// `I/N` with `0 ≤ I < N`.
+/// `I/N` with `0 ≤ I < N`. A clap value parser: clap prints the `String` as the argument's error.
 pub fn parse_shard(s: &str) -> Result<(usize, usize), String> {
     let bad = || format!("'{s}': expected I/N with 0 <= I < N (e.g. 0/4; I is 0-based)");
     let (i, n) = s.split_once('/').ok_or_else(bad)?;

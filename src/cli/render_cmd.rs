@@ -111,6 +111,8 @@ pub struct ShadingArgs {
     pub no_shadows: bool,
 }
 
+// The `parse_*` functions here are clap value parsers: clap prints the `String` as the
+// argument's error, so a typed error would only be turned back into text.
 fn parse_transition(s: &str) -> Result<(Transition, f32), String> {
     let (kind, threshold) = s.split_once(':').unwrap_or((s, "1"));
     let t: f32 = threshold
@@ -119,7 +121,7 @@ fn parse_transition(s: &str) -> Result<(Transition, f32), String> {
     if !(0.0..=1.0).contains(&t) {
         return Err(format!("transition threshold {t} is outside 0..1"));
     }
-    Ok((Transition::parse(kind)?, t))
+    Ok((Transition::from_name(kind).map_err(|e| e.to_string())?, t))
 }
 
 impl ShadingArgs {

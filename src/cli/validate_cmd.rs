@@ -71,7 +71,8 @@ pub fn run(args: ValidateArgs) -> i32 {
 /// the margin covers naga versions that need more per level.
 const VALIDATION_STACK: usize = 64 << 20;
 
-/// Runs `f` on a thread with [`VALIDATION_STACK`] of stack; a panic in naga is an error.
+/// Runs `f` on a thread with [`VALIDATION_STACK`] of stack; a panic in naga is an error (its
+/// panic message: a panic payload has no error type).
 fn on_big_stack<T: Send + 'static>(f: impl FnOnce() -> T + Send + 'static) -> Result<T, String> {
     let handle = std::thread::Builder::new()
         .name("validate-shaders".into())

@@ -19,7 +19,9 @@ pub fn push_scopes(device: &wgpu::Device) -> [wgpu::ErrorScopeGuard; 3] {
     ]
 }
 
-/// Pops [`push_scopes`] (innermost first); the errors they caught, joined.
+/// Pops [`push_scopes`] (innermost first); the errors they caught, joined as text: the caller
+/// adds which model, material, texture or shader program it was and reports it as a warning or
+/// a shader diagnostic, both text.
 pub fn pop_scopes(scopes: [wgpu::ErrorScopeGuard; 3]) -> Result<(), String> {
     let mut errors = Vec::new();
     for scope in scopes.into_iter().rev() {

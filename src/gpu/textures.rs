@@ -4,6 +4,31 @@ use crate::scene::{TextureData, TextureDimension, TextureFormat};
 use std::collections::HashMap;
 use std::sync::Arc;
 
+/// Why texture data could not be uploaded; names the texture.
+#[derive(Debug, thiserror::Error)]
+pub enum UploadError {
+    #[error("texture {label}: empty size {width}x{height}")]
+    Empty {
+        label: String,
+        width: u32,
+        height: u32,
+    },
+    #[error("texture {label}: {got} bytes, expected {want}")]
+    Short {
+        label: String,
+        got: usize,
+        want: usize,
+    },
+    #[error("texture {label}: a cube map needs 6 layers, has {layers}")]
+    CubeLayers { label: String, layers: u32 },
+    #[error("texture {label}: {source}")]
+    Decode {
+        label: String,
+        #[source]
+        source: crate::scene::SceneError,
+    },
+}
+
 pub struct GpuTexture {
     pub texture: wgpu::Texture,
     pub view: wgpu::TextureView,
@@ -42,31 +67,33 @@ fn wgpu_format(f: TextureFormat) -> wgpu::TextureFormat {
 /// Costly (needs a `Device`): creates the texture and uploads every mip and layer.
 /// Block-compressed data uploads as is when the device has `TEXTURE_COMPRESSION_BC` and the
 /// base size is a whole number of blocks; otherwise it is decoded on the CPU first (slower).
-/// Returns an error string when the data length does not match the declared size.
+/// Fails when the data does not match its declared size or cannot be decoded.
 pub fn upload(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     data: &TextureData,
     label: &str,
-) -> Result<GpuTexture, String> {
+) -> Result<GpuTexture, UploadError> {
+    let label_owned = || label.to_string();
     if data.width == 0 || data.height == 0 || data.mip_count == 0 || data.depth_or_layers == 0 {
-        return Err(format!(
-            "texture {label}: empty size {}x{}",
-            data.width, data.height
-        ));
+        return Err(UploadError::Empty {
+            label: label_owned(),
+            width: data.width,
+            height: data.height,
+        });
     }
     if data.data.len() < data.expected_len() {
-        return Err(format!(
-            "texture {label}: {} bytes, expected {}",
-            data.data.len(),
-            data.expected_len()
-        ));
+        return Err(UploadError::Short {
+            label: label_owned(),
+            got: data.data.len(),
+            want: data.expected_len(),
+        });
     }
     if data.dimension == TextureDimension::Cube && data.depth_or_layers != 6 {
-        return Err(format!(
-            "texture {label}: a cube map needs 6 layers, has {}",
-            data.depth_or_layers
-        ));
+        return Err(UploadError::CubeLayers {
+            label: label_owned(),
+            layers: data.depth_or_layers,
+        });
     }
     if data.format.is_compressed() {
         let native = device
@@ -76,7 +103,10 @@ pub fn upload(
             && data.height.is_multiple_of(4)
             && data.dimension != TextureDimension::D3;
         if !native {
-            let decoded = data.decode().map_err(|e| format!("texture {label}: {e}"))?;
+            let decoded = data.decode().map_err(|source| UploadError::Decode {
+                label: label_owned(),
+                source,
+            })?;
             return upload(device, queue, &decoded, label);
         }
     }
@@ -177,7 +207,7 @@ impl DefaultTextures {
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         stage_cube: &TextureData,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, UploadError> {
         Ok(DefaultTextures {
             solid: HashMap::new(),
             stage_cube: Arc::new(upload(device, queue, stage_cube, "#replace_cubemap")?),

@@ -1,6 +1,7 @@
 //! Data embedded in the binary: the default stage cube (from Smush-Material-Research, MIT,
 //! assets/LICENSE-Smush-Material-Research.txt).
-use crate::error::{Error, Result};
+use super::{LoadError, TextureError};
+use crate::error::Result;
 use crate::scene::{TextureData, TextureDimension, TextureFormat};
 
 macro_rules! face {
@@ -32,16 +33,24 @@ pub fn stage_cube() -> Result<TextureData> {
     let mut data = Vec::new();
     for (f, face) in STAGE_CUBE.iter().enumerate() {
         for (m, png) in face.iter().enumerate() {
+            let what = || format!("stage cube face {f} mip {m}");
             let img = image::load_from_memory_with_format(png, image::ImageFormat::Png)
-                .map_err(|e| Error::Other(format!("built-in stage cube face {f} mip {m}: {e}")))?
+                .map_err(|e| LoadError::Builtin {
+                    what: what(),
+                    source: e.into(),
+                })?
                 .to_rgba8();
             let expected = 64u32 >> m;
             if img.width() != expected || img.height() != expected {
-                return Err(Error::Other(format!(
-                    "built-in stage cube face {f} mip {m}: size {}x{}",
-                    img.width(),
-                    img.height()
-                )));
+                return Err(LoadError::Builtin {
+                    what: what(),
+                    source: TextureError::WrongSize {
+                        width: img.width(),
+                        height: img.height(),
+                        want: expected,
+                    },
+                }
+                .into());
             }
             data.extend_from_slice(img.as_raw());
         }

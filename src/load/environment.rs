@@ -3,7 +3,8 @@
 //! LDR), equirectangular. Cube maps in memory ([`Environment::Cube`], e.g. a decoded nutexb)
 //! go straight to `Prefilter::from_cube`; a `.nutexb` cube map (6 layers, any format, BCn
 //! decoded) is one too, and a 2D `.nutexb` is read as a panorama.
-use crate::error::{Error, Result};
+use super::{LoadError, TextureError};
+use crate::error::Result;
 use crate::scene::{TextureData, TextureDimension, TextureFormat};
 use std::path::Path;
 
@@ -28,13 +29,17 @@ pub fn load(path: &Path) -> Result<Environment> {
                 Ok(Environment::Cube(t))
             } else if t.dimension == TextureDimension::D2 {
                 check_panorama(path, t.width, t.height)?;
-                Ok(Environment::Panorama(t.decoded().map_err(|e| Error::file(path, e))?))
+                Ok(Environment::Panorama(
+                    t.decode().map_err(LoadError::texture(path))?,
+                ))
             } else {
-                Err(Error::file(path, "a 3D texture is not an environment (expected a cube map or a panorama)"))
+                Err(LoadError::texture(path)(TextureError::NotAnEnvironment).into())
             }
         }
         Some("hdr") => {
-            let img = image::open(path).map_err(|e| Error::file(path, e))?.to_rgba32f();
+            let img = image::open(path)
+                .map_err(LoadError::texture(path))?
+                .to_rgba32f();
             let (w, h) = img.dimensions();
             check_panorama(path, w, h)?;
             let data = bytemuck::cast_slice(img.as_raw()).to_vec();
@@ -49,7 +54,9 @@ pub fn load(path: &Path) -> Result<Environment> {
             }))
         }
         Some("png") | Some("jpg") | Some("jpeg") => {
-            let img = image::open(path).map_err(|e| Error::file(path, e))?.to_rgba8();
+            let img = image::open(path)
+                .map_err(LoadError::texture(path))?
+                .to_rgba8();
             let (w, h) = img.dimensions();
             check_panorama(path, w, h)?;
             Ok(Environment::Panorama(TextureData::from_rgba8(
@@ -59,20 +66,18 @@ pub fn load(path: &Path) -> Result<Environment> {
                 true,
             )))
         }
-        Some("exr") => Err(Error::file(
-            path,
-            "OpenEXR is not supported; convert the panorama to Radiance .hdr",
-        )),
-        _ => Err(Error::file(
-            path,
-            "unsupported environment file (expected an .hdr, .png or .jpg equirectangular panorama)",
-        )),
+        Some("exr") => Err(LoadError::texture(path)(TextureError::Exr).into()),
+        _ => Err(LoadError::texture(path)(TextureError::UnsupportedEnvironment).into()),
     }
 }
 
 fn check_panorama(path: &Path, w: u32, h: u32) -> Result<()> {
     if w < 2 || h < 1 {
-        return Err(Error::file(path, format!("panorama is only {w}x{h}")));
+        return Err(LoadError::texture(path)(TextureError::PanoramaTooSmall {
+            width: w,
+            height: h,
+        })
+        .into());
     }
     if w != 2 * h {
         // Still usable (the mapping stretches), but a user likely passed the wrong image.

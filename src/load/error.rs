@@ -32,6 +32,23 @@ pub enum LoadError {
     /// Loaded, but nothing the user asked for would be drawn.
     #[error("{}: nothing to draw: {reason}", path.display())]
     NothingToDraw { path: PathBuf, reason: String },
+    #[error("{}: not a directory (expected a stage's render folder)", path.display())]
+    NotStageFolder { path: PathBuf },
+    /// Data built into the program (the stage cube, the sample folder's textures) that could not
+    /// be decoded or encoded: a broken build, not the user's input.
+    #[error("built-in {what}: {source}")]
+    Builtin {
+        what: String,
+        #[source]
+        source: super::texture_error::TextureError,
+    },
+    /// A texture file (nutexb, LUT, environment image) that cannot be used.
+    #[error("{}: {source}", path.display())]
+    Texture {
+        path: PathBuf,
+        #[source]
+        source: super::texture_error::TextureError,
+    },
     /// A bug in a loader or a crate it uses, caught so that one input cannot stop a batch.
     #[error("{}: internal error while {stage} ({message}); please report it with this file", path.display())]
     Panic {
@@ -57,6 +74,16 @@ impl LoadError {
         }
     }
 
+    /// For `map_err`: `source` is the texture file `path`'s error.
+    pub fn texture<E: Into<super::texture_error::TextureError>>(
+        path: &Path,
+    ) -> impl FnOnce(E) -> LoadError + '_ {
+        move |source| LoadError::Texture {
+            path: path.to_path_buf(),
+            source: source.into(),
+        }
+    }
+
     pub fn invalid(path: &Path, reason: impl std::fmt::Display) -> LoadError {
         LoadError::Invalid {
             path: path.to_path_buf(),
@@ -64,9 +91,10 @@ impl LoadError {
         }
     }
 
-    /// The file the error is about.
+    /// The file the error is about (empty for built-in data).
     pub fn path(&self) -> &Path {
         match self {
+            LoadError::Builtin { .. } => Path::new(""),
             LoadError::NotFound { path }
             | LoadError::Io { path, .. }
             | LoadError::Unsupported { path }
@@ -74,6 +102,8 @@ impl LoadError {
             | LoadError::Gltf { path, .. }
             | LoadError::Invalid { path, .. }
             | LoadError::NothingToDraw { path, .. }
+            | LoadError::Texture { path, .. }
+            | LoadError::NotStageFolder { path }
             | LoadError::Panic { path, .. } => path,
         }
     }

@@ -2,6 +2,8 @@
 //! and the corpus replay test (`tests/integration/fuzz_corpus.rs`). Each runs the same code a
 //! user's file goes through and returns `Err` for bad input; a panic, hang or unbounded
 //! allocation in any of them is a bug.
+//! The `Result<_, String>`s are on purpose: the harness only prints the error of whichever
+//! loader ran, each of which keeps its own type.
 use crate::load::model_folder::{to_scene, ModelFolder};
 use ssbh_data::SsbhData;
 use std::io::Cursor;
@@ -22,13 +24,16 @@ pub const KINDS: [&str; 10] = [
 ];
 
 /// Runs the entry point of `kind` on `data`; `Ok` or `Err` are both fine, the error text is
-/// for humans. Unknown kinds are an `Err`.
+/// for humans. Unknown kinds are an `Err`. Strings on purpose: the fuzz harness and the corpus
+/// replay only print the error of whichever loader ran, whose own type each one keeps.
 pub fn run(kind: &str, data: &[u8]) -> Result<(), String> {
     match kind {
         "gltf" => gltf(data),
         "numshb" | "numdlb" | "numatb" | "nusktb" | "adjb" => ssbh(kind, data),
         "nuanmb" => nuanmb(data),
-        "nutexb" => crate::load::nutexb::parse(data).map(drop),
+        "nutexb" => crate::load::nutexb::parse(data)
+            .map(drop)
+            .map_err(|e| e.to_string()),
         "matl_json" => matl_json(data),
         "wgsl" => wgsl(data),
         _ => Err(format!("unknown input kind '{kind}'")),

@@ -1,6 +1,7 @@
 //! Colour grading LUTs: 16×16×16 RGBA8 unorm 3D textures (material_facts.md 7.2), from a
 //! 256×16 strip PNG (Smush-LUT layout: red = x mod 16, green = x div 16, blue = y) or a `.cube` file.
-use crate::error::{Error, Result};
+use super::{LoadError, TextureError};
+use crate::error::Result;
 use crate::scene::{TextureData, TextureDimension, TextureFormat};
 use std::path::Path;
 
@@ -33,13 +34,12 @@ pub fn identity() -> TextureData {
 
 /// From a 256×16 strip image: pixel (x, y) is red x mod 16, green x div 16, blue y, so the
 /// image bytes are the 3D texture bytes in red-fastest order after reordering rows.
-pub fn from_strip(img: &image::RgbaImage) -> std::result::Result<TextureData, String> {
+pub fn from_strip(img: &image::RgbaImage) -> std::result::Result<TextureData, TextureError> {
     if img.width() != SIZE * SIZE || img.height() != SIZE {
-        return Err(format!(
-            "a LUT strip must be 256×16 pixels, this one is {}×{}",
-            img.width(),
-            img.height()
-        ));
+        return Err(TextureError::StripSize {
+            width: img.width(),
+            height: img.height(),
+        });
     }
     let mut data = Vec::with_capacity((SIZE * SIZE * SIZE * 4) as usize);
     for b in 0..SIZE {
@@ -55,12 +55,14 @@ pub fn from_strip(img: &image::RgbaImage) -> std::result::Result<TextureData, St
 
 /// Parses an Adobe/Resolve `.cube` 3D LUT (LUT_3D_SIZE N, red fastest, values 0..1 unless
 /// the default domain) and resamples it to 16³ with trilinear interpolation.
-pub fn parse_cube(text: &str) -> std::result::Result<TextureData, String> {
-    let (size, values) = read_cube(text)?;
+pub fn parse_cube(text: &str) -> std::result::Result<TextureData, TextureError> {
+    let (size, values) = read_cube(text).map_err(TextureError::CubeSyntax)?;
     Ok(resample_cube(size, &values))
 }
 
-/// The `.cube` file's size and its size³ entries, red fastest.
+/// The `.cube` file's size and its size³ entries, red fastest. The error is this parser's own
+/// wording of a syntax problem (no foreign cause to carry); `parse_cube` types it as
+/// [`TextureError::CubeSyntax`].
 fn read_cube(text: &str) -> std::result::Result<(usize, Vec<[f32; 3]>), String> {
     let mut size = 0usize;
     let mut min = [0.0f32; 3];
@@ -189,12 +191,12 @@ pub fn load(path: &Path) -> Result<TextureData> {
         .and_then(|e| e.to_str())
         .is_some_and(|e| e.eq_ignore_ascii_case("cube"));
     if is_cube {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::file(path, e))?;
-        parse_cube(&text).map_err(|e| Error::file(path, e))
+        let text = std::fs::read_to_string(path).map_err(LoadError::io(path))?;
+        Ok(parse_cube(&text).map_err(LoadError::texture(path))?)
     } else {
         let img = image::open(path)
-            .map_err(|e| Error::file(path, e))?
+            .map_err(LoadError::texture(path))?
             .to_rgba8();
-        from_strip(&img).map_err(|e| Error::file(path, e))
+        Ok(from_strip(&img).map_err(LoadError::texture(path))?)
     }
 }

@@ -233,7 +233,8 @@ pub fn read_json_checked(path: &Path) -> Result<MatlData> {
 }
 
 /// Material labels must be non-empty and unique (the game and this tool would each pick a
-/// different one of two equal labels), and a file must hold at least one material.
+/// different one of two equal labels), and a file must hold at least one material. The rule is
+/// ours (no foreign cause): the reason text becomes `LoadError::Invalid` with the path.
 pub fn check_labels(data: &MatlData) -> std::result::Result<(), String> {
     if data.entries.is_empty() {
         return Err("no materials (entries is empty)".to_string());

@@ -14,8 +14,10 @@ pub mod program_params;
 pub mod sample_folder;
 pub mod save;
 pub mod stage;
+pub mod texture_error;
 
 pub use error::LoadError;
+pub use texture_error::TextureError;
 
 use crate::error::Result;
 use crate::scene::Scene;

@@ -7,8 +7,10 @@
 //! the game would draw: a mesh whose material is missing is not drawn (and reported), a mesh
 //! parented to a bone without skin weights sits at that bone's world transform.
 use crate::error::{Error, Result};
+use crate::load::error::one_line;
 use crate::load::matl_json::from_entry;
 use crate::load::nutexb;
+use crate::load::LoadError;
 use crate::scene::{Mesh, Scene, TextureData, UvSet};
 use glam::{Mat4, Vec2, Vec3, Vec4};
 use ssbh_data::adj_data::AdjData;
@@ -28,6 +30,8 @@ pub const ADJ_FILE: &str = "model.adjb";
 pub const MESHEX_FILE: &str = "model.numshexb";
 
 /// A texture file of the folder: its path and the texture, or why it could not be read.
+/// The reason is the one-line text of the file's error, without the path; the folder's `errors`
+/// list has it as an `Error::File` beside the ssbh files' (see `crate::Error::File`).
 pub type TextureFile = (PathBuf, std::result::Result<TextureData, String>);
 
 /// Everything read from one model folder, as the game's files hold it.
@@ -131,9 +135,11 @@ pub fn read_folder(dir: &Path) -> Result<ModelFolder> {
             .file_stem()
             .map(|s| s.to_string_lossy().to_ascii_lowercase())
             .unwrap_or_default();
+        // The reason without the path (the folder's report adds it).
         let tex = nutexb::read(&path).map_err(|e| match e {
-            Error::File { reason, .. } => crate::load::error::one_line(&reason),
-            other => crate::load::error::one_line(&other),
+            Error::Load(LoadError::Texture { source, .. }) => one_line(&source),
+            Error::Load(LoadError::Io { source, .. }) => one_line(&source),
+            other => one_line(&other),
         });
         if let Err(reason) = &tex {
             errors.push(Error::file(&path, reason));
@@ -371,7 +377,7 @@ pub fn to_scene(folder: &ModelFolder) -> Scene {
                 m.normals = Some(n);
             }
         }
-        match m.validate() {
+        match m.check() {
             Ok(()) if m.indices.is_empty() => scene.warnings.push(format!(
                 "{}: mesh {} has no triangles; it is skipped",
                 folder.path(MESH_FILE).display(),

@@ -1,7 +1,9 @@
 //! `*.nutexb` textures (the nutexb crate) ↔ [`TextureData`]. Reading deswizzles every layer and
 //! mip; BCn data stays compressed (sRGB vs unorm comes from the format, as in the game). Six
 //! layers make a cube map (faces +X −X +Y −Y +Z −Z), a depth above 1 a 3D texture (LUTs).
-use crate::error::{Error, Result};
+use super::error::LoadError;
+use super::texture_error::{TextureError, NUTEXB_FOOTER as FOOTER_SIZE};
+use crate::error::Result;
 use crate::scene::{TextureData, TextureDimension, TextureFormat};
 use nutexb::{NutexbFile, NutexbFormat};
 use std::io::Cursor;
@@ -10,7 +12,6 @@ use std::path::Path;
 /// Largest width, height or depth accepted: the game's textures stay far below it, and a
 /// corrupt footer must not make us allocate gigabytes.
 const MAX_SIZE: u32 = 16384;
-const FOOTER_SIZE: usize = 112;
 
 fn to_format(f: NutexbFormat) -> TextureFormat {
     use NutexbFormat as N;
@@ -74,42 +75,41 @@ fn u32_at(b: &[u8], at: usize) -> u32 {
 }
 
 /// Checks the footer's sizes before the nutexb crate allocates anything from them.
-fn check_footer(bytes: &[u8]) -> std::result::Result<(), String> {
+fn check_footer(bytes: &[u8]) -> std::result::Result<(), TextureError> {
     if bytes.len() < FOOTER_SIZE {
-        return Err(format!(
-            "{} bytes is too short for a nutexb (the footer alone is {FOOTER_SIZE})",
-            bytes.len()
-        ));
+        return Err(TextureError::TooShort { len: bytes.len() });
     }
     let f = &bytes[bytes.len() - FOOTER_SIZE..];
     if &f[0..4] != b" XNT" {
-        return Err("not a nutexb file (no ' XNT' footer)".into());
+        return Err(TextureError::NoFooter);
     }
     let (w, h, d) = (u32_at(f, 68), u32_at(f, 72), u32_at(f, 76));
     let (mips, layers) = (u32_at(f, 88), u32_at(f, 96));
     if w == 0 || h == 0 || d == 0 || w > MAX_SIZE || h > MAX_SIZE || d > MAX_SIZE {
-        return Err(format!("implausible size {w}x{h}x{d}"));
+        return Err(TextureError::Size {
+            width: w,
+            height: h,
+            depth: d,
+        });
     }
     if mips == 0 || mips > 16 {
-        return Err(format!("implausible mip count {mips}"));
+        return Err(TextureError::MipCount(mips));
     }
     if layers != 1 && layers != 6 {
-        return Err(format!(
-            "{layers} array layers (only 1, or 6 for a cube map, are supported)"
-        ));
+        return Err(TextureError::Layers(layers));
     }
     Ok(())
 }
 
 /// Parses nutexb bytes. The error says what is wrong, without the path (callers add it).
-pub fn parse(bytes: &[u8]) -> std::result::Result<TextureData, String> {
+pub fn parse(bytes: &[u8]) -> std::result::Result<TextureData, TextureError> {
     check_footer(bytes)?;
-    let file = NutexbFile::read(&mut Cursor::new(bytes)).map_err(|e| e.to_string())?;
+    let file = NutexbFile::read(&mut Cursor::new(bytes)).map_err(TextureError::Nutexb)?;
     to_texture(&file)
 }
 
 /// Converts a parsed nutexb: deswizzles and checks the data size.
-pub fn to_texture(file: &NutexbFile) -> std::result::Result<TextureData, String> {
+pub fn to_texture(file: &NutexbFile) -> std::result::Result<TextureData, TextureError> {
     let f = &file.footer;
     let dimension = if f.layer_count == 6 {
         TextureDimension::Cube
@@ -119,11 +119,9 @@ pub fn to_texture(file: &NutexbFile) -> std::result::Result<TextureData, String>
         TextureDimension::D2
     };
     if dimension == TextureDimension::Cube && f.depth > 1 {
-        return Err("a cube map with depth > 1".into());
+        return Err(TextureError::CubeDepth);
     }
-    let data = file
-        .deswizzled_data()
-        .map_err(|e| format!("cannot deswizzle: {e}"))?;
+    let data = file.deswizzled_data().map_err(TextureError::Deswizzle)?;
     let tex = TextureData {
         width: f.width,
         height: f.height,
@@ -138,25 +136,26 @@ pub fn to_texture(file: &NutexbFile) -> std::result::Result<TextureData, String>
         data,
     };
     if tex.data.len() < tex.expected_len() {
-        return Err(format!(
-            "image data is {} bytes, the footer says {}",
-            tex.data.len(),
-            tex.expected_len()
-        ));
+        return Err(TextureError::ShortData {
+            got: tex.data.len(),
+            want: tex.expected_len(),
+        });
     }
     Ok(tex)
 }
 
 /// Reads a `.nutexb` file. Errors name the file.
 pub fn read(path: &Path) -> Result<TextureData> {
-    let bytes = std::fs::read(path).map_err(|e| Error::file(path, e))?;
-    parse(&bytes).map_err(|e| Error::file(path, e))
+    let bytes = std::fs::read(path).map_err(LoadError::io(path))?;
+    Ok(parse(&bytes).map_err(LoadError::texture(path))?)
 }
 
 /// Builds a (swizzled, as the game stores it) nutexb from texture data.
-pub fn from_texture(data: &TextureData, name: &str) -> std::result::Result<NutexbFile, String> {
-    let image_format = from_format(data.format)
-        .ok_or_else(|| format!("{:?} has no nutexb format", data.format))?;
+pub fn from_texture(
+    data: &TextureData,
+    name: &str,
+) -> std::result::Result<NutexbFile, TextureError> {
+    let image_format = from_format(data.format).ok_or(TextureError::NoNutexbFormat(data.format))?;
     let (depth, layers) = match data.dimension {
         TextureDimension::D3 => (data.depth_or_layers, 1),
         _ => (1, data.depth_or_layers),
@@ -173,7 +172,7 @@ pub fn from_texture(data: &TextureData, name: &str) -> std::result::Result<Nutex
         },
         name,
     )
-    .map_err(|e| e.to_string())
+    .map_err(TextureError::Swizzle)
 }
 
 /// Writes texture data as a `.nutexb`; the footer name is the file stem.
@@ -182,8 +181,10 @@ pub fn write(path: &Path, data: &TextureData) -> Result<()> {
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let file = from_texture(data, &name).map_err(|e| Error::file(path, e))?;
-    file.write_to_file(path).map_err(|e| Error::file(path, e))
+    let file = from_texture(data, &name).map_err(LoadError::texture(path))?;
+    Ok(file
+        .write_to_file(path)
+        .map_err(|e| LoadError::texture(path)(TextureError::Write(e)))?)
 }
 
 /// Encodes RGBA8 layers (1, or 6 cube faces, each `width`×`height`, tightly packed) to
@@ -194,7 +195,7 @@ pub fn encode_rgba8(
     layers: u32,
     rgba: &[u8],
     format: TextureFormat,
-) -> std::result::Result<TextureData, String> {
+) -> std::result::Result<TextureData, TextureError> {
     use image_dds::ImageFormat as F;
     use TextureFormat as T;
     let image_format = match format {
@@ -208,7 +209,7 @@ pub fn encode_rgba8(
         T::Bc5Unorm => F::BC5RgUnorm,
         T::Bc7Unorm => F::BC7RgbaUnorm,
         T::Bc7Srgb => F::BC7RgbaUnormSrgb,
-        other => return Err(format!("encoding to {other:?} is not offered")),
+        other => return Err(TextureError::NotEncodable(other)),
     };
     let surface = image_dds::SurfaceRgba8 {
         width,
@@ -223,7 +224,7 @@ pub fn encode_rgba8(
         image_dds::Quality::Fast,
         image_dds::Mipmaps::GeneratedAutomatic,
     )
-    .map_err(|e| e.to_string())?;
+    .map_err(TextureError::Encode)?;
     Ok(TextureData {
         width,
         height,

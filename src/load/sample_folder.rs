@@ -13,6 +13,7 @@ use crate::error::{Error, Result};
 use crate::load::matl_json::to_entry;
 use crate::load::nutexb;
 use crate::load::program_params::fill_program_params;
+use crate::load::LoadError;
 use crate::scene::params::{cv, TextureSlot};
 use crate::scene::{Material, RenderPass, ShaderLabel, TextureData, TextureFormat};
 use crate::shader_db::known;
@@ -148,8 +149,12 @@ fn sample_skel() -> SkelData {
 
 /// The folder's textures: BC7 Col and PRM, an RGBA emission map and a cube map.
 fn sample_textures() -> Result<Vec<(String, TextureData)>> {
-    let bc = |rgba: [u8; 4], f: TextureFormat| {
-        nutexb::encode_rgba8(16, 16, 1, &solid_rgba(16, rgba), f).map_err(Error::Other)
+    let built = |name: &str| {
+        let what = format!("sample texture {name}");
+        move |source| LoadError::Builtin { what, source }
+    };
+    let bc = |name: &str, rgba: [u8; 4], f: TextureFormat| {
+        nutexb::encode_rgba8(16, 16, 1, &solid_rgba(16, rgba), f).map_err(built(name))
     };
     let mut cube = Vec::new();
     for face in 0..6u8 {
@@ -158,21 +163,21 @@ fn sample_textures() -> Result<Vec<(String, TextureData)>> {
     Ok(vec![
         (
             "sample_col".into(),
-            bc([0, 0, 0, 255], TextureFormat::Bc7Srgb)?,
+            bc("sample_col", [0, 0, 0, 255], TextureFormat::Bc7Srgb)?,
         ),
         (
             "sample_prm".into(),
-            bc([0, 255, 255, 0], TextureFormat::Bc7Unorm)?,
+            bc("sample_prm", [0, 255, 255, 0], TextureFormat::Bc7Unorm)?,
         ),
         (
             "sample_emi".into(),
             nutexb::encode_rgba8(8, 8, 1, &solid_rgba(8, [255; 4]), TextureFormat::Rgba8Srgb)
-                .map_err(Error::Other)?,
+                .map_err(built("sample_emi"))?,
         ),
         (
             "sample_cube".into(),
             nutexb::encode_rgba8(8, 8, 6, &cube, TextureFormat::Rgba8Unorm)
-                .map_err(Error::Other)?,
+                .map_err(built("sample_cube"))?,
         ),
     ])
 }

@@ -5,6 +5,7 @@
 //!
 //! The renderer draws one directional light, so fighters use `LightChr` as in the game; the
 //! stage lights and scene parameters are read and kept for display and checks.
+use super::{LoadError, TextureError};
 use crate::error::{Error, Result};
 use crate::load::nutexb;
 use crate::scene::{Light, TextureData, TextureDimension, TextureFormat};
@@ -77,8 +78,9 @@ fn light_of(tracks: &[ssbh_data::anim_data::TrackData]) -> Light {
 
 /// The lights of a `light00.nuanmb`.
 pub fn read_lights(path: &Path, out: &mut StageRender) -> Result<()> {
+    // ssbh_data's reader returns a `Box<dyn Error>` that is not `Send`: its message is kept.
     let anim = AnimData::from_file(path).map_err(|e| {
-        Error::file(
+        LoadError::invalid(
             path,
             format!("cannot read: {}", crate::load::error::one_line(&e)),
         )
@@ -111,20 +113,20 @@ pub fn lights_from(anim: &AnimData, out: &mut StageRender) {
 pub fn lut_from_nutexb(path: &Path) -> Result<TextureData> {
     let mut t = nutexb::read(path)?;
     if t.format.is_compressed() || t.format == TextureFormat::R8Unorm {
-        t = t.decoded().map_err(|e| Error::file(path, e))?;
+        t = t.decode().map_err(LoadError::texture(path))?;
     }
     if t.dimension != TextureDimension::D3
         || t.width != crate::load::lut::SIZE
         || t.height != crate::load::lut::SIZE
         || t.depth_or_layers != crate::load::lut::SIZE
     {
-        return Err(Error::file(
-            path,
-            format!(
-                "a colour grading LUT must be a 16x16x16 3D texture, this is {}x{}x{} ({:?})",
-                t.width, t.height, t.depth_or_layers, t.dimension
-            ),
-        ));
+        return Err(LoadError::texture(path)(TextureError::LutSize {
+            width: t.width,
+            height: t.height,
+            depth: t.depth_or_layers,
+            dimension: t.dimension,
+        })
+        .into());
     }
     // The LUT holds data, not colour: read it as stored whatever the format's sRGB flag says.
     let len = t.format.mip_bytes(t.width, t.height, t.depth_or_layers);
@@ -151,10 +153,10 @@ fn first_existing(candidates: &[PathBuf]) -> Option<&PathBuf> {
 /// listed in `errors`.
 pub fn read(dir: &Path) -> Result<StageRender> {
     if !dir.is_dir() {
-        return Err(Error::file(
-            dir,
-            "not a directory (expected a stage's render folder)",
-        ));
+        return Err(LoadError::NotStageFolder {
+            path: dir.to_path_buf(),
+        }
+        .into());
     }
     let mut out = StageRender::default();
     let lights = [
@@ -170,13 +172,13 @@ pub fn read(dir: &Path) -> Result<StageRender> {
     if cube.is_file() {
         match nutexb::read(&cube) {
             Ok(t) if t.dimension == TextureDimension::Cube => out.reflection_cube = Some(t),
-            Ok(t) => out.errors.push(Error::file(
-                &cube,
-                format!(
-                    "not a cube map ({:?}, {} layers)",
-                    t.dimension, t.depth_or_layers
-                ),
-            )),
+            Ok(t) => out.errors.push(
+                LoadError::texture(&cube)(TextureError::NotACube {
+                    dimension: t.dimension,
+                    layers: t.depth_or_layers,
+                })
+                .into(),
+            ),
             Err(e) => out.errors.push(e),
         }
     }

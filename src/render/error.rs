@@ -18,9 +18,9 @@ pub enum RenderError {
     SampleCount { view: u32, scene: u32 },
     #[error("{got} pixels for {width}x{height}")]
     PixelCount { got: usize, width: u32, height: u32 },
-    /// A texture the GPU could not take (the upload's own message).
-    #[error("texture {name}: {reason}")]
-    Upload { name: String, reason: String },
+    /// A texture the GPU could not take (the upload's own message, naming the texture).
+    #[error(transparent)]
+    Upload(#[from] crate::gpu::textures::UploadError),
     #[error("creating the post-processing pipelines failed (a compile thread panicked)")]
     PipelineThread,
     #[error("a cube map needs 6 layers, got {dimension:?} with {layers}")]

@@ -193,12 +193,8 @@ impl Prefilter {
             dimension: TextureDimension::D2,
             data: half_data,
         };
-        let panorama = crate::gpu::textures::upload(device, queue, &panorama, "panorama").map_err(
-            |reason| RenderError::Upload {
-                name: "panorama".into(),
-                reason,
-            },
-        )?;
+        let panorama = crate::gpu::textures::upload(device, queue, &panorama, "panorama")
+            .map_err(RenderError::from)?;
         let size = (image.width / 4)
             .next_power_of_two()
             .clamp(16, MAX_SOURCE_SIZE);

@@ -9,7 +9,7 @@ use super::post::{PostPass, PostUniforms};
 use super::readback;
 use super::targets::FrameTargets;
 use super::view::View;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::gpu::material::{GpuMaterial, MaterialUniforms, BOUND_SLOTS};
 use crate::gpu::mesh::GpuMesh;
 use crate::gpu::pipelines::{ModelPipelines, PipelineKey};
@@ -98,14 +98,14 @@ impl Renderer {
         let (bloom, post) = fullscreen.map_err(|_| RenderError::PipelineThread)?;
         let defaults =
             DefaultTextures::new(device, &ctx.queue, &crate::load::builtin::stage_cube()?)
-                .map_err(|reason| upload_error("default textures", reason))?;
+                .map_err(RenderError::from)?;
         let lut = upload(
             device,
             &ctx.queue,
             &crate::load::lut::identity(),
             "identity lut",
         )
-        .map_err(|reason| upload_error("identity lut", reason))?;
+        .map_err(RenderError::from)?;
         let grid = super::grid::GridPass::new(device, &frame_layout);
         Ok(Renderer {
             ctx,
@@ -138,8 +138,8 @@ impl Renderer {
 
     /// Costly: replaces the colour grading LUT (a 16³ 3D texture).
     pub fn set_lut(&mut self, lut: &TextureData) -> Result<()> {
-        self.lut = upload(&self.ctx.device, &self.ctx.queue, lut, "lut")
-            .map_err(|reason| upload_error("lut", reason))?;
+        self.lut =
+            upload(&self.ctx.device, &self.ctx.queue, lut, "lut").map_err(RenderError::from)?;
         self.lut_generation += 1;
         Ok(())
     }
@@ -147,7 +147,7 @@ impl Renderer {
     /// Costly: replaces `#replace_cubemap`. Scenes uploaded before keep the old cube.
     pub fn set_stage_cube(&mut self, cube: &TextureData) -> Result<()> {
         let t = upload(&self.ctx.device, &self.ctx.queue, cube, "#replace_cubemap")
-            .map_err(|reason| upload_error("#replace_cubemap", reason))?;
+            .map_err(RenderError::from)?;
         self.defaults.set_stage_cube(t);
         Ok(())
     }
@@ -177,7 +177,7 @@ impl Renderer {
                     textures.insert(texture_key(name), Arc::new(t));
                 }
                 (Ok(_), Some(e)) => warnings.push(format!("texture {name}: {e}; not used")),
-                (Err(e), _) => warnings.push(e),
+                (Err(e), _) => warnings.push(e.to_string()),
             }
         }
         let mut materials = Vec::new();
@@ -687,14 +687,6 @@ fn rebind_post(
         );
         view.lut_generation = generation;
     }
-}
-
-fn upload_error(name: &str, reason: String) -> Error {
-    RenderError::Upload {
-        name: name.into(),
-        reason,
-    }
-    .into()
 }
 
 /// The output target's bytes as an image; a wrong byte count is a readback error.

@@ -136,13 +136,6 @@ impl Transition {
             _ => Err(SceneError::UnknownTransition(s.to_string())),
         }
     }
-
-    /// [`Transition::from_name`] with the message as a string, for `src/cli/render_cmd.rs`'s
-    /// `parse_transition`, which still collects strings. Transitional (issue 10): goes once that
-    /// caller uses `from_name`.
-    pub fn parse(s: &str) -> Result<Self, String> {
-        Self::from_name(s).map_err(|e| e.to_string())
-    }
 }
 
 /// Parses a channel mask like `r`, `rgb`, `a` into bits (R = 1, G = 2, B = 4, A = 8).

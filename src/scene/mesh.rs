@@ -128,13 +128,6 @@ impl Mesh {
         Ok(())
     }
 
-    /// [`Mesh::check`] with the message as a string, for `src/render/view_builder.rs`, which
-    /// still collects warnings as strings. Transitional (issue 10): goes once that caller uses
-    /// `check`.
-    pub fn validate(&self) -> Result<(), String> {
-        self.check().map_err(|e| e.to_string())
-    }
-
     /// Fills `tangents` from positions, normals and map1 when missing (per-triangle UV
     /// derivatives accumulated per vertex, then Gram-Schmidt against the normal). The sign is in
     /// the game's convention: the shader's bitangent −(N × T)·w points toward decreasing v, the

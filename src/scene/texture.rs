@@ -224,13 +224,6 @@ impl TextureData {
         Ok(out)
     }
 
-    /// [`TextureData::decode`] with the message as a string, for `src/render/prefilter.rs`'s
-    /// `mip0_linear`, which still wraps it in `Error::Other`. Transitional (issue 10): goes once
-    /// that caller uses `decode`.
-    pub fn decoded(&self) -> Result<TextureData, String> {
-        self.decode().map_err(|e| e.to_string())
-    }
-
     /// Mip 0 of every layer (or the whole volume) as straight RGBA8 bytes, for checks on the
     /// CPU (brightness advice). Costly for block formats.
     pub fn base_rgba8(&self) -> Result<Vec<u8>, SceneError> {

@@ -6,7 +6,8 @@ use naga::back::{glsl, hlsl, msl, spv};
 /// The back ends, in report order.
 pub const BACKENDS: [Stage; 4] = [Stage::Spirv, Stage::Msl, Stage::Hlsl, Stage::Glsl];
 
-/// Writes entry point `index` of `module` with `backend`; the error text says why not.
+/// Writes entry point `index` of `module` with `backend`; the error text says why not (four
+/// back ends' different error types, all reported as a diagnostic's message).
 pub fn write(
     backend: Stage,
     module: &naga::Module,

@@ -18,7 +18,8 @@ pub const MAX_NESTING: usize = 128;
 
 const OPERATOR_CHARS: &[u8] = b"+-*/%&|^<>!=~";
 
-/// Checks `source` against the limits; the error names the line of the statement.
+/// Checks `source` against the limits; the error names the line of the statement. Text: it
+/// becomes a shader diagnostic's message, as naga's errors do.
 pub fn check(source: &str) -> Result<(), String> {
     let bytes = source.as_bytes();
     let (mut i, mut line) = (0usize, 1usize);

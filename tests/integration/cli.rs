@@ -264,6 +264,7 @@ fn lut_files_parse_strip_and_cube() {
     );
     assert!(lut::parse_cube("LUT_3D_SIZE 2\n0 0 0\n")
         .expect_err("short")
+        .to_string()
         .contains("entries"));
     assert!(lut::parse_cube("LUT_3D_SIZE 2\n0 0 x\n").is_err());
 }

@@ -282,7 +282,7 @@ fn bc_textures_render_like_their_cpu_decode() {
             TextureFormat::Bc1Srgb,
         )
         .unwrap();
-        let texel = tex.decoded().unwrap().data[..4].to_vec();
+        let texel = tex.decode().unwrap().data[..4].to_vec();
         s.textures
             .iter_mut()
             .find(|(n, _)| n == "sample_emi")

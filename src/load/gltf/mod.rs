@@ -247,8 +247,7 @@ impl Loader<'_> {
         out.color_sets[0] = reader
             .read_colors(0)
             .map(|c| c.into_rgba_f32().map(|v| Vec4::from(v) * 0.5).collect());
-        out.validate()
-            .map_err(|e| LoadError::invalid(self.path, e))?;
+        out.check().map_err(|e| LoadError::invalid(self.path, e))?;
         if out.normals.is_none() {
             out.normals = Some(smooth_normals(&out.positions, &out.indices));
         }

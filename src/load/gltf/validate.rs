@@ -2,6 +2,8 @@
 //! panic (`unreachable!`, slice bounds, `count - 1` overflow) on accessor types they do not
 //! expect, on empty accessors and on data past the end of a buffer, and its own validation
 //! indexes `accessors` with the POSITION index unchecked: each is turned into a message here.
+//! The `String` errors are the rules' own wording (no foreign cause to carry); the loader makes
+//! each a `LoadError::Invalid` with the path.
 use gltf::accessor::{DataType, Dimensions};
 use gltf::json;
 use gltf::Semantic;
