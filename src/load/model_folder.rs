@@ -399,6 +399,8 @@ pub fn load(dir: &Path) -> Result<Scene> {
     let mut folder = read_folder(dir)?;
     if folder.mesh.is_none() {
         let path = folder.path(MESH_FILE);
+        // The folder lists each file's problem as `Error::File` (see its doc): the mesh's is
+        // the reason nothing can be drawn.
         return Err(folder
             .errors
             .drain(..)

@@ -90,6 +90,8 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     if meta.is_some() && !bak.exists() {
         let original = std::fs::read(&path).map_err(|e| Error::file(&path, e))?;
         let perms = meta.as_ref().map(|m| m.permissions());
+        // Saves report each file's problem as `Error::File` (see its doc), so the reason can be
+        // re-worded for the backup.
         replace_with(&bak, &original, perms).map_err(|e| match e {
             Error::File { reason, .. } => {
                 Error::file(&bak, format!("cannot keep the original: {reason}"))

@@ -39,6 +39,7 @@ fn subject(m: &Material) -> String {
 
 pub fn check_folder(folder: &ModelFolder, r: &mut CheckReport) {
     for e in &folder.errors {
+        // The folder lists each file's problem as `Error::File` (see its doc).
         let (file, reason) = match e {
             Error::File { path, reason } => (path.clone(), reason.clone()),
             other => (folder.dir.clone(), other.to_string()),
