@@ -27,7 +27,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if std::env::args().any(|a| a == "--passes") {
         // llvmpipe JIT-compiles a shader's state variant at its first draw, so the first frame's
         // passes carry the compile cost: submitted one at a time, each pass shows its own.
-        for (pass, ms) in r.profile_frame(&gpu, &cam, &s)? {
+        for (pass, ms) in r.profile_frame(&gpu, &cam, &s)?.passes {
             println!("first {pass:<15} {ms:>7.1} ms");
         }
     }

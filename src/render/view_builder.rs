@@ -9,7 +9,7 @@ use super::post::{PostPass, PostUniforms};
 use super::readback;
 use super::targets::FrameTargets;
 use super::view::View;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::gpu::material::{GpuMaterial, MaterialUniforms, BOUND_SLOTS};
 use crate::gpu::mesh::GpuMesh;
 use crate::gpu::pipelines::{ModelPipelines, PipelineKey};
@@ -21,7 +21,10 @@ use crate::scene::{Camera, Material, RenderPass, RenderSettings, Scene, TextureD
 use std::collections::HashMap;
 use std::sync::Arc;
 
+mod profile;
 mod shader_reload;
+
+pub use profile::{FrameProfile, Timing, TIMESTAMP_FEATURES};
 
 /// A scene on the GPU.
 pub struct GpuScene {
@@ -66,6 +69,8 @@ pub struct Renderer {
     pub(super) shadow: super::shadow::ShadowPass,
     /// (scene id, light direction bits) the shadow map was last drawn for.
     shadow_key: Option<(u64, [u32; 3])>,
+    /// The module of every registered program: built-in until hot reload replaces them.
+    modules: crate::shader_interface::registry::ProgramModules,
 }
 
 impl Renderer {
@@ -93,14 +98,14 @@ impl Renderer {
         let (bloom, post) = fullscreen.map_err(|_| RenderError::PipelineThread)?;
         let defaults =
             DefaultTextures::new(device, &ctx.queue, &crate::load::builtin::stage_cube()?)
-                .map_err(|reason| upload_error("default textures", reason))?;
+                .map_err(RenderError::from)?;
         let lut = upload(
             device,
             &ctx.queue,
             &crate::load::lut::identity(),
             "identity lut",
         )
-        .map_err(|reason| upload_error("identity lut", reason))?;
+        .map_err(RenderError::from)?;
         let grid = super::grid::GridPass::new(device, &frame_layout);
         Ok(Renderer {
             ctx,
@@ -118,6 +123,7 @@ impl Renderer {
             sized: None,
             shadow,
             shadow_key: None,
+            modules: Default::default(),
         })
     }
 
@@ -132,8 +138,8 @@ impl Renderer {
 
     /// Costly: replaces the colour grading LUT (a 16³ 3D texture).
     pub fn set_lut(&mut self, lut: &TextureData) -> Result<()> {
-        self.lut = upload(&self.ctx.device, &self.ctx.queue, lut, "lut")
-            .map_err(|reason| upload_error("lut", reason))?;
+        self.lut =
+            upload(&self.ctx.device, &self.ctx.queue, lut, "lut").map_err(RenderError::from)?;
         self.lut_generation += 1;
         Ok(())
     }
@@ -141,7 +147,7 @@ impl Renderer {
     /// Costly: replaces `#replace_cubemap`. Scenes uploaded before keep the old cube.
     pub fn set_stage_cube(&mut self, cube: &TextureData) -> Result<()> {
         let t = upload(&self.ctx.device, &self.ctx.queue, cube, "#replace_cubemap")
-            .map_err(|reason| upload_error("#replace_cubemap", reason))?;
+            .map_err(RenderError::from)?;
         self.defaults.set_stage_cube(t);
         Ok(())
     }
@@ -171,7 +177,7 @@ impl Renderer {
                     textures.insert(texture_key(name), Arc::new(t));
                 }
                 (Ok(_), Some(e)) => warnings.push(format!("texture {name}: {e}; not used")),
-                (Err(e), _) => warnings.push(e),
+                (Err(e), _) => warnings.push(e.to_string()),
             }
         }
         let mut materials = Vec::new();
@@ -488,43 +494,6 @@ impl Renderer {
         Ok(encoder.finish())
     }
 
-    /// Costly: renders one frame of the renderer's view with each pass submitted alone and
-    /// waited for, and returns (pass, milliseconds) in frame order. The times are wall-clock
-    /// per pass on the device queue (lavapipe runs on the CPU, so this is its GPU time; on a
-    /// real GPU it includes one submit's latency). Passes that did not run are left out.
-    pub fn profile_frame(
-        &mut self,
-        scene: &GpuScene,
-        camera: &Camera,
-        settings: &RenderSettings,
-    ) -> Result<Vec<(&'static str, f64)>> {
-        let (w, h) = self.check_size(settings)?;
-        self.ensure_targets(w, h, scene.sample_count);
-        let Some(mut view) = self.sized.take() else {
-            return Err(RenderError::NothingRendered.into());
-        };
-        // The shadow map is part of what is measured: draw it again.
-        self.shadow_key = None;
-        let device = self.ctx.device.clone();
-        let queue = self.ctx.queue.clone();
-        let result = self
-            .frame_ctx(&mut view, scene, camera, settings)
-            .map(|ctx| {
-                let mut times = Vec::new();
-                for pass in FRAME.into_iter().filter(|p| ctx.runs(*p)) {
-                    let mut encoder = device.create_command_encoder(&Default::default());
-                    ctx.encode(pass, &mut encoder);
-                    let start = std::time::Instant::now();
-                    queue.submit([encoder.finish()]);
-                    let _ = device.poll(wgpu::PollType::wait_indefinitely());
-                    times.push((pass.name(), start.elapsed().as_secs_f64() * 1000.0));
-                }
-                times
-            });
-        self.sized = Some(view);
-        result
-    }
-
     /// Renders and reads the final image back (sRGB RGBA8).
     pub fn render(
         &mut self,
@@ -718,14 +687,6 @@ fn rebind_post(
         );
         view.lut_generation = generation;
     }
-}
-
-fn upload_error(name: &str, reason: String) -> Error {
-    RenderError::Upload {
-        name: name.into(),
-        reason,
-    }
-    .into()
 }
 
 /// The output target's bytes as an image; a wrong byte count is a readback error.
