@@ -570,3 +570,54 @@ fn hot_reload_replaces_every_registered_program_and_an_edited_grid_changes_the_p
     assert_eq!(lines(&render(r.0)), (grey, 0));
     assert_no_gpu_errors(r.0);
 }
+
+/// The shadow programs are hot-reloaded too: a `shadow_moments.wgsl` that writes zero moments
+/// (every receiver behind the occluder) darkens a lit PBR ground after the reload, and the
+/// built-in shaders light it again.
+#[test]
+fn hot_reload_of_the_shadow_moments_program_changes_the_shadowing() {
+    use smush_viewer::load::demo::pbr_material;
+    use smush_viewer::shader_db::known;
+    let mut guard = renderer();
+    let r = RestoreBuiltin(&mut guard);
+    let mut scene = Scene::default();
+    let ground = pbr_material(
+        &mut scene,
+        "ground",
+        known::PBR,
+        RenderPass::Opaque,
+        [150, 150, 150, 255],
+        [0.0, 1.0, 1.0, 0.0],
+    );
+    add_quad(&mut scene, ground, Vec3::ZERO, Vec2::splat(2.0));
+    let gpu = r.0.upload_scene(&scene);
+    let mut s = settings(16, 16);
+    s.bloom = false;
+    s.light.direction = Vec3::new(1.0, 0.0, 1.0).normalize();
+    s.toggles.shadows = true;
+    let cam = front_ortho(2.0);
+    let lum = |r: &mut smush_viewer::render::Renderer| {
+        r.render_frame(&gpu, &cam, &s).unwrap();
+        let p = pixel(&r.read_hdr().unwrap(), 16, 8, 8);
+        p[0] + p[1] + p[2]
+    };
+    let lit = lum(r.0);
+    assert!(lit > 0.05, "the ground is lit: {lit}");
+
+    let dir = shader_copy("reload_shadow");
+    let moments = dir.join("shadow_moments.wgsl");
+    let src = std::fs::read_to_string(&moments).unwrap();
+    let zero = src.replace("return m * 0.25;", "return m * 0.0;");
+    assert_ne!(zero, src, "fs_moments' return moved: update this test");
+    std::fs::write(&moments, zero).unwrap();
+    r.0.reload_shaders_from_dir(&dir).unwrap();
+    let shadowed = lum(r.0);
+    assert!(
+        shadowed < 0.7 * lit,
+        "zero moments shadow the ground: {shadowed} vs {lit}"
+    );
+
+    r.0.reload_shaders(&builtin_set()).unwrap();
+    assert!((lum(r.0) - lit).abs() < 1e-4);
+    assert_no_gpu_errors(r.0);
+}
