@@ -4,6 +4,7 @@
 //! → front ends (`cli`). `shader_db` (the game's program table), `shader_interface` (the Rust
 //! side of the WGSL, generated at build time, and the shader registry) and `twin` (CPU
 //! references of the shader formulas) are read by all of them.
+pub mod anim;
 pub mod app;
 pub mod cli;
 pub mod error;

@@ -1,0 +1,26 @@
+//! Animation on the CPU: nuanmb tracks, the posed skeleton, skinning and mesh visibility.
+//!
+//! Data flows `Animation` (a `.nuanmb` read by ssbh_data) + `Skeleton` (a `.nusktb`) → `Pose`
+//! at a frame (local, world and skinning matrices) → `skin` (vertices moved by the pose). The
+//! GPU skinning pass uploads the same skinning matrices and influences, and its tests compare
+//! against [`skin::skin`]; the CLI and viewer sample frames through [`Animation::clamp`], so a
+//! frame outside the animation is clamped and reported rather than extrapolated.
+//!
+//! Not here yet: helper bones (`model.nuhlpb` constraints), renormal after skinning, applying
+//! material values to the GPU parameter blocks.
+pub mod animation;
+pub mod error;
+pub mod pose;
+pub mod sample;
+pub mod skin;
+pub mod visibility;
+
+pub use animation::{
+    Animation, BoneTransform, IgnoredTrack, MaterialKeys, MaterialParam, MaterialTrack,
+    MaterialValue, TransformTrack, VisibilityTrack,
+};
+pub use error::AnimError;
+pub use pose::{Pose, Skeleton};
+pub use sample::FrameTime;
+pub use skin::{bind, skin, Binding, MeshBinding, SkinVertices, VertexInfluences, MAX_INFLUENCES};
+pub use visibility::{default_visible, visibility_key, visible_at};

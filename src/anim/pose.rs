@@ -1,0 +1,237 @@
+//! The skeleton posed at a frame: local, world and skinning matrices per bone.
+//!
+//! [`Skeleton::new`] validates the nusktb's hierarchy once (a parent index past the end or a
+//! cycle is an error) and orders the bones parents first, so posing is one pass over the bones
+//! (linear in bone count, whatever order the file lists them in).
+//!
+//! A bone's animated local matrix is `T · C · R · S` (translation, scale compensation, rotation,
+//! scale), where `C` undoes the immediate parent's *local* scale when the track compensates scale
+//! (see [`crate::anim::animation`] for the flags). The parent's local scale is its animated scale
+//! when it has a track and its rest scale otherwise; ssbh_wgpu uses 1 for an unanimated parent,
+//! which differs only for skeletons whose rest pose is scaled. Bones without a track keep their
+//! rest matrix exactly (not decomposed and rebuilt, so a static bone carries no rounding).
+use std::collections::HashMap;
+
+use glam::{Mat3, Mat4, Vec3};
+use ssbh_data::skel_data::SkelData;
+
+use super::animation::Animation;
+use super::error::AnimError;
+
+/// A validated skeleton with its rest pose.
+#[derive(Debug, Clone)]
+pub struct Skeleton {
+    names: Vec<String>,
+    parents: Vec<Option<usize>>,
+    rest_local: Vec<Mat4>,
+    rest_world: Vec<Mat4>,
+    inv_rest_world: Vec<Mat4>,
+    /// Bone indices, every parent before its children.
+    order: Vec<usize>,
+    index: HashMap<String, usize>,
+}
+
+impl Skeleton {
+    pub fn new(skel: &SkelData) -> Result<Skeleton, AnimError> {
+        let count = skel.bones.len();
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); count];
+        let mut roots = Vec::new();
+        for (i, b) in skel.bones.iter().enumerate() {
+            match b.parent_index {
+                Some(p) if p >= count => {
+                    return Err(AnimError::BadParent {
+                        bone: b.name.clone(),
+                        index: i,
+                        parent: p,
+                        count,
+                    })
+                }
+                Some(p) => children[p].push(i),
+                None => roots.push(i),
+            }
+        }
+        // Breadth first from the roots: a bone in a cycle is never reached.
+        let mut order = roots;
+        let mut next = 0;
+        while let Some(&i) = order.get(next) {
+            order.extend_from_slice(&children[i]);
+            next += 1;
+        }
+        if order.len() < count {
+            let mut reached = vec![false; count];
+            for &i in &order {
+                reached[i] = true;
+            }
+            let bone = reached
+                .iter()
+                .position(|r| !r)
+                .and_then(|i| skel.bones.get(i))
+                .map(|b| b.name.clone())
+                .unwrap_or_default();
+            return Err(AnimError::ParentCycle { bone });
+        }
+
+        let rest_local: Vec<Mat4> = skel
+            .bones
+            .iter()
+            .map(|b| Mat4::from_cols_array_2d(&b.transform))
+            .collect();
+        let parents: Vec<Option<usize>> = skel.bones.iter().map(|b| b.parent_index).collect();
+        let rest_world = world_of(&order, &parents, &rest_local);
+        let inv_rest_world = rest_world.iter().map(|m| m.inverse()).collect();
+        let names: Vec<String> = skel.bones.iter().map(|b| b.name.clone()).collect();
+        // The first bone of a name wins, as a name lookup in the game would find it first.
+        let mut index = HashMap::with_capacity(count);
+        for (i, n) in names.iter().enumerate() {
+            index.entry(n.clone()).or_insert(i);
+        }
+        Ok(Skeleton {
+            names,
+            parents,
+            rest_local,
+            rest_world,
+            inv_rest_world,
+            order,
+            index,
+        })
+    }
+
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
+    }
+    pub fn bone_index(&self, name: &str) -> Option<usize> {
+        self.index.get(name).copied()
+    }
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+    pub fn parent(&self, bone: usize) -> Option<usize> {
+        self.parents.get(bone).copied().flatten()
+    }
+    pub fn rest_world(&self) -> &[Mat4] {
+        &self.rest_world
+    }
+
+    /// The rest pose (what a model shows with no animation): skinning matrices are identity.
+    pub fn rest_pose(&self) -> Pose {
+        Pose::from_local(self, self.rest_local.clone())
+    }
+
+    /// The pose at `frame` (clamped to the animation; [`Animation::clamp`] says whether it was).
+    pub fn pose(&self, anim: &Animation, frame: f32) -> Pose {
+        let f = anim.clamp(frame).frame;
+        // Per bone: the animated local transform's pieces, or None for the rest matrix.
+        let mut tracks = vec![None; self.len()];
+        for t in &anim.transforms {
+            if let Some(i) = self.bone_index(t.bone()) {
+                tracks[i] = Some(t);
+            }
+        }
+        let local_scale: Vec<Vec3> = (0..self.len())
+            .map(|i| match tracks[i] {
+                Some(t) if !t.flags().override_scale => t.sample(f).scale,
+                _ => self.rest_local[i].to_scale_rotation_translation().0,
+            })
+            .collect();
+        let local = (0..self.len())
+            .map(|i| {
+                let Some(track) = tracks[i] else {
+                    return self.rest_local[i];
+                };
+                let s = track.sample(f);
+                let flags = track.flags();
+                let (rs, rr, rt) = self.rest_local[i].to_scale_rotation_translation();
+                let scale = if flags.override_scale { rs } else { s.scale };
+                let rotation = if flags.override_rotation {
+                    rr
+                } else {
+                    s.rotation
+                };
+                let translation = if flags.override_translation {
+                    rt
+                } else {
+                    s.translation
+                };
+                let compensation = match self.parent(i) {
+                    Some(p) if track.compensate_scale() => safe_recip(local_scale[p]),
+                    _ => Vec3::ONE,
+                };
+                Mat4::from_translation(translation)
+                    * Mat4::from_scale(compensation)
+                    * Mat4::from_quat(rotation)
+                    * Mat4::from_scale(scale)
+            })
+            .collect();
+        Pose::from_local(self, local)
+    }
+}
+
+/// 1/s per axis; a zero scale (the game hides parts by scaling them to 0) compensates as 1
+/// rather than producing infinities.
+fn safe_recip(s: Vec3) -> Vec3 {
+    let r = |x: f32| if x.abs() > 1e-8 { 1.0 / x } else { 1.0 };
+    Vec3::new(r(s.x), r(s.y), r(s.z))
+}
+
+fn world_of(order: &[usize], parents: &[Option<usize>], local: &[Mat4]) -> Vec<Mat4> {
+    let mut world = local.to_vec();
+    for &i in order {
+        if let Some(p) = parents[i] {
+            world[i] = world[p] * local[i];
+        }
+    }
+    world
+}
+
+/// The matrices of a posed skeleton, indexed like the nusktb's bones.
+#[derive(Debug, Clone)]
+pub struct Pose {
+    /// Each bone relative to its parent.
+    pub local: Vec<Mat4>,
+    /// Each bone in model space: what rigid meshes parented to the bone follow.
+    pub world: Vec<Mat4>,
+    /// `world × inverse(rest world)`: moves a bind-pose vertex with the bone.
+    pub skinning: Vec<Mat4>,
+    /// The normal matrix of each skinning matrix (see [`normal_matrix`]).
+    pub skinning_normal: Vec<Mat3>,
+}
+
+impl Pose {
+    fn from_local(skel: &Skeleton, local: Vec<Mat4>) -> Pose {
+        let world = world_of(&skel.order, &skel.parents, &local);
+        let skinning: Vec<Mat4> = world
+            .iter()
+            .zip(&skel.inv_rest_world)
+            .map(|(w, inv)| *w * *inv)
+            .collect();
+        let skinning_normal = skinning
+            .iter()
+            .map(|m| normal_matrix(Mat3::from_mat4(*m)))
+            .collect();
+        Pose {
+            local,
+            world,
+            skinning,
+            skinning_normal,
+        }
+    }
+}
+
+/// The matrix that carries normals under `m`: the inverse transpose, which keeps normals
+/// perpendicular to the surface under non-uniform scale. It is computed as the cofactor matrix
+/// divided by the determinant; for a (near) singular `m`, a bone scaled to zero, the cofactor
+/// matrix is used undivided, which points the same way and stays finite. Normals are
+/// normalised after blending, so the overall length does not matter.
+pub fn normal_matrix(m: Mat3) -> Mat3 {
+    let (c0, c1, c2) = (m.x_axis, m.y_axis, m.z_axis);
+    let cofactor = Mat3::from_cols(c1.cross(c2), c2.cross(c0), c0.cross(c1));
+    let det = c0.dot(c1.cross(c2));
+    if det.abs() > 1e-12 {
+        cofactor * (1.0 / det)
+    } else {
+        cofactor
+    }
+}
