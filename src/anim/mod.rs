@@ -15,6 +15,9 @@ pub mod sample;
 pub mod skin;
 pub mod visibility;
 
+#[cfg(test)]
+mod tests;
+
 pub use animation::{
     Animation, BoneTransform, IgnoredTrack, MaterialKeys, MaterialParam, MaterialTrack,
     MaterialValue, TransformTrack, VisibilityTrack,

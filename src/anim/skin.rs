@@ -19,7 +19,7 @@
 //! are renormalised; their w (the bitangent sign) is kept. The fragment shader re-orthogonalises
 //! the frame, as the game's does.
 use glam::{Mat3, Mat4, Vec3, Vec4};
-use ssbh_data::mesh_data::MeshObjectData;
+use ssbh_data::mesh_data::{AttributeData, MeshObjectData, VectorData};
 
 use super::error::AnimError;
 use super::pose::{Pose, Skeleton};
@@ -142,29 +142,31 @@ pub struct SkinVertices {
 
 impl SkinVertices {
     /// The object's first position, normal and tangent attributes (Position0, Normal0,
-    /// Tangent0); a tangent stored without w gets w = 1.
+    /// Tangent0). A tangent keeps its stored w (the bitangent sign; ssbh_data's
+    /// `to_vec4_with_w` would overwrite it); one stored without w gets w = 1.
     pub fn from_object(object: &MeshObjectData) -> SkinVertices {
-        let first = |a: &[ssbh_data::mesh_data::AttributeData], w: f32| -> Vec<Vec4> {
-            a.first()
-                .map(|a| {
-                    a.data
-                        .to_vec4_with_w(w)
-                        .into_iter()
-                        .map(Vec4::from)
-                        .collect()
-                })
-                .unwrap_or_default()
+        let first = |a: &[AttributeData]| -> Vec<Vec4> {
+            match a.first().map(|a| &a.data) {
+                Some(VectorData::Vector4(v)) => v.iter().map(|x| Vec4::from(*x)).collect(),
+                Some(VectorData::Vector3(v)) => {
+                    v.iter().map(|x| Vec3::from(*x).extend(1.0)).collect()
+                }
+                Some(VectorData::Vector2(v)) => {
+                    v.iter().map(|[x, y]| Vec4::new(*x, *y, 0.0, 1.0)).collect()
+                }
+                None => Vec::new(),
+            }
         };
         SkinVertices {
-            positions: first(&object.positions, 1.0)
+            positions: first(&object.positions)
                 .iter()
                 .map(|v| v.truncate())
                 .collect(),
-            normals: first(&object.normals, 0.0)
+            normals: first(&object.normals)
                 .iter()
                 .map(|v| v.truncate())
                 .collect(),
-            tangents: first(&object.tangents, 1.0),
+            tangents: first(&object.tangents),
         }
     }
 }
