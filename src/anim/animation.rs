@@ -87,7 +87,7 @@ pub struct VisibilityTrack {
 }
 
 impl VisibilityTrack {
-    /// The node's name: the part of a mesh object's name before `_VIS`.
+    /// The node's name: the part of a mesh object's name before `_VIS_`.
     pub fn name(&self) -> &str {
         &self.name
     }

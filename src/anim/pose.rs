@@ -15,7 +15,7 @@ use std::collections::HashMap;
 use glam::{Mat3, Mat4, Vec3};
 use ssbh_data::skel_data::SkelData;
 
-use super::animation::Animation;
+use super::animation::{Animation, BoneTransform};
 use super::error::AnimError;
 
 /// A validated skeleton with its rest pose.
@@ -26,6 +26,8 @@ pub struct Skeleton {
     rest_local: Vec<Mat4>,
     rest_world: Vec<Mat4>,
     inv_rest_world: Vec<Mat4>,
+    /// The rest local matrices decomposed, for override flags and scale compensation.
+    rest_parts: Vec<BoneTransform>,
     /// Bone indices, every parent before its children.
     order: Vec<usize>,
     index: HashMap<String, usize>,
@@ -79,6 +81,17 @@ impl Skeleton {
         let parents: Vec<Option<usize>> = skel.bones.iter().map(|b| b.parent_index).collect();
         let rest_world = world_of(&order, &parents, &rest_local);
         let inv_rest_world = rest_world.iter().map(|m| m.inverse()).collect();
+        let rest_parts = rest_local
+            .iter()
+            .map(|m| {
+                let (scale, rotation, translation) = m.to_scale_rotation_translation();
+                BoneTransform {
+                    translation,
+                    rotation,
+                    scale,
+                }
+            })
+            .collect();
         let names: Vec<String> = skel.bones.iter().map(|b| b.name.clone()).collect();
         // The first bone of a name wins, as a name lookup in the game would find it first.
         let mut index = HashMap::with_capacity(count);
@@ -91,6 +104,7 @@ impl Skeleton {
             rest_local,
             rest_world,
             inv_rest_world,
+            rest_parts,
             order,
             index,
         })
@@ -123,49 +137,62 @@ impl Skeleton {
     /// The pose at `frame` (clamped to the animation; [`Animation::clamp`] says whether it was).
     pub fn pose(&self, anim: &Animation, frame: f32) -> Pose {
         let f = anim.clamp(frame).frame;
-        // Per bone: the animated local transform's pieces, or None for the rest matrix.
-        let mut tracks = vec![None; self.len()];
+        // Per bone: the sampled track (after its override flags) and whether it compensates
+        // scale, or None to keep the rest matrix.
+        let mut animated: Vec<Option<(BoneTransform, bool)>> = vec![None; self.len()];
         for t in &anim.transforms {
-            if let Some(i) = self.bone_index(t.bone()) {
-                tracks[i] = Some(t);
-            }
+            let Some(i) = self.bone_index(t.bone()) else {
+                continue;
+            };
+            let s = t.sample(f);
+            let flags = t.flags();
+            let rest = self.rest_parts[i];
+            let parts = BoneTransform {
+                translation: pick(flags.override_translation, rest.translation, s.translation),
+                rotation: pick(flags.override_rotation, rest.rotation, s.rotation),
+                scale: pick(flags.override_scale, rest.scale, s.scale),
+            };
+            animated[i] = Some((parts, t.compensate_scale()));
         }
-        let local_scale: Vec<Vec3> = (0..self.len())
-            .map(|i| match tracks[i] {
-                Some(t) if !t.flags().override_scale => t.sample(f).scale,
-                _ => self.rest_local[i].to_scale_rotation_translation().0,
-            })
-            .collect();
+        let local_scale = |i: usize| match animated[i] {
+            Some((t, _)) => t.scale,
+            None => self.rest_parts[i].scale,
+        };
         let local = (0..self.len())
             .map(|i| {
-                let Some(track) = tracks[i] else {
+                let Some((t, compensate)) = animated[i] else {
                     return self.rest_local[i];
                 };
-                let s = track.sample(f);
-                let flags = track.flags();
-                let (rs, rr, rt) = self.rest_local[i].to_scale_rotation_translation();
-                let scale = if flags.override_scale { rs } else { s.scale };
-                let rotation = if flags.override_rotation {
-                    rr
-                } else {
-                    s.rotation
-                };
-                let translation = if flags.override_translation {
-                    rt
-                } else {
-                    s.translation
-                };
                 let compensation = match self.parent(i) {
-                    Some(p) if track.compensate_scale() => safe_recip(local_scale[p]),
+                    Some(p) if compensate => safe_recip(local_scale(p)),
                     _ => Vec3::ONE,
                 };
-                Mat4::from_translation(translation)
+                Mat4::from_translation(t.translation)
                     * Mat4::from_scale(compensation)
-                    * Mat4::from_quat(rotation)
-                    * Mat4::from_scale(scale)
+                    * Mat4::from_quat(t.rotation)
+                    * Mat4::from_scale(t.scale)
             })
             .collect();
         Pose::from_local(self, local)
+    }
+
+    /// Bones the animation's transform tracks name but the skeleton lacks (ignored when
+    /// posing; `check` warns about them).
+    pub fn missing_bones<'a>(&self, anim: &'a Animation) -> Vec<&'a str> {
+        anim.transforms
+            .iter()
+            .map(|t| t.bone())
+            .filter(|b| self.bone_index(b).is_none())
+            .collect()
+    }
+}
+
+/// The rest value when the override flag is set, the track's otherwise.
+fn pick<T>(overridden: bool, rest: T, animated: T) -> T {
+    if overridden {
+        rest
+    } else {
+        animated
     }
 }
 

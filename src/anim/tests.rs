@@ -2,6 +2,7 @@
 //! and read back through [`Animation::from_file`], checked against hand-computed values.
 use std::f32::consts::FRAC_1_SQRT_2;
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use glam::{Mat4, Quat, Vec3, Vec4};
 use ssbh_data::anim_data::{
@@ -135,8 +136,11 @@ fn sample_anim() -> AnimData {
     )
 }
 
+/// A fresh path per call: the tests run in parallel and must not share files.
 fn temp_path(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("smush_anim_{}", std::process::id()));
+    static NEXT: AtomicUsize = AtomicUsize::new(0);
+    let n = NEXT.fetch_add(1, Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!("smush_anim_{}_{n}", std::process::id()));
     let _ = std::fs::create_dir_all(&dir);
     dir.join(name)
 }
@@ -146,7 +150,7 @@ fn read_back() -> Animation {
     let path = temp_path("sample.nuanmb");
     sample_anim().write_to_file(&path).unwrap();
     let anim = Animation::from_file(&path).unwrap();
-    let _ = std::fs::remove_file(&path);
+    let _ = path.parent().map(std::fs::remove_dir_all);
     anim
 }
 
@@ -242,6 +246,7 @@ fn frames_outside_clamp_and_say_so() {
     assert!(anim.clamp(5.0).clamped);
     assert!(anim.clamp(-1.0).clamped);
     assert!(!anim.clamp(2.0).clamped);
+    assert!(skel.missing_bones(&anim).is_empty());
     let after = skel.pose(&anim, 5.0);
     assert_v3(after.world[0].w_axis.truncate(), Vec3::new(5.0, 0.0, 0.0));
     let before = skel.pose(&anim, -1.0);
@@ -411,7 +416,13 @@ fn visibility_track_overrides_the_rest_rule() {
 
 fn one_bone_anim(track: TrackData, parent_scale: Option<Vec3>) -> (Skeleton, Animation) {
     let skel = Skeleton::new(&two_bones()).unwrap();
-    let mut nodes = vec![node("Arm", vec![track])];
+    // "Tail" is not in the skeleton: posing ignores it.
+    let tail = xform(Vec3::ZERO, Quat::IDENTITY, Vec3::ONE);
+    let tail = node(
+        "Tail",
+        vec![self::track("Transform", TrackValues::Transform(vec![tail]))],
+    );
+    let mut nodes = vec![node("Arm", vec![track]), tail];
     if let Some(s) = parent_scale {
         let t = xform(Vec3::new(1.0, 0.0, 0.0), Quat::IDENTITY, s);
         nodes.push(node(
@@ -456,6 +467,7 @@ fn override_flags_take_the_rest_pose() {
     let mut t = track("Transform", TrackValues::Transform(vec![arm]));
     t.transform_flags.override_translation = true;
     let (skel, anim) = one_bone_anim(t, None);
+    assert_eq!(skel.missing_bones(&anim), vec!["Tail"]);
     let pose = skel.pose(&anim, 0.0);
     // Translation from the skeleton (2 up), rotation still from the track.
     assert_v3(pose.local[1].w_axis.truncate(), Vec3::new(0.0, 2.0, 0.0));
@@ -592,7 +604,7 @@ fn broken_animations_are_typed_errors() {
     let path = temp_path("broken.nuanmb");
     std::fs::write(&path, b"not an animation").unwrap();
     let err = Animation::from_file(&path).unwrap_err();
-    let _ = std::fs::remove_file(&path);
+    let _ = path.parent().map(std::fs::remove_dir_all);
     assert!(matches!(err, AnimError::Read { .. }));
     assert!(err.to_string().contains("broken.nuanmb"), "{err}");
 }

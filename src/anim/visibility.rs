@@ -5,16 +5,16 @@
 //! show. Without an animation, a viewer needs a rule for the fighter at rest. [`default_visible`]
 //! uses SSBH Editor's "hide expressions" convention: a mesh object whose lower-cased name
 //! contains one of [`EXPRESSION_WORDS`] is hidden, unless it contains one of [`SHOWN_AT_REST`]
-//! (the open-eyed face `Openblink`, the neutral face `FaceN`, `Belly_low`, which is a body part
-//! and not a low-poly copy). It is a naming heuristic: a stage model or a custom mod with an
-//! unusual name can be hidden wrongly, which is why the mesh list lets the user toggle each one
-//! and why any visibility track overrides it.
+//! (the open-eyed face `Openblink`, the neutral face `FaceN`, and `Belly_low`, which SSBH Editor
+//! also keeps despite its `_low`). It is a naming heuristic: a stage model or a mod with unusual
+//! names can be hidden wrongly, so any visibility track overrides it, and so should the viewer's
+//! per-mesh toggles (not built yet).
 //!
-//! Visibility tracks name mesh objects by the part of their name before `_VIS` (a track
+//! Visibility tracks name mesh objects by the part of their name before `_VIS_` (a track
 //! `EyeL` drives `EyeL_VIS_O_OBJShape`; every mesh object of that name, whatever its subindex).
-//! A name without `_VIS` is matched whole. The comparison ignores ASCII case, as the game's
-//! Hash40 name lookups do. ssbh_wgpu matches by plain prefix (`Eye` would also drive `EyeL_…`);
-//! matching the whole key avoids that.
+//! A name without `_VIS_` is matched whole. The comparison ignores ASCII case (hand-edited
+//! animations and models do not always agree on it). ssbh_wgpu matches by plain prefix (`Eye`
+//! would also drive `EyeL_…`); matching the whole key avoids that.
 use super::animation::Animation;
 
 /// Name fragments of meshes the game shows only during some animations (lower case).
@@ -69,11 +69,12 @@ pub fn default_visible(mesh_object_name: &str) -> bool {
     !EXPRESSION_WORDS.iter().any(|w| name.contains(w))
 }
 
-/// The part of a mesh object's name a visibility track names: everything before `_VIS`
-/// (any case), or the whole name.
+/// The part of a mesh object's name a visibility track names: everything before `_VIS_`
+/// (any case; with the trailing underscore so `Helmet_Visor_VIS_O_OBJShape` keeps its
+/// `_Visor`), or the whole name.
 pub fn visibility_key(mesh_object_name: &str) -> &str {
     let lower = mesh_object_name.to_ascii_lowercase();
-    match lower.find("_vis") {
+    match lower.find("_vis_") {
         // ASCII lower-casing keeps byte offsets, so the index is valid in the original.
         Some(i) => mesh_object_name.get(..i).unwrap_or(mesh_object_name),
         None => mesh_object_name,
@@ -133,5 +134,9 @@ mod tests {
         assert_eq!(visibility_key("EyeL_VIS_O_OBJShape"), "EyeL");
         assert_eq!(visibility_key("eyel_vis_o_objshape"), "eyel");
         assert_eq!(visibility_key("Body"), "Body");
+        assert_eq!(
+            visibility_key("Helmet_Visor_VIS_O_OBJShape"),
+            "Helmet_Visor"
+        );
     }
 }
