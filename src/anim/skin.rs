@@ -3,21 +3,23 @@
 //! A mesh object is bound one of three ways ([`Binding`]):
 //! - **skinned**: it has bone influences (ssbh_data `BoneInfluence`: a bone name and
 //!   `(vertex, weight)` pairs). Each vertex keeps at most [`MAX_INFLUENCES`] = 4 influences, the
-//!   game's limit (its skinning shader reads 4 bone indices and weights per vertex); extra ones
-//!   keep the 4 largest weights and are counted so `check` can report them. Weights are used as
-//!   stored, not renormalised, as the game does; `check` warns when they do not sum to 1. A
-//!   vertex no influence names stays where it is.
+//!   game's limit (shared/reference/material_facts.md §9.3); a vertex with more keeps its 4
+//!   largest weights and is counted so `check` can report it. Weights are used as stored, not
+//!   renormalised, so a model shows what its file holds; `check` is the place that warns when
+//!   they do not sum to 1. A vertex no influence names stays where it is.
 //!   `p' = Σ wᵢ Sᵢ p` with `Sᵢ` the bone's skinning matrix (world × inverse rest world).
-//! - **rigid**: no influences but a parent bone: the numshb stores such vertices in the bone's
-//!   space, so they follow the bone's world matrix (the loader bakes the rest world matrix; an
-//!   animated frame uses the animated one).
+//! - **rigid**: no influences but a parent bone. Such vertices are stored in the bone's space
+//!   (ssbh_data: "transformed by the parent bone's world transform"), so they take the bone's
+//!   animated world matrix. The loader today bakes the rest world matrix into them instead; the
+//!   GPU pass must start from the stored vertices.
 //! - **unbound**: neither (or an unknown parent bone): drawn as stored.
 //!
 //! Normals use each bone's normal matrix (the inverse transpose, [`super::pose::normal_matrix`])
 //! blended by the same weights and renormalised, so they stay perpendicular to the surface under
-//! non-uniform scale. Tangents are surface directions and use the skinning matrix itself, then
-//! are renormalised; their w (the bitangent sign) is kept. The fragment shader re-orthogonalises
-//! the frame, as the game's does.
+//! non-uniform scale. Tangents are surface directions: they take the skinning matrix itself and
+//! are renormalised, keeping w (the bitangent sign). The normal and tangent are not
+//! re-orthogonalised here: the model shader normalises its frame per fragment and rebuilds the
+//! bitangent (material_facts §9.2).
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use ssbh_data::mesh_data::{AttributeData, MeshObjectData, VectorData};
 
