@@ -168,3 +168,35 @@ fn unknown_material_tracks_are_listed_not_dropped() {
     assert_eq!(anim.ignored.len(), 2);
     assert_eq!(anim.ignored[0].track, "CustomVector99");
 }
+
+#[test]
+fn scale_compensation_and_flags_survive_the_file() {
+    let keys = |n: usize| {
+        (0..n)
+            .map(|i| xform(Vec3::new(i as f32, 0.0, 0.0), Quat::IDENTITY, Vec3::ONE))
+            .collect::<Vec<_>>()
+    };
+    // A short (direct) track and a long one ssbh_data compresses.
+    for frames in [3usize, 40] {
+        let mut t = track("Transform", TrackValues::Transform(keys(frames)));
+        t.compensate_scale = true;
+        t.transform_flags.override_rotation = true;
+        let data = anim_data(
+            frames as f32 - 1.0,
+            vec![GroupData {
+                group_type: GroupType::Transform,
+                nodes: vec![node("Arm", vec![t])],
+            }],
+        );
+        let path = temp_path("flags.nuanmb");
+        data.write_to_file(&path).unwrap();
+        let anim = Animation::from_file(&path).unwrap();
+        let _ = path.parent().map(std::fs::remove_dir_all);
+        let arm = anim.transform_track("Arm").unwrap();
+        assert!(arm.compensate_scale(), "{frames} frames");
+        assert!(arm.flags().override_rotation);
+        assert_eq!(arm.keys().len(), frames);
+        let mid = arm.sample(1.5).translation.x;
+        assert!((mid - 1.5).abs() < 1e-3, "{frames} frames: {mid}");
+    }
+}
