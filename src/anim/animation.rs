@@ -13,8 +13,9 @@
 //! - `override_compensate_scale`: turns scale compensation off for the whole track
 //!   (ssbh_lib documents it so, with a note that it may mean scale inheritance instead).
 //!
-//! ssbh_data 0.19 has no inherit-scale or inherit-rotation flag (older versions had an
-//! `inherit_scale` option, since removed), so every bone inherits its parent's full transform.
+//! ssbh_data 0.19 exposes no inherit-scale or inherit-rotation flag (older ssbh_wgpu code carried
+//! an `inherit_scale` per bone; the current API has none), so every bone inherits its parent's
+//! full transform.
 use std::path::Path;
 
 use glam::{Quat, Vec3, Vec4};
