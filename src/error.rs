@@ -13,6 +13,8 @@ pub enum Error {
     App(#[from] crate::app::AppError),
     #[error(transparent)]
     Render(#[from] crate::render::RenderError),
+    #[error(transparent)]
+    Anim(#[from] crate::anim::AnimError),
     /// A file's error whose cause is only text: ssbh_data's readers return a `Box<dyn Error>`
     /// that is not `Send` (kept as its one-line message), and the model folder, its check report
     /// and saves list every file's problem this way, ssbh files and textures alike. Causes with
