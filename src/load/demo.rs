@@ -230,5 +230,8 @@ fn add_alpha_plane(scene: &mut Scene) {
         Vec2::new(2.0, 1.6),
     );
     plane.material = Some("alpha_plane".into());
+    // Glass: the game's transparent models turn numshexb cast_shadow off (docs/design.md,
+    // Variance shadow map), so the pane does not shade the spheres behind it.
+    plane.cast_shadow = false;
     scene.meshes.push(plane);
 }
