@@ -43,4 +43,6 @@ const PROGRAM_DUAL_NORMAL: u32 = 32768u;
 const PROGRAM_SPRITE_SHEET: u32 = 65536u;
 const PROGRAM_UV_TRANSFORM2: u32 = 131072u;
 const PROGRAM_UV_TRANSFORM3: u32 = 262144u;
+// No light input at all (Program::unlit): the albedo is drawn unlit.
+const PROGRAM_UNLIT: u32 = 524288u;
 

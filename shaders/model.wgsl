@@ -5,7 +5,7 @@
 #import smush::common::PI
 #import smush::frame::{TRANSITION_NONE, TRANSITION_DITTO, RENDER_DIFFUSE, RENDER_SPECULAR, RENDER_EMISSION, RENDER_RIM, RENDER_VERTEX_COLOR, RENDER_VERTEX_COLOR_SCALE, RENDER_SHADOWS, DEBUG_SHADED, DEBUG_BASIC, DEBUG_NORMALS, DEBUG_BITANGENTS, DEBUG_UNLIT, DEBUG_ALBEDO, DEBUG_POSITION0, DEBUG_NORMAL0, DEBUG_TANGENT0, DEBUG_COMPLEXITY, DEBUG_TEXTURE, DEBUG_UV, DEBUG_COLOR_SET, DEBUG_COLOR_SET_RAW}
 #import smush::mesh::ATTR_COLOR_SET1
-#import smush::material::{PROGRAM_DISCARD, PROGRAM_PREMULTIPLIED, PROGRAM_RECEIVES_SHADOW, PROGRAM_SH, PROGRAM_LIGHTING, PROGRAM_ANISOTROPIC_ROTATION, PROGRAM_UNKNOWN, PROGRAM_SKIN, PROGRAM_ANISOTROPIC, PROGRAM_UV_TRANSFORM, PROGRAM_CONSTANT_PRM, PROGRAM_RIM, PROGRAM_ALPHA_FLOOR, PROGRAM_ANGLE_FADE, PROGRAM_ALPHA_OVERRIDE, PROGRAM_DUAL_NORMAL, PROGRAM_SPRITE_SHEET, PROGRAM_UV_TRANSFORM2, PROGRAM_UV_TRANSFORM3}
+#import smush::material::{PROGRAM_DISCARD, PROGRAM_PREMULTIPLIED, PROGRAM_RECEIVES_SHADOW, PROGRAM_SH, PROGRAM_LIGHTING, PROGRAM_ANISOTROPIC_ROTATION, PROGRAM_UNKNOWN, PROGRAM_SKIN, PROGRAM_ANISOTROPIC, PROGRAM_UV_TRANSFORM, PROGRAM_CONSTANT_PRM, PROGRAM_RIM, PROGRAM_ALPHA_FLOOR, PROGRAM_ANGLE_FADE, PROGRAM_ALPHA_OVERRIDE, PROGRAM_DUAL_NORMAL, PROGRAM_SPRITE_SHEET, PROGRAM_UV_TRANSFORM2, PROGRAM_UV_TRANSFORM3, PROGRAM_UNLIT}
 #import smush::material_model::{transform_uv, scrolled, sprite_sheet_uv, scale_color_set, blend_layer, layer_factor, roughness_to_lod, nor_tangent_normal, combine_dual_nor, prm_specular, specular_f0, fresnel_schlick, ggx_distribution, ggx_anisotropic, smith_visibility, skin_shading, diffuse_direct, rim_light, angle_fade_alpha, transition_factor}
 #import smush::model_bindings::{frame, mesh, material, texture0, texture1, texture2, texture3, texture4, texture5, texture6, texture7, texture8, texture9, texture10, texture11, texture12, texture13, texture14, texture16, sampler0, sampler1, sampler2, sampler3, sampler4, sampler5, sampler6, sampler7, sampler8, sampler9, sampler10, sampler11, sampler12, sampler13, sampler14, sampler16, cv, cf, cb, lod_bias, program_has, requires_attribute, render_has, texture_channels, read_channels, shadow_at}
 
@@ -359,6 +359,12 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
     }
     ambient = ambient * albedo_final / PI;
     var diffuse = (direct + ambient) * (1.0 - metalness);
+    if (program_has(PROGRAM_UNLIT)) {
+        // No light input at all (skyboxes, stage backgrounds): the game shows the albedo
+        // (guide, Diffuse Cube: "the final color is mostly determined by the cube map color";
+        // Emi, Shadeless Materials). The shaded formula would give black.
+        diffuse = albedo_final * (1.0 - metalness);
+    }
     if (requires_attribute(ATTR_COLOR_SET1 << 1u)) {
         // colorSet2: baked vertex light (rgb² × 7).
         diffuse = diffuse * cs2.rgb;

@@ -154,6 +154,7 @@ fn flags_for(program: Option<&Program>, spec_cube_mips: u32) -> ([u32; 4], [u32;
         (p.reads_vector(18), PROGRAM_SPRITE_SHEET),
         (p.reads_vector(31), PROGRAM_UV_TRANSFORM2),
         (p.reads_vector(32), PROGRAM_UV_TRANSFORM3),
+        (p.unlit(), PROGRAM_UNLIT),
     ] {
         if on {
             f |= bit;

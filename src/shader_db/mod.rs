@@ -61,6 +61,14 @@ impl Program {
     pub fn requires_attribute(&self, name: &str) -> bool {
         self.attributes.iter().any(|(a, _)| a == name)
     }
+
+    /// A program with no light input at all: no direct light, no SH, no baked lighting
+    /// (Texture9), no irradiance cube (Texture2) and no emission (Texture5/14). 188 programs,
+    /// mostly stage backgrounds and skyboxes (Texture8); the game shows them unlit, their
+    /// albedo (times colorSet2, the baked vertex light, where they read it) as the colour.
+    pub fn unlit(&self) -> bool {
+        !self.lighting && !self.sh && ![2, 5, 9, 14].iter().any(|&t| self.reads_texture(t))
+    }
 }
 
 fn channels(s: Option<&str>) -> u8 {
