@@ -27,4 +27,12 @@ cargo fmt --check || {
     exit 1
 }
 cargo clippy --locked --all-targets -- -D warnings
+# The test processes create devices themselves (the shared renderer, egui_kittest), and Mesa's
+# device-select layer prints "XDG_RUNTIME_DIR is invalid" while probing for Wayland when the
+# variable is unset (containers, CI). The binary skips that layer itself in that case
+# (gpu::context::quiet_headless_env, tested by
+# headless_runs_without_xdg_runtime_dir_print_nothing_alarming); the tests do the same here.
+if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -d "${XDG_RUNTIME_DIR:-}" ]; then
+    export NODEVICE_SELECT="${NODEVICE_SELECT:-1}"
+fi
 cargo test --locked "$@"
