@@ -1106,30 +1106,35 @@ fn programs_without_light_inputs_show_their_albedo_unlit() {
     let skyboxes = db.find(|p| p.unlit() && p.reads_texture(8)).is_some();
     assert!(skyboxes, "the Texture8 skybox programs are among them");
     let color = [0.6, 0.3, 0.1];
+    // The centre of a full-screen quad of `program` whose `slot` holds `color` (a cube map for
+    // Texture8), with colorSet2 when given.
+    let centre = |program: &str, slot: TextureSlot, color_set2: Option<Vec4>| {
+        let mut scene = Scene::default();
+        let rgba = [color[0], color[1], color[2], 1.0];
+        let texture = if slot == TextureSlot::DiffuseCube {
+            solid_cube(&mut scene, "t", rgba)
+        } else {
+            float_texture(&mut scene, "t", rgba)
+        };
+        let m = material(program, RenderPass::Opaque).with_texture(slot, &texture);
+        scene.materials.push(m);
+        let mut q = full_quad(None);
+        if let Some(c) = color_set2 {
+            q.color_sets[1] = Some(vec![c; 4]);
+        }
+        scene.meshes.push(q);
+        pixel(&render(&scene, &settings_with(|_| {})), W, 8, 8)
+    };
     // A skybox reading only Texture8.
-    let mut scene = Scene::default();
-    let cube = solid_cube(&mut scene, "sky", [color[0], color[1], color[2], 1.0]);
-    let m = material("SFX_PBS_0200000000008000", RenderPass::Opaque)
-        .with_texture(TextureSlot::DiffuseCube, &cube);
-    scene.materials.push(m);
-    scene.meshes.push(full_quad(None));
-    let hdr = render(&scene, &settings_with(|_| {}));
     close(
-        pixel(&hdr, W, 8, 8),
+        centre("SFX_PBS_0200000000008000", TextureSlot::DiffuseCube, None),
         Vec3::from(color).extend(1.0),
         2e-3,
         "skybox",
     );
     // A stage background reading only Texture10.
-    let mut scene = Scene::default();
-    let t10 = float_texture(&mut scene, "t10", [color[0], color[1], color[2], 1.0]);
-    let m = material("SFX_PBS_0500000000000000", RenderPass::Opaque)
-        .with_texture(TextureSlot::Diffuse, &t10);
-    scene.materials.push(m);
-    scene.meshes.push(full_quad(None));
-    let hdr = render(&scene, &settings_with(|_| {}));
     close(
-        pixel(&hdr, W, 8, 8),
+        centre("SFX_PBS_0500000000000000", TextureSlot::Diffuse, None),
         Vec3::from(color).extend(1.0),
         2e-3,
         "Texture10 background",
@@ -1137,20 +1142,12 @@ fn programs_without_light_inputs_show_their_albedo_unlit() {
     // Texture0 times colorSet2 (rgb² × 7), the baked vertex light.
     let program = "SFX_PBS_0000000000100080";
     assert!(db.program(program).is_some_and(|p| p.unlit()));
-    let mut scene = Scene::default();
-    let t0 = float_texture(&mut scene, "t0", [color[0], color[1], color[2], 1.0]);
-    let m = material(program, RenderPass::Opaque).with_texture(TextureSlot::Col, &t0);
-    scene.materials.push(m);
-    let mut q = full_quad(None);
     let raw = Vec4::new(0.4, 0.4, 0.2, 1.0);
-    q.color_sets[1] = Some(vec![raw; 4]);
-    scene.meshes.push(q);
-    let hdr = render(&scene, &settings_with(|_| {}));
     // colorSet2 is stored as 8-bit unorm.
     let raw8 = (raw * 255.0).round() / 255.0;
     let cs2 = twin::scale_color_set(2, raw8).truncate();
     close(
-        pixel(&hdr, W, 8, 8),
+        centre(program, TextureSlot::Col, Some(raw)),
         (Vec3::from(color) * cs2).extend(1.0),
         4e-3,
         "Texture0 × colorSet2",

@@ -31,6 +31,15 @@ fn shader_copy(name: &str) -> PathBuf {
     dir
 }
 
+/// Replaces `from` by `to` in the copied `file` (which must contain it: a moved line fails
+/// here with `what`, not later as a puzzling pass).
+fn edit_copy(file: &Path, from: &str, to: &str, what: &str) {
+    let src = std::fs::read_to_string(file).unwrap();
+    let edited = src.replace(from, to);
+    assert_ne!(edited, src, "{what} moved: update this test");
+    std::fs::write(file, edited).unwrap();
+}
+
 /// Inserts `line` after the first line containing `after`; returns its 1-based line number.
 fn plant(file: &Path, after: &str, line: &str) -> u32 {
     let src = std::fs::read_to_string(file).unwrap();
@@ -136,15 +145,12 @@ fn the_vertex_layout_matches_the_model_programs_inputs() {
 #[test]
 fn swapped_fields_of_a_block_are_reported() {
     let dir = shader_copy("swapped_fields");
-    let frame = dir.join("frame.wgsl");
-    let src = std::fs::read_to_string(&frame).unwrap();
-    let swapped = src.replacen(
+    edit_copy(
+        &dir.join("frame.wgsl"),
         "    eye: vec4<f32>,\n    // xyz = direction toward the light.\n    light_direction: vec4<f32>,",
         "    light_direction: vec4<f32>,\n    // xyz = direction toward the light.\n    eye: vec4<f32>,",
-        1,
+        "frame.wgsl's eye and light fields",
     );
-    assert_ne!(swapped, src, "frame.wgsl changed: update this test");
-    std::fs::write(&frame, swapped).unwrap();
     let report = validate_dir(&dir);
     let msgs: Vec<String> = report
         .errors()
@@ -546,14 +552,12 @@ fn hot_reload_replaces_every_registered_program_and_an_edited_grid_changes_the_p
     );
 
     let dir = shader_copy("reload_grid");
-    let grid = dir.join("grid.wgsl");
-    let src = std::fs::read_to_string(&grid).unwrap();
-    let red_grid = src.replace(
+    edit_copy(
+        &dir.join("grid.wgsl"),
         "return vec4<f32>(vec3<f32>(0.6) * a, a);",
         "return vec4<f32>(vec3<f32>(0.6, 0.0, 0.0) * a, a);",
+        "grid.wgsl's return",
     );
-    assert_ne!(red_grid, src, "grid.wgsl's return moved: update this test");
-    std::fs::write(&grid, red_grid).unwrap();
     r.0.reload_shaders_from_dir(&dir).unwrap();
     let registered: Vec<&str> = smush_viewer::shader_interface::programs::PROGRAMS
         .iter()
@@ -605,11 +609,12 @@ fn hot_reload_of_the_shadow_moments_program_changes_the_shadowing() {
     assert!(lit > 0.05, "the ground is lit: {lit}");
 
     let dir = shader_copy("reload_shadow");
-    let moments = dir.join("shadow_moments.wgsl");
-    let src = std::fs::read_to_string(&moments).unwrap();
-    let zero = src.replace("return m * 0.25;", "return m * 0.0;");
-    assert_ne!(zero, src, "fs_moments' return moved: update this test");
-    std::fs::write(&moments, zero).unwrap();
+    edit_copy(
+        &dir.join("shadow_moments.wgsl"),
+        "return m * 0.25;",
+        "return m * 0.0;",
+        "fs_moments' return",
+    );
     r.0.reload_shaders_from_dir(&dir).unwrap();
     let shadowed = lum(r.0);
     assert!(
