@@ -16,6 +16,13 @@ pub enum CliError {
         #[source]
         source: std::io::Error,
     },
+    /// `--shader-dir` holds shaders that do not validate or do not fit the renderer.
+    #[error("--shader-dir {}: {source}", path.display())]
+    Shaders {
+        path: PathBuf,
+        #[source]
+        source: crate::validate::shaders::ShaderErrors,
+    },
     #[error(transparent)]
     Lib(#[from] crate::Error),
 }

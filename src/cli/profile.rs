@@ -1,5 +1,6 @@
 //! `render --profile`: what each pass of a frame costs, printed after the image is written.
-use crate::render::{FrameProfile, GpuScene, Renderer};
+use super::render_cmd::ProfileTiming;
+use crate::render::{FrameProfile, GpuScene, Renderer, Timing};
 use crate::scene::{Camera, RenderSettings};
 
 /// Costly: one extra frame measured pass by pass ([`Renderer::profile_frame`]: GPU timestamps
@@ -11,8 +12,13 @@ pub fn print_profile(
     scene: &GpuScene,
     camera: &Camera,
     settings: &RenderSettings,
+    timing: ProfileTiming,
 ) -> crate::Result<()> {
-    let profile = renderer.profile_frame(scene, camera, settings)?;
+    let profile = match timing {
+        ProfileTiming::Auto => renderer.profile_frame(scene, camera, settings)?,
+        ProfileTiming::Gpu => renderer.profile_frame_with(scene, camera, settings, Timing::Gpu)?,
+        ProfileTiming::Cpu => renderer.profile_frame_with(scene, camera, settings, Timing::Cpu)?,
+    };
     eprint!("{}", table(label, &profile));
     Ok(())
 }

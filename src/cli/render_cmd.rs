@@ -42,8 +42,15 @@ pub struct RenderArgs {
     #[arg(long)]
     pub grid: bool,
     /// After each image, print what each pass of its frame costs (milliseconds) to stderr.
+    /// `--profile` (= `auto`) uses GPU timestamps where the adapter has them; `--profile=cpu`
+    /// submits each pass alone and waits for it (wall time, comparable with older builds).
+    #[arg(long, value_enum, num_args = 0..=1, require_equals = true, default_missing_value = "auto")]
+    pub profile: Option<ProfileTiming>,
+    /// Render with the WGSL of this folder instead of the built-in shaders (a copy of
+    /// `shaders/`, edited; files it lacks keep the built-in text). Validated as the viewer's hot
+    /// reload does: on any error nothing is rendered and every error is printed.
     #[arg(long)]
-    pub profile: bool,
+    pub shader_dir: Option<PathBuf>,
     /// Colour grading LUT: a 256×16 strip PNG, a .cube file or a color_grading_lut.nutexb.
     #[arg(long)]
     pub lut: Option<PathBuf>,
@@ -156,7 +163,8 @@ impl RenderArgs {
             background: Background::parse(DEFAULT_BACKGROUND).unwrap_or(Background::Transparent),
             no_bloom: false,
             grid: false,
-            profile: false,
+            profile: None,
+            shader_dir: None,
             lut: None,
             stage_render: None,
             light: None,
@@ -269,4 +277,15 @@ pub fn output_name(root: Option<&Path>, path: &Path) -> String {
         .map(|c| c.as_os_str().to_string_lossy().into_owned())
         .collect();
     format!("{}.png", parts.join("_"))
+}
+
+/// How `render --profile` times each pass.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ProfileTiming {
+    /// GPU timestamps where the adapter has them, else CPU.
+    Auto,
+    /// GPU timestamps (CPU where the adapter has none; the header says which).
+    Gpu,
+    /// Each pass submitted alone, the wall time until the queue is idle.
+    Cpu,
 }

@@ -69,6 +69,10 @@ fn run_checked(mut args: RenderArgs) -> Result<i32, CliError> {
     if errors > 0 && !single {
         eprintln!("{errors} of {} inputs failed", jobs.len() + failed.len());
     }
+    // The process ends next: every output is written and renamed into place, so tearing the
+    // device down (waiting for idle, freeing each pipeline and texture) only delays the exit
+    // (≈ 10–15 ms of a 0.5 s cold start here). The OS reclaims it all.
+    std::mem::forget(renderer);
     Ok(i32::from(errors > 0))
 }
 
@@ -232,8 +236,8 @@ fn render_scene(
     let settings = settings_for(args);
     let image = renderer.render(&gpu, &camera, &settings)?;
     renderer.context().check_errors()?;
-    if args.profile {
-        super::profile::print_profile(renderer, &scene.name, &gpu, &camera, &settings)?;
+    if let Some(timing) = args.profile {
+        super::profile::print_profile(renderer, &scene.name, &gpu, &camera, &settings, timing)?;
     }
     Ok(image)
 }
@@ -255,6 +259,14 @@ fn make_renderer(args: &mut RenderArgs) -> Result<Renderer, CliError> {
         Error::Validation(v) => Error::Device(load::error::one_line(&v)),
         other => other,
     })?;
+    if let Some(dir) = &args.shader_dir {
+        renderer
+            .reload_shaders_from_dir(dir)
+            .map_err(|source| CliError::Shaders {
+                path: dir.clone(),
+                source,
+            })?;
+    }
     if let Some(dir) = &args.stage_render {
         args.light = super::stage_opt::apply(&mut renderer, dir)?;
     }

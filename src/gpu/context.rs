@@ -37,7 +37,7 @@ impl GpuContext {
         let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN);
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
         desc.backends = backends;
-        desc.flags = wgpu::InstanceFlags::from_build_config().with_env();
+        desc.flags = instance_flags();
         let instance = wgpu::Instance::new(desc);
         let adapter = pick_adapter(&instance, backends).await?;
         let adapter_info = adapter.get_info();
@@ -230,4 +230,25 @@ pub fn required_limits(adapter: &wgpu::Limits) -> wgpu::Limits {
         adapter.max_sampled_textures_per_shader_stage.clamp(16, 32);
     l.max_samplers_per_shader_stage = adapter.max_samplers_per_shader_stage.clamp(16, 32);
     l
+}
+
+/// wgpu's build-config flags without [`wgpu::InstanceFlags::DEBUG`] unless `WGPU_DEBUG=1`.
+/// In a debug build DEBUG makes naga write SPIR-V line info, and each line number is found by
+/// counting the newlines before it (quadratic in shader size): ≈ 100 ms of the dev build's
+/// warm-cache cold start for the model shader. Release builds never set it. VALIDATION stays
+/// as the build config has it (it only matters where a Vulkan validation layer is installed).
+fn instance_flags() -> wgpu::InstanceFlags {
+    (wgpu::InstanceFlags::from_build_config() - wgpu::InstanceFlags::DEBUG).with_env()
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn shader_debug_info_is_off_unless_asked_for() {
+        let flags = super::instance_flags();
+        match std::env::var("WGPU_DEBUG") {
+            Ok(v) if v != "0" => assert!(flags.contains(wgpu::InstanceFlags::DEBUG)),
+            _ => assert!(!flags.contains(wgpu::InstanceFlags::DEBUG)),
+        }
+    }
 }

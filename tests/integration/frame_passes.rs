@@ -256,4 +256,12 @@ fn render_grid_and_profile_options_work_from_the_command_line() {
         rows.len() >= 5 && rows.iter().all(|ms| *ms >= 0.0),
         "{stderr}"
     );
+    // `--profile=cpu` asks for wall-clock timing whatever the adapter has.
+    let (_, stderr) = run("cpu.png", &["--profile=cpu"]);
+    let header = stderr
+        .lines()
+        .find(|l| l.starts_with("profile "))
+        .unwrap_or_else(|| panic!("no profile header: {stderr}"));
+    assert!(header.contains(Timing::Cpu.describe()), "{header}");
+    assert!(stderr.contains("opaque+far+sort"), "{stderr}");
 }

@@ -626,3 +626,71 @@ fn hot_reload_of_the_shadow_moments_program_changes_the_shadowing() {
     assert!((lum(r.0) - lit).abs() < 1e-4);
     assert_no_gpu_errors(r.0);
 }
+
+/// `render --shader-dir`: an edited `post.wgsl` (red and blue dropped after grading) is what
+/// the image shows, and a folder whose shader does not compile renders nothing, exits 1 and
+/// names the file and line.
+#[test]
+fn render_with_a_shader_dir_uses_the_edited_shaders_and_refuses_a_broken_one() {
+    let bin = env!("CARGO_BIN_EXE_smush-viewer");
+    let render = |dir: Option<&Path>, out: &Path| {
+        let mut c = std::process::Command::new(bin);
+        c.args(["render", "--width", "48", "--height", "48"]);
+        if let Some(dir) = dir {
+            c.arg("--shader-dir").arg(dir);
+        }
+        c.arg("-o").arg(out).output().unwrap()
+    };
+    let green = shader_copy("render_shader_dir_green");
+    edit_copy(
+        &green.join("post.wgsl"),
+        "        color = post_processing(color);\n",
+        "        color = post_processing(color);\n        color = vec3<f32>(0.0, color.g, 0.0);\n",
+        "post's grading call",
+    );
+    // Pixels that are pure green: the model's, once red and blue are dropped (the background
+    // is drawn by another return and keeps its grey).
+    let green_pixels = |out: &Path| {
+        let img = image::open(out).unwrap().to_rgba8();
+        img.pixels()
+            .filter(|p| p[0] == 0 && p[2] == 0 && p[1] > 0)
+            .count()
+    };
+    let plain = green.join("plain.png");
+    let o = render(None, &plain);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let out = green.join("green.png");
+    let o = render(Some(&green), &out);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let (before, after) = (green_pixels(&plain), green_pixels(&out));
+    assert!(
+        before < 10 && after > 48 * 48 / 5,
+        "pure green pixels {before} -> {after}"
+    );
+
+    let broken = shader_copy("render_shader_dir_broken");
+    let line = plant(
+        &broken.join("post.wgsl"),
+        "fn fs_main",
+        "    let x = undefined_name;",
+    );
+    let out = broken.join("broken.png");
+    let o = render(Some(&broken), &out);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    assert!(!out.exists(), "an image was written with a broken shader");
+    assert!(
+        stderr.contains("post.wgsl") && stderr.contains(&format!(":{line}:")),
+        "{stderr}"
+    );
+}
