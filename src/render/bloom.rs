@@ -1,4 +1,5 @@
-//! Bloom: threshold → 4 blur levels → combine (shaders/bloom.wgsl).
+//! Bloom: threshold → 4 blur levels → combine (shaders/bloom.wgsl). Each step filters its
+//! whole source footprint, so the glow does not depend on the output size.
 use super::fullscreen;
 use super::targets::Target;
 use crate::gpu::HDR_FORMAT;
@@ -10,7 +11,6 @@ pub struct BloomPass {
     combine: wgpu::RenderPipeline,
     single_layout: wgpu::BindGroupLayout,
     combine_layout: wgpu::BindGroupLayout,
-    sampler: wgpu::Sampler,
 }
 
 /// Bind groups for one set of targets.
@@ -21,7 +21,8 @@ pub struct BloomBindings {
     _uniforms: Vec<wgpu::Buffer>,
 }
 
-/// The bloom block (shaders/bloom.wgsl, generated): `texel.xy` = 1 / source size.
+/// The bloom block (shaders/bloom.wgsl, generated): `texel.xy` = 1 / source size, `texel.zw`
+/// = 1 / destination size.
 pub use crate::shader_interface::bindings::bloom::BloomUniforms;
 
 /// The (pipeline, fragment entry point) of each bloom pipeline, as registered.
@@ -40,7 +41,6 @@ impl BloomPass {
             &module,
             BLOOM.bind_group_layout(device, 0),
             BLOOM.bind_group_layout(device, 1),
-            fullscreen::linear_clamp_sampler(device),
         )
     }
 
@@ -52,7 +52,6 @@ impl BloomPass {
             module,
             self.single_layout.clone(),
             self.combine_layout.clone(),
-            self.sampler.clone(),
         )
     }
 
@@ -61,7 +60,6 @@ impl BloomPass {
         module: &wgpu::ShaderModule,
         single_layout: wgpu::BindGroupLayout,
         combine_layout: wgpu::BindGroupLayout,
-        sampler: wgpu::Sampler,
     ) -> Self {
         let [threshold, blur, combine] = PIPELINES.map(|(pipeline, fragment)| {
             fullscreen::pipeline(
@@ -82,7 +80,6 @@ impl BloomPass {
             combine,
             single_layout,
             combine_layout,
-            sampler,
         }
     }
 
@@ -91,10 +88,15 @@ impl BloomPass {
         let mut steps = Vec::new();
         let mut uniforms = Vec::new();
         // Step 0 reads the HDR scene into chain[0]; step i reads chain[i-1] into chain[i].
-        let sources: Vec<&Target> = std::iter::once(hdr).chain(chain[..4].iter()).collect();
-        for src in sources {
+        let sources = std::iter::once(hdr).chain(chain[..4].iter());
+        for (src, dst) in sources.zip(&chain[..5]) {
             let texel = BloomUniforms {
-                texel: [1.0 / src.width as f32, 1.0 / src.height as f32, 0.0, 0.0],
+                texel: [
+                    1.0 / src.width as f32,
+                    1.0 / src.height as f32,
+                    1.0 / dst.width as f32,
+                    1.0 / dst.height as f32,
+                ],
             };
             let buffer = crate::gpu::counters::buffer_init(
                 device,
@@ -117,10 +119,6 @@ impl BloomPass {
                         wgpu::BindGroupEntry {
                             binding: 1,
                             resource: wgpu::BindingResource::TextureView(&src.view),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 2,
-                            resource: wgpu::BindingResource::Sampler(&self.sampler),
                         },
                     ],
                 },
@@ -186,7 +184,7 @@ impl BloomPass {
             encoder,
             "bloom combine",
             &self.combine,
-            // Group 0 for the sampler (any step's bind group), group 1 the four levels.
+            // Group 0 (any step's bind group: the layout has it), group 1 the four levels.
             &[(0, &bindings.steps[4]), (1, &bindings.combine)],
             &chain[5].view,
         );

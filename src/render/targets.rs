@@ -94,7 +94,8 @@ pub struct FrameTargets {
     /// The output viewed as plain `Rgba8Unorm`: the sRGB-encoded bytes read as they are, which
     /// is what egui expects of a texture it shows (the viewer's viewport).
     pub output_display: wgpu::TextureView,
-    /// 1/4 (threshold), 1/8, 1/16, 1/32, 1/64 (blur levels), and 1/4 again (combined).
+    /// 1/4 (threshold), 1/8, 1/16, 1/32, 1/64 (blur levels), and 1/4 again (combined), of
+    /// the game's 1080-row frame: see [`bloom_level_size`].
     pub bloom: Vec<Target>,
     /// MSAA colour and depth when the scene needs alpha-to-coverage; model passes resolve
     /// into `hdr`.
@@ -107,10 +108,9 @@ impl FrameTargets {
     pub fn new(device: &wgpu::Device, width: u32, height: u32, samples: u32) -> Self {
         use wgpu::TextureUsages as U;
         let rt = U::RENDER_ATTACHMENT | U::TEXTURE_BINDING | U::COPY_SRC | U::COPY_DST;
-        let scaled = |d: u32| ((width / d).max(1), (height / d).max(1));
         let mut bloom = Vec::new();
         for (i, d) in [4, 8, 16, 32, 64, 4].into_iter().enumerate() {
-            let (w, h) = scaled(d);
+            let (w, h) = bloom_level_size(width, height, d);
             bloom.push(Target::new(
                 device,
                 &format!("bloom{i}"),
@@ -162,4 +162,20 @@ impl FrameTargets {
             samples,
         }
     }
+}
+
+/// The game's frame height: the bloom chain is sized for it.
+pub const BLOOM_REFERENCE_HEIGHT: u32 = 1080;
+
+/// The size of the bloom level at 1/`divisor` of a 1080-row frame with the output's aspect
+/// (1/4: 270 rows; 1/64: 16 rows, as the reference viewer's chain at 1080p), whatever the output
+/// size. The blur of each level is a few of its texels wide, so a chain sized from the output
+/// drew glows that covered a different share of the picture at every size (and clamped level
+/// sizes made them pop); sized like this, a highlight blooms in a 512² thumbnail as it does at
+/// 1080p in the game. Widths are capped at 4096.
+pub fn bloom_level_size(width: u32, height: u32, divisor: u32) -> (u32, u32) {
+    let h = (BLOOM_REFERENCE_HEIGHT / divisor).max(1);
+    let aspect = width.max(1) as f64 / height.max(1) as f64;
+    let w = (h as f64 * aspect).round().clamp(1.0, 4096.0) as u32;
+    (w, h)
 }

@@ -182,11 +182,18 @@ fn bloom_threshold_matches_twin() {
         .collect();
     let (bw, bh, out) = r.bloom_threshold_pixels(w, h, &hdr).expect("threshold");
     assert_no_gpu_errors(&r);
-    assert_eq!((bw, bh), (16, 16));
+    // The chain is sized for the game's 1080-row frame (270 rows at 1/4) at any output size.
+    assert_eq!(
+        (bw, bh),
+        smush_viewer::render::targets::bloom_level_size(w, h, 4)
+    );
+    // Upsampled: a texel's filter reaches one input pixel (bw / w texels) each side.
+    let reach = (bw / w + 2) as i64;
     for y in 0..bh {
         for x in 0..bw {
             // Only texels whose footprint lies inside one quadrant.
-            if x == 7 || x == 8 || y == 7 || y == 8 {
+            let near = |v: u32, n: u32| (v as i64 - (n / 2) as i64).abs() <= reach;
+            if near(x, bw) || near(y, bh) {
                 continue;
             }
             let q = quadrants[((y >= bh / 2) as usize) * 2 + (x >= bw / 2) as usize];
