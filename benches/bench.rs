@@ -1,7 +1,8 @@
 //! The benchmark harness (plain, no criterion): `cargo bench --bench bench [-- NAME...]`.
 //!
-//! - `frame`: 1920×1080 frame of the demo scene (16 PBR spheres + 3 + a plane), shaded +
-//!   bloom + LUT, GPU work waited for; median of 30 frames after 3 warm-up frames.
+//! - `frame`: 1920×1080 and 512×512 frames of the demo scene (16 PBR spheres + 3 + a plane),
+//!   shaded + bloom + LUT, with 4× MSAA and without, GPU work waited for; median of 30 frames
+//!   after 3 warm-up frames.
 //! - `cold`: process start → first 512×512 PNG of the demo (`smush-viewer render`), median of 5.
 //! - `edit`: one CustomVector edit with 200 materials (CPU time of the call: one queue write),
 //!   and 256×256 frame time with and without an edit every frame.
@@ -71,17 +72,23 @@ fn frame_times(
 fn bench_frame() {
     let mut r = renderer();
     let scene = demo_scene();
-    let s = RenderSettings {
-        width: 1920,
-        height: 1080,
-        ..Default::default()
-    };
-    let cam = smush_viewer::cli::camera_for(&scene, &smush_viewer::cli::render_args(1920, 1080));
-    let t = frame_times(&mut r, &scene, &cam, &s, 30, |_, _, _| {});
-    println!(
-        "frame 1920x1080 demo (shaded + bloom + LUT): median {:.1} ms",
-        ms(t)
-    );
+    // 1080p and 512², each with 4× MSAA (the default) and without.
+    for (w, h) in [(1920, 1080), (512, 512)] {
+        for msaa in [4, 1] {
+            let s = RenderSettings {
+                width: w,
+                height: h,
+                msaa,
+                ..Default::default()
+            };
+            let cam = smush_viewer::cli::camera_for(&scene, &smush_viewer::cli::render_args(w, h));
+            let t = frame_times(&mut r, &scene, &cam, &s, 30, |_, _, _| {});
+            println!(
+                "frame {w}x{h} demo (shaded + bloom + LUT, --msaa {msaa}): median {:.1} ms",
+                ms(t)
+            );
+        }
+    }
 }
 
 fn binary() -> PathBuf {

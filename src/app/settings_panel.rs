@@ -108,6 +108,14 @@ fn toggle_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
     ui.checkbox(&mut t.vertex_color_scale, "Vertex colour scaling");
     ui.checkbox(&mut t.shadows, "Shadows");
     ui.checkbox(&mut s.bloom, "Bloom");
+    let mut msaa = s.msaa > 1;
+    if ui
+        .checkbox(&mut msaa, "Anti-aliasing (4× MSAA)")
+        .on_hover_text("render --msaa 4 (on) or 1 (off)")
+        .changed()
+    {
+        s.msaa = if msaa { 4 } else { 1 };
+    }
     ui.checkbox(&mut s.post_processing, "Colour grading (post-processing)");
 }
 

@@ -116,6 +116,17 @@ pub struct ShadingArgs {
     /// Skip the variance shadow map.
     #[arg(long)]
     pub no_shadows: bool,
+    /// Anti-aliasing: MSAA samples per pixel, 4 (default) or 1 (off).
+    #[arg(long, value_name = "1|4", value_parser = parse_msaa)]
+    pub msaa: Option<u32>,
+}
+
+fn parse_msaa(s: &str) -> Result<u32, String> {
+    match s.trim() {
+        "1" => Ok(1),
+        "4" => Ok(4),
+        _ => Err(format!("'{s}': MSAA takes 1 (off) or 4 samples")),
+    }
 }
 
 // The `parse_*` functions here are clap value parsers: clap prints the `String` as the
@@ -145,6 +156,7 @@ impl ShadingArgs {
         t.vertex_color = !self.no_vertex_color;
         t.vertex_color_scale = !self.no_vertex_color_scale;
         t.shadows = !self.no_shadows;
+        s.msaa = self.msaa.unwrap_or(DEFAULT_MSAA);
     }
 }
 
@@ -179,6 +191,8 @@ impl RenderArgs {
 }
 
 pub const DEFAULT_FOV: f32 = 30.0;
+/// `--msaa` when not given: 4× (the anchor editor's choice).
+pub const DEFAULT_MSAA: u32 = 4;
 pub const DEFAULT_BACKGROUND: &str = "#333333";
 /// The largest output side (the 2D texture limit of common adapters, lavapipe included).
 const MAX_SIZE: i64 = 16384;

@@ -189,6 +189,7 @@ impl FrameCtx<'_> {
                 let Some(mi) = mesh.material else { continue };
                 let key = PipelineKey {
                     debug: self.debug,
+                    samples: self.view.targets.samples,
                     ..scene.material_state[mi].0
                 };
                 let Some(pipeline) = r.pipelines.cached(key) else {

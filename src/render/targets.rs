@@ -97,8 +97,8 @@ pub struct FrameTargets {
     /// 1/4 (threshold), 1/8, 1/16, 1/32, 1/64 (blur levels), and 1/4 again (combined), of
     /// the game's 1080-row frame: see [`bloom_level_size`].
     pub bloom: Vec<Target>,
-    /// MSAA colour and depth when the scene needs alpha-to-coverage; model passes resolve
-    /// into `hdr`.
+    /// MSAA colour and depth when `samples` > 1 (anti-aliasing, alpha-to-coverage); model
+    /// passes resolve into `hdr` before bloom and post read it.
     pub msaa: Option<(Target, Target)>,
     pub samples: u32,
 }

@@ -37,7 +37,9 @@ pub struct GpuScene {
     /// Per material: the pipeline key and the pass it draws in.
     pub material_state: Vec<(PipelineKey, RenderPass)>,
     pub textures: HashMap<String, Arc<GpuTexture>>,
-    /// 4 when a material uses alpha-to-coverage (it needs MSAA), else 1.
+    /// The fewest MSAA samples the scene needs: 4 when a material uses alpha-to-coverage,
+    /// else 1. A frame uses the larger of this and `RenderSettings::msaa`, see
+    /// [`Renderer::frame_samples`]; the pipeline keys get the view's count.
     pub sample_count: u32,
     /// Work for the frame's compute slot, run before the model passes (skinning).
     pub compute: Vec<Arc<dyn ComputeJob>>,
@@ -311,8 +313,9 @@ impl Renderer {
         }
     }
 
-    /// Costly (needs a `Device`): a view of its own size (targets, bind groups, frame block).
-    /// Draw into it with [`Renderer::encode_frame`]; several views can share a frame.
+    /// Costly (needs a `Device`): a view of its own size (targets, bind groups, frame block)
+    /// and MSAA sample count (1 or 4; its frames use it, whatever `RenderSettings::msaa`
+    /// says). Draw into it with [`Renderer::encode_frame`]; several views can share a frame.
     pub fn create_view(&self, width: u32, height: u32, samples: u32) -> View {
         let device = &self.ctx.device;
         let targets = FrameTargets::new(device, width.max(1), height.max(1), samples);
@@ -359,7 +362,7 @@ impl Renderer {
         settings: &RenderSettings,
     ) -> Result<()> {
         let (w, h) = self.check_size(settings)?;
-        self.ensure_targets(w, h, scene.sample_count);
+        self.ensure_targets(w, h, Self::frame_samples(scene, settings));
         let Some(mut view) = self.sized.take() else {
             return Err(RenderError::NothingRendered.into());
         };
@@ -367,6 +370,11 @@ impl Renderer {
         self.sized = Some(view);
         self.ctx.queue.submit([result?]);
         Ok(())
+    }
+
+    /// Cheap: the MSAA sample count a frame of `scene` with `settings` uses (1 or 4).
+    pub fn frame_samples(scene: &GpuScene, settings: &RenderSettings) -> u32 {
+        settings.samples().max(scene.sample_count)
     }
 
     fn check_size(&self, settings: &RenderSettings) -> Result<(u32, u32)> {
@@ -393,7 +401,7 @@ impl Renderer {
         camera: &Camera,
         settings: &'a RenderSettings,
     ) -> Result<FrameCtx<'a>> {
-        if view.samples() != scene.sample_count {
+        if view.samples() < scene.sample_count {
             return Err(RenderError::SampleCount {
                 view: view.samples(),
                 scene: scene.sample_count,
@@ -414,7 +422,11 @@ impl Renderer {
         let keys: Vec<PipelineKey> = scene
             .material_state
             .iter()
-            .map(|(k, _)| PipelineKey { debug, ..*k })
+            .map(|(k, _)| PipelineKey {
+                debug,
+                samples: view.samples(),
+                ..*k
+            })
             .collect();
         self.pipelines.prepare(&self.ctx.device, &keys);
         if settings.grid {

@@ -85,6 +85,21 @@ pub struct RenderSettings {
     pub time_seconds: f32,
     /// The floor grid overlay (y = 0 around the orbit target; not the game's).
     pub grid: bool,
+    /// MSAA samples per pixel: 4 (default; the anchor editor's choice) or 1 (off). Other
+    /// values count as 4 when above 1 (every adapter supports 1 and 4). A scene with an
+    /// alpha-to-coverage material is drawn with 4 whatever this says: coverage needs samples.
+    pub msaa: u32,
+}
+
+impl RenderSettings {
+    /// The sample count `msaa` asks for: 1 or 4.
+    pub fn samples(&self) -> u32 {
+        if self.msaa > 1 {
+            4
+        } else {
+            1
+        }
+    }
 }
 
 impl Default for RenderSettings {
@@ -102,6 +117,7 @@ impl Default for RenderSettings {
             toggles: Default::default(),
             time_seconds: 0.0,
             grid: false,
+            msaa: 4,
         }
     }
 }

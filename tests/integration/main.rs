@@ -18,6 +18,7 @@ mod gpu_errors;
 mod material_model;
 mod materials_io;
 mod model_folder;
+mod msaa;
 mod passes;
 mod prefilter;
 mod progress_tty;

@@ -81,7 +81,7 @@ impl Renderer {
         timing: Timing,
     ) -> Result<FrameProfile> {
         let (w, h) = self.check_size(settings)?;
-        self.ensure_targets(w, h, scene.sample_count);
+        self.ensure_targets(w, h, Self::frame_samples(scene, settings));
         let Some(mut view) = self.sized.take() else {
             return Err(RenderError::NothingRendered.into());
         };
