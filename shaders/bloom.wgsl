@@ -1,28 +1,29 @@
 // Bloom (guide: "Post Processing" → Bloom; structure after the reference viewer, material_facts.md 7.1):
-// threshold at 1/4 resolution, four Gaussian downsamples to 1/8..1/64, a weighted combine at 1/4,
-// of the game's 1080-row frame whatever the output size (src/render/targets.rs
-// `bloom_level_size`).
-// Group 0 is one source level (threshold, blur); the combine reads group 1, the four levels.
-// Every step reads texels with explicit weights (textureLoad), so no sampler is bound.
+// threshold at 1/4 resolution, four Gaussian downsamples to 1/8..1/64, then the weighted sum of
+// the four levels built coarse to fine (each level upsampled into the next finer one, which is
+// stored times its weight), so every upsample runs at the resolution of
+// the level it lands in. The chain is that of the game's 1080-row frame whatever the output size
+// (src/render/targets.rs `bloom_level_size`). Every step reads one source (group 0) with explicit
+// weights (textureLoad), so no sampler is bound.
 //
 // Every step sees every source texel, so a small highlight blooms the same at any output size
-// and sub-pixel position: the threshold filters the thresholded texels with a tent over its
-// whole footprint, each downsample is a Gaussian, and the combine upsamples each level with
-// a Gaussian too (bilinear upsampling of the 1/64 level drew square and diamond glows).
+// and sub-pixel position: the threshold averages the thresholded texels over each destination
+// texel's footprint, each downsample is a Gaussian, and each upsample is a Gaussian too
+// (bilinear upsampling of the 1/64 level drew square and diamond glows).
 
 #import smush::common::{FullscreenOut, fullscreen_triangle, max3}
 
 struct BloomUniforms {
     // xy = 1 / source size, zw = 1 / destination size.
     texel: vec4<f32>,
+    // x = the factor a blur or upsample multiplies its result by: each level is stored times
+    // its combine weight (level k = w_k / w_(k-1) × the blur of level k-1), so the
+    // coarse-to-fine sum is a plain addition; yzw unused.
+    params: vec4<f32>,
 };
 
 @group(0) @binding(0) var<storage, read> bloom: BloomUniforms;
 @group(0) @binding(1) var src: texture_2d<f32>;
-@group(1) @binding(0) var level1: texture_2d<f32>;
-@group(1) @binding(1) var level2: texture_2d<f32>;
-@group(1) @binding(2) var level3: texture_2d<f32>;
-@group(1) @binding(3) var level4: texture_2d<f32>;
 
 @vertex
 fn vs_main(@builtin(vertex_index) index: u32) -> FullscreenOut {
@@ -39,29 +40,38 @@ fn bloom_threshold(input: vec3<f32>) -> vec3<f32> {
 @fragment
 fn fs_threshold(in: FullscreenOut) -> @location(0) vec4<f32> {
     // The threshold is applied per full-resolution texel (the guide's formula on each pixel),
-    // then filtered with a tent as wide as two destination texels: every source texel lands
-    // in the 2×2 destination texels around it with weights that sum to one, so a highlight
-    // smaller than a destination texel keeps its energy wherever it falls.
+    // then averaged over the destination texel's footprint (a box as wide as one destination
+    // texel, partly covered source texels by the part covered): every source texel hands its
+    // whole weight to the destination texels it overlaps, so a highlight smaller than a
+    // destination texel keeps its energy wherever it falls. The Gaussian downsamples after it
+    // round the glow off. (A tent as wide as two destination texels did the same with four
+    // times the reads: 9×9 at 1080p.)
     // The HDR colour is premultiplied, so the empty background contributes nothing.
     let size = vec2<i32>(textureDimensions(src));
     let ratio = bloom.texel.zw / bloom.texel.xy;
     let centre = in.position.xy * ratio;
-    // Outputs under 1080 rows are upsampled: the tent is then at least one source texel wide
-    // (bilinear interpolation).
-    let half_width = max(ratio, vec2<f32>(1.0));
-    let first = max(vec2<i32>(floor(centre - half_width)), vec2<i32>(0));
-    let last = min(vec2<i32>(ceil(centre + half_width)), size - 1);
+    // Outputs under 1080 rows are upsampled: the box is then one source texel wide, which is
+    // bilinear interpolation.
+    let half_width = 0.5 * max(ratio, vec2<f32>(1.0));
+    let lo = centre - half_width;
+    let hi = centre + half_width;
+    let first = max(vec2<i32>(floor(lo)), vec2<i32>(0));
+    // An exclusive end: with `y <= min(ceil(hi) - 1, size - 1)` lavapipe (Mesa 22.3) ran
+    // this loop about 3× slower.
+    let end = min(vec2<i32>(ceil(hi)), size);
     var sum = vec3<f32>(0.0);
     var weights = 0.0;
-    for (var y = first.y; y <= last.y; y = y + 1) {
-        let wy = max(1.0 - abs(f32(y) + 0.5 - centre.y) / half_width.y, 0.0);
-        for (var x = first.x; x <= last.x; x = x + 1) {
-            let w = wy * max(1.0 - abs(f32(x) + 0.5 - centre.x) / half_width.x, 0.0);
+    for (var y = first.y; y < end.y; y = y + 1) {
+        // The part of source row y inside [lo, hi].
+        let wy = max(min(f32(y) + 1.0, hi.y) - max(f32(y), lo.y), 0.0);
+        for (var x = first.x; x < end.x; x = x + 1) {
+            let w = wy * max(min(f32(x) + 1.0, hi.x) - max(f32(x), lo.x), 0.0);
             sum = sum + w * bloom_threshold(textureLoad(src, vec2<i32>(x, y), 0).rgb);
             weights = weights + w;
         }
     }
-    // The weights sum to ratio² away from the edges; at the edges this keeps it an average.
+    // The weights sum to the footprint's area away from the edges; at the edges this keeps
+    // it an average.
     return vec4<f32>(sum / max(weights, 1e-6), 1.0);
 }
 
@@ -78,54 +88,100 @@ fn fs_blur(in: FullscreenOut) -> @location(0) vec4<f32> {
     let ratio = bloom.texel.zw / bloom.texel.xy;
     let centre = in.position.xy * ratio;
     let first = max(vec2<i32>(floor(centre - 2.0 * ratio)), vec2<i32>(0));
-    let last = min(vec2<i32>(ceil(centre + 2.0 * ratio)), size - 1);
-    // exp(-x² / (2σ²)) with x in destination texels.
+    // At most BLUR_TAPS texels per axis (the chain's levels are ≈ half the one before, so
+    // ±2 destination texels span 9).
+    let end = min(min(vec2<i32>(ceil(centre + 2.0 * ratio)) + 1, size), first + BLUR_TAPS);
+    // exp(-x² / (2σ²)) with x in destination texels; the Gaussian is separable, so the
+    // weights are one exp per row and per column, not per texel.
     let k = -0.5 / (0.36 * ratio * ratio);
+    var wx: array<f32, BLUR_TAPS>;
+    for (var x = first.x; x < end.x; x = x + 1) {
+        let dx = f32(x) + 0.5 - centre.x;
+        wx[x - first.x] = exp(k.x * dx * dx);
+    }
     var sum = vec3<f32>(0.0);
     var weights = 0.0;
-    for (var y = first.y; y <= last.y; y = y + 1) {
+    for (var y = first.y; y < end.y; y = y + 1) {
         let dy = f32(y) + 0.5 - centre.y;
-        for (var x = first.x; x <= last.x; x = x + 1) {
-            let dx = f32(x) + 0.5 - centre.x;
-            let w = exp(k.x * dx * dx + k.y * dy * dy);
-            sum = sum + w * textureLoad(src, vec2<i32>(x, y), 0).rgb;
-            weights = weights + w;
+        let wy = exp(k.y * dy * dy);
+        var row = vec3<f32>(0.0);
+        var row_weight = 0.0;
+        for (var x = first.x; x < end.x; x = x + 1) {
+            let w = wx[x - first.x];
+            row = row + w * textureLoad(src, vec2<i32>(x, y), 0).rgb;
+            row_weight = row_weight + w;
         }
+        sum = sum + wy * row;
+        weights = weights + wy * row_weight;
     }
-    return vec4<f32>(sum / max(weights, 1e-6), 1.0);
+    return vec4<f32>(sum / max(weights, 1e-6) * bloom.params.x, 1.0);
 }
+
+const BLUR_TAPS: i32 = 12;
 
 // `level` at `uv`, upsampled with a Gaussian (σ = 0.9 level texels) over the 7×7 texels
 // around it, normalised by the weights' sum: smooth and round, where bilinear or separable
 // spline upsampling of the coarse levels (a glow two texels wide at 1/64) drew square and
-// diamond-shaped glows. σ below ~0.8 still left the 1/64 level's tail square.
+// diamond-shaped glows. σ below ~0.8 still left the 1/64 level's tail square. The Gaussian is
+// separable: 7 + 7 exps, not 49; texels outside the level get weight 0.
 fn upsample(level: texture_2d<f32>, uv: vec2<f32>) -> vec3<f32> {
     let size = vec2<i32>(textureDimensions(level));
     let p = uv * vec2<f32>(size) - 0.5;
     // The nearest texel and three on each side: at least 2.5 texels (2.8 σ) around `p`.
     let base = vec2<i32>(floor(p + 0.5));
+    var wx: array<f32, 7>;
+    for (var i = 0; i < 7; i = i + 1) {
+        let x = base.x + i - 3;
+        let d = f32(x) - p.x;
+        wx[i] = select(0.0, exp(-d * d / 1.62), x >= 0 && x < size.x);
+    }
     var sum = vec3<f32>(0.0);
     var weights = 0.0;
-    for (var y = -3; y <= 3; y = y + 1) {
-        for (var x = -3; x <= 3; x = x + 1) {
-            let texel = base + vec2<i32>(x, y);
-            if (any(texel < vec2<i32>(0)) || any(texel >= size)) {
-                continue;
-            }
-            let d = vec2<f32>(texel) - p;
-            let w = exp(-dot(d, d) / 1.62);
-            sum = sum + w * textureLoad(level, texel, 0).rgb;
-            weights = weights + w;
+    for (var j = 0; j < 7; j = j + 1) {
+        let y = base.y + j - 3;
+        if (y < 0 || y >= size.y) {
+            continue;
         }
+        let d = f32(y) - p.y;
+        let wy = exp(-d * d / 1.62);
+        var row = vec3<f32>(0.0);
+        var row_weight = 0.0;
+        for (var i = 0; i < 7; i = i + 1) {
+            let x = clamp(base.x + i - 3, 0, size.x - 1);
+            row = row + wx[i] * textureLoad(level, vec2<i32>(x, y), 0).rgb;
+            row_weight = row_weight + wx[i];
+        }
+        sum = sum + wy * row;
+        weights = weights + wy * row_weight;
     }
     return sum / max(weights, 1e-6);
 }
 
+// One step of the coarse-to-fine sum: the coarser sum upsampled and added (the pipeline's
+// blend) to this level, which the blur stored times its weight.
+@fragment
+fn fs_upsample(in: FullscreenOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(upsample(src, in.uv), 1.0);
+}
+
+// Bilinear interpolation of `level` at `uv` (four loads, clamped at the edges).
+fn bilinear(level: texture_2d<f32>, uv: vec2<f32>) -> vec3<f32> {
+    let size = vec2<i32>(textureDimensions(level));
+    let p = uv * vec2<f32>(size) - 0.5;
+    let f = fract(p);
+    let t0 = clamp(vec2<i32>(floor(p)), vec2<i32>(0), size - 1);
+    let t1 = min(t0 + 1, size - 1);
+    let top = mix(textureLoad(level, t0, 0).rgb, textureLoad(level, vec2<i32>(t1.x, t0.y), 0).rgb, f.x);
+    let bottom = mix(textureLoad(level, vec2<i32>(t0.x, t1.y), 0).rgb, textureLoad(level, t1, 0).rgb, f.x);
+    return mix(top, bottom, f.y);
+}
+
+// The last step: the 1/8 sum upsampled to 1/4, then the combine's curve. Bilinear is enough
+// here: the sum is already a sum of Gaussians at least 1.8 texels of this level wide, and the
+// square and diamond shapes came from bilinear upsampling of the coarse levels (a Gaussian
+// here cost ≈ 45 ms of a 1080p frame on lavapipe).
 @fragment
 fn fs_combine(in: FullscreenOut) -> @location(0) vec4<f32> {
-    let c = upsample(level1, in.uv) * 0.32
-        + upsample(level2, in.uv) * 0.10
-        + upsample(level3, in.uv) * 0.20
-        + upsample(level4, in.uv) * 0.25;
+    let c = bilinear(src, in.uv);
     return vec4<f32>(pow(clamp(c, vec3<f32>(0.0), vec3<f32>(1.0)), vec3<f32>(2.2)), 1.0);
 }

@@ -8,60 +8,65 @@ use crate::shader_interface::layouts::BLOOM;
 pub struct BloomPass {
     threshold: wgpu::RenderPipeline,
     blur: wgpu::RenderPipeline,
+    upsample: wgpu::RenderPipeline,
     combine: wgpu::RenderPipeline,
-    single_layout: wgpu::BindGroupLayout,
-    combine_layout: wgpu::BindGroupLayout,
+    layout: wgpu::BindGroupLayout,
 }
 
 /// Bind groups for one set of targets.
 pub struct BloomBindings {
     /// threshold (reads HDR), then one per blur level.
     steps: Vec<wgpu::BindGroup>,
-    combine: wgpu::BindGroup,
+    /// The three upsamples (reading levels 4, 3, 2) and the combine (reading level 1).
+    up: Vec<wgpu::BindGroup>,
     _uniforms: Vec<wgpu::Buffer>,
 }
 
 /// The bloom block (shaders/bloom.wgsl, generated): `texel.xy` = 1 / source size, `texel.zw`
-/// = 1 / destination size.
+/// = 1 / destination size, `params.x` = an upsample's source factor.
 pub use crate::shader_interface::bindings::bloom::BloomUniforms;
 
 /// The (pipeline, fragment entry point) of each bloom pipeline, as registered.
-pub const PIPELINES: [(&str, &str); 3] = [
+pub const PIPELINES: [(&str, &str); 4] = [
     ("threshold", "fs_threshold"),
     ("blur", "fs_blur"),
+    ("upsample", "fs_upsample"),
     ("combine", "fs_combine"),
 ];
 
+/// The combine's weights of the 1/8, 1/16, 1/32 and 1/64 levels (material_facts.md 7.1).
+pub const LEVEL_WEIGHTS: [f32; 4] = [0.32, 0.10, 0.20, 0.25];
+
+/// An upsample adds its source to the destination level. (Scaling the level by a blend
+/// constant instead made lavapipe recompile the blend code each draw: 1.2–1.8 s a frame.)
+const ADD: wgpu::BlendState = wgpu::BlendState {
+    color: wgpu::BlendComponent {
+        src_factor: wgpu::BlendFactor::One,
+        dst_factor: wgpu::BlendFactor::One,
+        operation: wgpu::BlendOperation::Add,
+    },
+    alpha: wgpu::BlendComponent::REPLACE,
+};
+
 impl BloomPass {
-    /// Costly: compiles three pipelines (the registry's `bloom` program).
+    /// Costly: compiles four pipelines (the registry's `bloom` program).
     pub fn new(device: &wgpu::Device) -> Self {
         let module = BLOOM.create_module(device);
-        Self::build(
-            device,
-            &module,
-            BLOOM.bind_group_layout(device, 0),
-            BLOOM.bind_group_layout(device, 1),
-        )
+        Self::build(device, &module, BLOOM.bind_group_layout(device, 0))
     }
 
-    /// Costly: the three pipelines from another module (shader hot reload). The layouts stay,
-    /// so bind groups made by [`BloomPass::bindings`] remain valid.
+    /// Costly: the pipelines from another module (shader hot reload). The layout stays, so
+    /// bind groups made by [`BloomPass::bindings`] remain valid.
     pub fn with_module(&self, device: &wgpu::Device, module: &wgpu::ShaderModule) -> Self {
-        Self::build(
-            device,
-            module,
-            self.single_layout.clone(),
-            self.combine_layout.clone(),
-        )
+        Self::build(device, module, self.layout.clone())
     }
 
     fn build(
         device: &wgpu::Device,
         module: &wgpu::ShaderModule,
-        single_layout: wgpu::BindGroupLayout,
-        combine_layout: wgpu::BindGroupLayout,
+        layout: wgpu::BindGroupLayout,
     ) -> Self {
-        let [threshold, blur, combine] = PIPELINES.map(|(pipeline, fragment)| {
+        let [threshold, blur, upsample, combine] = PIPELINES.map(|(pipeline, fragment)| {
             fullscreen::pipeline(
                 device,
                 module,
@@ -70,47 +75,46 @@ impl BloomPass {
                     pipeline,
                     fragment,
                     format: HDR_FORMAT,
+                    blend: (pipeline == "upsample").then_some(ADD),
                 },
-                &[&single_layout, &combine_layout],
+                &[&layout],
             )
         });
         BloomPass {
             threshold,
             blur,
+            upsample,
             combine,
-            single_layout,
-            combine_layout,
+            layout,
         }
     }
 
     /// Costly: bind groups for a target set (made once per output size).
     pub fn bindings(&self, device: &wgpu::Device, hdr: &Target, chain: &[Target]) -> BloomBindings {
-        let mut steps = Vec::new();
         let mut uniforms = Vec::new();
-        // Step 0 reads the HDR scene into chain[0]; step i reads chain[i-1] into chain[i].
-        let sources = std::iter::once(hdr).chain(chain[..4].iter());
-        for (src, dst) in sources.zip(&chain[..5]) {
-            let texel = BloomUniforms {
+        let mut group = |src: &Target, dst: &Target, factor: f32| {
+            let block = BloomUniforms {
                 texel: [
                     1.0 / src.width as f32,
                     1.0 / src.height as f32,
                     1.0 / dst.width as f32,
                     1.0 / dst.height as f32,
                 ],
+                params: [factor, 0.0, 0.0, 0.0],
             };
             let buffer = crate::gpu::counters::buffer_init(
                 device,
                 &wgpu::util::BufferInitDescriptor {
                     label: Some("bloom uniforms"),
-                    contents: bytemuck::bytes_of(&texel),
+                    contents: bytemuck::bytes_of(&block),
                     usage: wgpu::BufferUsages::STORAGE,
                 },
             );
-            steps.push(crate::gpu::counters::bind_group(
+            let bind_group = crate::gpu::counters::bind_group(
                 device,
                 &wgpu::BindGroupDescriptor {
                     label: Some("bloom step"),
-                    layout: &self.single_layout,
+                    layout: &self.layout,
                     entries: &[
                         wgpu::BindGroupEntry {
                             binding: 0,
@@ -122,42 +126,43 @@ impl BloomPass {
                         },
                     ],
                 },
-            ));
+            );
             uniforms.push(buffer);
-        }
-        let combine = crate::gpu::counters::bind_group(
-            device,
-            &wgpu::BindGroupDescriptor {
-                label: Some("bloom combine"),
-                layout: &self.combine_layout,
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: wgpu::BindingResource::TextureView(&chain[1].view),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: wgpu::BindingResource::TextureView(&chain[2].view),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 2,
-                        resource: wgpu::BindingResource::TextureView(&chain[3].view),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 3,
-                        resource: wgpu::BindingResource::TextureView(&chain[4].view),
-                    },
-                ],
-            },
-        );
+            bind_group
+        };
+        // Step 0 reads the HDR scene into chain[0]; step i reads chain[i-1] into chain[i] and
+        // stores it times w_i / w_(i-1) (the threshold level has weight 1), so level i holds
+        // w_i × its blur.
+        let sources = std::iter::once(hdr).chain(chain[..4].iter());
+        let factors = [
+            1.0,
+            LEVEL_WEIGHTS[0],
+            LEVEL_WEIGHTS[1] / LEVEL_WEIGHTS[0],
+            LEVEL_WEIGHTS[2] / LEVEL_WEIGHTS[1],
+            LEVEL_WEIGHTS[3] / LEVEL_WEIGHTS[2],
+        ];
+        let steps = sources
+            .zip(&chain[..5])
+            .zip(factors)
+            .map(|((src, dst), f)| group(src, dst, f))
+            .collect();
+        // Coarse to fine: level 4 added into level 3, 3 into 2, 2 into 1; then level 1 into
+        // the 1/4 result.
+        let up = vec![
+            group(&chain[4], &chain[3], 1.0),
+            group(&chain[3], &chain[2], 1.0),
+            group(&chain[2], &chain[1], 1.0),
+            group(&chain[1], &chain[5], 1.0),
+        ];
         BloomBindings {
             steps,
-            combine,
+            up,
             _uniforms: uniforms,
         }
     }
 
-    /// Records the bloom chain; the result lands in `chain[5]` (1/4 resolution).
+    /// Records the bloom chain; the result lands in `chain[5]` (1/4 resolution). The levels
+    /// 1–3 are overwritten by the partial sums on the way.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
@@ -180,12 +185,21 @@ impl BloomPass {
                 &target.view,
             );
         }
+        // Added into level 3, 2, 1.
+        for (i, level) in [3usize, 2, 1].into_iter().enumerate() {
+            fullscreen::draw_onto(
+                encoder,
+                "bloom upsample",
+                &self.upsample,
+                &[(0, &bindings.up[i])],
+                &chain[level].view,
+            );
+        }
         fullscreen::draw(
             encoder,
             "bloom combine",
             &self.combine,
-            // Group 0 (any step's bind group: the layout has it), group 1 the four levels.
-            &[(0, &bindings.steps[4]), (1, &bindings.combine)],
+            &[(0, &bindings.up[3])],
             &chain[5].view,
         );
     }

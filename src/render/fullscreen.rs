@@ -8,6 +8,8 @@ pub struct Fullscreen<'a> {
     pub pipeline: &'a str,
     pub fragment: &'a str,
     pub format: wgpu::TextureFormat,
+    /// How the output is written: `None` replaces the target.
+    pub blend: Option<wgpu::BlendState>,
 }
 
 /// Costly (needs a `Device`): a fullscreen-triangle pipeline; `groups[g]` is the layout of
@@ -38,7 +40,7 @@ pub fn pipeline(
             compilation_options: Default::default(),
             targets: &[Some(wgpu::ColorTargetState {
                 format: desc.format,
-                blend: None,
+                blend: desc.blend,
                 write_mask: wgpu::ColorWrites::ALL,
             })],
         }),
@@ -64,6 +66,42 @@ pub fn draw(
     bind_groups: &[(u32, &wgpu::BindGroup)],
     target: &wgpu::TextureView,
 ) {
+    draw_with(
+        encoder,
+        label,
+        pipeline,
+        bind_groups,
+        target,
+        wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+    );
+}
+
+/// As [`draw`], keeping what `target` holds (for a pipeline that blends onto it).
+pub fn draw_onto(
+    encoder: &mut wgpu::CommandEncoder,
+    label: &str,
+    pipeline: &wgpu::RenderPipeline,
+    bind_groups: &[(u32, &wgpu::BindGroup)],
+    target: &wgpu::TextureView,
+) {
+    draw_with(
+        encoder,
+        label,
+        pipeline,
+        bind_groups,
+        target,
+        wgpu::LoadOp::Load,
+    );
+}
+
+fn draw_with(
+    encoder: &mut wgpu::CommandEncoder,
+    label: &str,
+    pipeline: &wgpu::RenderPipeline,
+    bind_groups: &[(u32, &wgpu::BindGroup)],
+    target: &wgpu::TextureView,
+    load: wgpu::LoadOp<wgpu::Color>,
+) {
     let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: Some(label),
         color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -71,7 +109,7 @@ pub fn draw(
             depth_slice: None,
             resolve_target: None,
             ops: wgpu::Operations {
-                load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                load,
                 store: wgpu::StoreOp::Store,
             },
         })],

@@ -78,6 +78,7 @@ impl PostPass {
                     pipeline: "post",
                     fragment: "fs_main",
                     format: OUTPUT_FORMAT,
+                    blend: None,
                 },
                 &[&layout],
             ),

@@ -212,6 +212,7 @@ impl ShadowPass {
                 pipeline: "moments",
                 fragment: "fs_moments",
                 format: MOMENTS_FORMAT,
+                blend: None,
             },
             &[&moments_layout],
         );

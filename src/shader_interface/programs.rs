@@ -51,6 +51,7 @@ pub const PROGRAMS: &[ProgramSpec] = &[
         pipelines: &[
             pipeline("threshold", &["vs_main", "fs_threshold"]),
             pipeline("blur", &["vs_main", "fs_blur"]),
+            pipeline("upsample", &["vs_main", "fs_upsample"]),
             pipeline("combine", &["vs_main", "fs_combine"]),
         ],
         shared_groups: &[],
