@@ -31,10 +31,10 @@ pub struct ViewOptions {
 impl Default for ViewOptions {
     fn default() -> Self {
         let settings = RenderSettings::default();
-        let d = settings.light.direction;
+        let (light_yaw, light_pitch) = settings.light.yaw_pitch();
         ViewOptions {
-            light_yaw: d.x.atan2(d.z).to_degrees(),
-            light_pitch: d.y.clamp(-1.0, 1.0).asin().to_degrees(),
+            light_yaw,
+            light_pitch,
             settings,
             transition_on: false,
             transition_kind: Transition::Ink,
@@ -207,9 +207,9 @@ fn light_controls(o: &mut ViewOptions, ui: &mut egui::Ui) {
     ui.add(egui::Slider::new(&mut o.light_yaw, -180.0..=180.0).text("yaw°"));
     ui.add(egui::Slider::new(&mut o.light_pitch, -89.0..=89.0).text("pitch°"));
     ui.add(egui::Slider::new(&mut o.settings.light.intensity, 0.0..=4.0).text("intensity"));
-    let (y, p) = (o.light_yaw.to_radians(), o.light_pitch.to_radians());
     // The shader's N·L takes the direction toward the light: the direction it is seen in.
-    o.settings.light.direction = Vec3::new(y.sin() * p.cos(), p.sin(), y.cos() * p.cos());
+    o.settings.light.direction =
+        crate::scene::Light::direction_from_yaw_pitch(o.light_yaw, o.light_pitch);
 }
 
 /// Returns whether the camera changed.

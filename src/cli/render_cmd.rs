@@ -61,6 +61,15 @@ pub struct RenderArgs {
     /// The light to draw with (set from `--stage-render`); `None` = the training stage's LightChr.
     #[arg(skip)]
     pub light: Option<crate::scene::Light>,
+    /// Where the light is: yaw,pitch in degrees (the camera's convention: 0,0 on +Z, 90,0 on
+    /// +X, pitch 90 above) and optionally an intensity (default 1). Wins over the stage's and
+    /// the default light's direction; the viewer's Light sliders are the same numbers.
+    #[arg(long = "light", value_name = "YAW,PITCH[,INTENSITY]", value_parser = parse_light, allow_hyphen_values = true)]
+    pub light_dir: Option<LightDir>,
+    /// The light's colour, linear RGB (the training stage's LightChr is 4,4,4; it is
+    /// multiplied by the intensity). Wins over the stage's.
+    #[arg(long, value_name = "R,G,B", value_parser = parse_light_color)]
+    pub light_color: Option<Vec3>,
     /// Material overrides in ssbh_data_json format, replacing materials by label.
     #[arg(long)]
     pub materials: Option<PathBuf>,
@@ -180,6 +189,8 @@ impl RenderArgs {
             lut: None,
             stage_render: None,
             light: None,
+            light_dir: None,
+            light_color: None,
             materials: None,
             shading: ShadingArgs::default(),
             cubemap: None,
@@ -225,6 +236,63 @@ fn parse_camera(s: &str) -> Result<Vec3, String> {
     Ok(c)
 }
 
+/// `--light`: where the light is and how strong.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LightDir {
+    pub yaw: f32,
+    pub pitch: f32,
+    pub intensity: Option<f32>,
+}
+
+fn parse_light(s: &str) -> Result<LightDir, String> {
+    let bad =
+        || format!("'{s}': expected yaw,pitch or yaw,pitch,intensity (degrees, intensity ≥ 0)");
+    let v: Vec<f32> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f32>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| bad())?;
+    if !v.iter().all(|c| c.is_finite()) {
+        return Err(bad());
+    }
+    match v.as_slice() {
+        [yaw, pitch] => Ok(LightDir {
+            yaw: *yaw,
+            pitch: *pitch,
+            intensity: None,
+        }),
+        [yaw, pitch, i] if *i >= 0.0 => Ok(LightDir {
+            yaw: *yaw,
+            pitch: *pitch,
+            intensity: Some(*i),
+        }),
+        _ => Err(bad()),
+    }
+}
+
+fn parse_light_color(s: &str) -> Result<Vec3, String> {
+    let c = three_numbers(s, "r,g,b")?;
+    if c.min_element() < 0.0 {
+        return Err(format!("'{s}': light colours are 0 or more"));
+    }
+    Ok(c)
+}
+
+/// The stage's (or the default) light with `--light` and `--light-color` applied.
+fn light_for(args: &RenderArgs) -> crate::scene::Light {
+    let mut light = args.light.unwrap_or_default();
+    if let Some(d) = args.light_dir {
+        light.direction = crate::scene::Light::direction_from_yaw_pitch(d.yaw, d.pitch);
+        if let Some(i) = d.intensity {
+            light.intensity = i;
+        }
+    }
+    if let Some(c) = args.light_color {
+        light.color = c;
+    }
+    light
+}
+
 fn parse_fov(s: &str) -> Result<f32, String> {
     match s.trim().parse::<f32>() {
         Ok(f) if f > 0.0 && f < 180.0 => Ok(f),
@@ -265,7 +333,7 @@ pub fn settings_for(args: &RenderArgs) -> RenderSettings {
         height: args.height.max(1),
         background: args.background,
         bloom: !args.no_bloom,
-        light: args.light.unwrap_or_default(),
+        light: light_for(args),
         grid: args.grid,
         ..Default::default()
     };

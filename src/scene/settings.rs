@@ -66,6 +66,24 @@ impl Default for Light {
     }
 }
 
+impl Light {
+    /// The direction toward a light at `yaw`, `pitch` degrees in the camera's convention
+    /// (yaw 0, pitch 0: on +Z; yaw 90: on +X; pitch 90: straight above). Cheap.
+    pub fn direction_from_yaw_pitch(yaw: f32, pitch: f32) -> Vec3 {
+        let (y, p) = (yaw.to_radians(), pitch.to_radians());
+        Vec3::new(y.sin() * p.cos(), p.sin(), y.cos() * p.cos())
+    }
+
+    /// The inverse of [`Light::direction_from_yaw_pitch`]: (yaw, pitch) in degrees.
+    pub fn yaw_pitch(&self) -> (f32, f32) {
+        let d = self.direction.normalize_or_zero();
+        (
+            d.x.atan2(d.z).to_degrees(),
+            d.y.clamp(-1.0, 1.0).asin().to_degrees(),
+        )
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct RenderSettings {
     pub width: u32,

@@ -232,3 +232,101 @@ fn specular_zero_on_a_non_metal_removes_the_highlight() {
     );
     let _ = Vec4::ZERO;
 }
+
+#[derive(clap::Parser)]
+struct RenderCli {
+    #[command(flatten)]
+    render: smush_viewer::cli::RenderArgs,
+}
+
+/// `render --light yaw,pitch[,intensity]` and `--light-color`: parsed into the frame's light,
+/// and the lit side of a diffuse sphere follows the yaw (90 lights +X, screen right; −90 the
+/// left); bad values are refused.
+#[test]
+fn the_light_option_places_and_colours_the_light() {
+    use clap::Parser;
+    let parse = |extra: &[&str]| {
+        let args = ["smush-viewer", "-o", "x.png"].iter().chain(extra);
+        RenderCli::try_parse_from(args).map(|c| smush_viewer::cli::settings_for(&c.render))
+    };
+    let s = parse(&["--light", "90,0,2", "--light-color", "1,0.5,0.25"]).unwrap();
+    assert!(
+        (s.light.direction - Vec3::X).length() < 1e-5,
+        "{:?}",
+        s.light.direction
+    );
+    assert_eq!(s.light.intensity, 2.0);
+    assert_eq!(s.light.color, Vec3::new(1.0, 0.5, 0.25));
+    let above = parse(&["--light", "0,90"]).unwrap();
+    assert!((above.light.direction - Vec3::Y).length() < 1e-5);
+    assert_eq!(
+        above.light.intensity, 1.0,
+        "intensity defaults to the light's own"
+    );
+    for bad in ["1", "1,2,-3", "a,b", "1,2,3,4", "nan,0"] {
+        assert!(
+            parse(&["--light", bad]).is_err(),
+            "--light {bad} was accepted"
+        );
+    }
+    assert!(parse(&["--light-color", "1,-1,1"]).is_err());
+
+    // Diffuse only: specular off, so the brightness is N·L.
+    let render = |yaw: &str| {
+        let mut scene = Scene::default();
+        let mut m = pbr_material(
+            &mut scene,
+            "s",
+            known::PBR,
+            RenderPass::Opaque,
+            [150, 150, 150, 255],
+            [0.0, 0.8, 1.0, 0.0],
+        );
+        m.booleans[cb::DIRECT_SPECULAR] = Some(false);
+        m.booleans[cb::INDIRECT_SPECULAR] = Some(false);
+        scene.materials.push(m);
+        let mut sp = sphere("s", Vec3::ZERO, 1.0, 48, 24);
+        sp.material = Some("s".into());
+        scene.meshes.push(sp);
+        let mut s = parse(&["--light", yaw, "--no-bloom"]).unwrap();
+        s.width = 96;
+        s.height = 96;
+        let mut r = renderer();
+        render_hdr(&mut r, &scene, &front_ortho(1.2), &s)
+    };
+    let halves = |img: &[[f32; 4]]| {
+        let (mut left, mut right) = (0.0, 0.0);
+        for (i, p) in img.iter().enumerate() {
+            if (i % 96) < 48 {
+                left += luminance(*p);
+            } else {
+                right += luminance(*p);
+            }
+        }
+        (left, right)
+    };
+    // What the light adds: each image minus the same light at intensity 0 (the ambient term
+    // is not left-right symmetric). N·L is 0 on the far half, and the two yaws mirror.
+    let base = render("90,0,0");
+    let direct = |yaw: &str| -> Vec<[f32; 4]> {
+        render(yaw)
+            .iter()
+            .zip(&base)
+            .map(|(a, b)| {
+                let d = luminance(*a) - luminance(*b);
+                [d, d, d, 1.0]
+            })
+            .collect()
+    };
+    let (l1, r1) = halves(&direct("90,0"));
+    let (l2, r2) = halves(&direct("-90,0"));
+    assert!(
+        r1 > 0.0 && l1.abs() < 0.02 * r1,
+        "light at +X adds left {l1}, right {r1}"
+    );
+    assert!(
+        l2 > 0.0 && r2.abs() < 0.02 * l2,
+        "light at -X adds left {l2}, right {r2}"
+    );
+    assert!((r1 - l2).abs() < 0.05 * r1, "not mirrored: {r1} vs {l2}");
+}
