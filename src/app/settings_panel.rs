@@ -62,6 +62,8 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
     let camera_changed = camera_controls(&mut v.camera, ui);
     ui.separator();
     profile_controls(v, ui, renderer);
+    ui.separator();
+    command_line_controls(v, ui);
     if let Some(choice) = lut_action {
         apply_lut(v, renderer, choice);
         return true;
@@ -271,4 +273,36 @@ fn profile_viewport(v: &mut Viewer, renderer: &mut Renderer) {
     }
     // The profile drew into the viewport's target; draw the frame again as usual.
     v.redraw = true;
+}
+
+/// The `render` command that draws what the viewport shows (model, size, camera, light,
+/// background, toggles, debug view, MSAA), shown under "Command line" with a Copy button.
+/// A LUT, stage or cube map chosen in the viewer is not part of it.
+fn command_line_controls(v: &mut Viewer, ui: &mut egui::Ui) {
+    let command = viewport_command(v);
+    ui.horizontal(|ui| {
+        ui.label("Command line");
+        if ui.button("Copy").clicked() {
+            ui.ctx().copy_text(command.clone());
+            v.status = "copied the render command line".into();
+        }
+    });
+    ui.add(egui::Label::new(egui::RichText::new(command).monospace().small()).wrap());
+}
+
+/// The command line for the active document as the viewport shows it. Cheap.
+pub fn viewport_command(v: &Viewer) -> String {
+    let (w, h) = v.viewport_size();
+    let mut settings = v.options.settings.clone();
+    settings.width = w.max(1);
+    settings.height = h.max(1);
+    let camera = v
+        .camera
+        .camera(settings.width as f32 / settings.height as f32);
+    let path = v.docs.get(v.active).and_then(|d| d.path.as_deref());
+    let output = path
+        .and_then(|p| p.file_stem())
+        .map(|stem| std::path::PathBuf::from(stem).with_extension("png"))
+        .unwrap_or_else(|| "demo.png".into());
+    crate::cli::render_command(path, &output, &camera, &settings)
 }

@@ -6,6 +6,7 @@
 //! debug log with full parser traces.
 mod batch;
 mod check_cmd;
+pub mod command_line;
 pub mod error;
 mod logging;
 mod matl_cmd;
@@ -17,6 +18,7 @@ mod stage_opt;
 mod validate_cmd;
 mod view_cmd;
 
+pub use command_line::render_command;
 pub use render_cmd::{camera_for, output_name, settings_for, RenderArgs, ShadingArgs};
 
 use clap::{Parser, Subcommand};

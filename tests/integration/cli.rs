@@ -317,3 +317,87 @@ fn cubemap_option_takes_a_nutexb_cube_map() {
         "the cube did not change the reflections"
     );
 }
+
+#[derive(clap::Parser)]
+struct RenderCommand {
+    #[command(flatten)]
+    render: smush_viewer::cli::RenderArgs,
+}
+
+/// The viewer's "Copy as command line": the command, split as a shell would and parsed by
+/// `render`'s own arguments, gives back the size, camera, light, background, toggles, debug
+/// view and MSAA it was made from, and the paths (with spaces) survive the quoting.
+#[test]
+fn the_copied_command_line_parses_back_to_the_same_view() {
+    use clap::Parser;
+    use glam::Vec3;
+    use smush_viewer::scene::{Background, Camera, DebugMode, Light, Projection, RenderSettings};
+    let mut s = RenderSettings {
+        width: 200,
+        height: 100,
+        background: Background::parse("#336699").unwrap(),
+        bloom: false,
+        grid: true,
+        debug_mode: DebugMode::Normals,
+        msaa: 1,
+        light: Light {
+            direction: Light::direction_from_yaw_pitch(30.0, 40.0),
+            color: Vec3::new(1.0, 2.0, 3.0),
+            intensity: 2.0,
+        },
+        ..Default::default()
+    };
+    s.toggles.shadows = false;
+    s.toggles.rim = false;
+    let camera = Camera {
+        target: Vec3::new(1.0, 2.0, -3.0),
+        yaw_degrees: 20.0,
+        pitch_degrees: -10.0,
+        distance: 5.0,
+        projection: Projection::Perspective {
+            fov_y_degrees: 40.0,
+        },
+        near: 0.1,
+        far: 100.0,
+    };
+    let input = std::path::Path::new("my models/mario c00");
+    let line = smush_viewer::cli::render_command(
+        Some(input),
+        std::path::Path::new("out dir/mario.png"),
+        &camera,
+        &s,
+    );
+    let words = shlex::split(&line).unwrap_or_else(|| panic!("unquotable: {line}"));
+    assert_eq!(&words[..2], ["smush-viewer", "render"], "{line}");
+    let parsed = RenderCommand::try_parse_from(
+        std::iter::once("smush-viewer".to_string()).chain(words[2..].iter().cloned()),
+    )
+    .unwrap_or_else(|e| panic!("{line}: {e}"))
+    .render;
+    assert_eq!(parsed.inputs, [input.to_path_buf()]);
+    assert_eq!(parsed.output, std::path::Path::new("out dir/mario.png"));
+    assert_eq!(parsed.camera, Some(Vec3::new(20.0, -10.0, 5.0)));
+    assert_eq!(parsed.target, Some(camera.target));
+    assert_eq!(parsed.fov, 40.0);
+    let back = smush_viewer::cli::settings_for(&parsed);
+    assert_eq!((back.width, back.height), (200, 100));
+    assert_eq!(back.background, s.background, "{line}");
+    assert_eq!(
+        (back.bloom, back.grid, back.debug_mode, back.msaa),
+        (false, true, DebugMode::Normals, 1)
+    );
+    assert_eq!(back.toggles, s.toggles);
+    assert!(
+        (back.light.direction - s.light.direction).length() < 1e-5,
+        "{line}"
+    );
+    assert_eq!(
+        (back.light.color, back.light.intensity),
+        (s.light.color, 2.0)
+    );
+    // Defaults stay off the line.
+    assert!(
+        !line.contains("--no-post") && !line.contains("--no-diffuse"),
+        "{line}"
+    );
+}

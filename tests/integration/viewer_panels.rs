@@ -937,3 +937,39 @@ fn profile_frame_button_shows_every_pass_with_its_time() {
         "the table says how it measured ({how})"
     );
 }
+
+/// Settings → "Command line": the `render` command for the viewport is shown, follows the
+/// panel (a light slider moves it) and "Copy" says so in the status bar.
+#[test]
+fn the_settings_panel_shows_the_render_command_for_the_view() {
+    let mut h = harness(|r| Viewer::with_scene(r, one_quad()));
+    let shown =
+        |h: &Harness<'_, State>| smush_viewer::app::settings_panel::viewport_command(&h.state().0);
+    let before = shown(&h);
+    let (w, hh) = h.state().0.viewport_size();
+    assert!(
+        before.starts_with("smush-viewer render -o demo.png")
+            && before.contains(&format!("--width {w} --height {hh}")),
+        "{before}"
+    );
+    assert!(
+        h.query_by_label(&before).is_some(),
+        "the panel shows {before}"
+    );
+    h.state_mut().0.options.light_yaw = 45.0;
+    h.run();
+    let after = shown(&h);
+    assert_ne!(after, before);
+    let (yaw, _) = h.state().0.options.settings.light.yaw_pitch();
+    assert!(
+        (yaw - 45.0).abs() < 1e-3,
+        "the slider moved the light: {yaw}"
+    );
+    assert!(after.contains("--light '45,"), "{after}");
+    assert!(
+        h.query_by_label(&after).is_some(),
+        "the panel shows {after}"
+    );
+    click(&mut h, "Copy");
+    assert_eq!(h.state().0.status, "copied the render command line");
+}
