@@ -260,13 +260,7 @@ fn profile_viewport(v: &mut Viewer, renderer: &mut Renderer) {
         v.status = "profile: nothing to draw".into();
         return;
     };
-    let (w, h) = v.viewport_size();
-    let mut settings = v.options.settings.clone();
-    settings.width = w.max(1);
-    settings.height = h.max(1);
-    let camera = v
-        .camera
-        .camera(settings.width as f32 / settings.height as f32);
+    let (settings, camera) = viewport_view(v);
     match renderer.profile_frame(&doc.gpu, &camera, &settings) {
         Ok(p) => v.profile = Some(p),
         Err(e) => v.status = format!("profile: {e}"),
@@ -292,6 +286,18 @@ fn command_line_controls(v: &mut Viewer, ui: &mut egui::Ui) {
 
 /// The command line for the active document as the viewport shows it. Cheap.
 pub fn viewport_command(v: &Viewer) -> String {
+    let (settings, camera) = viewport_view(v);
+    let path = v.docs.get(v.active).and_then(|d| d.path.as_deref());
+    let output = path
+        .and_then(|p| p.file_stem())
+        .map(|stem| std::path::PathBuf::from(stem).with_extension("png"))
+        .unwrap_or_else(|| "demo.png".into());
+    crate::cli::render_command(path, &output, &camera, &settings)
+}
+
+/// The panel's settings at the viewport's size and the camera for its aspect: what the
+/// viewport draws. Cheap.
+fn viewport_view(v: &Viewer) -> (RenderSettings, crate::scene::Camera) {
     let (w, h) = v.viewport_size();
     let mut settings = v.options.settings.clone();
     settings.width = w.max(1);
@@ -299,10 +305,5 @@ pub fn viewport_command(v: &Viewer) -> String {
     let camera = v
         .camera
         .camera(settings.width as f32 / settings.height as f32);
-    let path = v.docs.get(v.active).and_then(|d| d.path.as_deref());
-    let output = path
-        .and_then(|p| p.file_stem())
-        .map(|stem| std::path::PathBuf::from(stem).with_extension("png"))
-        .unwrap_or_else(|| "demo.png".into());
-    crate::cli::render_command(path, &output, &camera, &settings)
+    (settings, camera)
 }

@@ -23,22 +23,11 @@ pub struct BloomBindings {
 }
 
 /// The bloom block (shaders/bloom.wgsl, generated): `texel.xy` = 1 / source size, `texel.zw`
-/// = 1 / destination size, `params.x` = an upsample's source factor.
+/// = 1 / destination size, `params.x` = the factor a blur stores its level with.
 pub use crate::shader_interface::bindings::bloom::BloomUniforms;
 
-/// The (pipeline, fragment entry point) of each bloom pipeline, as registered.
-pub const PIPELINES: [(&str, &str); 4] = [
-    ("threshold", "fs_threshold"),
-    ("blur", "fs_blur"),
-    ("upsample", "fs_upsample"),
-    ("combine", "fs_combine"),
-];
-
-/// The combine's weights of the 1/8, 1/16, 1/32 and 1/64 levels (material_facts.md 7.1).
-pub const LEVEL_WEIGHTS: [f32; 4] = [0.32, 0.10, 0.20, 0.25];
-
-/// An upsample adds its source to the destination level. (Scaling the level by a blend
-/// constant instead made lavapipe recompile the blend code each draw: 1.2–1.8 s a frame.)
+/// An upsample adds its source to the destination level, which its blur already stored times
+/// the level's weight (so the sum needs no blend constant).
 const ADD: wgpu::BlendState = wgpu::BlendState {
     color: wgpu::BlendComponent {
         src_factor: wgpu::BlendFactor::One,
@@ -47,6 +36,17 @@ const ADD: wgpu::BlendState = wgpu::BlendState {
     },
     alpha: wgpu::BlendComponent::REPLACE,
 };
+
+/// The (pipeline, fragment entry point, blend) of each bloom pipeline, as registered.
+pub const PIPELINES: [(&str, &str, Option<wgpu::BlendState>); 4] = [
+    ("threshold", "fs_threshold", None),
+    ("blur", "fs_blur", None),
+    ("upsample", "fs_upsample", Some(ADD)),
+    ("combine", "fs_combine", None),
+];
+
+/// The combine's weights of the 1/8, 1/16, 1/32 and 1/64 levels (material_facts.md 7.1).
+pub const LEVEL_WEIGHTS: [f32; 4] = [0.32, 0.10, 0.20, 0.25];
 
 impl BloomPass {
     /// Costly: compiles four pipelines (the registry's `bloom` program).
@@ -66,7 +66,7 @@ impl BloomPass {
         module: &wgpu::ShaderModule,
         layout: wgpu::BindGroupLayout,
     ) -> Self {
-        let [threshold, blur, upsample, combine] = PIPELINES.map(|(pipeline, fragment)| {
+        let [threshold, blur, upsample, combine] = PIPELINES.map(|(pipeline, fragment, blend)| {
             fullscreen::pipeline(
                 device,
                 module,
@@ -75,7 +75,7 @@ impl BloomPass {
                     pipeline,
                     fragment,
                     format: HDR_FORMAT,
-                    blend: (pipeline == "upsample").then_some(ADD),
+                    blend,
                 },
                 &[&layout],
             )
@@ -187,12 +187,13 @@ impl BloomPass {
         }
         // Added into level 3, 2, 1.
         for (i, level) in [3usize, 2, 1].into_iter().enumerate() {
-            fullscreen::draw_onto(
+            fullscreen::draw_with(
                 encoder,
                 "bloom upsample",
                 &self.upsample,
                 &[(0, &bindings.up[i])],
                 &chain[level].view,
+                wgpu::LoadOp::Load,
             );
         }
         fullscreen::draw(

@@ -76,25 +76,9 @@ pub fn draw(
     );
 }
 
-/// As [`draw`], keeping what `target` holds (for a pipeline that blends onto it).
-pub fn draw_onto(
-    encoder: &mut wgpu::CommandEncoder,
-    label: &str,
-    pipeline: &wgpu::RenderPipeline,
-    bind_groups: &[(u32, &wgpu::BindGroup)],
-    target: &wgpu::TextureView,
-) {
-    draw_with(
-        encoder,
-        label,
-        pipeline,
-        bind_groups,
-        target,
-        wgpu::LoadOp::Load,
-    );
-}
-
-fn draw_with(
+/// As [`draw`] with the target's load op: `LoadOp::Load` keeps what `target` holds (for a
+/// pipeline that blends onto it).
+pub fn draw_with(
     encoder: &mut wgpu::CommandEncoder,
     label: &str,
     pipeline: &wgpu::RenderPipeline,
