@@ -85,13 +85,19 @@ impl Animation {
     /// The visibility the animation gives a mesh object at `frame` (clamped), or `None` when
     /// no track names it. With several matching tracks the last one in the file wins.
     pub fn visibility_at(&self, mesh_object_name: &str, frame: f32) -> Option<bool> {
-        let key = visibility_key(mesh_object_name);
         let f = self.clamp(frame).frame;
+        self.visibility_track(mesh_object_name)
+            .and_then(|t| self.visibility.get(t))
+            .map(|t| t.sample(f))
+    }
+
+    /// The index in [`Animation::visibility`] of the track that drives a mesh object (the last
+    /// matching one), for callers that match once and sample every frame.
+    pub fn visibility_track(&self, mesh_object_name: &str) -> Option<usize> {
+        let key = visibility_key(mesh_object_name);
         self.visibility
             .iter()
-            .rev()
-            .find(|t| t.name().eq_ignore_ascii_case(key))
-            .map(|t| t.sample(f))
+            .rposition(|t| t.name().eq_ignore_ascii_case(key))
     }
 }
 

@@ -80,8 +80,13 @@ pub fn lod_bias(m: &Material, slot: usize) -> f32 {
 /// The value the shader sees: the material's, else zero when the program requires it
 /// (the game reads zero), else the no-effect default. An unknown program reads what the material has.
 pub fn effective_vector(m: &Material, program: Option<&Program>, i: usize) -> Vec4 {
+    effective_vector_of(m.vectors[i], program, i)
+}
+
+/// [`effective_vector`] for the value `value` of CustomVector`i` (an animation's, or none).
+pub fn effective_vector_of(value: Option<Vec4>, program: Option<&Program>, i: usize) -> Vec4 {
     let default = vector_default(i);
-    match (m.vectors[i], program.map(|p| p.reads(ParamKind::Vector, i))) {
+    match (value, program.map(|p| p.reads(ParamKind::Vector, i))) {
         (Some(v), None) => v,
         // Components the program never reads keep their no-effect default.
         (value, Some(Some(channels))) => {
@@ -99,7 +104,12 @@ pub fn effective_vector(m: &Material, program: Option<&Program>, i: usize) -> Ve
 }
 
 pub fn effective_float(m: &Material, program: Option<&Program>, i: usize) -> f32 {
-    match (m.floats[i], program) {
+    effective_float_of(m.floats[i], program, i)
+}
+
+/// [`effective_float`] for the value `value` of CustomFloat`i`.
+pub fn effective_float_of(value: Option<f32>, program: Option<&Program>, i: usize) -> f32 {
+    match (value, program) {
         (Some(v), Some(p)) if p.reads_float(i) => v,
         (Some(v), None) => v,
         (_, Some(p)) if p.reads_float(i) => 0.0,
@@ -108,7 +118,12 @@ pub fn effective_float(m: &Material, program: Option<&Program>, i: usize) -> f32
 }
 
 pub fn effective_boolean(m: &Material, program: Option<&Program>, i: usize) -> bool {
-    match (m.booleans[i], program) {
+    effective_boolean_of(m.booleans[i], program, i)
+}
+
+/// [`effective_boolean`] for the value `value` of CustomBoolean`i`.
+pub fn effective_boolean_of(value: Option<bool>, program: Option<&Program>, i: usize) -> bool {
+    match (value, program) {
         (Some(v), Some(p)) if p.reads_boolean(i) => v,
         (Some(v), None) => v,
         (_, Some(p)) if p.reads_boolean(i) => false,

@@ -1,5 +1,6 @@
 //! Vertex and index buffers and the per-mesh uniform block.
 use super::material::attribute_bits;
+use crate::anim::Binding;
 use crate::scene::{Mesh, UvSet};
 use glam::{Mat4, Vec4};
 
@@ -127,6 +128,17 @@ pub struct GpuMesh {
     pub center: glam::Vec3,
     /// Drawn into the shadow map ([`Mesh::cast_shadow`]).
     pub cast_shadow: bool,
+    /// Drawn this frame: [`Mesh::visible`] until an animation's visibility track says otherwise
+    /// (cheap to change: the draw lists read it on the CPU).
+    pub visible: bool,
+    /// [`Mesh::visible`], what the mesh returns to without a visibility track.
+    pub rest_visible: bool,
+    /// The bone a rigid mesh follows: a pose rewrites its block with the bone's world matrix.
+    pub rigid_bone: Option<usize>,
+    /// The mesh's attribute bits (the block's `attributes.x`), for rewriting the block.
+    pub attributes: u32,
+    /// The mesh block (`MeshUniforms`): model and normal matrices, attribute bits.
+    pub uniforms: wgpu::Buffer,
 }
 
 impl GpuMesh {
@@ -143,7 +155,15 @@ impl GpuMesh {
             &wgpu::util::BufferInitDescriptor {
                 label: Some(&mesh.name),
                 contents: bytemuck::cast_slice(&vertices),
-                usage: wgpu::BufferUsages::VERTEX,
+                // The skinning pass writes a skinned mesh's vertices in place (COPY_SRC: tests
+                // read them back against the CPU twin).
+                usage: if matches!(mesh.binding, Binding::Skinned(_)) {
+                    wgpu::BufferUsages::VERTEX
+                        | wgpu::BufferUsages::STORAGE
+                        | wgpu::BufferUsages::COPY_SRC
+                } else {
+                    wgpu::BufferUsages::VERTEX
+                },
             },
         );
         let index_buffer = crate::gpu::counters::buffer_init(
@@ -159,7 +179,8 @@ impl GpuMesh {
             &wgpu::util::BufferInitDescriptor {
                 label: Some("mesh uniforms"),
                 contents: bytemuck::bytes_of(&MeshUniforms::new(mesh.transform, bits)),
-                usage: wgpu::BufferUsages::STORAGE,
+                // COPY_DST: a pose moves a rigid mesh by rewriting its block.
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
             },
         );
         let bind_group = crate::gpu::counters::bind_group(
@@ -186,6 +207,21 @@ impl GpuMesh {
             material,
             center,
             cast_shadow: mesh.cast_shadow,
+            visible: mesh.visible,
+            rest_visible: mesh.visible,
+            rigid_bone: match mesh.binding {
+                Binding::Rigid { bone } => Some(bone),
+                _ => None,
+            },
+            attributes: bits,
+            uniforms,
         }
+    }
+
+    /// Cheap (only a `Queue`): rewrites the mesh block (one 144-byte write) with object-to-world
+    /// matrix `transform`, keeping the attribute bits.
+    pub fn write_transform(&self, queue: &wgpu::Queue, transform: Mat4) {
+        let block = MeshUniforms::new(transform, self.attributes);
+        queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&block));
     }
 }

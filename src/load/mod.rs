@@ -11,6 +11,7 @@ pub mod matl_json;
 pub mod model_folder;
 pub mod nutexb;
 pub mod program_params;
+pub mod sample_animated;
 pub mod sample_folder;
 pub mod save;
 pub mod stage;

@@ -333,6 +333,36 @@ fn place_at_parent_bone(folder: &ModelFolder, o: &MeshObjectData, m: &mut Mesh) 
     }
 }
 
+/// Binds `m` to the skeleton (skin weights or parent bone); problems become warnings and the
+/// mesh stays where its file puts it.
+fn bind_to_skeleton(
+    folder: &ModelFolder,
+    o: &MeshObjectData,
+    skel: &crate::anim::Skeleton,
+    m: &mut Mesh,
+    warnings: &mut Vec<String>,
+) {
+    let file = folder.path(MESH_FILE);
+    match crate::anim::bind(o, skel, m.positions.len()) {
+        Ok(b) => {
+            if !b.unknown_bones.is_empty() {
+                warnings.push(format!(
+                    "{}: mesh {} names bones {} lacks ({}); they do not move it",
+                    file.display(),
+                    o.name,
+                    SKEL_FILE,
+                    b.unknown_bones.join(", ")
+                ));
+            }
+            m.binding = b.binding;
+        }
+        Err(e) => warnings.push(format!(
+            "{}: {e}; the mesh does not follow the skeleton",
+            file.display()
+        )),
+    }
+}
+
 /// Builds the scene the game would draw from a read folder.
 pub fn to_scene(folder: &ModelFolder) -> Scene {
     let mut scene = Scene {
@@ -357,6 +387,16 @@ pub fn to_scene(folder: &ModelFolder) -> Scene {
     let Some(mesh) = &folder.mesh else {
         return scene;
     };
+    scene.skeleton = folder.skel.as_ref().and_then(|skel| {
+        crate::anim::Skeleton::new(skel)
+            .map_err(|e| {
+                scene.warnings.push(format!(
+                    "{}: {e}; the model is drawn in its stored pose and cannot be animated",
+                    folder.path(SKEL_FILE).display()
+                ))
+            })
+            .ok()
+    });
     let flags = object_flags(mesh, folder.meshex.as_ref());
     for (index, o) in mesh.objects.iter().enumerate() {
         let (hidden, cast_shadow) = flags[index];
@@ -371,13 +411,20 @@ pub fn to_scene(folder: &ModelFolder) -> Scene {
             None => m.material = label.clone(),
         }
         place_at_parent_bone(folder, o, &mut m);
+        m.visible = crate::anim::default_visible(&o.name);
+        if let Some(skel) = &scene.skeleton {
+            bind_to_skeleton(folder, o, skel, &mut m, &mut scene.warnings);
+        }
         if label.as_deref().is_some_and(|l| l.starts_with("RENORMAL_")) {
             let entry = folder
                 .adj
                 .as_ref()
                 .and_then(|a| a.entries.iter().find(|e| e.mesh_object_index == index));
-            if let Some(n) = entry.and_then(|e| renormal(&m.positions, &e.vertex_adjacency)) {
-                m.normals = Some(n);
+            if let Some(e) = entry {
+                if let Some(n) = renormal(&m.positions, &e.vertex_adjacency) {
+                    m.normals = Some(n);
+                    m.adjacency = Some(e.vertex_adjacency.clone());
+                }
             }
         }
         match m.check() {

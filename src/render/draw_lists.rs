@@ -13,11 +13,11 @@ pub struct DrawLists {
 }
 
 impl DrawLists {
-    /// Every mesh with a material, in its material's pass; `_sort` back to front by mesh
+    /// Every visible mesh with a material, in its material's pass; `_sort` back to front by mesh
     /// centre depth along the view direction.
     pub fn new(scene: &GpuScene, camera: &Camera) -> Self {
         let mut lists = DrawLists::default();
-        for (i, mesh) in scene.meshes.iter().enumerate() {
+        for (i, mesh) in scene.meshes.iter().enumerate().filter(|(_, m)| m.visible) {
             if let Some((_, pass)) = mesh.material.and_then(|m| scene.material_state.get(m)) {
                 lists.list_mut(*pass).push(i);
             }

@@ -1,6 +1,7 @@
 //! One frame = ordered passes ([`passes`]): compute slot → shadow → `_opaque` → `_far` →
 //! `_sort` (back to front) → bloom → `_near` → overlays → colour grading, into a [`View`]'s
 //! targets, then readback. [`Renderer`] (view_builder.rs) prepares and records a frame.
+pub mod animate;
 pub mod bloom;
 pub mod draw_lists;
 pub mod edit;
@@ -15,10 +16,12 @@ pub mod prefilter;
 pub mod readback;
 pub mod shadow;
 pub mod shadow_probe;
+pub mod skinning;
 pub mod targets;
 pub mod view;
 pub mod view_builder;
 
+pub use animate::BoundAnimation;
 pub use error::RenderError;
 pub use passes::{ComputeJob, FramePass};
 pub use view::View;

@@ -14,8 +14,13 @@ use crate::scene::RenderPass;
 /// buffers the model and shadow passes read. Encoding is cheap (recording only).
 pub trait ComputeJob: Send + Sync {
     fn label(&self) -> &str;
-    /// Records the job's dispatches (its own pipelines and bind groups).
-    fn encode(&self, pass: &mut wgpu::ComputePass<'_>);
+    /// Whether the next frame has work for it (skinning: a new pose); the compute slot is
+    /// skipped when no job has any.
+    fn pending(&self) -> bool {
+        true
+    }
+    /// Records the job's compute passes (its own pipelines and bind groups).
+    fn encode(&self, encoder: &mut wgpu::CommandEncoder);
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -78,7 +83,7 @@ impl FrameCtx<'_> {
     /// Whether `pass` records anything this frame.
     pub fn runs(&self, pass: FramePass) -> bool {
         match pass {
-            FramePass::Compute => !self.scene.compute.is_empty(),
+            FramePass::Compute => self.scene.compute.iter().any(|j| j.pending()),
             FramePass::Shadow => self.shadow.is_some(),
             FramePass::Main | FramePass::Post => true,
             FramePass::Bloom => self.bloom,
@@ -93,12 +98,8 @@ impl FrameCtx<'_> {
         let t = &self.view.targets;
         match pass {
             FramePass::Compute => {
-                let mut cpass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                    label: Some("compute slot"),
-                    timestamp_writes: None,
-                });
                 for job in &self.scene.compute {
-                    job.encode(&mut cpass);
+                    job.encode(encoder);
                 }
             }
             FramePass::Shadow => {

@@ -297,9 +297,12 @@ impl ShadowPass {
             });
             pass.set_pipeline(&self.depth_pipeline);
             pass.set_bind_group(0, &self.depth_bind_group, &[]);
-            // Every drawn mesh casts, in any pass, unless numshexb turned casting off.
+            // Every drawn mesh casts, in any pass, unless numshexb turned casting off; a hidden
+            // one (visibility) casts nothing.
             let casts = |m: &&crate::gpu::mesh::GpuMesh| {
-                m.cast_shadow && m.material.is_some_and(|i| i < scene.material_state.len())
+                m.visible
+                    && m.cast_shadow
+                    && m.material.is_some_and(|i| i < scene.material_state.len())
             };
             for mesh in scene.meshes.iter().filter(casts) {
                 pass.set_bind_group(1, &mesh.bind_group, &[]);

@@ -50,6 +50,10 @@ pub struct GpuScene {
     pub bounds: Option<(glam::Vec3, glam::Vec3)>,
     /// The material the viewer tints (hovered in its list): [`Renderer::set_highlight`].
     pub highlighted: Option<usize>,
+    /// The skinning of the scene's skinned meshes (also in `compute`); `None` without any.
+    pub skinning: Option<Arc<super::skinning::SkinningJob>>,
+    /// Bumped by every pose ([`Renderer::set_pose`]): the shadow map is redrawn after one.
+    pub pose_generation: u64,
 }
 
 pub struct Renderer {
@@ -69,8 +73,10 @@ pub struct Renderer {
     /// The view `render_frame` draws into (the viewer's viewport, `render`'s image).
     pub(super) sized: Option<View>,
     pub(super) shadow: super::shadow::ShadowPass,
-    /// (scene id, light direction bits) the shadow map was last drawn for.
-    shadow_key: Option<(u64, [u32; 3])>,
+    /// (scene id, pose generation, light direction bits) the shadow map was last drawn for.
+    shadow_key: Option<(u64, u64, [u32; 3])>,
+    /// Built on the first upload of a skinned scene (most scenes have none: no compile cost).
+    pub(super) skinning: Option<Arc<super::skinning::SkinningPipelines>>,
     /// The module of every registered program: built-in until hot reload replaces them.
     modules: crate::shader_interface::registry::ProgramModules,
 }
@@ -125,6 +131,7 @@ impl Renderer {
             sized: None,
             shadow,
             shadow_key: None,
+            skinning: None,
             modules: Default::default(),
         })
     }
@@ -209,6 +216,7 @@ impl Renderer {
             material_state.push(state);
         }
         let mut meshes = Vec::new();
+        let mut uploaded = Vec::new();
         let mut bounds: Option<(glam::Vec3, glam::Vec3)> = None;
         for mesh in &scene.meshes {
             if let Err(e) = mesh.check() {
@@ -236,7 +244,13 @@ impl Renderer {
                 mesh,
                 material,
             ));
+            uploaded.push(mesh);
         }
+        let skinning = self.skinning_job(scene, &uploaded, &meshes, &mut warnings);
+        let compute: Vec<Arc<dyn ComputeJob>> = skinning
+            .iter()
+            .map(|j| j.clone() as Arc<dyn ComputeJob>)
+            .collect();
         static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
         let receives_shadow = scene.materials.iter().any(|m| {
             crate::shader_db::ShaderDatabase::get()
@@ -254,8 +268,57 @@ impl Renderer {
             warnings,
             bounds,
             highlighted: None,
-            compute: Vec::new(),
+            compute,
+            skinning,
+            pose_generation: 0,
         }
+    }
+
+    /// Costly: the scene's skinning job (and, the first time, the skinning pipelines); `None`
+    /// when no uploaded mesh is skinned.
+    fn skinning_job(
+        &mut self,
+        scene: &Scene,
+        uploaded: &[&crate::scene::Mesh],
+        meshes: &[GpuMesh],
+        warnings: &mut Vec<String>,
+    ) -> Option<Arc<super::skinning::SkinningJob>> {
+        let skeleton = scene.skeleton.as_ref()?;
+        if !uploaded
+            .iter()
+            .any(|m| matches!(m.binding, crate::anim::Binding::Skinned(_)))
+        {
+            return None;
+        }
+        let device = self.ctx.device.clone();
+        if self.skinning.is_none() {
+            let module = self
+                .modules
+                .module(&device, &crate::shader_interface::layouts::SKINNING);
+            let (pipelines, error) = scoped(&device, || {
+                super::skinning::SkinningPipelines::new(&device, &module)
+            });
+            if let Some(e) = error {
+                warnings.push(format!(
+                    "skinning: {e}; meshes are drawn in their bind pose"
+                ));
+                return None;
+            }
+            self.skinning = Some(Arc::new(pipelines));
+        }
+        let pipelines = self.skinning.clone()?;
+        let pairs: Vec<(&crate::scene::Mesh, &GpuMesh)> =
+            uploaded.iter().copied().zip(meshes).collect();
+        let (job, error) = scoped(&device, || {
+            super::skinning::SkinningJob::new(&device, pipelines, skeleton.len(), &pairs)
+        });
+        if let Some(e) = error {
+            warnings.push(format!(
+                "skinning: {e}; meshes are drawn in their bind pose"
+            ));
+            return None;
+        }
+        job.map(Arc::new)
     }
 
     pub(super) fn build_material(
@@ -461,6 +524,7 @@ impl Renderer {
         if settings.toggles.shadows && scene.receives_shadow {
             let key = (
                 scene.id,
+                scene.pose_generation,
                 settings.light.direction.to_array().map(f32::to_bits),
             );
             if self.shadow_key != Some(key) {

@@ -1,5 +1,6 @@
 //! Meshes with the game's named vertex attributes.
 use super::SceneError;
+use crate::anim::Binding;
 use glam::{Mat4, Vec2, Vec3, Vec4};
 
 /// Texture coordinate attributes, by their names in the game.
@@ -64,6 +65,16 @@ pub struct Mesh {
     /// Drawn into the shadow map (numshexb `cast_shadow`; true without a numshexb), whatever
     /// its render pass: the game decides casting per mesh, not per pass.
     pub cast_shadow: bool,
+    /// How the mesh follows the scene's skeleton ([`super::Scene::skeleton`]): skinned by its
+    /// bone influences, rigid under a parent bone (its vertices are in the bone's space and
+    /// `transform` is the bone's rest world matrix), or unbound. glTF and the demo: unbound.
+    pub binding: Binding,
+    /// `model.adjb` adjacency of a `RENORMAL_` mesh (9 pairs of vertex indices a vertex, −1 =
+    /// none): its normals are recomputed from the skinned positions every frame.
+    pub adjacency: Option<Vec<i16>>,
+    /// Shown when no animation says otherwise ([`crate::anim::default_visible`] for model
+    /// folders: expression and variant meshes start hidden); a visibility track overrides it.
+    pub visible: bool,
 }
 
 impl Mesh {
@@ -79,6 +90,9 @@ impl Mesh {
             color_sets: Default::default(),
             indices: Vec::new(),
             cast_shadow: true,
+            binding: Binding::Unbound,
+            adjacency: None,
+            visible: true,
         }
     }
 

@@ -31,6 +31,9 @@ pub struct Scene {
     pub textures: HashMap<String, TextureData>,
     /// Non-fatal problems found while loading (missing textures, unsupported features).
     pub warnings: Vec<String>,
+    /// The model's skeleton (`model.nusktb`), which skinned and rigid meshes follow; `None`
+    /// for glTF, the demo, or a folder without a readable skeleton.
+    pub skeleton: Option<crate::anim::Skeleton>,
 }
 
 impl Scene {

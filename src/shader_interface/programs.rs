@@ -91,6 +91,15 @@ pub const PROGRAMS: &[ProgramSpec] = &[
         shared_groups: &[(0, "model", 0)],
     },
     ProgramSpec {
+        name: "skinning",
+        file: "skinning.wgsl",
+        pipelines: &[
+            pipeline("skin", &["skin"]),
+            pipeline("renormal", &["renormal"]),
+        ],
+        shared_groups: &[],
+    },
+    ProgramSpec {
         name: "shadow_probe",
         file: "shadow_probe.wgsl",
         pipelines: &[

@@ -53,7 +53,8 @@ impl ComputeJob for WriteEmission {
     fn label(&self) -> &str {
         "write emission"
     }
-    fn encode(&self, pass: &mut wgpu::ComputePass<'_>) {
+    fn encode(&self, encoder: &mut wgpu::CommandEncoder) {
+        let mut pass = encoder.begin_compute_pass(&Default::default());
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.bind_group, &[]);
         pass.dispatch_workgroups(1, 1, 1);

@@ -2,6 +2,7 @@
 //! (pipelines compile once); every test fails on any wgpu validation error.
 // Test and tool code: a panic here is a failed run, not a crash in front of a user.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
+mod animation;
 mod bad_input;
 mod biases;
 mod bloom;

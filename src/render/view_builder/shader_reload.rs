@@ -13,8 +13,9 @@ use crate::render::post::PostPass;
 use crate::render::prefilter::Prefilter;
 use crate::render::shadow::ShadowPass;
 use crate::render::shadow_probe::ShadowProbe;
+use crate::render::skinning::SkinningPipelines;
 use crate::shader_interface::compose;
-use crate::shader_interface::layouts::{BLOOM, MODEL, POST};
+use crate::shader_interface::layouts::{BLOOM, MODEL, POST, SKINNING};
 use crate::shader_interface::registry::{self, ProgramModules};
 use crate::validate::shaders::{compose_diagnostic, Diagnostic, ShaderErrors, ShaderSet, Stage};
 use crate::validate::{validate_set, Checks};
@@ -27,6 +28,7 @@ struct Rebuilt {
     post: PostPass,
     shadow: ShadowPass,
     grid: GridPass,
+    skinning: SkinningPipelines,
 }
 
 impl Renderer {
@@ -42,7 +44,8 @@ impl Renderer {
     /// Costly (needs the `Device`): validates every program of `set` with naga (the device's
     /// capabilities) and the binding check, then rebuilds every pass from it (model, bloom,
     /// post, shadow, grid; the prefilter and the shadow probe are built once to check them and
-    /// take the new modules from [`Renderer::prefilter`]); the model pipeline cache is cleared
+    /// take the new modules from [`Renderer::prefilter`]; scenes uploaded later skin with the new
+    /// skinning pipelines); the model pipeline cache is cleared
     /// and refills on the next frame, the shadow map is redrawn. On any error nothing changes:
     /// the next frame draws with the last good pipelines.
     pub fn reload_shaders(&mut self, set: &ShaderSet) -> Result<(), ShaderErrors> {
@@ -64,6 +67,8 @@ impl Renderer {
         self.post = rebuilt.post;
         self.shadow = rebuilt.shadow;
         self.grid = rebuilt.grid;
+        // Scenes uploaded from now on skin with the new module (uploaded ones keep theirs).
+        self.skinning = Some(std::sync::Arc::new(rebuilt.skinning));
         self.shadow_key = None;
         self.modules = modules;
         Ok(())
@@ -151,12 +156,16 @@ impl Renderer {
         step(device, set, "shadow_probe", || {
             ShadowProbe::from_modules(device, &shadow, modules);
         })?;
+        let skinning = step(device, set, "skinning", || {
+            SkinningPipelines::new(device, &modules.module(device, &SKINNING))
+        })?;
         Ok(Rebuilt {
             model,
             bloom,
             post,
             shadow,
             grid,
+            skinning,
         })
     }
 

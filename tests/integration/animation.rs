@@ -1,0 +1,236 @@
+//! Animation on the GPU: the skinning pass against the CPU twin, and frames of the animated
+//! sample (load::sample_animated) read back as pixels: the mesh moved by the projected amount,
+//! the hidden mesh gone at its frame, the material darker at its frame, fractional frames.
+use crate::common::*;
+use glam::{Vec3, Vec4};
+use smush_viewer::anim::{skin, Animation, SkinVertices};
+use smush_viewer::load::model_folder::{read_folder, renormal, to_scene};
+use smush_viewer::load::sample_animated::{self as sample, write_animated};
+use smush_viewer::render::{BoundAnimation, Renderer};
+use smush_viewer::scene::{Camera, RenderSettings, Scene};
+use ssbh_data::mesh_data::MeshObjectData;
+use std::path::PathBuf;
+
+const SIZE: u32 = 64;
+/// `front_ortho(HALF_VIEW)`: one world unit is SIZE / (2 HALF_VIEW) pixels.
+const HALF_VIEW: f32 = 1.0;
+
+struct Sample {
+    dir: PathBuf,
+    scene: Scene,
+    objects: Vec<MeshObjectData>,
+    anim: Animation,
+}
+
+fn sample(name: &str, renormal_body: bool) -> Sample {
+    let dir = temp_dir(name);
+    let anim_path = write_animated(&dir).unwrap();
+    if renormal_body {
+        let mut f = sample::animated_folder().unwrap().with_adjacency();
+        let label = format!("RENORMAL_{}", sample::BODY_MATERIAL);
+        f.modl.entries[0].material_label = label.clone();
+        f.matl.entries[0].material_label = label;
+        f.write(&dir).unwrap();
+    }
+    let folder = read_folder(&dir).unwrap();
+    assert!(folder.errors.is_empty(), "{:?}", folder.errors);
+    let objects = folder.mesh.as_ref().unwrap().objects.clone();
+    let scene = to_scene(&folder);
+    assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
+    Sample {
+        dir,
+        scene,
+        objects,
+        anim: Animation::from_file(&anim_path).unwrap(),
+    }
+}
+
+fn body_index(scene: &Scene) -> usize {
+    scene
+        .meshes
+        .iter()
+        .position(|m| m.name == sample::BODY)
+        .unwrap()
+}
+
+fn close3(a: [f32; 3], b: Vec3, what: &str) {
+    let d = (Vec3::from(a) - b).abs().max_element();
+    assert!(d <= 1e-4, "{what}: GPU {a:?}, CPU {b:?} (differ by {d})");
+}
+
+#[test]
+fn gpu_skinning_matches_the_cpu_twin_at_whole_and_fractional_frames() {
+    for renormal_body in [false, true] {
+        let s = sample("anim_twin", renormal_body);
+        let mut r = renderer();
+        let mut gpu = r.upload_scene(&s.scene);
+        assert!(gpu.warnings.is_empty(), "{:?}", gpu.warnings);
+        assert_eq!(gpu.skinning.as_ref().map(|j| j.mesh_count()), Some(1));
+        let bound = BoundAnimation::new(s.anim.clone(), &s.scene, &gpu);
+        // The renamed body material leaves the material tracks without a target (warned).
+        assert_eq!(
+            bound.warnings.len(),
+            if renormal_body { 2 } else { 0 },
+            "{:?}",
+            bound.warnings
+        );
+        let body = body_index(&s.scene);
+        let object = s.objects.iter().find(|o| o.name == sample::BODY).unwrap();
+        let skel = s.scene.skeleton.as_ref().unwrap();
+        for frame in [2.0, 1.5, 1.0, 0.0] {
+            r.apply_frame(&mut gpu, &s.scene, &bound, frame);
+            r.render_frame(&gpu, &front_ortho(HALF_VIEW), &settings(SIZE, SIZE))
+                .unwrap();
+            let got = r.read_vertices(&gpu.meshes[body]).unwrap();
+            let pose = skel.pose(&s.anim, frame);
+            let mut want = skin(
+                sample::BODY,
+                &SkinVertices::from_object(object),
+                &s.scene.meshes[body].binding,
+                &pose,
+            )
+            .unwrap();
+            if renormal_body {
+                let adj = s.scene.meshes[body].adjacency.as_ref().unwrap();
+                want.normals = renormal(&want.positions, adj).unwrap();
+            }
+            assert_eq!(got.len(), want.positions.len());
+            for (v, g) in got.iter().enumerate() {
+                let at = format!("frame {frame} renormal {renormal_body} vertex {v}");
+                close3(g.position, want.positions[v], &format!("{at} position"));
+                close3(g.normal, want.normals[v], &format!("{at} normal"));
+                let t = want.tangents[v];
+                close3(
+                    [g.tangent[0], g.tangent[1], g.tangent[2]],
+                    t.truncate(),
+                    &format!("{at} tangent"),
+                );
+                assert_eq!(g.tangent[3], t.w, "{at}: the bitangent sign is kept");
+            }
+        }
+        // At frame 2 the right edge has bent away from the rest pose: the pass did move it.
+        r.apply_frame(&mut gpu, &s.scene, &bound, 2.0);
+        r.render_frame(&gpu, &front_ortho(HALF_VIEW), &settings(SIZE, SIZE))
+            .unwrap();
+        let bent = r.read_vertices(&gpu.meshes[body]).unwrap();
+        assert!(
+            (bent[1].position[0] - 0.5).abs() < 1e-4,
+            "{:?}",
+            bent[1].position
+        );
+        assert_no_gpu_errors(&r);
+        let _ = std::fs::remove_dir_all(&s.dir);
+    }
+}
+
+/// HDR pixels of the sample at `frame`.
+fn frame_pixels(r: &mut Renderer, s: &Sample, frame: f32) -> Vec<[f32; 4]> {
+    let mut gpu = r.upload_scene(&s.scene);
+    let bound = BoundAnimation::new(s.anim.clone(), &s.scene, &gpu);
+    let time = r.apply_frame(&mut gpu, &s.scene, &bound, frame);
+    assert!(!time.clamped);
+    let camera: Camera = front_ortho(HALF_VIEW);
+    let settings = RenderSettings {
+        bloom: false,
+        ..settings(SIZE, SIZE)
+    };
+    r.render_frame(&gpu, &camera, &settings).unwrap();
+    let hdr = r.read_hdr().unwrap();
+    assert_no_gpu_errors(r);
+    hdr
+}
+
+fn near(p: [f32; 4], c: Vec4, tol: f32) -> bool {
+    (0..3).all(|i| (p[i] - c[i]).abs() <= tol) && p[3] > 0.5
+}
+
+/// The columns of row `y` whose pixel shows `color`: (first, last), or `None`.
+fn span(img: &[[f32; 4]], y: u32, color: Vec4) -> Option<(u32, u32)> {
+    let xs: Vec<u32> = (0..SIZE)
+        .filter(|&x| near(pixel(img, SIZE, x, y), color, 0.03))
+        .collect();
+    Some((*xs.first()?, *xs.last()?))
+}
+
+fn to_px(world_x: f32) -> f32 {
+    (world_x / HALF_VIEW * 0.5 + 0.5) * SIZE as f32
+}
+
+#[test]
+fn frames_of_the_animated_sample_move_hide_and_darken_as_the_tracks_say() {
+    let s = sample("anim_pixels", false);
+    let mut r = renderer();
+    // The row through y = 0.1: inside both quads in every frame that shows them.
+    let row = ((0.5 - 0.1 / HALF_VIEW * 0.5) * SIZE as f32) as u32;
+    let f0 = frame_pixels(&mut r, &s, 0.0);
+    let f1 = frame_pixels(&mut r, &s, 1.0);
+    let half = frame_pixels(&mut r, &s, 0.5);
+    let f2 = frame_pixels(&mut r, &s, 2.0);
+
+    // Frame 0 is the rest pose: each quad where the folder puts it.
+    let (b0, e0) = span(&f0, row, sample::BODY_COLOR).expect("body at frame 0");
+    let want_left = to_px(sample::BODY_CENTER[0] - sample::HALF);
+    assert!(
+        (b0 as f32 - want_left).abs() <= 1.0,
+        "body starts at {b0}, want {want_left}"
+    );
+    let ball0 = span(&f0, row, sample::BALL_COLOR).expect("ball at frame 0");
+    let want_ball = to_px(sample::BALL_CENTER[0] - sample::HALF);
+    assert!(
+        (ball0.0 as f32 - want_ball).abs() <= 1.0,
+        "ball at {ball0:?}"
+    );
+
+    // Trans slides SLIDE a frame: both quads move by its projection, a half frame by half.
+    let px = sample::SLIDE * SIZE as f32 / (2.0 * HALF_VIEW);
+    for (img, frames, what) in [(&f1, 1.0, "frame 1"), (&half, 0.5, "frame 0.5")] {
+        let (b, e) = span(img, row, sample::BODY_COLOR).expect(what);
+        let ball = span(img, row, sample::BALL_COLOR).expect(what);
+        for (moved, from, part) in [
+            (b, b0, "body left"),
+            (e, e0, "body right"),
+            (ball.0, ball0.0, "ball"),
+        ] {
+            let shift = moved as f32 - from as f32;
+            assert!(
+                (shift - px * frames).abs() <= 1.0,
+                "{what}: {part} moved {shift} px, want {}",
+                px * frames
+            );
+        }
+    }
+
+    // Frame 2: the ball's visibility track hides it; the body's CustomVector3 track darkens it.
+    let ball_pixels = f2
+        .iter()
+        .filter(|p| near(**p, sample::BALL_COLOR, 0.05))
+        .count();
+    assert_eq!(ball_pixels, 0, "the ball is hidden at frame 2");
+    let x = to_px(0.0) as u32;
+    let dark = pixel(&f2, SIZE, x, row);
+    let want = (sample::BODY_COLOR * sample::DARKER).truncate().extend(1.0);
+    assert!(
+        near(dark, want, 0.02),
+        "body at frame 2: {dark:?}, want {want:?}"
+    );
+    assert!(
+        span(&f2, row, sample::BODY_COLOR).is_none(),
+        "no full-colour body left"
+    );
+    let _ = std::fs::remove_dir_all(&s.dir);
+}
+
+#[test]
+fn a_frame_outside_the_animation_is_clamped_and_says_so() {
+    let s = sample("anim_clamp", false);
+    let mut r = renderer();
+    let mut gpu = r.upload_scene(&s.scene);
+    let bound = BoundAnimation::new(s.anim.clone(), &s.scene, &gpu);
+    let t = r.apply_frame(&mut gpu, &s.scene, &bound, 7.5);
+    assert!(t.clamped);
+    assert_eq!(t.frame, 2.0);
+    let t = r.apply_frame(&mut gpu, &s.scene, &bound, -1.0);
+    assert!(t.clamped);
+    assert_eq!(t.frame, 0.0);
+    let _ = std::fs::remove_dir_all(&s.dir);
+}
