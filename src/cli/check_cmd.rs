@@ -1,5 +1,5 @@
 //! `smush-viewer check PATH [--json]`.
-use crate::validate::check_path;
+use crate::validate::check_path_with;
 use clap::Args;
 use std::path::PathBuf;
 
@@ -10,11 +10,15 @@ pub struct CheckArgs {
     /// Print the report as JSON (severity, rule, file, subject, message, fix per finding).
     #[arg(long)]
     pub json: bool,
+    /// Also check this animation against each model: tracks naming bones, mesh objects or
+    /// materials the model lacks (repeatable).
+    #[arg(long, value_name = "FILE.nuanmb")]
+    pub anim: Vec<PathBuf>,
 }
 
 /// Exit code 1 when any finding is an error, 0 otherwise.
 pub fn run(args: CheckArgs) -> i32 {
-    let report = check_path(&args.path);
+    let report = check_path_with(&args.path, &args.anim);
     if args.json {
         println!("{}", report.to_json());
     } else {

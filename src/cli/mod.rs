@@ -4,6 +4,7 @@
 //!
 //! Errors are one line on stderr (no colour when stderr is not a terminal); `-v` adds the
 //! debug log with full parser traces.
+mod anim_opt;
 mod batch;
 mod check_cmd;
 pub mod command_line;

@@ -28,6 +28,11 @@ fn extension(path: &Path) -> Option<String> {
 
 /// What `-o` means for these inputs; `single` = exactly one model (or the demo).
 pub fn resolve(output: &Path, single: bool) -> Result<Output, CliError> {
+    resolve_for(output, single, &IMAGE_EXTENSIONS)
+}
+
+/// [`resolve`] for outputs of other file types (`--gif`: `gif`; `--apng`: `png`, `apng`).
+pub fn resolve_for(output: &Path, single: bool, extensions: &[&str]) -> Result<Output, CliError> {
     let refuse = |reason: String| CliError::Output {
         path: output.to_path_buf(),
         reason,
@@ -41,7 +46,7 @@ pub fn resolve(output: &Path, single: bool) -> Result<Output, CliError> {
     }
     match extension(output) {
         None => Ok(Output::Dir(output.to_path_buf())),
-        Some(e) if IMAGE_EXTENSIONS.contains(&e.as_str()) => {
+        Some(e) if extensions.contains(&e.as_str()) => {
             if single {
                 Ok(Output::File(output.to_path_buf()))
             } else {
@@ -53,8 +58,9 @@ pub fn resolve(output: &Path, single: bool) -> Result<Output, CliError> {
             }
         }
         Some(e) => Err(refuse(format!(
-            ".{e} is not an image type this tool writes (.png, .jpg); for a directory add a \
-             trailing slash"
+            ".{e} is not a file type this output takes (.{}); for a directory add a trailing \
+             slash",
+            extensions.join(", .")
         ))),
     }
 }
@@ -75,6 +81,84 @@ pub fn write_image(img: &image::RgbaImage, path: &Path) -> crate::Result<()> {
     };
     encoded.map_err(|e| Error::file(path, e))?;
     crate::load::save::replace_atomic_unsynced(path, &bytes.into_inner())
+}
+
+/// Encodes `frames` as one animated GIF (`gif`) or APNG at `fps` and writes it atomically.
+/// GIF keeps 256 colours a frame and 1-bit transparency (the `gif` crate's quantiser); APNG
+/// is lossless RGBA.
+pub fn write_animation(
+    frames: &[image::RgbaImage],
+    path: &Path,
+    fps: f32,
+    gif: bool,
+) -> crate::Result<()> {
+    use crate::error::Error;
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| Error::file(dir, e))?;
+    }
+    let bytes = if gif {
+        encode_gif(frames, fps)
+    } else {
+        encode_apng(frames, fps)
+    }
+    .map_err(|e| Error::file(path, e))?;
+    crate::load::save::replace_atomic_unsynced(path, &bytes)
+}
+
+fn encode_gif(frames: &[image::RgbaImage], fps: f32) -> Result<Vec<u8>, String> {
+    let mut bytes = Vec::new();
+    {
+        let mut encoder = image::codecs::gif::GifEncoder::new_with_speed(&mut bytes, 10);
+        encoder
+            .set_repeat(image::codecs::gif::Repeat::Infinite)
+            .map_err(|e| e.to_string())?;
+        // GIF delays are in hundredths of a second: 60 fps rounds to 2/100 s (50 fps), the
+        // closest a GIF can play.
+        // (image would truncate 16.7 ms to 1/100 s, i.e. 100 fps: round to whole hundredths.)
+        let hundredths = (100.0 / fps).round().max(1.0) as u32;
+        let delay = image::Delay::from_numer_denom_ms(hundredths * 10, 1);
+        for f in frames {
+            encoder
+                .encode_frame(image::Frame::from_parts(f.clone(), 0, 0, delay))
+                .map_err(|e| e.to_string())?;
+        }
+    }
+    Ok(bytes)
+}
+
+fn encode_apng(frames: &[image::RgbaImage], fps: f32) -> Result<Vec<u8>, String> {
+    let Some(first) = frames.first() else {
+        return Err("no frames to write".to_string());
+    };
+    let mut bytes = Vec::new();
+    {
+        let mut encoder = png::Encoder::new(&mut bytes, first.width(), first.height());
+        encoder.set_color(png::ColorType::Rgba);
+        encoder.set_depth(png::BitDepth::Eight);
+        encoder
+            .set_animated(frames.len() as u32, 0)
+            .map_err(|e| e.to_string())?;
+        // The delay is num/den seconds: 1/fps exactly for whole fps (at most 1000, a u16),
+        // else to a hundredth of a frame.
+        let (num, den) = if fps.fract() == 0.0 {
+            (1, fps as u16)
+        } else if fps * 100.0 <= f32::from(u16::MAX) {
+            (100, (fps * 100.0).round() as u16)
+        } else {
+            (1, fps.round() as u16)
+        };
+        encoder
+            .set_frame_delay(num, den.max(1))
+            .map_err(|e| e.to_string())?;
+        let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
+        for f in frames {
+            writer
+                .write_image_data(f.as_raw())
+                .map_err(|e| e.to_string())?;
+        }
+        writer.finish().map_err(|e| e.to_string())?;
+    }
+    Ok(bytes)
 }
 
 #[cfg(test)]

@@ -12,9 +12,10 @@ pub struct RenderArgs {
     /// built-in demo scene.
     pub inputs: Vec<PathBuf>,
     /// One model and a .png/.jpg name: that image. Otherwise a directory receiving one
-    /// NAME.png per model. An image name for several models is refused.
-    #[arg(short, long)]
-    pub output: PathBuf,
+    /// NAME.png per model. An image name for several models is refused. (`--gif`/`--apng`
+    /// take the place of `-o`.)
+    #[arg(short, long, required_unless_present_any = ["gif", "apng"])]
+    pub output: Option<PathBuf>,
     #[arg(long, default_value_t = 1280, value_parser = clap::value_parser!(u32).range(1..=MAX_SIZE))]
     pub width: u32,
     #[arg(long, default_value_t = 720, value_parser = clap::value_parser!(u32).range(1..=MAX_SIZE))]
@@ -79,6 +80,8 @@ pub struct RenderArgs {
     pub cubemap: Option<PathBuf>,
     #[command(flatten)]
     pub shading: ShadingArgs,
+    #[command(flatten)]
+    pub animation: super::anim_opt::AnimArgs,
     /// Render only slice I of N (0-based) of the sorted input list, for fanning a batch out
     /// over machines (see the README).
     #[arg(long, value_name = "I/N", value_parser = super::batch::parse_shard)]
@@ -174,7 +177,7 @@ impl RenderArgs {
     pub fn new(width: u32, height: u32) -> Self {
         RenderArgs {
             inputs: Vec::new(),
-            output: PathBuf::from("out.png"),
+            output: Some(PathBuf::from("out.png")),
             width,
             height,
             camera: None,
@@ -193,6 +196,7 @@ impl RenderArgs {
             light_color: None,
             materials: None,
             shading: ShadingArgs::default(),
+            animation: Default::default(),
             cubemap: None,
             shard: None,
             manifest: None,

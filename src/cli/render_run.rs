@@ -1,15 +1,17 @@
 //! Running `render`: arguments checked before any GPU work, one renderer for the whole batch,
 //! each input loaded and rendered on its own (an error or a panic in one is that input's
 //! error and the batch goes on), one line per written file or a batch summary.
+use super::anim_opt::{self, Sequence};
 use super::batch::{self, Input, Manifest, Record};
 use super::error::CliError;
 use super::logging::error_line;
 use super::output::{self, Output};
 use super::render_cmd::{camera_for, output_name, settings_for, RenderArgs};
+use crate::anim::Animation;
 use crate::error::Error;
 use crate::gpu::GpuContext;
 use crate::load::{self, error::catch_panic};
-use crate::render::Renderer;
+use crate::render::{BoundAnimation, Renderer};
 use crate::scene::Scene;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -35,7 +37,8 @@ struct Job {
 
 fn run_checked(mut args: RenderArgs) -> Result<i32, CliError> {
     let single = batch::is_single(&args.inputs);
-    let target = output::resolve(&args.output, single)?;
+    let sequence = args.animation.sequence();
+    let target = resolve_output(&args, single, sequence)?;
     let (inputs, failed) = batch::expand(&args.inputs);
     if let (Some(first), true) = (args.inputs.first(), inputs.is_empty() && failed.is_empty()) {
         return Err(CliError::NoModels {
@@ -46,9 +49,23 @@ fn run_checked(mut args: RenderArgs) -> Result<i32, CliError> {
         Some(s) => (batch::shard(inputs, s), batch::shard(failed, s)),
         None => (inputs, failed),
     };
-    let jobs = jobs(&args, &target, inputs);
+    let jobs = jobs(&args, &target, inputs, sequence);
     let mut manifest = Manifest::create(args.manifest.as_deref())?;
     let mut errors = 0;
+    // Read once for the whole batch; a broken one is reported and makes the exit code 1,
+    // and every model still renders (in its bind pose).
+    let mut broken_animation = false;
+    let animation = match &args.animation.anim {
+        Some(path) => match Animation::from_file(path) {
+            Ok(a) => Some(a),
+            Err(e) => {
+                error_line(&format!("{e}; the models render in their bind pose"));
+                broken_animation = true;
+                None
+            }
+        },
+        None => None,
+    };
     for (path, e) in &failed {
         error_line(e);
         manifest.write(&Record {
@@ -62,9 +79,25 @@ fn run_checked(mut args: RenderArgs) -> Result<i32, CliError> {
     }
     let mut renderer = make_renderer(&mut args)?;
     let started = Instant::now();
-    let written = render_jobs(&mut renderer, &args, &jobs, &mut manifest, &mut errors)?;
+    let frames = args
+        .animation
+        .frames(animation.as_ref().map(|a| a.final_frame));
+    let work = Work {
+        args: &args,
+        animation: animation.as_ref(),
+        frames: &frames,
+        sequence,
+    };
+    let written = render_jobs(&mut renderer, &work, &jobs, &mut manifest, &mut errors)?;
     if !args.quiet {
-        report(&target, &jobs, written, started, single);
+        // Numbered frame files (--frames): how many each model got.
+        let numbered = match sequence {
+            Sequence::Images { numbered: true } => {
+                Some(if animation.is_some() { frames.len() } else { 1 })
+            }
+            _ => None,
+        };
+        report(&target, &jobs, written, started, single, numbered);
     }
     if errors > 0 && !single {
         eprintln!("{errors} of {} inputs failed", jobs.len() + failed.len());
@@ -73,10 +106,39 @@ fn run_checked(mut args: RenderArgs) -> Result<i32, CliError> {
     // device down (waiting for idle, freeing each pipeline and texture) only delays the exit
     // (≈ 10–15 ms of a 0.5 s cold start here). The OS reclaims it all.
     std::mem::forget(renderer);
-    Ok(i32::from(errors > 0))
+    Ok(i32::from(errors > 0 || broken_animation))
 }
 
-fn jobs(args: &RenderArgs, target: &Output, inputs: Vec<Input>) -> Vec<Job> {
+/// `-o` (or `--gif`/`--apng`) for these inputs, with the file types that output takes.
+fn resolve_output(args: &RenderArgs, single: bool, sequence: Sequence) -> Result<Output, CliError> {
+    let path = args
+        .output
+        .as_deref()
+        .or(args.animation.animated_output())
+        .ok_or_else(|| CliError::Output {
+            path: PathBuf::new(),
+            reason: "no output: pass -o, --gif or --apng".to_string(),
+        })?;
+    match sequence {
+        Sequence::Gif => output::resolve_for(path, single, &["gif"]),
+        Sequence::Apng => output::resolve_for(path, single, &["png", "apng"]),
+        Sequence::Images { .. } => output::resolve(path, single),
+    }
+}
+
+/// What every job of the run shares: the arguments, the animation and its frames.
+struct Work<'a> {
+    args: &'a RenderArgs,
+    animation: Option<&'a Animation>,
+    frames: &'a [f32],
+    sequence: Sequence,
+}
+
+fn jobs(args: &RenderArgs, target: &Output, inputs: Vec<Input>, sequence: Sequence) -> Vec<Job> {
+    let extension = match sequence {
+        Sequence::Gif => "gif",
+        _ => "png",
+    };
     match target {
         Output::File(f) => {
             let input = inputs.into_iter().next().map(|i| i.path);
@@ -87,12 +149,14 @@ fn jobs(args: &RenderArgs, target: &Output, inputs: Vec<Input>) -> Vec<Job> {
         }
         Output::Dir(d) if args.inputs.is_empty() => vec![Job {
             input: None,
-            out: d.join("demo.png"),
+            out: d.join("demo").with_extension(extension),
         }],
         Output::Dir(d) => inputs
             .into_iter()
             .map(|i| Job {
-                out: d.join(output_name(i.root.as_deref(), &i.path)),
+                out: d
+                    .join(output_name(i.root.as_deref(), &i.path))
+                    .with_extension(extension),
                 input: Some(i.path),
             })
             .collect(),
@@ -100,13 +164,25 @@ fn jobs(args: &RenderArgs, target: &Output, inputs: Vec<Input>) -> Vec<Job> {
 }
 
 /// Success lines on stdout: the file for one model, a summary for a batch.
-fn report(target: &Output, jobs: &[Job], written: usize, started: Instant, single: bool) {
+fn report(
+    target: &Output,
+    jobs: &[Job],
+    written: usize,
+    started: Instant,
+    single: bool,
+    numbered: Option<usize>,
+) {
     match target {
-        _ if single && written == 1 => {
-            if let Some(j) = jobs.first() {
-                println!("wrote {}", j.out.display());
-            }
-        }
+        _ if single && written == 1 => match (jobs.first(), numbered) {
+            (Some(j), Some(n)) if n > 1 => println!(
+                "wrote {n} frames {} … {}",
+                anim_opt::numbered(&j.out, 0).display(),
+                anim_opt::numbered(&j.out, n - 1).display()
+            ),
+            (Some(j), Some(_)) => println!("wrote {}", anim_opt::numbered(&j.out, 0).display()),
+            (Some(j), None) => println!("wrote {}", j.out.display()),
+            (None, _) => {}
+        },
         Output::Dir(d) => println!(
             "rendered {written} of {} model(s) into {} in {:.1} s",
             jobs.len(),
@@ -119,12 +195,14 @@ fn report(target: &Output, jobs: &[Job], written: usize, started: Instant, singl
 
 fn render_jobs(
     renderer: &mut Renderer,
-    args: &RenderArgs,
+    work: &Work,
     jobs: &[Job],
     manifest: &mut Manifest,
     errors: &mut usize,
 ) -> Result<usize, CliError> {
-    let bar = (jobs.len() > 1).then(|| progress_bar(jobs.len()));
+    // The bar counts frames: one a model without an animation.
+    let total = jobs.len() * work.frames.len();
+    let bar = (total > 1).then(|| progress_bar(total));
     super::logging::set_bar(bar.clone());
     let mut taken: HashMap<&Path, &Path> = HashMap::new();
     let mut written = 0;
@@ -133,6 +211,7 @@ fn render_jobs(
         if let Some(b) = &bar {
             b.set_message(name.display().to_string());
         }
+        let before = bar.as_ref().map_or(0, |b| b.position());
         let t = Instant::now();
         let result = match taken.insert(&job.out, name) {
             Some(first) => Err(Error::file(
@@ -143,7 +222,7 @@ fn render_jobs(
                     first.display()
                 ),
             )),
-            None => render_job(renderer, args, job),
+            None => render_job(renderer, work, job, bar.as_ref()),
         };
         let ms = t.elapsed().as_millis() as u64;
         let error = result.as_ref().err().map(|e| e.to_string());
@@ -161,7 +240,8 @@ fn render_jobs(
             ms,
         })?;
         if let Some(b) = &bar {
-            b.inc(1);
+            // Counts the frames a failed model did not get to as well.
+            b.set_position(before + work.frames.len() as u64);
         }
     }
     super::logging::set_bar(None);
@@ -180,8 +260,15 @@ fn progress_bar(len: usize) -> indicatif::ProgressBar {
     bar
 }
 
-/// Loads, renders and writes one job; a panic anywhere in it is this job's error.
-fn render_job(renderer: &mut Renderer, args: &RenderArgs, job: &Job) -> crate::Result<()> {
+/// Loads, renders and writes one job (every frame of it); a panic anywhere in it is this
+/// job's error.
+fn render_job(
+    renderer: &mut Renderer,
+    work: &Work,
+    job: &Job,
+    bar: Option<&indicatif::ProgressBar>,
+) -> crate::Result<()> {
+    let args = work.args;
     // Errors another input left behind are not this one's.
     renderer.context().clear_errors();
     let scene = match &job.input {
@@ -189,10 +276,10 @@ fn render_job(renderer: &mut Renderer, args: &RenderArgs, job: &Job) -> crate::R
         None => demo_scene(args)?,
     };
     let subject = job.input.as_deref().unwrap_or(Path::new("demo"));
-    let image = catch_panic(subject, "rendering", || {
-        render_scene(renderer, &scene, args)
+    let images = catch_panic(subject, "rendering", || {
+        render_scene(renderer, &scene, work, bar)
     })?;
-    if is_blank(&image) {
+    if images.iter().all(is_blank) {
         return Err(load::LoadError::NothingToDraw {
             path: subject.to_path_buf(),
             reason: "the image is one flat colour: the model is outside the view (check \
@@ -201,7 +288,30 @@ fn render_job(renderer: &mut Renderer, args: &RenderArgs, job: &Job) -> crate::R
         }
         .into());
     }
-    output::write_image(&image, &job.out)
+    match work.sequence {
+        Sequence::Gif | Sequence::Apng => output::write_animation(
+            &images,
+            &job.out,
+            args.animation.fps,
+            work.sequence == Sequence::Gif,
+        ),
+        Sequence::Images { numbered } if numbered && work.animation.is_some() => images
+            .iter()
+            .enumerate()
+            .try_for_each(|(i, img)| output::write_image(img, &anim_opt::numbered(&job.out, i))),
+        // One image (also a --frames run whose animation could not be read: the bind pose,
+        // to the first frame's file).
+        Sequence::Images { numbered } => {
+            let out = if numbered {
+                anim_opt::numbered(&job.out, 0)
+            } else {
+                job.out.clone()
+            };
+            images
+                .first()
+                .map_or(Ok(()), |img| output::write_image(img, &out))
+        }
+    }
 }
 
 fn demo_scene(args: &RenderArgs) -> crate::Result<Scene> {
@@ -223,23 +333,66 @@ fn load_input(path: &Path, args: &RenderArgs) -> crate::Result<Scene> {
     Ok(scene)
 }
 
+/// The scene's images: one, or one a frame of the animation. The camera frames the bind pose
+/// and stays put, so the model moves in the picture as it does in the game.
 fn render_scene(
     renderer: &mut Renderer,
     scene: &Scene,
-    args: &RenderArgs,
-) -> crate::Result<image::RgbaImage> {
-    let gpu = renderer.upload_scene(scene);
+    work: &Work,
+    bar: Option<&indicatif::ProgressBar>,
+) -> crate::Result<Vec<image::RgbaImage>> {
+    let args = work.args;
+    let mut gpu = renderer.upload_scene(scene);
     for w in scene.warnings.iter().chain(gpu.warnings.iter()) {
         log::warn!("{w}");
     }
     let camera = camera_for(scene, args);
     let settings = settings_for(args);
-    let image = renderer.render(&gpu, &camera, &settings)?;
+    let Some(animation) = work.animation else {
+        let image = renderer.render(&gpu, &camera, &settings)?;
+        renderer.context().check_errors()?;
+        if let Some(b) = bar {
+            b.inc(1);
+        }
+        if let Some(timing) = args.profile {
+            super::profile::print_profile(renderer, &scene.name, &gpu, &camera, &settings, timing)?;
+        }
+        return Ok(vec![image]);
+    };
+    let bound = BoundAnimation::new(animation.clone(), scene, &gpu);
+    for w in &bound.warnings {
+        log::warn!("{}: {w}", scene.name);
+    }
+    let mut images = Vec::with_capacity(work.frames.len());
+    let mut clamped = Vec::new();
+    for &frame in work.frames {
+        let time = renderer.apply_frame(&mut gpu, scene, &bound, frame);
+        if time.clamped {
+            clamped.push(frame);
+        }
+        images.push(renderer.render(&gpu, &camera, &settings)?);
+        if let Some(b) = bar {
+            b.inc(1);
+        }
+    }
     renderer.context().check_errors()?;
+    if !clamped.is_empty() {
+        log::warn!(
+            "{}: frame{} {} outside the animation (0..{}): clamped",
+            scene.name,
+            if clamped.len() == 1 { "" } else { "s" },
+            clamped
+                .iter()
+                .map(f32::to_string)
+                .collect::<Vec<_>>()
+                .join(", "),
+            animation.final_frame
+        );
+    }
     if let Some(timing) = args.profile {
         super::profile::print_profile(renderer, &scene.name, &gpu, &camera, &settings, timing)?;
     }
-    Ok(image)
+    Ok(images)
 }
 
 /// Every pixel the same: nothing of the model reached the image.

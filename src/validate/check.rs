@@ -6,7 +6,8 @@
 //! (sRGB/unorm mismatch, clamped UVs, premultiplied + SrcAlpha, anisotropy with nearest,
 //! brightness advice, unused parameters, RENORMAL without adjacency: broken normals in game);
 //! **info** = everything else (required parameters the material lacks, which the game reads as
-//! zero; numdlb entries naming meshes that do not exist).
+//! zero; numdlb entries naming meshes that do not exist). Skin weights and `--anim` tracks:
+//! [`super::skinning`].
 use crate::load::model_folder::{is_model_folder, read_folder};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -120,6 +121,12 @@ impl CheckReport {
 
 /// Checks a model folder, or every model folder below a directory.
 pub fn check_path(path: &Path) -> CheckReport {
+    check_path_with(path, &[])
+}
+
+/// [`check_path`], and each animation of `animations` against every folder (tracks naming
+/// bones, mesh objects or materials the model lacks).
+pub fn check_path_with(path: &Path, animations: &[PathBuf]) -> CheckReport {
     let mut report = CheckReport::default();
     let folders: Vec<PathBuf> = if is_model_folder(path) {
         vec![path.to_path_buf()]
@@ -153,7 +160,13 @@ pub fn check_path(path: &Path) -> CheckReport {
     }
     for dir in folders {
         match read_folder(&dir) {
-            Ok(folder) => super::material::check_folder(&folder, &mut report),
+            Ok(folder) => {
+                super::material::check_folder(&folder, &mut report);
+                super::skinning::check_skinning(&folder, &mut report);
+                for anim in animations {
+                    super::skinning::check_animation(&folder, anim, &mut report);
+                }
+            }
             Err(e) => report.push(
                 Severity::Error,
                 "unreadable-file",

@@ -345,3 +345,96 @@ fn check_command_exit_codes_and_json_report() {
     assert!(f["file"].as_str().unwrap().ends_with("model.numatb"));
     assert_eq!(f["subject"], "material 'sample_mat0'");
 }
+
+/// The skinning and `--anim` rules: the animated sample and its animation trigger none; bad
+/// weights, unknown bones, too many influences and tracks naming nothing each trigger theirs.
+#[test]
+fn skin_weight_bone_and_animation_rules() {
+    use smush_viewer::load::sample_animated::{animated_folder, sample_animation, ANIM_FILE};
+    use smush_viewer::validate::check_path_with;
+    use ssbh_data::anim_data::{GroupData, GroupType, NodeData, TrackData, TrackValues};
+    use ssbh_data::mesh_data::{BoneInfluence, VertexWeight};
+    let rules = [
+        "skin-weights-sum",
+        "unknown-bone",
+        "too-many-influences",
+        "anim-unknown-bone",
+        "anim-unknown-mesh",
+        "anim-unknown-material",
+    ];
+    let clean = temp_dir("check_anim_clean");
+    smush_viewer::load::sample_animated::write_animated(&clean).unwrap();
+    let r = check_path_with(&clean, &[clean.join(ANIM_FILE)]);
+    for rule in rules {
+        assert!(r.rule(rule).is_empty(), "{rule}: {:?}", r.rule(rule));
+    }
+
+    let mut s = animated_folder().unwrap();
+    let body = &mut s.mesh.objects[0];
+    // Vertex 0 weighs 0.5 in all; vertex 3 gets a bone the skeleton lacks and four more
+    // influences (six in all).
+    body.bone_influences[0].vertex_weights[0].vertex_weight = 0.5;
+    for k in 0..5 {
+        body.bone_influences.push(BoneInfluence {
+            bone_name: if k == 0 {
+                "Ghost".into()
+            } else {
+                format!("Trans{k}")
+            },
+            vertex_weights: vec![VertexWeight {
+                vertex_index: 3,
+                vertex_weight: 0.0,
+            }],
+        });
+    }
+    let dir = temp_dir("check_anim_bad");
+    s.write(&dir).unwrap();
+    let mut anim = sample_animation();
+    let track = |name: &str, values| TrackData {
+        name: name.into(),
+        compensate_scale: false,
+        transform_flags: Default::default(),
+        values,
+    };
+    let node = |name: &str, t: TrackData| NodeData {
+        name: name.into(),
+        tracks: vec![t],
+    };
+    anim.groups.push(GroupData {
+        group_type: GroupType::Visibility,
+        nodes: vec![node(
+            "Nothing",
+            track("Visibility", TrackValues::Boolean(vec![true])),
+        )],
+    });
+    for g in &mut anim.groups {
+        match g.group_type {
+            GroupType::Transform => g.nodes[0].name = "NoSuchBone".into(),
+            GroupType::Material => g.nodes[0].name = "no_such_material".into(),
+            _ => {}
+        }
+    }
+    let anim_path = dir.join("bad.nuanmb");
+    anim.write_to_file(&anim_path).unwrap();
+    let broken = dir.join("broken.nuanmb");
+    std::fs::write(&broken, b"nope").unwrap();
+    let r = check_path_with(&dir, &[anim_path.clone(), broken.clone()]);
+    let one = |rule: &str| {
+        let f = r.rule(rule);
+        assert_eq!(f.len(), 1, "{rule}: {f:?}");
+        assert_eq!(f[0].severity, Severity::Warning, "{rule}");
+        f[0].message.clone()
+    };
+    assert!(one("skin-weights-sum").contains("vertex 0: 0.500"));
+    assert!(one("unknown-bone").contains("Ghost"));
+    assert!(one("too-many-influences").contains("1 vertices"));
+    assert!(one("anim-unknown-bone").contains("NoSuchBone"));
+    assert!(one("anim-unknown-mesh").contains("Nothing"));
+    assert!(one("anim-unknown-material").contains("no_such_material"));
+    assert!(r
+        .rule("unreadable-file")
+        .iter()
+        .any(|f| f.file == broken && f.severity == Severity::Error));
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&clean);
+}

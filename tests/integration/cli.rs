@@ -375,7 +375,10 @@ fn the_copied_command_line_parses_back_to_the_same_view() {
     .unwrap_or_else(|e| panic!("{line}: {e}"))
     .render;
     assert_eq!(parsed.inputs, [input.to_path_buf()]);
-    assert_eq!(parsed.output, std::path::Path::new("out dir/mario.png"));
+    assert_eq!(
+        parsed.output.as_deref(),
+        Some(std::path::Path::new("out dir/mario.png"))
+    );
     assert_eq!(parsed.camera, Some(Vec3::new(20.0, -10.0, 5.0)));
     assert_eq!(parsed.target, Some(camera.target));
     assert_eq!(parsed.fov, 40.0);

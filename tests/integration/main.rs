@@ -3,6 +3,7 @@
 // Test and tool code: a panic here is a failed run, not a crash in front of a user.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 mod animation;
+mod animation_cli;
 mod bad_input;
 mod biases;
 mod bloom;
