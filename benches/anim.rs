@@ -1,7 +1,7 @@
 //! Animation benchmarks: `cargo bench --bench anim [-- NAME...]`.
 //!
-//! - `skinning`: a model folder with one `RENORMAL_` mesh of 100 489 vertices (a 317² grid,
-//!   4 influences a vertex) on a 150-bone chain, posed by a 60-frame nuanmb rotating every
+//! - `skinning`: a model folder with four `RENORMAL_` mesh objects of 25 600 vertices each
+//!   (160² grids, 102 400 in all, 4 influences a vertex) on a 150-bone chain, posed by a 60-frame nuanmb rotating every
 //!   bone: the CPU pose, `apply_frame` (pose + GPU writes), the compute slot's GPU time
 //!   (skinning + renormal, `profile_frame_with(Cpu)`), and the 512² frame with a new frame of
 //!   the animation every time vs the same model still (the target: ≤ 1.15×). Then the
@@ -16,6 +16,7 @@ use smush_viewer::gpu::GpuContext;
 use smush_viewer::load::sample_folder::{sample_material, SampleFolder};
 use smush_viewer::render::{BoundAnimation, Renderer, Timing};
 use smush_viewer::scene::RenderSettings;
+use ssbh_data::adj_data::{AdjData, AdjEntryData};
 use ssbh_data::anim_data::{
     AnimData, GroupData, GroupType, NodeData, TrackData, TrackValues, Transform, TransformFlags,
 };
@@ -31,7 +32,10 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-const GRID: usize = 317;
+/// Four sheets of GRID² vertices: model.adjb stores vertex indices as i16, so a RENORMAL_
+/// mesh object has at most 32 768 vertices (the game's are hair and cloth, far smaller).
+const GRID: usize = 160;
+const SHEETS: usize = 4;
 const BONES: usize = 150;
 const FRAMES: usize = 60;
 
@@ -53,13 +57,13 @@ fn attr(name: &str, data: VectorData) -> AttributeData {
 
 /// A GRID² vertex sheet in x/y, each vertex weighted to 4 consecutive bones of the chain by
 /// its row.
-fn big_mesh() -> MeshObjectData {
+fn big_mesh(sheet: usize) -> MeshObjectData {
     let mut p = Vec::with_capacity(GRID * GRID);
     let mut uv = Vec::with_capacity(GRID * GRID);
     for j in 0..GRID {
         for i in 0..GRID {
             let (u, v) = (i as f32 / (GRID - 1) as f32, j as f32 / (GRID - 1) as f32);
-            p.push([u - 0.5, v * 3.0, 0.0]);
+            p.push([u - 0.5 + sheet as f32 * 1.1, v * 3.0, 0.0]);
             uv.push([u, 1.0 - v]);
         }
     }
@@ -84,7 +88,7 @@ fn big_mesh() -> MeshObjectData {
     }
     let n = p.len();
     MeshObjectData {
-        name: "Big_VIS_O_OBJShape".into(),
+        name: format!("Big{sheet}_VIS_O_OBJShape"),
         vertex_indices: idx,
         positions: vec![attr("Position0", VectorData::Vector3(p))],
         normals: vec![attr(
@@ -166,24 +170,60 @@ fn bend() -> AnimData {
     }
 }
 
+/// model.adjb's layout: for each vertex up to 9 of its faces as the other two corners, −1 for
+/// none.
+fn adjacency(indices: &[u32], vertices: usize) -> Vec<i16> {
+    let mut adj = vec![-1i16; vertices * 18];
+    let mut used = vec![0usize; vertices];
+    for t in indices.chunks_exact(3) {
+        for k in 0..3 {
+            let v = t[k] as usize;
+            if used[v] < 9 {
+                let s = v * 18 + used[v] * 2;
+                adj[s] = t[(k + 1) % 3] as i16;
+                adj[s + 1] = t[(k + 2) % 3] as i16;
+                used[v] += 1;
+            }
+        }
+    }
+    adj
+}
+
 fn write_big(dir: &Path) {
     let mut s = SampleFolder::new(0, 1).unwrap();
-    let object = big_mesh();
+    let objects: Vec<MeshObjectData> = (0..SHEETS).map(big_mesh).collect();
     let mat = sample_material("RENORMAL_big", glam::Vec4::new(0.6, 0.5, 0.4, 1.0));
-    s.modl.entries = vec![ModlEntryData {
-        mesh_object_name: object.name.clone(),
-        mesh_object_subindex: 0,
-        material_label: mat.label.clone(),
-    }];
+    s.modl.entries = objects
+        .iter()
+        .map(|o| ModlEntryData {
+            mesh_object_name: o.name.clone(),
+            mesh_object_subindex: 0,
+            material_label: mat.label.clone(),
+        })
+        .collect();
     s.matl = MatlData {
         major_version: 1,
         minor_version: 6,
         entries: vec![smush_viewer::load::matl_json::to_entry(&mat, None)],
     };
-    s.meshex = Some(MeshExData::from_mesh_objects(std::slice::from_ref(&object)));
-    s.mesh.objects = vec![object];
+    s.meshex = Some(MeshExData::from_mesh_objects(&objects));
+    s.mesh.objects = objects;
     s.skel = chain();
-    s.with_adjacency().write(dir).unwrap();
+    // ssbh_data's AdjEntryData::from_mesh_object searches every face for every vertex
+    // (quadratic: minutes here); the same table from one pass over the faces.
+    s.adj = Some(AdjData {
+        entries: s
+            .mesh
+            .objects
+            .iter()
+            .enumerate()
+            .map(|(i, o)| AdjEntryData {
+                mesh_object_index: i,
+                vertex_adjacency: adjacency(&o.vertex_indices, GRID * GRID),
+            })
+            .collect(),
+    });
+    s.write(dir).unwrap();
 }
 
 fn bench_skinning() {

@@ -13,6 +13,10 @@ pub struct Document {
     pub saved: Vec<crate::scene::Material>,
     /// Where a model without a file (the demo) saves its materials JSON, once asked.
     pub save_as: Option<PathBuf>,
+    /// The animation playing on the model, if one was opened.
+    pub playback: Option<super::playback::Playback>,
+    /// The fighter's animations found beside the model (`motion/…`), for the timeline.
+    pub motion: Vec<PathBuf>,
     rename_blocked: Option<&'static str>,
 }
 
@@ -20,8 +24,15 @@ impl Document {
     /// Costly: uploads the scene (meshes, textures, one block per material).
     pub fn new(path: Option<PathBuf>, scene: Scene, renderer: &mut Renderer) -> Self {
         let gpu = renderer.upload_scene(&scene);
+        let motion = path
+            .as_deref()
+            .filter(|p| p.is_dir())
+            .map(super::playback::motion_files)
+            .unwrap_or_default();
         Document {
             rename_blocked: rename_blocked(path.as_deref()),
+            playback: None,
+            motion,
             path,
             saved: scene.materials.clone(),
             save_as: None,

@@ -1,4 +1,4 @@
-//! The menu bar: File (open by dialog, recent, save, screenshot), Edit (undo/redo), View.
+//! The menu bar: File (open by dialog, open an animation, recent, save, screenshot), Edit (undo/redo), View.
 use super::camera::ViewPreset;
 use super::state::{Prompt, Viewer};
 use crate::render::Renderer;
@@ -62,6 +62,12 @@ fn open_items(v: &mut Viewer, ui: &mut egui::Ui) {
         ui.close();
         if let Some(d) = v.dialogs.open_folder() {
             v.open(&d);
+        }
+    }
+    if ui.button("Open animation…").clicked() {
+        ui.close();
+        if let Some(f) = v.dialogs.open_file("animation", &["nuanmb"]) {
+            v.request_animation(f);
         }
     }
     ui.menu_button("Recent", |ui| {

@@ -4,7 +4,7 @@
 //!
 //! Modules: `state` (the viewer and its frame), `document` (an open model), `history`
 //! (undo/redo), `camera`, `material_panel`, `settings_panel`, `viewport` (+ screenshot),
-//! `menu`, `dialogs` (rfd behind a trait), `presets`, `recent`, `watch` (reload from disk),
+//! `menu`, `playback` (animation and the timeline), `dialogs` (rfd behind a trait), `presets`, `recent`, `watch` (reload from disk),
 //! `save`, `convert`.
 pub mod camera;
 pub mod convert;
@@ -14,6 +14,7 @@ pub mod error;
 pub mod history;
 pub mod material_panel;
 mod menu;
+pub mod playback;
 pub mod presets;
 mod recent;
 pub mod save;

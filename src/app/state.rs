@@ -61,6 +61,8 @@ pub struct Viewer {
     /// The last "Profile frame" of the settings panel, shown there until the next one.
     pub profile: Option<crate::render::FrameProfile>,
     loading: Vec<(PathBuf, Receiver<crate::Result<Scene>>)>,
+    /// Animations asked for (menu, drop, timeline) and opened at the next frame.
+    pending_animation: Option<PathBuf>,
     watcher: Option<FileWatcher>,
     /// Files this process just wrote, with when: their change events are not reloads.
     written: Vec<(PathBuf, std::time::Instant)>,
@@ -106,6 +108,7 @@ impl Viewer {
             shader_reload: None,
             profile: None,
             loading: Vec::new(),
+            pending_animation: None,
             watcher: FileWatcher::new().ok(),
             written: Vec::new(),
             last_size: (0, 0),
@@ -248,7 +251,106 @@ impl Viewer {
             }
         }
         d.scene.materials[index] = new;
+        if let Some(p) = &mut d.playback {
+            // A whole-block write (program, textures) also reset the animated values.
+            p.invalidate();
+        }
         self.redraw = true;
+    }
+
+    /// Asks for animation `path` on the active model; it opens at the next frame. An empty
+    /// path closes the animation.
+    pub fn request_animation(&mut self, path: PathBuf) {
+        self.pending_animation = Some(path);
+    }
+
+    /// Reads `path` and plays it on the active model from frame 0 (paused); an unreadable
+    /// file leaves the model as it was and says why in the status line.
+    pub fn open_animation(&mut self, renderer: &mut Renderer, path: &Path) {
+        let Some(doc) = self.docs.get_mut(self.active) else {
+            self.status = "open a model before its animation".into();
+            return;
+        };
+        match crate::anim::Animation::from_file(path) {
+            Ok(a) => {
+                doc.stop_animation(renderer);
+                let p = super::playback::Playback::new(path, a, doc);
+                let warnings = p.bound.warnings.len();
+                self.status = format!(
+                    "animation {}{}",
+                    path.display(),
+                    if warnings > 0 {
+                        format!(" ({warnings} warnings: {})", p.bound.warnings.join("; "))
+                    } else {
+                        String::new()
+                    }
+                );
+                doc.playback = Some(p);
+            }
+            Err(e) => self.status = format!("could not open the animation: {e}"),
+        }
+        self.redraw = true;
+    }
+
+    /// The timeline (when the model has an animation or animations beside it) and the
+    /// frame's playback step: advance, write the frame.
+    fn playback_ui(&mut self, ui: &mut egui::Ui, renderer: &mut Renderer) {
+        if let Some(path) = self.pending_animation.take() {
+            if path.as_os_str().is_empty() {
+                if let Some(d) = self.docs.get_mut(self.active) {
+                    d.stop_animation(renderer);
+                }
+                self.redraw = true;
+            } else {
+                self.open_animation(renderer, &path);
+            }
+        }
+        let Some(doc) = self.docs.get_mut(self.active) else {
+            return;
+        };
+        let dt = ui.ctx().input(|i| i.stable_dt).min(0.1);
+        let mut chosen = None;
+        let motion = doc.motion.clone();
+        match &mut doc.playback {
+            Some(p) => {
+                p.advance(dt);
+                egui::Panel::bottom("timeline").show(ui, |ui| {
+                    super::playback::timeline(ui, p, &motion, &mut chosen);
+                });
+                if p.playing {
+                    ui.ctx().request_repaint();
+                }
+            }
+            None if !motion.is_empty() => {
+                egui::Panel::bottom("timeline").show(ui, |ui| {
+                    ui.horizontal(|ui| {
+                        egui::ComboBox::from_label("Animation")
+                            .selected_text("none")
+                            .show_ui(ui, |ui| {
+                                for m in &motion {
+                                    let name = m
+                                        .file_name()
+                                        .map(|n| n.to_string_lossy().into_owned())
+                                        .unwrap_or_default();
+                                    if ui.selectable_label(false, name).clicked() {
+                                        chosen = Some(m.clone());
+                                    }
+                                }
+                            });
+                    });
+                });
+            }
+            None => {}
+        }
+        if let Some(p) = &mut doc.playback {
+            if p.apply(&mut doc.gpu, &doc.scene, renderer) {
+                self.redraw = true;
+            }
+        }
+        if let Some(c) = chosen {
+            self.pending_animation = Some(c);
+            ui.ctx().request_repaint();
+        }
     }
 
     /// An edit from the panel: applied and recorded (coalesced by `key` while dragging).
@@ -340,6 +442,7 @@ impl Viewer {
         self.handle_dropped_files(ui);
         self.handle_close_request(ui);
         super::menu::menu_bar(self, ui, renderer);
+        self.playback_ui(ui, renderer);
         egui::Panel::bottom("status").show(ui, |ui| {
             ui.horizontal(|ui| {
                 if self.is_loading() {
@@ -421,7 +524,11 @@ impl Viewer {
                 .collect()
         });
         for p in dropped {
-            self.open(&p);
+            if super::playback::is_animation(&p) {
+                self.request_animation(p);
+            } else {
+                self.open(&p);
+            }
         }
     }
 

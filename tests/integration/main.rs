@@ -29,6 +29,7 @@ mod shading;
 mod shadow;
 mod shards;
 mod viewer;
+mod viewer_anim;
 mod viewer_features;
 mod viewer_panels;
 mod viewer_states;

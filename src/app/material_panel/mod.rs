@@ -89,13 +89,18 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     folder_textures.sort();
     v.panel.load_user_presets(&mut v.status);
     let rename_blocked = doc.rename_blocked();
+    let animated = doc
+        .playback
+        .as_ref()
+        .map(|p| p.animated_params(index))
+        .unwrap_or_default();
     let mut changed = Changed(None);
     let typed = egui::ScrollArea::vertical()
         .id_salt("material editor")
         .show(ui, |ui| {
             presets_ui(v, ui, &mut m, &mut changed);
             let typed = label_row(ui, &m, index, rename_blocked, &mut v.panel.label_draft);
-            params::editor(ui, &mut m, &folder_textures, &mut changed);
+            params::editor(ui, &mut m, &folder_textures, &animated, &mut changed);
             typed
         })
         .inner;

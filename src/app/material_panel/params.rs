@@ -33,11 +33,13 @@ pub(super) fn doc_label(
     r.on_hover_text(tip)
 }
 
-/// Editor of one material; `changed` names the widget that changed.
+/// Editor of one material; `changed` names the widget that changed, `animated` the
+/// parameters a material track of the open animation sets (`CustomVector3`, ...).
 pub(super) fn editor(
     ui: &mut egui::Ui,
     m: &mut Material,
     folder_textures: &[String],
+    animated: &[String],
     changed: &mut Changed,
 ) {
     let program = ShaderDatabase::get().program(&m.shader.program).cloned();
@@ -60,7 +62,7 @@ pub(super) fn editor(
                 if m.vectors[i].is_none() && mask.is_none() {
                     continue;
                 }
-                vector_row(ui, m, i, mask, changed);
+                vector_row(ui, m, i, mask, animated, changed);
             }
         });
     egui::CollapsingHeader::new("CustomFloat")
@@ -70,7 +72,7 @@ pub(super) fn editor(
             for i in 0..m.floats.len() {
                 let used = reads(ParamKind::Float, i).is_some();
                 if m.floats[i].is_some() || used {
-                    float_row(ui, m, i, used, changed);
+                    float_row(ui, m, i, used, animated, changed);
                 }
             }
         });
@@ -81,7 +83,7 @@ pub(super) fn editor(
             for i in 0..m.booleans.len() {
                 let used = reads(ParamKind::Boolean, i).is_some();
                 if m.booleans[i].is_some() || used {
-                    boolean_row(ui, m, i, used, changed);
+                    boolean_row(ui, m, i, used, animated, changed);
                 }
             }
         });
@@ -156,10 +158,29 @@ fn fit_buttons(
     });
 }
 
-fn float_row(ui: &mut egui::Ui, m: &mut Material, i: usize, used: bool, changed: &mut Changed) {
+/// "(animated)" after a parameter a material track sets.
+fn animated_marker(ui: &mut egui::Ui, animated: &[String], name: &str) {
+    if animated.iter().any(|a| a == name) {
+        ui.colored_label(egui::Color32::from_rgb(120, 170, 255), "(animated)")
+            .on_hover_text(
+                "A material track of the open animation sets this parameter every frame: an \
+                 edit shows until the next frame overwrites it.",
+            );
+    }
+}
+
+fn float_row(
+    ui: &mut egui::Ui,
+    m: &mut Material,
+    i: usize,
+    used: bool,
+    animated: &[String],
+    changed: &mut Changed,
+) {
     let name = format!("CustomFloat{i}");
     ui.horizontal(|ui| {
         doc_label(ui, &name, param_docs::float(i), used);
+        animated_marker(ui, animated, &name);
         match &mut m.floats[i] {
             Some(f) => {
                 let r = ui
@@ -182,13 +203,21 @@ fn float_row(ui: &mut egui::Ui, m: &mut Material, i: usize, used: bool, changed:
     });
 }
 
-fn boolean_row(ui: &mut egui::Ui, m: &mut Material, i: usize, used: bool, changed: &mut Changed) {
+fn boolean_row(
+    ui: &mut egui::Ui,
+    m: &mut Material,
+    i: usize,
+    used: bool,
+    animated: &[String],
+    changed: &mut Changed,
+) {
     let name = format!("CustomBoolean{i}");
     ui.horizontal(|ui| match &mut m.booleans[i] {
         Some(b) => {
             let r = ui.checkbox(b, "").accessible_name(name.clone());
             changed.mark(&r, || name.clone());
             doc_label(ui, &name, param_docs::boolean(i), used);
+            animated_marker(ui, animated, &name);
             if ui.small_button("remove").clicked() {
                 m.booleans[i] = None;
                 changed.0 = Some(name.clone());
@@ -210,12 +239,14 @@ fn vector_row(
     m: &mut Material,
     i: usize,
     mask: Option<u8>,
+    animated: &[String],
     changed: &mut Changed,
 ) {
     let name = format!("CustomVector{i}");
     let doc = param_docs::vector(i);
     ui.horizontal(|ui| {
         doc_label(ui, &name, doc, mask.is_some());
+        animated_marker(ui, animated, &name);
         match m.vectors[i] {
             None => {
                 ui.weak("missing (reads 0)");

@@ -1,0 +1,256 @@
+//! The viewer's animation playback through egui_kittest: File → Open animation…, the
+//! timeline (frame step, play/pause, loop, the frame slider), the viewport pixels following
+//! the tracks, edits during playback, the "animated" marker, the motion list, and closing.
+use crate::viewer_features::{click, harness, settle, step_until, Answers, State};
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+use smush_viewer::app::Viewer;
+use smush_viewer::load::sample_animated::{self as sample, write_animated};
+use smush_viewer::scene::params::cv;
+
+fn frame(h: &Harness<'_, State>) -> image::RgbaImage {
+    h.state().1.read_output().expect("read the viewport")
+}
+
+/// Mean x of the pixels where blue leads (the ball) or red leads (the body), and how many.
+fn mean_x(img: &image::RgbaImage, ball: bool) -> (f32, usize) {
+    let xs: Vec<f32> = img
+        .enumerate_pixels()
+        .filter(|(_, _, p)| {
+            let (r, b) = (i32::from(p[0]), i32::from(p[2]));
+            if ball {
+                b > r + 60
+            } else {
+                r > b + 60
+            }
+        })
+        .map(|(x, _, _)| x as f32)
+        .collect();
+    let n = xs.len();
+    (xs.iter().sum::<f32>() / n.max(1) as f32, n)
+}
+
+/// The pointer over the viewport: off the material list, whose hover tints a material.
+fn away(h: &mut Harness<'_, State>) {
+    h.hover_at(egui::pos2(560.0, 100.0));
+    settle(h);
+}
+
+/// Clicks a timeline button, then moves the pointer off the panels.
+fn press(h: &mut Harness<'_, State>, label: &str) {
+    click(h, label);
+    away(h);
+}
+
+fn playback<'a>(h: &'a mut Harness<'_, State>) -> &'a mut smush_viewer::app::playback::Playback {
+    let v = &mut h.state_mut().0;
+    let active = v.active;
+    v.docs[active]
+        .playback
+        .as_mut()
+        .expect("an animation is open")
+}
+
+fn click_checkbox(h: &mut Harness<'_, State>, label: &str) {
+    h.get_by_label(label).click();
+    settle(h);
+}
+
+fn shown_frame(h: &Harness<'_, State>) -> f32 {
+    let v = &h.state().0;
+    v.doc()
+        .and_then(|d| d.playback.as_ref())
+        .map(|p| p.frame)
+        .unwrap_or(-1.0)
+}
+
+fn open_sample(
+    name: &str,
+) -> (
+    Harness<'static, State>,
+    std::path::PathBuf,
+    std::path::PathBuf,
+) {
+    let dir = crate::common::temp_dir(name);
+    let anim = write_animated(&dir).unwrap();
+    let d = dir.clone();
+    let mut h = harness(move |r| Viewer::new(r, &[d]));
+    step_until(&mut h, "the model loads", |v| {
+        !v.is_loading() && v.doc().is_some()
+    });
+    (h, dir, anim)
+}
+
+#[test]
+fn the_timeline_steps_plays_and_the_viewport_follows_the_tracks() {
+    let (mut h, dir, anim) = open_sample("viewer_anim");
+    // The animation beside the model files is offered before any is open.
+    assert!(
+        h.query_by_label("Animation").is_some(),
+        "the motion list offers the sample"
+    );
+    assert!(mean_x(&frame(&h), true).1 > 50, "the ball shows at rest");
+
+    h.state_mut().0.dialogs = Box::new(Answers {
+        file: Some(anim.clone()),
+        ..Answers::default()
+    });
+    click(&mut h, "File");
+    click(&mut h, "Open animation…");
+    away(&mut h);
+    assert_eq!(shown_frame(&h), 0.0);
+    assert!(
+        h.query_by_label("0.0 / 2").is_some(),
+        "the timeline shows frame 0 of 2"
+    );
+    // Frame 0 is the rest pose (measured again: the timeline made the viewport shorter).
+    let (ball_rest, n) = mean_x(&frame(&h), true);
+    assert!(n > 50, "the ball shows at frame 0 ({n} px)");
+
+    // Next frame: Trans slid right, the ball with it.
+    press(&mut h, "Next frame");
+    assert_eq!(shown_frame(&h), 1.0);
+    let (ball1, _) = mean_x(&frame(&h), true);
+    assert!(
+        ball1 > ball_rest + 3.0,
+        "the ball moved right: {ball_rest} → {ball1}"
+    );
+
+    // Frame 2: the ball's visibility track hides it.
+    press(&mut h, "Next frame");
+    assert_eq!(shown_frame(&h), 2.0);
+    assert_eq!(
+        mean_x(&frame(&h), true).1,
+        0,
+        "the ball is hidden at frame 2"
+    );
+    // Past the end wraps to 0 (the ball is back where it rests).
+    press(&mut h, "Next frame");
+    assert_eq!(shown_frame(&h), 0.0);
+    let (back, _) = mean_x(&frame(&h), true);
+    assert!((back - ball_rest).abs() < 1.0, "{back} vs {ball_rest}");
+
+    // Play advances the frame with time (the harness steps 0.25 s, capped at 0.1 s a frame
+    // by the viewer: 6 game frames, 1.2 at speed 0.2): fractional frames, Pause, no loop.
+    playback(&mut h).speed = 0.2;
+    playback(&mut h).playing = true;
+    h.step();
+    let f = shown_frame(&h);
+    assert!(
+        (f - 1.2).abs() < 1e-3,
+        "one 0.1 s step at speed 0.2 is 1.2 frames ({f})"
+    );
+    playback(&mut h).playing = false;
+    settle(&mut h);
+    // (One step each: settling would play on for as long as the harness allows.)
+    h.get_by_label("Play").click();
+    h.step();
+    h.step();
+    assert!(playback(&mut h).playing);
+    h.get_by_label("Pause").click();
+    h.step();
+    assert!(!playback(&mut h).playing);
+    let paused = shown_frame(&h);
+    for _ in 0..3 {
+        h.step();
+    }
+    assert_eq!(shown_frame(&h), paused, "paused stays");
+    // Without Loop, playing stops on the last frame.
+    click_checkbox(&mut h, "Loop");
+    assert!(!playback(&mut h).looping);
+    click(&mut h, "Play");
+    for _ in 0..4 {
+        h.step();
+    }
+    assert_eq!(shown_frame(&h), 2.0);
+    assert!(!playback(&mut h).playing, "stopped at the end");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn edits_survive_playback_unless_a_track_animates_them_and_the_panel_says_which() {
+    let (mut h, dir, anim) = open_sample("viewer_anim_edit");
+    {
+        let (v, r) = h.state_mut();
+        v.request_animation(anim.clone());
+        let _ = r;
+    }
+    settle(&mut h);
+    assert!(h.state().0.doc().unwrap().playback.is_some());
+    let ball = h
+        .state()
+        .0
+        .doc()
+        .unwrap()
+        .scene
+        .material_index(sample::BALL_MATERIAL)
+        .unwrap();
+    let body = h
+        .state()
+        .0
+        .doc()
+        .unwrap()
+        .scene
+        .material_index(sample::BODY_MATERIAL)
+        .unwrap();
+
+    // The body's CustomVector3 is animated: the panel marks it; the ball's is not.
+    h.state_mut().0.panel.selected = Some(body);
+    settle(&mut h);
+    assert_eq!(
+        h.query_all_by_label("(animated)").count(),
+        2,
+        "CustomVector3 and CustomVector13 of the body are marked"
+    );
+    h.state_mut().0.panel.selected = Some(ball);
+    settle(&mut h);
+    assert!(
+        h.query_by_label("(animated)").is_none(),
+        "nothing of the ball is animated"
+    );
+
+    // Edit the ball's emission to red (no track sets it) and the body's to blue (a track
+    // does), then step: the ball stays red, the body is back to its track's colour.
+    {
+        let (v, r) = h.state_mut();
+        let mut m = v.doc().unwrap().scene.materials[ball].clone();
+        m.vectors[cv::EMISSION_COLOR] = Some(glam::Vec4::new(1.0, 0.0, 0.0, 1.0));
+        v.edit_material(r, ball, m, "test ball");
+        let mut m = v.doc().unwrap().scene.materials[body].clone();
+        m.vectors[cv::EMISSION_COLOR] = Some(glam::Vec4::new(0.0, 0.0, 1.0, 1.0));
+        v.edit_material(r, body, m, "test body");
+    }
+    settle(&mut h);
+    press(&mut h, "Next frame");
+    let img = frame(&h);
+    let (_, blue) = mean_x(&img, true);
+    assert_eq!(
+        blue, 0,
+        "neither quad is blue: the body's track overwrote the edit"
+    );
+    let (_, reddish) = mean_x(&img, false);
+    assert!(
+        reddish > 100,
+        "the red ball and the yellow body both lead in red ({reddish})"
+    );
+    let red = img
+        .pixels()
+        .filter(|p| p[0] > 150 && p[1] < 40 && p[2] < 40)
+        .count();
+    assert!(
+        red > 50,
+        "the ball keeps its edited red during playback ({red} px)"
+    );
+
+    // Closing the animation returns the rest pose: the ball back at rest, in its edit.
+    press(&mut h, "Close animation");
+    settle(&mut h);
+    assert!(h.state().0.doc().unwrap().playback.is_none());
+    let img = frame(&h);
+    let red_again = img
+        .pixels()
+        .filter(|p| p[0] > 150 && p[1] < 40 && p[2] < 40)
+        .count();
+    assert!(red_again > 50);
+    let _ = std::fs::remove_dir_all(&dir);
+}
