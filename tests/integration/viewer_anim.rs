@@ -254,3 +254,25 @@ fn edits_survive_playback_unless_a_track_animates_them_and_the_panel_says_which(
     assert!(red_again > 50);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_mesh_list_hides_and_shows_a_mesh_and_names_the_ones_a_track_drives() {
+    let (mut h, dir, anim) = open_sample("viewer_anim_meshes");
+    click(&mut h, "Meshes (2 of 2 shown)");
+    away(&mut h);
+    assert!(mean_x(&frame(&h), true).1 > 50);
+    click(&mut h, sample::BALL);
+    away(&mut h);
+    assert!(h.query_by_label("Meshes (1 of 2 shown)").is_some());
+    assert_eq!(mean_x(&frame(&h), true).1, 0, "the unchecked ball is not drawn");
+    click(&mut h, sample::BALL);
+    away(&mut h);
+    assert!(mean_x(&frame(&h), true).1 > 50, "checked again, it is back");
+    h.state_mut().0.request_animation(anim);
+    settle(&mut h);
+    assert!(
+        h.query_by_label(&format!("{} (animated)", sample::BALL)).is_some(),
+        "the ball's visibility track is named in the list"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

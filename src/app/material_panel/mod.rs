@@ -78,6 +78,14 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     if let Some(i) = material_list(ui, doc, &mut v.panel) {
         v.panel.selected = Some(i);
     }
+    if let Some(d) = v.docs.get_mut(v.active) {
+        if mesh_list(ui, d) {
+            v.redraw = true;
+        }
+    }
+    let Some(doc) = v.docs.get(v.active) else {
+        return;
+    };
     ui.separator();
     let Some(index) = v.panel.selected.filter(|&i| i < doc.scene.materials.len()) else {
         ui.weak("Select a material to edit it.");
@@ -111,6 +119,52 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
         let key = changed.0.unwrap_or_else(|| "edit".into());
         v.edit_material(renderer, index, m, &format!("{index}:{key}"));
     }
+}
+
+/// Every drawn mesh with a checkbox that shows or hides it (collapsed at first). Expression and
+/// variant meshes start unchecked (the rest rule, `anim::visibility`); a mesh a visibility track
+/// of the open animation drives says so, since the track sets it every frame. True when a
+/// checkbox changed.
+fn mesh_list(ui: &mut egui::Ui, d: &mut super::document::Document) -> bool {
+    let mut changed = false;
+    let driven: Vec<bool> = d
+        .gpu
+        .meshes
+        .iter()
+        .map(|m| {
+            d.playback
+                .as_ref()
+                .is_some_and(|p| p.bound.animation.visibility_track(&m.name).is_some())
+        })
+        .collect();
+    let shown = d.gpu.meshes.iter().filter(|m| m.visible).count();
+    egui::CollapsingHeader::new(format!("Meshes ({shown} of {} shown)", d.gpu.meshes.len()))
+        .id_salt("meshes")
+        .show(ui, |ui| {
+            egui::ScrollArea::vertical()
+                .id_salt("mesh list")
+                .max_height(160.0)
+                .show(ui, |ui| {
+                    for (m, driven) in d.gpu.meshes.iter_mut().zip(driven) {
+                        let mut on = m.visible;
+                        let label = if driven {
+                            format!("{} (animated)", m.name)
+                        } else {
+                            m.name.clone()
+                        };
+                        if ui.checkbox(&mut on, label).changed() {
+                            m.visible = on;
+                            m.rest_visible = on;
+                            changed = true;
+                        }
+                    }
+                });
+        });
+    if changed {
+        // What casts a shadow changed.
+        d.gpu.pose_generation += 1;
+    }
+    changed
 }
 
 /// The filtered material list with mesh counts; hovering one marks it for the viewport tint.
