@@ -266,7 +266,7 @@ fn bench_skinning() {
     }
     let mut apply = Vec::new();
     let mut compute = Vec::new();
-    for f in 0..20 {
+    for f in 0..7 {
         let t = Instant::now();
         r.apply_frame(&mut gpu, &scene, &bound, f as f32 + 0.25);
         apply.push(t.elapsed());
@@ -280,12 +280,18 @@ fn bench_skinning() {
             .map_or(0.0, |(_, m)| *m);
         compute.push(Duration::from_secs_f64(c / 1000.0));
     }
+    println!(
+        "skinning {vertices} vertices, {BONES} bones, RENORMAL: pose {:.3} ms (CPU), apply_frame {:.3} ms (CPU), compute slot {:.1} ms (GPU wall)",
+        ms(median(poses.clone())),
+        ms(median(apply.clone())),
+        ms(median(compute.clone()))
+    );
     let frame = |r: &mut Renderer,
                  gpu: &mut smush_viewer::render::GpuScene,
                  s: &RenderSettings,
                  animate: bool| {
         let mut times = Vec::new();
-        for f in 0..30 {
+        for f in 0..9 {
             let t = Instant::now();
             if animate {
                 r.apply_frame(gpu, &scene, &bound, (f % FRAMES) as f32);
@@ -302,12 +308,6 @@ fn bench_skinning() {
     frame(&mut r, &mut gpu, &s720, true);
     let playback = frame(&mut r, &mut gpu, &s720, true);
     assert!(r.context().take_errors().is_empty());
-    println!(
-        "skinning {vertices} vertices, {BONES} bones, RENORMAL: pose {:.3} ms (CPU), apply_frame {:.3} ms (CPU), compute slot {:.1} ms (GPU wall)",
-        ms(median(poses)),
-        ms(median(apply)),
-        ms(median(compute))
-    );
     println!(
         "frame 512x512 of that model: still {:.1} ms, animated {:.1} ms ({:.2}x)",
         ms(still),

@@ -147,6 +147,9 @@ fn view_menu(v: &mut Viewer, ui: &mut egui::Ui) {
     ui.checkbox(&mut v.camera.ortho, "Orthographic");
     // The overlay slot's floor grid (y = 0 around the orbit target; `render --grid`).
     ui.checkbox(&mut v.options.settings.grid, "Floor grid");
+    // Bone lines over the model, at the pose shown; the viewport names the bone under the
+    // pointer (`render --skeleton`).
+    ui.checkbox(&mut v.options.settings.skeleton, "Skeleton");
     v.redraw = true;
 }
 

@@ -1,6 +1,7 @@
 //! The viewport: drawn by the same `render::Renderer` as `render` into its output target,
 //! shown as a native texture. Camera input, the hover highlight of a material's meshes (tinted
-//! by the model shader, `Renderer::set_highlight`), and the viewport screenshot.
+//! by the model shader, `Renderer::set_highlight`), the name of the bone under the pointer when
+//! the skeleton is shown, and the viewport screenshot.
 use super::state::{Viewer, ViewportHost};
 use crate::render::Renderer;
 use crate::scene::Background;
@@ -64,6 +65,14 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer, host: &mut
                     .rect_filled(rect, 0.0, egui::Color32::from_gray(40));
             }
         }
+        if v.options.settings.skeleton {
+            if let Some(pos) = response.hover_pos() {
+                let camera = v.camera.camera(size.0 as f32 / size.1 as f32);
+                if let Some(name) = bone_under(doc, &camera, rect, pos) {
+                    response.on_hover_text_at_pointer(name);
+                }
+            }
+        }
     } else {
         ui.painter().text(
             rect.center(),
@@ -104,4 +113,33 @@ pub fn screenshot(
     v.redraw = true;
     v.status = format!("screenshot saved to {}", path.display());
     Ok(())
+}
+
+/// The bone whose joint is within 8 points of `pos` (the nearest), by name.
+pub fn bone_under(
+    doc: &super::document::Document,
+    camera: &crate::scene::Camera,
+    rect: egui::Rect,
+    pos: egui::Pos2,
+) -> Option<String> {
+    let lines = doc.gpu.bones.as_ref()?;
+    let skel = doc.scene.skeleton.as_ref()?;
+    let vp = camera.view_projection(rect.width() / rect.height().max(1.0));
+    let mut best: Option<(f32, usize)> = None;
+    for (b, joint) in lines.joints.iter().enumerate() {
+        let clip = vp * joint.extend(1.0);
+        if clip.w <= 0.0 {
+            continue;
+        }
+        let ndc = clip.truncate() / clip.w;
+        let screen = egui::pos2(
+            rect.left() + (ndc.x * 0.5 + 0.5) * rect.width(),
+            rect.top() + (0.5 - ndc.y * 0.5) * rect.height(),
+        );
+        let d = screen.distance(pos);
+        if d <= 8.0 && best.is_none_or(|(bd, _)| d < bd) {
+            best = Some((d, b));
+        }
+    }
+    best.and_then(|(_, b)| skel.names().get(b).cloned())
 }

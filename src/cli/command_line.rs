@@ -53,6 +53,7 @@ pub fn render_command(
         (!s.bloom, "no-bloom"),
         (!s.post_processing, "no-post"),
         (s.grid, "grid"),
+        (s.skeleton, "skeleton"),
         (!t.diffuse, "no-diffuse"),
         (!t.specular, "no-specular"),
         (!t.emission, "no-emission"),

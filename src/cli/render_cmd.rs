@@ -42,6 +42,10 @@ pub struct RenderArgs {
     /// of the view distance; not the game's).
     #[arg(long)]
     pub grid: bool,
+    /// Draw the skeleton over the model: a line from each bone's parent to the bone, at the
+    /// pose rendered (`--anim`), not hidden by the meshes.
+    #[arg(long)]
+    pub skeleton: bool,
     /// After each image, print what each pass of its frame costs (milliseconds) to stderr.
     /// `--profile` (= `auto`) uses GPU timestamps where the adapter has them; `--profile=cpu`
     /// submits each pass alone and waits for it (wall time, comparable with older builds).
@@ -187,6 +191,7 @@ impl RenderArgs {
             background: Background::parse(DEFAULT_BACKGROUND).unwrap_or(Background::Transparent),
             no_bloom: false,
             grid: false,
+            skeleton: false,
             profile: None,
             shader_dir: None,
             lut: None,
@@ -339,6 +344,7 @@ pub fn settings_for(args: &RenderArgs) -> RenderSettings {
         bloom: !args.no_bloom,
         light: light_for(args),
         grid: args.grid,
+        skeleton: args.skeleton,
         ..Default::default()
     };
     args.shading.apply(&mut s);

@@ -117,6 +117,9 @@ impl Renderer {
                 mesh.write_transform(queue, *world);
             }
         }
+        if let Some(lines) = &mut gpu.bones {
+            lines.write(queue, &pose.world);
+        }
         gpu.pose_generation += 1;
     }
 

@@ -3,6 +3,7 @@
 //! targets, then readback. [`Renderer`] (view_builder.rs) prepares and records a frame.
 pub mod animate;
 pub mod bloom;
+pub mod bones;
 pub mod draw_lists;
 pub mod edit;
 pub mod error;

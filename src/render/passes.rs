@@ -34,7 +34,7 @@ pub enum FramePass {
     Bloom,
     /// `_near`, after bloom: it never blooms.
     Near,
-    /// Drawn over the models with their depth, never bloomed: the floor grid.
+    /// Drawn over the models with their depth, never bloomed: the floor grid, the skeleton.
     Overlays,
     /// Colour grading and the sRGB output.
     Post,
@@ -75,6 +75,8 @@ pub(super) struct FrameCtx<'a> {
     pub debug: bool,
     pub bloom: bool,
     pub grid: bool,
+    /// Draw the skeleton overlay (the scene has bone lines and the settings ask for them).
+    pub bones: bool,
     /// Redraw the shadow map (the scene or light changed).
     pub shadow: Option<&'a crate::scene::Light>,
 }
@@ -88,7 +90,7 @@ impl FrameCtx<'_> {
             FramePass::Main | FramePass::Post => true,
             FramePass::Bloom => self.bloom,
             FramePass::Near => !self.lists.list(RenderPass::Near).is_empty(),
-            FramePass::Overlays => self.grid,
+            FramePass::Overlays => self.grid || self.bones,
         }
     }
 
@@ -116,12 +118,18 @@ impl FrameCtx<'_> {
             FramePass::Near => self.encode_models(encoder, &[RenderPass::Near], false),
             FramePass::Overlays => {
                 let mut rpass = self.model_target_pass(encoder, "overlays", false);
-                r.grid.draw(
-                    &mut rpass,
-                    &self.view.frame_bind_group,
-                    &self.view.grid,
-                    t.samples,
-                );
+                if self.grid {
+                    r.grid.draw(
+                        &mut rpass,
+                        &self.view.frame_bind_group,
+                        &self.view.grid,
+                        t.samples,
+                    );
+                }
+                if let (true, Some(lines)) = (self.bones, &self.scene.bones) {
+                    r.bones
+                        .draw(&mut rpass, &self.view.frame_bind_group, lines, t.samples);
+                }
             }
             FramePass::Post => r.post.encode(encoder, &self.view.post, &t.output.view),
         }

@@ -54,6 +54,8 @@ pub struct GpuScene {
     pub skinning: Option<Arc<super::skinning::SkinningJob>>,
     /// Bumped by every pose ([`Renderer::set_pose`]): the shadow map is redrawn after one.
     pub pose_generation: u64,
+    /// The skeleton overlay's lines (`RenderSettings::skeleton`); `None` without a skeleton.
+    pub bones: Option<super::bones::BoneLines>,
 }
 
 pub struct Renderer {
@@ -70,6 +72,7 @@ pub struct Renderer {
     lut_generation: u64,
     frame_layout: wgpu::BindGroupLayout,
     pub(super) grid: super::grid::GridPass,
+    pub(super) bones: super::bones::BonesPass,
     /// The view `render_frame` draws into (the viewer's viewport, `render`'s image).
     pub(super) sized: Option<View>,
     pub(super) shadow: super::shadow::ShadowPass,
@@ -115,6 +118,7 @@ impl Renderer {
         )
         .map_err(RenderError::from)?;
         let grid = super::grid::GridPass::new(device, &frame_layout);
+        let bones = super::bones::BonesPass::new(device, &frame_layout);
         Ok(Renderer {
             ctx,
             mesh_layout,
@@ -128,6 +132,7 @@ impl Renderer {
             lut_generation: 0,
             frame_layout,
             grid,
+            bones,
             sized: None,
             shadow,
             shadow_key: None,
@@ -271,6 +276,10 @@ impl Renderer {
             compute,
             skinning,
             pose_generation: 0,
+            bones: scene
+                .skeleton
+                .as_ref()
+                .and_then(|s| self.bones.lines(&self.ctx.device, s)),
         }
     }
 
@@ -495,6 +504,10 @@ impl Renderer {
         if settings.grid {
             self.grid.prepare(&self.ctx.device, view.samples());
         }
+        let bones = settings.skeleton && scene.bones.is_some();
+        if bones {
+            self.bones.prepare(&self.ctx.device, view.samples());
+        }
         let view_settings = RenderSettings {
             width: view.width(),
             height: view.height(),
@@ -540,6 +553,7 @@ impl Renderer {
             debug,
             bloom: settings.bloom && shaded,
             grid: settings.grid,
+            bones,
             shadow,
         })
     }

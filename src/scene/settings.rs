@@ -103,6 +103,8 @@ pub struct RenderSettings {
     pub time_seconds: f32,
     /// The floor grid overlay (y = 0 around the orbit target; not the game's).
     pub grid: bool,
+    /// The skeleton overlay: a line from each bone's parent to the bone, over the models.
+    pub skeleton: bool,
     /// MSAA samples per pixel: 4 (default; the anchor editor's choice) or 1 (off). Other
     /// values count as 4 when above 1 (every adapter supports 1 and 4). A scene with an
     /// alpha-to-coverage material is drawn with 4 whatever this says: coverage needs samples.
@@ -135,6 +137,7 @@ impl Default for RenderSettings {
             toggles: Default::default(),
             time_seconds: 0.0,
             grid: false,
+            skeleton: false,
             msaa: 4,
         }
     }

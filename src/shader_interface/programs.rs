@@ -91,6 +91,12 @@ pub const PROGRAMS: &[ProgramSpec] = &[
         shared_groups: &[(0, "model", 0)],
     },
     ProgramSpec {
+        name: "bones",
+        file: "bones.wgsl",
+        pipelines: &[pipeline("bones", &["vs_main", "fs_main"])],
+        shared_groups: &[(0, "model", 0)],
+    },
+    ProgramSpec {
         name: "skinning",
         file: "skinning.wgsl",
         pipelines: &[

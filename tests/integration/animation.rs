@@ -234,3 +234,48 @@ fn a_frame_outside_the_animation_is_clamped_and_says_so() {
     assert_eq!(t.frame, 0.0);
     let _ = std::fs::remove_dir_all(&s.dir);
 }
+
+#[test]
+fn the_skeleton_overlay_draws_each_bone_at_the_pose_shown() {
+    let s = sample("anim_bones", false);
+    let mut r = renderer();
+    let mut gpu = r.upload_scene(&s.scene);
+    let bound = BoundAnimation::new(s.anim.clone(), &s.scene, &gpu);
+    let orange = |p: [f32; 4]| p[0] > 0.9 && (p[1] - 0.45).abs() < 0.05 && p[2] < 0.1;
+    // Pixels of the column through world x, between y = 0.1 and 0.4 (on the Trans →
+    // SampleBone line, which runs from y 0 to 0.5), that show the overlay's colour.
+    let on_line = |img: &[[f32; 4]], x: f32| {
+        let px = to_px(x) as i32;
+        let rows = ((0.5 - 0.4 / HALF_VIEW * 0.5) * SIZE as f32) as u32
+            ..((0.5 - 0.1 / HALF_VIEW * 0.5) * SIZE as f32) as u32;
+        rows.filter(|&y| (px - 1..=px).any(|x| x >= 0 && orange(pixel(img, SIZE, x as u32, y))))
+            .count()
+    };
+    let mut draw = |gpu: &mut smush_viewer::render::GpuScene, frame: f32, skeleton: bool| {
+        r.apply_frame(gpu, &s.scene, &bound, frame);
+        let settings = RenderSettings {
+            bloom: false,
+            skeleton,
+            msaa: 1,
+            ..settings(SIZE, SIZE)
+        };
+        r.render_frame(gpu, &front_ortho(HALF_VIEW), &settings)
+            .unwrap();
+        let hdr = r.read_hdr().unwrap();
+        assert_no_gpu_errors(&r);
+        hdr
+    };
+    let off = draw(&mut gpu, 0.0, false);
+    let rest = draw(&mut gpu, 0.0, true);
+    let slid = draw(&mut gpu, 1.0, true);
+    let rows = (0.3 / HALF_VIEW * 0.5 * SIZE as f32) as usize;
+    assert_eq!(on_line(&off, 0.0), 0, "no overlay unless asked");
+    assert!(
+        on_line(&rest, 0.0) + 1 >= rows,
+        "the bone at x = 0: {}",
+        on_line(&rest, 0.0)
+    );
+    assert_eq!(on_line(&slid, 0.0), 0, "frame 1 moved it away from x = 0");
+    assert!(on_line(&slid, sample::SLIDE) + 1 >= rows, "…to x = SLIDE");
+    let _ = std::fs::remove_dir_all(&s.dir);
+}

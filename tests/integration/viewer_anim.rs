@@ -264,15 +264,66 @@ fn the_mesh_list_hides_and_shows_a_mesh_and_names_the_ones_a_track_drives() {
     click(&mut h, sample::BALL);
     away(&mut h);
     assert!(h.query_by_label("Meshes (1 of 2 shown)").is_some());
-    assert_eq!(mean_x(&frame(&h), true).1, 0, "the unchecked ball is not drawn");
+    assert_eq!(
+        mean_x(&frame(&h), true).1,
+        0,
+        "the unchecked ball is not drawn"
+    );
     click(&mut h, sample::BALL);
     away(&mut h);
     assert!(mean_x(&frame(&h), true).1 > 50, "checked again, it is back");
     h.state_mut().0.request_animation(anim);
     settle(&mut h);
     assert!(
-        h.query_by_label(&format!("{} (animated)", sample::BALL)).is_some(),
+        h.query_by_label(&format!("{} (animated)", sample::BALL))
+            .is_some(),
         "the ball's visibility track is named in the list"
     );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn view_skeleton_draws_the_bones_and_names_the_one_under_the_pointer() {
+    let (mut h, dir, _) = open_sample("viewer_anim_bones");
+    let orange = |img: &image::RgbaImage| {
+        img.pixels()
+            // Orange: red well above green and blue (the yellow body has red ≈ green).
+            .filter(|p| {
+                let (r, g, b) = (i32::from(p[0]), i32::from(p[1]), i32::from(p[2]));
+                r > 120 && r - g > 30 && r - b > 60
+            })
+            .count()
+    };
+    let before = orange(&frame(&h));
+    h.get_by_label("View").click();
+    settle(&mut h);
+    h.get_by_label("Skeleton").click();
+    away(&mut h);
+    assert!(h.state().0.options.settings.skeleton);
+    let after = orange(&frame(&h));
+    assert!(
+        after > before + 20,
+        "the bone line shows ({before} → {after} px)"
+    );
+
+    // The joint of SampleBone, projected into the viewport, names it; far from any joint, none.
+    let v = &h.state().0;
+    let doc = v.doc().unwrap();
+    let (w, hgt) = v.viewport_size();
+    let rect = egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(w as f32, hgt as f32));
+    let camera = v.camera.camera(w as f32 / hgt as f32);
+    let joint = doc.gpu.bones.as_ref().unwrap().joints[1];
+    let clip = camera.view_projection(w as f32 / hgt as f32) * joint.extend(1.0);
+    let ndc = clip.truncate() / clip.w;
+    let at = egui::pos2(
+        (ndc.x * 0.5 + 0.5) * w as f32 + 3.0,
+        (0.5 - ndc.y * 0.5) * hgt as f32,
+    );
+    use smush_viewer::app::viewport::bone_under;
+    assert_eq!(
+        bone_under(doc, &camera, rect, at).as_deref(),
+        Some(smush_viewer::load::sample_folder::SAMPLE_BONE)
+    );
+    assert_eq!(bone_under(doc, &camera, rect, egui::pos2(2.0, 2.0)), None);
     let _ = std::fs::remove_dir_all(&dir);
 }

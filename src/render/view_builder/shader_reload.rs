@@ -28,6 +28,7 @@ struct Rebuilt {
     post: PostPass,
     shadow: ShadowPass,
     grid: GridPass,
+    bones: crate::render::bones::BonesPass,
     skinning: SkinningPipelines,
 }
 
@@ -67,6 +68,7 @@ impl Renderer {
         self.post = rebuilt.post;
         self.shadow = rebuilt.shadow;
         self.grid = rebuilt.grid;
+        self.bones = rebuilt.bones;
         // Scenes uploaded from now on skin with the new module (uploaded ones keep theirs).
         self.skinning = Some(std::sync::Arc::new(rebuilt.skinning));
         self.shadow_key = None;
@@ -156,6 +158,12 @@ impl Renderer {
         step(device, set, "shadow_probe", || {
             ShadowProbe::from_modules(device, &shadow, modules);
         })?;
+        let bones = step(device, set, "bones", || {
+            let mut bones =
+                crate::render::bones::BonesPass::from_modules(device, &self.frame_layout, modules);
+            bones.prepare(device, 1);
+            bones
+        })?;
         let skinning = step(device, set, "skinning", || {
             SkinningPipelines::new(device, &modules.module(device, &SKINNING))
         })?;
@@ -165,6 +173,7 @@ impl Renderer {
             post,
             shadow,
             grid,
+            bones,
             skinning,
         })
     }
