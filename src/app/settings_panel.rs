@@ -281,7 +281,20 @@ fn command_line_controls(v: &mut Viewer, ui: &mut egui::Ui) {
             v.status = "copied the render command line".into();
         }
     });
-    ui.add(egui::Label::new(egui::RichText::new(command).monospace().small()).wrap());
+    // Broken anywhere: an unbreakable word (a camera triple whose digits change with the
+    // viewport's aspect) would otherwise widen the panel, which resizes the viewport, which
+    // changes the numbers (seen as a one-pixel flicker of the viewport width).
+    let mut job = egui::text::LayoutJob::single_section(
+        command,
+        egui::TextFormat {
+            font_id: egui::FontId::monospace(egui::TextStyle::Small.resolve(ui.style()).size),
+            color: ui.visuals().text_color(),
+            ..Default::default()
+        },
+    );
+    job.wrap.max_width = ui.available_width();
+    job.wrap.break_anywhere = true;
+    ui.label(job);
 }
 
 /// The command line for the active document as the viewport shows it. Cheap.
