@@ -291,7 +291,7 @@ fn bench_skinning() {
                  s: &RenderSettings,
                  animate: bool| {
         let mut times = Vec::new();
-        for f in 0..9 {
+        for f in 0..5 {
             let t = Instant::now();
             if animate {
                 r.apply_frame(gpu, &scene, &bound, (f % FRAMES) as f32);
@@ -302,23 +302,32 @@ fn bench_skinning() {
         }
         median(times)
     };
-    let still = frame(&mut r, &mut gpu, &s512, false);
-    let moving = frame(&mut r, &mut gpu, &s512, true);
-    let s720 = settings(1280, 720);
+    for msaa in [4, 1] {
+        let s = RenderSettings {
+            msaa,
+            ..s512.clone()
+        };
+        let still = frame(&mut r, &mut gpu, &s, false);
+        let moving = frame(&mut r, &mut gpu, &s, true);
+        println!(
+            "frame 512x512 of that model, --msaa {msaa}: still {:.1} ms, animated {:.1} ms ({:.2}x)",
+            ms(still),
+            ms(moving),
+            ms(moving) / ms(still)
+        );
+    }
+    let s720 = RenderSettings {
+        msaa: 1,
+        ..settings(1280, 720)
+    };
     frame(&mut r, &mut gpu, &s720, true);
     let playback = frame(&mut r, &mut gpu, &s720, true);
-    assert!(r.context().take_errors().is_empty());
     println!(
-        "frame 512x512 of that model: still {:.1} ms, animated {:.1} ms ({:.2}x)",
-        ms(still),
-        ms(moving),
-        ms(moving) / ms(still)
-    );
-    println!(
-        "renderer playback 1280x720 (apply_frame + frame, waited): {:.1} ms = {:.1} fps",
+        "renderer playback 1280x720 --msaa 1 (apply_frame + frame, waited): {:.1} ms = {:.2} fps",
         ms(playback),
         1000.0 / ms(playback)
     );
+    assert!(r.context().take_errors().is_empty());
     let _ = std::fs::remove_dir_all(&dir);
 }
 
