@@ -6,6 +6,8 @@
 //!   (skinning + renormal, `profile_frame_with(Cpu)`), and the 512² frame with a new frame of
 //!   the animation every time vs the same model still (the target: ≤ 1.15×). Then the
 //!   renderer's playback rate at 1280×720 (no egui: the viewer has no timeline yet).
+//! - `viewer`: the viewer's whole frame (egui + viewport, 1280×720) with the animated sample
+//!   playing vs paused.
 //! - `frames`: `smush-viewer render --anim` of the animated sample at 256²: one frame vs
 //!   `--frames 0..59` in one process (frames per second of the sequence, marginal cost a frame).
 // Test and tool code: a panic here is a failed run, not a crash in front of a user.
@@ -385,6 +387,68 @@ fn bench_frames() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// The viewer's whole frame (egui panels + viewport at 1280×720, msaa 1) with the animated
+/// sample playing vs paused.
+fn bench_viewer() {
+    use smush_viewer::app::{NoHost, Viewer};
+    std::env::set_var("SMUSH_VIEWER_NO_STATE", "1");
+    let dir = std::env::temp_dir().join("smush_bench_viewer_anim");
+    let _ = std::fs::remove_dir_all(&dir);
+    let anim = smush_viewer::load::sample_animated::write_animated(&dir).unwrap();
+    let ctx = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
+    let mut r = Renderer::new(ctx).unwrap();
+    let mut viewer = Viewer::new(&mut r, std::slice::from_ref(&dir));
+    viewer.options.settings.msaa = 1;
+    let egui_ctx = egui::Context::default();
+    let input = || egui::RawInput {
+        screen_rect: Some(egui::Rect::from_min_size(
+            egui::Pos2::ZERO,
+            egui::vec2(1280.0, 720.0),
+        )),
+        ..Default::default()
+    };
+    let frame = |viewer: &mut Viewer, r: &mut Renderer| {
+        let t = Instant::now();
+        let mut out = egui_ctx.run_ui(input(), |ui| viewer.ui(ui, r, &mut NoHost));
+        let _ = egui_ctx.tessellate(std::mem::take(&mut out.shapes), out.pixels_per_point);
+        // Painting belongs to the window.
+        out.textures_delta.clear();
+        r.context().wait_idle();
+        t.elapsed()
+    };
+    let start = Instant::now();
+    while (viewer.is_loading() || viewer.doc().is_none()) && start.elapsed().as_secs() < 30 {
+        frame(&mut viewer, &mut r);
+    }
+    viewer.request_animation(anim);
+    for _ in 0..3 {
+        frame(&mut viewer, &mut r);
+    }
+    let measure = |viewer: &mut Viewer, r: &mut Renderer, playing: bool| {
+        let times: Vec<Duration> = (0..30)
+            .map(|_| {
+                if let Some(p) = viewer.docs[0].playback.as_mut() {
+                    p.playing = playing;
+                }
+                // A paused viewer redraws only on change: ask for the frame either way.
+                viewer.redraw = true;
+                frame(viewer, r)
+            })
+            .collect();
+        median(times)
+    };
+    let paused = measure(&mut viewer, &mut r, false);
+    let playing = measure(&mut viewer, &mut r, true);
+    assert!(r.context().take_errors().is_empty());
+    println!(
+        "viewer frame 1280x720 (panels + viewport, --msaa 1), animated sample: paused {:.1} ms, playing {:.1} ms = {:.1} fps",
+        ms(paused),
+        ms(playing),
+        1000.0 / ms(playing)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 fn main() {
     let args: Vec<String> = std::env::args()
         .skip(1)
@@ -396,5 +460,8 @@ fn main() {
     }
     if want("frames") {
         bench_frames();
+    }
+    if want("viewer") {
+        bench_viewer();
     }
 }
