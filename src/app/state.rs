@@ -37,6 +37,9 @@ pub enum Prompt {
     Reload { doc: usize, file: PathBuf },
 }
 
+/// The most models one directory opens at once.
+pub const MAX_OPENED: usize = 16;
+
 pub struct Viewer {
     pub docs: Vec<Document>,
     pub active: usize,
@@ -119,8 +122,27 @@ impl Viewer {
         self.docs.get(self.active)
     }
 
-    /// Starts loading a model on a worker thread; the window keeps drawing meanwhile.
+    /// Starts loading a model on a worker thread; the window keeps drawing meanwhile. A
+    /// directory holding several models (a fighter's folder: body, weapons, effects) opens each
+    /// as its own document, picked in the menu bar (the first [`MAX_OPENED`]); they are not yet
+    /// drawn together as one scene.
     pub fn open(&mut self, path: &Path) {
+        if path.is_dir() && !crate::load::model_folder::is_model_folder(path) {
+            if let Ok(found) = crate::load::find_models(path) {
+                if found.len() > 1 || found.first().is_some_and(|f| f != path) {
+                    for f in found.iter().take(MAX_OPENED) {
+                        self.open(f);
+                    }
+                    self.status = format!(
+                        "loading {} of the {} models in {} …",
+                        found.len().min(MAX_OPENED),
+                        found.len(),
+                        path.display()
+                    );
+                    return;
+                }
+            }
+        }
         let (tx, rx) = channel();
         let p = path.to_path_buf();
         std::thread::spawn(move || {

@@ -327,3 +327,32 @@ fn view_skeleton_draws_the_bones_and_names_the_one_under_the_pointer() {
     assert_eq!(bone_under(doc, &camera, rect, egui::pos2(2.0, 2.0)), None);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_directory_of_model_folders_opens_each_as_a_document() {
+    let root = crate::common::temp_dir("viewer_anim_tree");
+    write_animated(&root.join("fighter/model/body/c00")).unwrap();
+    smush_viewer::load::sample_folder::SampleFolder::new(2, 1)
+        .unwrap()
+        .write(&root.join("fighter/model/sword/c00"))
+        .unwrap();
+    let r2 = root.clone();
+    let mut h = harness(move |r| Viewer::new(r, &[r2.join("fighter")]));
+    step_until(&mut h, "both models load", |v| {
+        !v.is_loading() && v.docs.len() == 2
+    });
+    assert!(
+        h.query_by_label("Document").is_some(),
+        "the menu bar picks between them"
+    );
+    let paths: Vec<_> = h
+        .state()
+        .0
+        .docs
+        .iter()
+        .filter_map(|d| d.path.clone())
+        .collect();
+    assert!(paths.iter().any(|p| p.ends_with("body/c00")), "{paths:?}");
+    assert!(paths.iter().any(|p| p.ends_with("sword/c00")), "{paths:?}");
+    let _ = std::fs::remove_dir_all(&root);
+}
