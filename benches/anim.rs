@@ -12,16 +12,17 @@
 //!   `--frames 0..59` in one process (frames per second of the sequence, marginal cost a frame).
 // Test and tool code: a panic here is a failed run, not a crash in front of a user.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
+mod common;
+use common::{binary, median, ms, renderer};
 use glam::{Mat4, Quat, Vec3};
 use smush_viewer::anim::Animation;
-use smush_viewer::gpu::GpuContext;
+
+use smush_viewer::load::sample_animated::{node, track, transform};
 use smush_viewer::load::sample_folder::{sample_material, SampleFolder};
 use smush_viewer::render::{BoundAnimation, Renderer, Timing};
 use smush_viewer::scene::RenderSettings;
 use ssbh_data::adj_data::{AdjData, AdjEntryData};
-use ssbh_data::anim_data::{
-    AnimData, GroupData, GroupType, NodeData, TrackData, TrackValues, Transform, TransformFlags,
-};
+use ssbh_data::anim_data::{AnimData, GroupData, GroupType, TrackValues};
 use ssbh_data::matl_data::MatlData;
 use ssbh_data::mesh_data::{
     AttributeData, BoneInfluence, MeshObjectData, VectorData, VertexWeight,
@@ -29,8 +30,7 @@ use ssbh_data::mesh_data::{
 use ssbh_data::meshex_data::MeshExData;
 use ssbh_data::modl_data::ModlEntryData;
 use ssbh_data::skel_data::{BillboardType, BoneData, SkelData};
-use ssbh_data::{Vector3, Vector4};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
@@ -40,15 +40,6 @@ const GRID: usize = 160;
 const SHEETS: usize = 4;
 const BONES: usize = 150;
 const FRAMES: usize = 60;
-
-fn median(mut v: Vec<Duration>) -> Duration {
-    v.sort();
-    v[v.len() / 2]
-}
-
-fn ms(d: Duration) -> f64 {
-    d.as_secs_f64() * 1000.0
-}
 
 fn attr(name: &str, data: VectorData) -> AttributeData {
     AttributeData {
@@ -142,23 +133,14 @@ fn bend() -> AnimData {
         .map(|b| {
             let keys = (0..FRAMES)
                 .map(|f| {
-                    let r = Quat::from_rotation_z(0.004 * f as f32);
-                    Transform {
-                        translation: Vector3::new(0.0, if b == 0 { 0.0 } else { step }, 0.0),
-                        rotation: Vector4::new(r.x, r.y, r.z, r.w),
-                        scale: Vector3::new(1.0, 1.0, 1.0),
-                    }
+                    let t = Vec3::new(0.0, if b == 0 { 0.0 } else { step }, 0.0);
+                    transform(t, Quat::from_rotation_z(0.004 * f as f32), Vec3::ONE)
                 })
                 .collect();
-            NodeData {
-                name: format!("B{b}"),
-                tracks: vec![TrackData {
-                    name: "Transform".into(),
-                    compensate_scale: false,
-                    transform_flags: TransformFlags::default(),
-                    values: TrackValues::Transform(keys),
-                }],
-            }
+            node(
+                &format!("B{b}"),
+                vec![track("Transform", TrackValues::Transform(keys))],
+            )
         })
         .collect();
     AnimData {
@@ -234,12 +216,7 @@ fn bench_skinning() {
     write_big(&dir);
     let scene = smush_viewer::load::load_model(&dir).unwrap();
     let anim = Animation::from_data(&bend()).unwrap();
-    let ctx = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
-    println!(
-        "adapter: {} ({:?})",
-        ctx.adapter_info.name, ctx.adapter_info.backend
-    );
-    let mut r = Renderer::new(ctx).unwrap();
+    let mut r = renderer();
     let mut gpu = r.upload_scene(&scene);
     assert!(gpu.warnings.is_empty(), "{:?}", gpu.warnings);
     let bound = BoundAnimation::new(anim.clone(), &scene, &gpu);
@@ -333,18 +310,6 @@ fn bench_skinning() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-fn binary() -> PathBuf {
-    let exe = std::env::current_exe().expect("exe");
-    let dir = exe.parent().and_then(Path::parent).expect("target dir");
-    let bin = dir.join("smush-viewer");
-    assert!(
-        bin.exists(),
-        "build the binary first: cargo build --release ({})",
-        bin.display()
-    );
-    bin
-}
-
 fn bench_frames() {
     let bin = binary();
     let dir = std::env::temp_dir().join("smush_bench_frames");
@@ -395,8 +360,7 @@ fn bench_viewer() {
     let dir = std::env::temp_dir().join("smush_bench_viewer_anim");
     let _ = std::fs::remove_dir_all(&dir);
     let anim = smush_viewer::load::sample_animated::write_animated(&dir).unwrap();
-    let ctx = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
-    let mut r = Renderer::new(ctx).unwrap();
+    let mut r = renderer();
     let mut viewer = Viewer::new(&mut r, std::slice::from_ref(&dir));
     viewer.options.settings.msaa = 1;
     let egui_ctx = egui::Context::default();
@@ -450,11 +414,7 @@ fn bench_viewer() {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args()
-        .skip(1)
-        .filter(|a| !a.starts_with('-'))
-        .collect();
-    let want = |n: &str| args.is_empty() || args.iter().any(|a| a == n);
+    let want = common::wanted();
     if want("skinning") {
         bench_skinning();
     }

@@ -16,33 +16,17 @@
 //!   `smush-viewer render DIR -o OUT` process.
 // Test and tool code: a panic here is a failed run, not a crash in front of a user.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
+mod common;
+use common::{binary, median, ms, renderer};
 use glam::{Vec3, Vec4};
-use smush_viewer::gpu::GpuContext;
+
 use smush_viewer::load::demo::{demo_scene, pbr_material, sphere};
 use smush_viewer::render::Renderer;
 use smush_viewer::scene::{Camera, RenderPass, RenderSettings, Scene};
 use smush_viewer::shader_db::known;
-use std::path::{Path, PathBuf};
+
 use std::process::Command;
 use std::time::{Duration, Instant};
-
-fn median(mut v: Vec<Duration>) -> Duration {
-    v.sort();
-    v[v.len() / 2]
-}
-
-fn ms(d: Duration) -> f64 {
-    d.as_secs_f64() * 1000.0
-}
-
-fn renderer() -> Renderer {
-    let ctx = GpuContext::new().unwrap_or_else(|e| panic!("{e}"));
-    println!(
-        "adapter: {} ({:?})",
-        ctx.adapter_info.name, ctx.adapter_info.backend
-    );
-    Renderer::new(ctx).unwrap_or_else(|e| panic!("{e}"))
-}
 
 fn frame_times(
     r: &mut Renderer,
@@ -89,19 +73,6 @@ fn bench_frame() {
             );
         }
     }
-}
-
-fn binary() -> PathBuf {
-    let exe = std::env::current_exe().expect("exe");
-    // target/release/deps/bench-xxxx → target/release/smush-viewer
-    let dir = exe.parent().and_then(Path::parent).expect("target dir");
-    let bin = dir.join("smush-viewer");
-    assert!(
-        bin.exists(),
-        "build the binary first: cargo build --release ({})",
-        bin.display()
-    );
-    bin
 }
 
 fn bench_cold() {
@@ -363,11 +334,7 @@ fn bench_folder() {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args()
-        .skip(1)
-        .filter(|a| !a.starts_with('-'))
-        .collect();
-    let want = |n: &str| args.is_empty() || args.iter().any(|a| a == n);
+    let want = common::wanted();
     if want("frame") {
         bench_frame();
     }

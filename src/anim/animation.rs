@@ -110,6 +110,19 @@ pub enum MaterialParam {
     UvTransform(String),
 }
 
+/// The parameter's name as the material and its track spell it (`CustomVector3`), or the UV
+/// transform track's name.
+impl std::fmt::Display for MaterialParam {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            MaterialParam::CustomVector(i) => write!(f, "CustomVector{i}"),
+            MaterialParam::CustomFloat(i) => write!(f, "CustomFloat{i}"),
+            MaterialParam::CustomBoolean(i) => write!(f, "CustomBoolean{i}"),
+            MaterialParam::UvTransform(n) => f.write_str(n),
+        }
+    }
+}
+
 /// The key frames of a material track; the variant always fits the [`MaterialParam`].
 #[derive(Debug, Clone, PartialEq)]
 pub enum MaterialKeys {

@@ -115,12 +115,7 @@ impl Playback {
             .iter()
             .filter(|t| t.material == index)
             .filter_map(|t| self.bound.animation.materials.get(t.track))
-            .map(|m| match m.param() {
-                MaterialParam::CustomVector(i) => format!("CustomVector{i}"),
-                MaterialParam::CustomFloat(i) => format!("CustomFloat{i}"),
-                MaterialParam::CustomBoolean(i) => format!("CustomBoolean{i}"),
-                MaterialParam::UvTransform(n) => n.clone(),
-            })
+            .map(|m| m.param().to_string())
             .collect()
     }
 }
@@ -157,37 +152,49 @@ pub fn is_animation(path: &Path) -> bool {
         .is_some_and(|e| e.eq_ignore_ascii_case("nuanmb"))
 }
 
-/// The timeline panel's widgets; true when the frame or the animation changed.
+fn file_name(p: &Path) -> String {
+    p.file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}
+
+/// The *Animation* box: the model's animations (`motion`), `current` selected; a click puts the
+/// file in `chosen`.
+pub fn motion_combo(
+    ui: &mut egui::Ui,
+    motion: &[PathBuf],
+    current: Option<&Path>,
+    chosen: &mut Option<PathBuf>,
+) {
+    egui::ComboBox::from_label("Animation")
+        .selected_text(current.map_or_else(|| "none".to_string(), file_name))
+        .show_ui(ui, |ui| {
+            for m in motion {
+                if ui
+                    .selectable_label(current == Some(m.as_path()), file_name(m))
+                    .clicked()
+                {
+                    *chosen = Some(m.clone());
+                }
+            }
+        });
+}
+
+/// The timeline panel's widgets. Another animation picked in the box goes into `chosen`;
+/// *Close animation* puts an empty path there.
 pub fn timeline(
     ui: &mut egui::Ui,
     p: &mut Playback,
     motion: &[PathBuf],
     chosen: &mut Option<PathBuf>,
-) -> bool {
-    let before = (p.frame, p.playing);
+) {
     let mut closed = false;
     ui.horizontal(|ui| {
-        let name = p
-            .path
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
         if motion.len() > 1 {
-            egui::ComboBox::from_label("Animation")
-                .selected_text(&name)
-                .show_ui(ui, |ui| {
-                    for m in motion {
-                        let label = m
-                            .file_name()
-                            .map(|n| n.to_string_lossy().into_owned())
-                            .unwrap_or_default();
-                        if ui.selectable_label(*m == p.path, label).clicked() {
-                            *chosen = Some(m.clone());
-                        }
-                    }
-                });
+            motion_combo(ui, motion, Some(&p.path), chosen);
         } else {
-            ui.label(&name).on_hover_text(p.path.display().to_string());
+            ui.label(file_name(&p.path))
+                .on_hover_text(p.path.display().to_string());
         }
         if ui.button("Prev frame").clicked() {
             p.step(-1);
@@ -223,7 +230,6 @@ pub fn timeline(
     if closed {
         *chosen = Some(PathBuf::new());
     }
-    before != (p.frame, p.playing) || closed
 }
 
 impl Document {

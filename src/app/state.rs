@@ -332,12 +332,12 @@ impl Viewer {
         };
         let dt = ui.ctx().input(|i| i.stable_dt).min(0.1);
         let mut chosen = None;
-        let motion = doc.motion.clone();
+        let motion = &doc.motion;
         match &mut doc.playback {
             Some(p) => {
                 p.advance(dt);
                 egui::Panel::bottom("timeline").show(ui, |ui| {
-                    super::playback::timeline(ui, p, &motion, &mut chosen);
+                    super::playback::timeline(ui, p, motion, &mut chosen);
                 });
                 if p.playing {
                     ui.ctx().request_repaint();
@@ -346,19 +346,7 @@ impl Viewer {
             None if !motion.is_empty() => {
                 egui::Panel::bottom("timeline").show(ui, |ui| {
                     ui.horizontal(|ui| {
-                        egui::ComboBox::from_label("Animation")
-                            .selected_text("none")
-                            .show_ui(ui, |ui| {
-                                for m in &motion {
-                                    let name = m
-                                        .file_name()
-                                        .map(|n| n.to_string_lossy().into_owned())
-                                        .unwrap_or_default();
-                                    if ui.selectable_label(false, name).clicked() {
-                                        chosen = Some(m.clone());
-                                    }
-                                }
-                            });
+                        super::playback::motion_combo(ui, motion, None, &mut chosen);
                     });
                 });
             }

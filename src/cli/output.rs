@@ -69,9 +69,7 @@ pub fn resolve_for(output: &Path, single: bool, extensions: &[&str]) -> Result<O
 /// (kill-safe, not fsynced: an image can be rendered again), creating the folder first.
 pub fn write_image(img: &image::RgbaImage, path: &Path) -> crate::Result<()> {
     use crate::error::Error;
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| Error::file(dir, e))?;
-    }
+    create_parent(path)?;
     let mut bytes = std::io::Cursor::new(Vec::new());
     let encoded = match extension(path).as_deref() {
         Some("jpg" | "jpeg") => image::DynamicImage::ImageRgba8(img.clone())
@@ -92,17 +90,22 @@ pub fn write_animation(
     fps: f32,
     gif: bool,
 ) -> crate::Result<()> {
-    use crate::error::Error;
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| Error::file(dir, e))?;
-    }
+    create_parent(path)?;
     let bytes = if gif {
         encode_gif(frames, fps)
     } else {
         encode_apng(frames, fps)
     }
-    .map_err(|e| Error::file(path, e))?;
+    .map_err(|e| crate::error::Error::file(path, e))?;
     crate::load::save::replace_atomic_unsynced(path, &bytes)
+}
+
+/// Creates the folder `path` goes into, when it has one.
+fn create_parent(path: &Path) -> crate::Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| crate::error::Error::file(dir, e))?;
+    }
+    Ok(())
 }
 
 fn encode_gif(frames: &[image::RgbaImage], fps: f32) -> Result<Vec<u8>, String> {

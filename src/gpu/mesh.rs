@@ -150,11 +150,24 @@ impl GpuMesh {
         material: Option<usize>,
     ) -> Self {
         let (vertices, bits) = interleave(mesh);
+        Self::from_vertices(device, layout, mesh, &vertices, bits, material)
+    }
+
+    /// Costly: as [`GpuMesh::new`] from `mesh`'s vertices already interleaved ([`interleave`]),
+    /// for a caller that needs them too (the skinning pass's bind-pose copy).
+    pub fn from_vertices(
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        mesh: &Mesh,
+        vertices: &[Vertex],
+        bits: u32,
+        material: Option<usize>,
+    ) -> Self {
         let vertex_buffer = crate::gpu::counters::buffer_init(
             device,
             &wgpu::util::BufferInitDescriptor {
                 label: Some(&mesh.name),
-                contents: bytemuck::cast_slice(&vertices),
+                contents: bytemuck::cast_slice(vertices),
                 // The skinning pass writes a skinned mesh's vertices in place (COPY_SRC: tests
                 // read them back against the CPU twin).
                 usage: if matches!(mesh.binding, Binding::Skinned(_)) {

@@ -47,15 +47,21 @@ pub const BALL_COLOR: Vec4 = Vec4::new(0.2, 0.5, 0.8, 1.0);
 /// The body's emission colour factor at frame 2.
 pub const DARKER: f32 = 0.25;
 
-fn xform(t: Vec3, r: Quat) -> Transform {
+/// A nuanmb transform key (ssbh_data's types from glam's).
+pub fn transform(t: Vec3, r: Quat, s: Vec3) -> Transform {
     Transform {
         translation: Vector3::new(t.x, t.y, t.z),
         rotation: Vector4::new(r.x, r.y, r.z, r.w),
-        scale: Vector3::new(1.0, 1.0, 1.0),
+        scale: Vector3::new(s.x, s.y, s.z),
     }
 }
 
-fn track(name: &str, values: TrackValues) -> TrackData {
+fn xform(t: Vec3, r: Quat) -> Transform {
+    transform(t, r, Vec3::ONE)
+}
+
+/// A track without scale compensation or override flags.
+pub fn track(name: &str, values: TrackValues) -> TrackData {
     TrackData {
         name: name.to_string(),
         compensate_scale: false,
@@ -64,7 +70,7 @@ fn track(name: &str, values: TrackValues) -> TrackData {
     }
 }
 
-fn node(name: &str, tracks: Vec<TrackData>) -> NodeData {
+pub fn node(name: &str, tracks: Vec<TrackData>) -> NodeData {
     NodeData {
         name: name.to_string(),
         tracks,

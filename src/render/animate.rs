@@ -46,7 +46,7 @@ impl BoundAnimation {
             let Some(material) = scene.material_index(t.material()) else {
                 warnings.push(format!(
                     "material track {}: the model has no material {}",
-                    param_name(t.param()),
+                    t.param(),
                     t.material()
                 ));
                 continue;
@@ -64,7 +64,7 @@ impl BoundAnimation {
                     "material {}: track {} is not applied (UV transform tracks are not \
                      supported yet)",
                     t.material(),
-                    param_name(t.param())
+                    t.param()
                 ));
             }
         }
@@ -92,14 +92,10 @@ impl BoundAnimation {
     pub fn material_targets(&self) -> &[MaterialTarget] {
         &self.materials
     }
-}
 
-fn param_name(p: &MaterialParam) -> String {
-    match p {
-        MaterialParam::CustomVector(i) => format!("CustomVector{i}"),
-        MaterialParam::CustomFloat(i) => format!("CustomFloat{i}"),
-        MaterialParam::CustomBoolean(i) => format!("CustomBoolean{i}"),
-        MaterialParam::UvTransform(n) => n.clone(),
+    /// Whether a visibility track drives uploaded mesh `mesh` (an index into `GpuScene::meshes`).
+    pub fn drives_visibility(&self, mesh: usize) -> bool {
+        self.visibility.get(mesh).is_some_and(Option::is_some)
     }
 }
 

@@ -2,7 +2,6 @@
 //! the overlays slot, over the models. [`BoneLines`] is a scene's line buffer, written with
 //! every pose ([`super::Renderer::set_pose`]); [`BonesPass`] holds the pipelines.
 use crate::anim::Skeleton;
-use crate::gpu::{DEPTH_FORMAT, HDR_FORMAT};
 use crate::shader_interface::layouts::BONES;
 use crate::shader_interface::registry;
 use glam::{Mat4, Vec3};
@@ -116,44 +115,13 @@ impl BonesPass {
         if self.pipelines.contains_key(&samples) {
             return;
         }
-        let p = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("bones"),
-            layout: Some(&self.layout),
-            vertex: wgpu::VertexState {
-                module: &self.module,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            primitive: wgpu::PrimitiveState {
-                topology: wgpu::PrimitiveTopology::LineList,
-                ..Default::default()
-            },
-            // Over the models: the pass has a depth attachment, the test always passes.
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(false),
-                depth_compare: Some(wgpu::CompareFunction::Always),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState {
-                count: samples,
-                ..Default::default()
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &self.module,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: HDR_FORMAT,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let state = super::overlay::OverlayState {
+            label: "bones",
+            topology: wgpu::PrimitiveTopology::LineList,
+            depth_compare: wgpu::CompareFunction::Always,
+            blend: None,
+        };
+        let p = super::overlay::pipeline(device, &self.layout, &self.module, &state, samples);
         self.pipelines.insert(samples, p);
     }
 

@@ -1,7 +1,6 @@
 //! The floor grid overlay (shaders/grid.wgsl): the y = 0 plane around the orbit target, drawn
 //! after the model passes against the scene's depth, so models hide it. Not the game's; the
 //! viewer's View → Floor grid and `render --grid` turn it on.
-use crate::gpu::{DEPTH_FORMAT, HDR_FORMAT};
 use crate::scene::Camera;
 use crate::shader_interface::layouts::GRID;
 use crate::shader_interface::registry;
@@ -78,40 +77,13 @@ impl GridPass {
         if self.pipelines.contains_key(&samples) {
             return;
         }
-        let p = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("grid"),
-            layout: Some(&self.layout),
-            vertex: wgpu::VertexState {
-                module: &self.module,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            primitive: Default::default(),
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(false),
-                depth_compare: Some(wgpu::CompareFunction::LessEqual),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState {
-                count: samples,
-                ..Default::default()
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &self.module,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: HDR_FORMAT,
-                    blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let state = super::overlay::OverlayState {
+            label: "grid",
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            depth_compare: wgpu::CompareFunction::LessEqual,
+            blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+        };
+        let p = super::overlay::pipeline(device, &self.layout, &self.module, &state, samples);
         self.pipelines.insert(samples, p);
     }
 

@@ -93,16 +93,17 @@ fn storage(device: &wgpu::Device, label: &str, contents: &[u8]) -> wgpu::Buffer 
 
 impl SkinningJob {
     /// Costly (needs a `Device`): the buffers and bind groups of every skinned mesh of `meshes`
-    /// (paired with its upload); `None` when none is skinned. The vertex buffers start in the
-    /// bind pose, so a scene never posed draws as stored.
+    /// (each with its upload and the interleaved vertices it was uploaded from); `None` when
+    /// none is skinned. The vertex buffers start in the bind pose, so a scene never posed
+    /// draws as stored.
     pub fn new(
         device: &wgpu::Device,
         pipelines: Arc<SkinningPipelines>,
         bone_count: usize,
-        meshes: &[(&Mesh, &GpuMesh)],
+        meshes: &[(&Mesh, &GpuMesh, &[Vertex])],
     ) -> Option<SkinningJob> {
         let mut skinned = Vec::new();
-        for (mesh, gpu) in meshes {
+        for (mesh, gpu, vertices) in meshes {
             let Binding::Skinned(inf) = &mesh.binding else {
                 continue;
             };
@@ -110,7 +111,6 @@ impl SkinningJob {
             if n == 0 || inf.bones.len() != n {
                 continue;
             }
-            let (vertices, _) = crate::gpu::mesh::interleave(mesh);
             let source: Vec<SourceVertex> = vertices
                 .iter()
                 .map(|v| SourceVertex {

@@ -243,13 +243,18 @@ impl Renderer {
             if let (Some(_), Some((lo, hi))) = (material, mesh.world_bounds()) {
                 bounds = Some(bounds.map_or((lo, hi), |(a, b)| (a.min(lo), b.max(hi))));
             }
-            meshes.push(GpuMesh::new(
+            let (vertices, bits) = crate::gpu::mesh::interleave(mesh);
+            meshes.push(GpuMesh::from_vertices(
                 &self.ctx.device,
                 &self.mesh_layout,
                 mesh,
+                &vertices,
+                bits,
                 material,
             ));
-            uploaded.push(mesh);
+            // The skinning pass starts from the same interleaved bind pose.
+            let skinned = matches!(mesh.binding, crate::anim::Binding::Skinned(_));
+            uploaded.push((mesh, skinned.then_some(vertices)));
         }
         let skinning = self.skinning_job(scene, &uploaded, &meshes, &mut warnings);
         let compute: Vec<Arc<dyn ComputeJob>> = skinning
@@ -288,15 +293,12 @@ impl Renderer {
     fn skinning_job(
         &mut self,
         scene: &Scene,
-        uploaded: &[&crate::scene::Mesh],
+        uploaded: &[(&crate::scene::Mesh, Option<Vec<crate::gpu::mesh::Vertex>>)],
         meshes: &[GpuMesh],
         warnings: &mut Vec<String>,
     ) -> Option<Arc<super::skinning::SkinningJob>> {
         let skeleton = scene.skeleton.as_ref()?;
-        if !uploaded
-            .iter()
-            .any(|m| matches!(m.binding, crate::anim::Binding::Skinned(_)))
-        {
+        if uploaded.iter().all(|(_, v)| v.is_none()) {
             return None;
         }
         let device = self.ctx.device.clone();
@@ -316,8 +318,11 @@ impl Renderer {
             self.skinning = Some(Arc::new(pipelines));
         }
         let pipelines = self.skinning.clone()?;
-        let pairs: Vec<(&crate::scene::Mesh, &GpuMesh)> =
-            uploaded.iter().copied().zip(meshes).collect();
+        let pairs: Vec<_> = uploaded
+            .iter()
+            .zip(meshes)
+            .filter_map(|((mesh, v), gpu)| v.as_deref().map(|v| (*mesh, gpu, v)))
+            .collect();
         let (job, error) = scoped(&device, || {
             super::skinning::SkinningJob::new(&device, pipelines, skeleton.len(), &pairs)
         });

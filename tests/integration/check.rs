@@ -350,9 +350,11 @@ fn check_command_exit_codes_and_json_report() {
 /// weights, unknown bones, too many influences and tracks naming nothing each trigger theirs.
 #[test]
 fn skin_weight_bone_and_animation_rules() {
-    use smush_viewer::load::sample_animated::{animated_folder, sample_animation, ANIM_FILE};
+    use smush_viewer::load::sample_animated::{
+        animated_folder, node, sample_animation, track, ANIM_FILE,
+    };
     use smush_viewer::validate::check_path_with;
-    use ssbh_data::anim_data::{GroupData, GroupType, NodeData, TrackData, TrackValues};
+    use ssbh_data::anim_data::{GroupData, GroupType, TrackValues};
     use ssbh_data::mesh_data::{BoneInfluence, VertexWeight};
     let rules = [
         "skin-weights-sum",
@@ -390,21 +392,11 @@ fn skin_weight_bone_and_animation_rules() {
     let dir = temp_dir("check_anim_bad");
     s.write(&dir).unwrap();
     let mut anim = sample_animation();
-    let track = |name: &str, values| TrackData {
-        name: name.into(),
-        compensate_scale: false,
-        transform_flags: Default::default(),
-        values,
-    };
-    let node = |name: &str, t: TrackData| NodeData {
-        name: name.into(),
-        tracks: vec![t],
-    };
     anim.groups.push(GroupData {
         group_type: GroupType::Visibility,
         nodes: vec![node(
             "Nothing",
-            track("Visibility", TrackValues::Boolean(vec![true])),
+            vec![track("Visibility", TrackValues::Boolean(vec![true]))],
         )],
     });
     for g in &mut anim.groups {

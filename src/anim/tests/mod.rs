@@ -5,14 +5,12 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use glam::{Mat4, Quat, Vec3, Vec4};
-use ssbh_data::anim_data::{
-    AnimData, GroupData, GroupType, NodeData, TrackData, TrackValues, Transform, TransformFlags,
-};
+use ssbh_data::anim_data::{AnimData, GroupData, GroupType, TrackData, TrackValues, Transform};
 use ssbh_data::mesh_data::{
     AttributeData, BoneInfluence, MeshObjectData, VectorData, VertexWeight,
 };
 use ssbh_data::skel_data::{BillboardType, BoneData, SkelData};
-use ssbh_data::{Vector3, Vector4};
+use ssbh_data::Vector4;
 
 use super::*;
 
@@ -43,29 +41,7 @@ pub(super) fn two_bones() -> SkelData {
     }
 }
 
-pub(super) fn xform(t: Vec3, r: Quat, s: Vec3) -> Transform {
-    Transform {
-        translation: Vector3::new(t.x, t.y, t.z),
-        rotation: Vector4::new(r.x, r.y, r.z, r.w),
-        scale: Vector3::new(s.x, s.y, s.z),
-    }
-}
-
-pub(super) fn track(name: &str, values: TrackValues) -> TrackData {
-    TrackData {
-        name: name.to_string(),
-        compensate_scale: false,
-        transform_flags: TransformFlags::default(),
-        values,
-    }
-}
-
-pub(super) fn node(name: &str, tracks: Vec<TrackData>) -> NodeData {
-    NodeData {
-        name: name.to_string(),
-        tracks,
-    }
-}
+pub(super) use crate::load::sample_animated::{node, track, transform as xform};
 
 pub(super) fn anim_data(final_frame_index: f32, groups: Vec<GroupData>) -> AnimData {
     AnimData {

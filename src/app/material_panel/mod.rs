@@ -127,16 +127,7 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
 /// checkbox changed.
 fn mesh_list(ui: &mut egui::Ui, d: &mut super::document::Document) -> bool {
     let mut changed = false;
-    let driven: Vec<bool> = d
-        .gpu
-        .meshes
-        .iter()
-        .map(|m| {
-            d.playback
-                .as_ref()
-                .is_some_and(|p| p.bound.animation.visibility_track(&m.name).is_some())
-        })
-        .collect();
+    let bound = d.playback.as_ref().map(|p| &p.bound);
     let shown = d.gpu.meshes.iter().filter(|m| m.visible).count();
     egui::CollapsingHeader::new(format!("Meshes ({shown} of {} shown)", d.gpu.meshes.len()))
         .id_salt("meshes")
@@ -145,9 +136,9 @@ fn mesh_list(ui: &mut egui::Ui, d: &mut super::document::Document) -> bool {
                 .id_salt("mesh list")
                 .max_height(160.0)
                 .show(ui, |ui| {
-                    for (m, driven) in d.gpu.meshes.iter_mut().zip(driven) {
+                    for (i, m) in d.gpu.meshes.iter_mut().enumerate() {
                         let mut on = m.visible;
-                        let label = if driven {
+                        let label = if bound.is_some_and(|b| b.drives_visibility(i)) {
                             format!("{} (animated)", m.name)
                         } else {
                             m.name.clone()
