@@ -6,9 +6,12 @@
 //! against [`skin::skin`]; the CLI and viewer sample frames through [`Animation::clamp`], so a
 //! frame outside the animation is clamped and reported rather than extrapolated.
 //!
-//! Not here yet: helper bones (`model.nuhlpb` constraints), renormal after skinning, applying
-//! material values to the GPU parameter blocks.
+//! [`bounds`] gives a mesh's box in a pose (the shadow light box and the `_sort` order follow
+//! the animation with it).
+//!
+//! Not here yet: helper bones (`model.nuhlpb` constraints).
 pub mod animation;
+pub mod bounds;
 pub mod error;
 pub mod pose;
 pub mod sample;

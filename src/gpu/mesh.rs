@@ -124,8 +124,17 @@ pub struct GpuMesh {
     pub bind_group: wgpu::BindGroup,
     /// Index into the renderer's materials; `None` = not drawn.
     pub material: Option<usize>,
-    /// World-space bounding-sphere centre, for back-to-front sorting.
+    /// World-space bounding-box centre, for back-to-front sorting (follows the pose).
     pub center: glam::Vec3,
+    /// World bounds in the pose shown (the bind pose until [`Renderer::set_pose`]); `None`
+    /// without vertices.
+    ///
+    /// [`Renderer::set_pose`]: crate::render::Renderer::set_pose
+    pub world_bounds: Option<(glam::Vec3, glam::Vec3)>,
+    /// What the posed bounds are computed from; `None` for a mesh no bone moves.
+    pub pose_bounds: Option<crate::anim::bounds::PoseBounds>,
+    /// The mesh transform the mesh was uploaded with (a skinned mesh keeps it in every pose).
+    pub transform: Mat4,
     /// Drawn into the shadow map ([`Mesh::cast_shadow`]).
     pub cast_shadow: bool,
     /// Drawn this frame: [`Mesh::visible`] until an animation's visibility track says otherwise
@@ -207,8 +216,8 @@ impl GpuMesh {
                 }],
             },
         );
-        let center = mesh
-            .world_bounds()
+        let world_bounds = mesh.world_bounds();
+        let center = world_bounds
             .map(|(lo, hi)| (lo + hi) * 0.5)
             .unwrap_or_default();
         GpuMesh {
@@ -219,6 +228,9 @@ impl GpuMesh {
             bind_group,
             material,
             center,
+            world_bounds,
+            pose_bounds: crate::anim::bounds::PoseBounds::new(&mesh.positions, &mesh.binding),
+            transform: mesh.transform,
             cast_shadow: mesh.cast_shadow,
             visible: mesh.visible,
             rest_visible: mesh.visible,

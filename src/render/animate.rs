@@ -102,7 +102,8 @@ impl BoundAnimation {
 impl Renderer {
     /// Cheap (only a `Queue`): skinned meshes take `pose` in the next frame (one write of the
     /// bone block), rigid meshes their bone's world matrix (one block write each); the shadow
-    /// map is redrawn.
+    /// map is redrawn. Mesh centres (the `_sort` order) and the scene bounds (the shadow light
+    /// box) are recomputed for the pose on the CPU ([`crate::anim::bounds`]).
     pub fn set_pose(&self, gpu: &mut GpuScene, pose: &Pose) {
         let queue = &self.ctx.queue;
         if let Some(job) = &gpu.skinning {
@@ -113,6 +114,14 @@ impl Renderer {
                 mesh.write_transform(queue, *world);
             }
         }
+        for mesh in &mut gpu.meshes {
+            if let Some(b) = &mesh.pose_bounds {
+                let posed = b.posed(pose, mesh.transform);
+                mesh.world_bounds = Some(posed);
+                mesh.center = (posed.0 + posed.1) * 0.5;
+            }
+        }
+        gpu.bounds = super::view_builder::drawn_bounds(&gpu.meshes);
         if let Some(lines) = &mut gpu.bones {
             lines.write(queue, &pose.world);
         }

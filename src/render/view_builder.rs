@@ -45,8 +45,8 @@ pub struct GpuScene {
     pub compute: Vec<Arc<dyn ComputeJob>>,
     /// Problems found while uploading (bad textures, meshes without material), for the user.
     pub warnings: Vec<String>,
-    /// World bounds of the drawn meshes (those with a material); `None` when nothing is drawn.
-    /// The shadow pass fits its light box to it.
+    /// World bounds of the drawn meshes (those with a material) in the pose shown; `None` when
+    /// nothing is drawn. The shadow pass fits its light box to it.
     pub bounds: Option<(glam::Vec3, glam::Vec3)>,
     /// The material the viewer tints (hovered in its list): [`Renderer::set_highlight`].
     pub highlighted: Option<usize>,
@@ -56,6 +56,15 @@ pub struct GpuScene {
     pub pose_generation: u64,
     /// The skeleton overlay's lines (`RenderSettings::skeleton`); `None` without a skeleton.
     pub bones: Option<super::bones::BoneLines>,
+}
+
+/// World bounds of the meshes that have a material (those drawn); `None` when there are none.
+pub(super) fn drawn_bounds(meshes: &[GpuMesh]) -> Option<(glam::Vec3, glam::Vec3)> {
+    meshes
+        .iter()
+        .filter(|m| m.material.is_some())
+        .filter_map(|m| m.world_bounds)
+        .reduce(crate::anim::bounds::union)
 }
 
 pub struct Renderer {
@@ -222,7 +231,6 @@ impl Renderer {
         }
         let mut meshes = Vec::new();
         let mut uploaded = Vec::new();
-        let mut bounds: Option<(glam::Vec3, glam::Vec3)> = None;
         for mesh in &scene.meshes {
             if let Err(e) = mesh.check() {
                 warnings.push(e.to_string());
@@ -239,9 +247,6 @@ impl Renderer {
                     mesh.name,
                     mesh.material.as_deref().unwrap_or("")
                 ));
-            }
-            if let (Some(_), Some((lo, hi))) = (material, mesh.world_bounds()) {
-                bounds = Some(bounds.map_or((lo, hi), |(a, b)| (a.min(lo), b.max(hi))));
             }
             let (vertices, bits) = crate::gpu::mesh::interleave(mesh);
             meshes.push(GpuMesh::from_vertices(
@@ -261,6 +266,7 @@ impl Renderer {
             .iter()
             .map(|j| j.clone() as Arc<dyn ComputeJob>)
             .collect();
+        let bounds = drawn_bounds(&meshes);
         static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
         let receives_shadow = scene.materials.iter().any(|m| {
             crate::shader_db::ShaderDatabase::get()

@@ -279,3 +279,63 @@ fn the_skeleton_overlay_draws_each_bone_at_the_pose_shown() {
     assert!(on_line(&slid, sample::SLIDE) + 1 >= rows, "…to x = SLIDE");
     let _ = std::fs::remove_dir_all(&s.dir);
 }
+
+/// The shadow light box and the `_sort` centres follow the pose: at every frame the scene bounds
+/// hold every vertex where the GPU put it (skinned body read back, rigid ball at its bone), and
+/// once the sample has slid they are no longer the bind-pose box.
+#[test]
+fn scene_bounds_and_mesh_centres_follow_the_pose() {
+    let s = sample("anim_bounds", false);
+    let mut r = renderer();
+    let mut gpu = r.upload_scene(&s.scene);
+    let rest = gpu.bounds.unwrap();
+    let bound = BoundAnimation::new(s.anim.clone(), &s.scene, &gpu);
+    let skel = s.scene.skeleton.as_ref().unwrap();
+    let body = body_index(&s.scene);
+    let ball = s
+        .scene
+        .meshes
+        .iter()
+        .position(|m| m.name == sample::BALL)
+        .unwrap();
+    for frame in [0.0, 1.0, 1.5, 2.0] {
+        r.apply_frame(&mut gpu, &s.scene, &bound, frame);
+        r.render_frame(&gpu, &front_ortho(HALF_VIEW), &settings(SIZE, SIZE))
+            .unwrap();
+        let (lo, hi) = gpu.bounds.unwrap();
+        let inside = |p: Vec3, what: &str| {
+            assert!(
+                p.cmpge(lo - 1e-4).all() && p.cmple(hi + 1e-4).all(),
+                "frame {frame}: {what} {p} outside {lo}..{hi}"
+            );
+        };
+        for v in r.read_vertices(&gpu.meshes[body]).unwrap() {
+            inside(Vec3::from(v.position), "body vertex");
+        }
+        let smush_viewer::anim::Binding::Rigid { bone } = s.scene.meshes[ball].binding else {
+            panic!("the ball is rigid");
+        };
+        let world = skel.pose(&s.anim, frame).world[bone];
+        let mut sum = Vec3::ZERO;
+        for p in &s.scene.meshes[ball].positions {
+            let p = world.transform_point3(*p);
+            inside(p, "ball vertex");
+            sum += p;
+        }
+        let centre = sum / s.scene.meshes[ball].positions.len() as f32;
+        let d = (gpu.meshes[ball].center - centre).length();
+        assert!(
+            d < 1e-4,
+            "frame {frame}: ball centre {} vs {centre}",
+            gpu.meshes[ball].center
+        );
+    }
+    r.apply_frame(&mut gpu, &s.scene, &bound, 1.0);
+    let slid = gpu.bounds.unwrap();
+    assert!(
+        (slid.1.x - rest.1.x - sample::SLIDE).abs() < 1e-4,
+        "bounds slid from {rest:?} to {slid:?}"
+    );
+    assert_no_gpu_errors(&r);
+    let _ = std::fs::remove_dir_all(&s.dir);
+}
