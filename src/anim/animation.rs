@@ -18,6 +18,7 @@
 //! full transform.
 use std::path::Path;
 
+use crate::scene::params::TextureSlot;
 use glam::{Quat, Vec3, Vec4};
 use ssbh_data::anim_data::{
     AnimData, GroupType, TrackData, TrackValues, TransformFlags, UvTransform,
@@ -416,6 +417,41 @@ pub fn parse_param(name: &str) -> Option<MaterialParam> {
         .map(MaterialParam::CustomVector)
         .or_else(|| num("CustomFloat", 19).map(MaterialParam::CustomFloat))
         .or_else(|| num("CustomBoolean", 19).map(MaterialParam::CustomBoolean))
+}
+
+/// The CustomVector a UV transform track moves, from its name, or `None` when the name is not
+/// understood.
+///
+/// Game files name these tracks after a texture slot: `nfTexture0[0]`, `nfTexture1[0]` (Mario's
+/// eyes), or `DiffuseUVTransform` (taken as Texture0). No renderer we know applies them; this
+/// tool maps slot N onto the UV transform of the UV set Texture N samples
+/// ([`TextureSlot::uv_transform`]: CV6, CV31 or CV32), the transform the game's programs read,
+/// as (scale_u, scale_v, translate_u, translate_v). The value's rotation has no place there and
+/// is reported when non-zero.
+pub fn uv_transform_vector(track_name: &str) -> Option<u32> {
+    let slot = if track_name == "DiffuseUVTransform" {
+        0
+    } else {
+        let rest = track_name.strip_prefix("nf").unwrap_or(track_name);
+        let digits = rest.strip_prefix("Texture")?;
+        let end = digits
+            .find(|c: char| !c.is_ascii_digit())
+            .unwrap_or(digits.len());
+        let tail = &digits[end..];
+        // `[0]` or nothing; `.PatternIndex` tracks are a different kind.
+        if !(tail.is_empty() || tail.starts_with('[') && tail.ends_with(']')) {
+            return None;
+        }
+        digits[..end].parse().ok()?
+    };
+    TextureSlot::from_index(slot)?
+        .uv_transform()
+        .map(|i| i as u32)
+}
+
+/// A UV transform value as the CustomVector [`uv_transform_vector`] names.
+pub fn uv_transform_as_vector(u: &UvTransform) -> Vec4 {
+    Vec4::new(u.scale_u, u.scale_v, u.translate_u, u.translate_v)
 }
 
 fn group_name(g: GroupType) -> &'static str {

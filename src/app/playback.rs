@@ -114,8 +114,7 @@ impl Playback {
             .material_targets()
             .iter()
             .filter(|t| t.material == index)
-            .filter_map(|t| self.bound.animation.materials.get(t.track))
-            .map(|m| m.param().to_string())
+            .map(|t| t.param.to_string())
             .collect()
     }
 }
@@ -248,13 +247,10 @@ impl Document {
         self.gpu.pose_generation += 1;
         // Each animated parameter back to the material's own value (one small write each).
         for t in p.bound.material_targets() {
-            let (Some(m), Some(track)) = (
-                self.scene.materials.get(t.material),
-                p.bound.animation.materials.get(t.track),
-            ) else {
+            let Some(m) = self.scene.materials.get(t.material) else {
                 continue;
             };
-            match track.param() {
+            match &t.param {
                 MaterialParam::CustomVector(i) => {
                     renderer.write_vector(&self.gpu, t.material, m, *i as usize)
                 }

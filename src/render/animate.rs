@@ -5,20 +5,26 @@
 //! material indices, parameter indices checked against the block); [`Renderer::apply_frame`] then
 //! costs one write of the pose, one 144-byte write a rigid mesh, a flag a visibility track and
 //! one 4–16-byte write a material track: the same O(1) parameter writes the editor's edits use.
+//! A UV transform track (`nfTexture0[0]`) writes the CustomVector that transforms its texture's
+//! UVs ([`uv_transform_vector`]), so the panel marks that vector animated.
 use super::view_builder::{GpuScene, Renderer};
-use crate::anim::{Animation, FrameTime, MaterialParam, MaterialValue, Pose};
+use crate::anim::animation::{uv_transform_as_vector, uv_transform_vector};
+use crate::anim::{Animation, FrameTime, MaterialKeys, MaterialParam, MaterialValue, Pose};
 use crate::gpu::material::{effective_boolean_of, effective_float_of, effective_vector_of};
 use crate::scene::params::{BOOLEAN_COUNT, FLOAT_COUNT, VECTOR_COUNT};
 use crate::scene::Scene;
 use crate::shader_db::ShaderDatabase;
 
 /// A material track resolved against the scene.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct MaterialTarget {
     /// The track's index in [`Animation::materials`].
     pub track: usize,
     /// The scene's material index.
     pub material: usize,
+    /// The parameter the track writes: its own, or for a UV transform track the CustomVector
+    /// [`uv_transform_vector`] names. Never [`MaterialParam::UvTransform`].
+    pub param: MaterialParam,
 }
 
 /// An animation with its tracks matched to one scene.
@@ -51,18 +57,44 @@ impl BoundAnimation {
                 ));
                 continue;
             };
-            let fits = match t.param() {
+            let param = match t.param() {
+                MaterialParam::UvTransform(name) => {
+                    let Some(i) = uv_transform_vector(name) else {
+                        warnings.push(format!(
+                            "material {}: UV transform track {name} is not applied (it names \
+                             no texture slot with a UV transform: nfTexture0[0], …)",
+                            t.material(),
+                        ));
+                        continue;
+                    };
+                    if let MaterialKeys::UvTransform(keys) = t.keys() {
+                        if keys.iter().any(|k| k.rotation != 0.0) {
+                            warnings.push(format!(
+                                "material {}: UV transform track {name}: its rotation is not \
+                                 applied (CustomVector{i} holds scale and translation only)",
+                                t.material(),
+                            ));
+                        }
+                    }
+                    MaterialParam::CustomVector(i)
+                }
+                p => p.clone(),
+            };
+            let fits = match &param {
                 MaterialParam::CustomVector(i) => (*i as usize) < VECTOR_COUNT,
                 MaterialParam::CustomFloat(i) => (*i as usize) < FLOAT_COUNT,
                 MaterialParam::CustomBoolean(i) => (*i as usize) < BOOLEAN_COUNT,
                 MaterialParam::UvTransform(_) => false,
             };
             if fits {
-                materials.push(MaterialTarget { track, material });
+                materials.push(MaterialTarget {
+                    track,
+                    material,
+                    param,
+                });
             } else {
                 warnings.push(format!(
-                    "material {}: track {} is not applied (UV transform tracks are not \
-                     supported yet)",
+                    "material {}: track {} is out of range and not applied",
                     t.material(),
                     t.param()
                 ));
@@ -169,9 +201,13 @@ impl Renderer {
                 continue;
             };
             let program = db.program(&material.shader.program);
-            match (track.param(), track.sample(f)) {
+            match (&target.param, track.sample(f)) {
                 (MaterialParam::CustomVector(i), MaterialValue::Vector(v)) => {
                     let i = *i as usize;
+                    gpu_material.write_vector(queue, i, effective_vector_of(Some(v), program, i));
+                }
+                (MaterialParam::CustomVector(i), MaterialValue::UvTransform(u)) => {
+                    let (i, v) = (*i as usize, uv_transform_as_vector(&u));
                     gpu_material.write_vector(queue, i, effective_vector_of(Some(v), program, i));
                 }
                 (MaterialParam::CustomFloat(i), MaterialValue::Float(v)) => {

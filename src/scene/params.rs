@@ -16,6 +16,10 @@ pub mod cv {
     pub const EMISSION_COLOR: usize = 3;
     /// UV transform of map1: scale xy, translation zw.
     pub const UV_TRANSFORM_MAP1: usize = 6;
+    /// UV transform of uvSet (layer 2).
+    pub const UV_TRANSFORM_UV_SET: usize = 31;
+    /// UV transform of uvSet1 (layer 3).
+    pub const UV_TRANSFORM_UV_SET1: usize = 32;
     /// Final colour multiplier.
     pub const FINAL_COLOR: usize = 8;
     /// Skin (fake subsurface) colour.
@@ -78,12 +82,55 @@ impl TextureSlot {
         self as usize
     }
 
+    /// The slot of `TextureN`; `None` past Texture16 (17–19 are unused).
+    pub fn from_index(n: usize) -> Option<TextureSlot> {
+        use TextureSlot::*;
+        const ALL: [TextureSlot; 17] = [
+            Col,
+            Col2,
+            IrradianceCube,
+            BakedAo,
+            Nor,
+            Emi,
+            Prm,
+            SpecularCube,
+            DiffuseCube,
+            BakeLit,
+            Diffuse,
+            Diffuse2,
+            Diffuse3,
+            ProjectionLight,
+            Emi2,
+            Shadow,
+            InkNor,
+        ];
+        ALL.get(n).copied()
+    }
+
     /// Whether the slot holds a cube map (Texture2/7/8).
     pub const fn is_cube(self) -> bool {
         matches!(
             self,
             TextureSlot::IrradianceCube | TextureSlot::SpecularCube | TextureSlot::DiffuseCube
         )
+    }
+
+    /// The CustomVector that transforms the UVs the slot samples (material_facts 4.3 and the
+    /// slot table: map1 → CV6, uvSet → CV31, uvSet1 → CV32); `None` for cube maps, bake1, the
+    /// projection light map and slots with no known UVs. Every slot on one UV set shares it.
+    pub const fn uv_transform(self) -> Option<usize> {
+        match self {
+            TextureSlot::Col
+            | TextureSlot::Nor
+            | TextureSlot::Emi
+            | TextureSlot::Prm
+            | TextureSlot::Diffuse => Some(cv::UV_TRANSFORM_MAP1),
+            TextureSlot::Col2 | TextureSlot::Diffuse2 | TextureSlot::Emi2 => {
+                Some(cv::UV_TRANSFORM_UV_SET)
+            }
+            TextureSlot::Diffuse3 => Some(cv::UV_TRANSFORM_UV_SET1),
+            _ => None,
+        }
     }
 
     /// Whether the slot holds colour data and should use an sRGB format (guide, "Recommended Formats").

@@ -339,3 +339,78 @@ fn scene_bounds_and_mesh_centres_follow_the_pose() {
     assert_no_gpu_errors(&r);
     let _ = std::fs::remove_dir_all(&s.dir);
 }
+
+/// A UV transform track (`nfTexture5[0]`, the emission map on map1) writes CustomVector6: the
+/// half-white texture slides half a quad at frame 1, and the panel's marker names CustomVector6.
+#[test]
+fn a_uv_transform_track_slides_the_texture_through_custom_vector6() {
+    use smush_viewer::scene::params::TextureSlot;
+    use smush_viewer::scene::{RenderPass, TextureData};
+    use ssbh_data::anim_data::{AnimData, GroupData, GroupType, TrackValues, UvTransform};
+    let mut scene = Scene::default();
+    let m = unlit_material(&mut scene, "uv_mat", RenderPass::Opaque, [255; 3], 255);
+    let emi = m.textures[TextureSlot::Emi.index()].clone().unwrap();
+    // 8×8: the left half white, the right half black.
+    let texels: Vec<u8> = (0..64)
+        .flat_map(|i| {
+            if i % 8 < 4 {
+                [255u8; 4]
+            } else {
+                [0, 0, 0, 255]
+            }
+        })
+        .collect();
+    scene.add_texture(&emi, TextureData::from_rgba8(8, 8, texels, true));
+    add_quad(&mut scene, m, Vec3::ZERO, glam::Vec2::splat(HALF_VIEW));
+    let shift = |u: f32| UvTransform {
+        scale_u: 1.0,
+        scale_v: 1.0,
+        rotation: 0.0,
+        translate_u: u,
+        translate_v: 0.0,
+    };
+    let data = AnimData {
+        major_version: 2,
+        minor_version: 0,
+        final_frame_index: 1.0,
+        groups: vec![GroupData {
+            group_type: GroupType::Material,
+            nodes: vec![sample::node(
+                "uv_mat",
+                vec![sample::track(
+                    "nfTexture5[0]",
+                    TrackValues::UvTransform(vec![shift(0.0), shift(0.5)]),
+                )],
+            )],
+        }],
+    };
+    let anim = Animation::from_data(&data).unwrap();
+    let mut r = renderer();
+    let mut gpu = r.upload_scene(&scene);
+    let bound = BoundAnimation::new(anim, &scene, &gpu);
+    assert!(bound.warnings.is_empty(), "{:?}", bound.warnings);
+    assert_eq!(
+        bound.material_targets()[0].param.to_string(),
+        "CustomVector6"
+    );
+    let row = SIZE / 2;
+    let (left, right) = (SIZE / 8, SIZE - SIZE / 8);
+    let mut seen = Vec::new();
+    for frame in [0.0, 1.0] {
+        r.apply_frame(&mut gpu, &scene, &bound, frame);
+        r.render_frame(&gpu, &front_ortho(HALF_VIEW), &settings(SIZE, SIZE))
+            .unwrap();
+        let img = r.read_hdr().unwrap();
+        seen.push((
+            pixel(&img, SIZE, left, row)[0],
+            pixel(&img, SIZE, right, row)[0],
+        ));
+    }
+    let ((l0, r0), (l1, r1)) = (seen[0], seen[1]);
+    assert!(
+        l0 > 0.9 && r0 < 0.05,
+        "frame 0: white left, black right: {seen:?}"
+    );
+    assert!(l1 < 0.05 && r1 > 0.9, "frame 1: slid by half: {seen:?}");
+    assert_no_gpu_errors(&r);
+}

@@ -200,3 +200,35 @@ fn scale_compensation_and_flags_survive_the_file() {
         assert!((mid - 1.5).abs() < 1e-3, "{frames} frames: {mid}");
     }
 }
+
+#[test]
+fn uv_transform_tracks_name_the_vector_of_their_texture_slots_uv_set() {
+    use crate::anim::animation::{uv_transform_as_vector, uv_transform_vector};
+    // Texture0 (Col) and Texture5 (Emi) sample map1, Texture1 (Col2) uvSet, Texture12 uvSet1.
+    for (name, want) in [
+        ("nfTexture0[0]", Some(6)),
+        ("nfTexture5[0]", Some(6)),
+        ("DiffuseUVTransform", Some(6)),
+        ("nfTexture1[0]", Some(31)),
+        ("Texture12", Some(32)),
+        // A cube map has no UVs; pattern indices are another kind of track; junk is junk.
+        ("nfTexture2[0]", None),
+        ("nfTexture0[0].PatternIndex", None),
+        ("nfTexture99[0]", None),
+        ("Texturex", None),
+        ("CustomVector6", None),
+    ] {
+        assert_eq!(uv_transform_vector(name), want, "{name}");
+    }
+    let u = ssbh_data::anim_data::UvTransform {
+        scale_u: 2.0,
+        scale_v: 3.0,
+        rotation: 0.5,
+        translate_u: 0.25,
+        translate_v: -0.5,
+    };
+    assert_eq!(
+        uv_transform_as_vector(&u),
+        glam::Vec4::new(2.0, 3.0, 0.25, -0.5)
+    );
+}
