@@ -7,12 +7,12 @@
 //! frame outside the animation is clamped and reported rather than extrapolated.
 //!
 //! [`bounds`] gives a mesh's box in a pose (the shadow light box and the `_sort` order follow
-//! the animation with it).
-//!
-//! Not here yet: helper bones (`model.nuhlpb` constraints).
+//! the animation with it). [`helper_bones`] applies the `model.nuhlpb` constraints to each
+//! animated pose.
 pub mod animation;
 pub mod bounds;
 pub mod error;
+pub mod helper_bones;
 pub mod pose;
 pub mod sample;
 pub mod skin;

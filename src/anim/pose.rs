@@ -13,10 +13,12 @@
 use std::collections::HashMap;
 
 use glam::{Mat3, Mat4, Vec3};
+use ssbh_data::hlpb_data::HlpbData;
 use ssbh_data::skel_data::SkelData;
 
 use super::animation::{Animation, BoneTransform};
 use super::error::AnimError;
+use super::helper_bones::HelperBones;
 
 /// A validated skeleton with its rest pose.
 #[derive(Debug, Clone)]
@@ -31,6 +33,8 @@ pub struct Skeleton {
     /// Bone indices, every parent before its children.
     order: Vec<usize>,
     index: HashMap<String, usize>,
+    /// The `model.nuhlpb` constraints, applied to every animated pose.
+    helpers: Option<HelperBones>,
 }
 
 impl Skeleton {
@@ -107,7 +111,21 @@ impl Skeleton {
             rest_parts,
             order,
             index,
+            helpers: None,
         })
+    }
+
+    /// Adds the helper bones of a `model.nuhlpb`; returns the constraints it had to skip
+    /// (naming bones the skeleton lacks). Cheap.
+    pub fn set_helpers(&mut self, data: &HlpbData) -> Vec<String> {
+        let (helpers, skipped) = HelperBones::new(data, |n| self.bone_index(n), self.names.len());
+        self.helpers = (!helpers.is_empty()).then_some(helpers);
+        skipped
+    }
+
+    /// Whether animated poses apply helper-bone constraints.
+    pub fn has_helpers(&self) -> bool {
+        self.helpers.is_some()
     }
 
     pub fn len(&self) -> usize {
@@ -130,11 +148,13 @@ impl Skeleton {
     }
 
     /// The rest pose (what a model shows with no animation): skinning matrices are identity.
+    /// Helper bones are not applied: this is the pose the files store.
     pub fn rest_pose(&self) -> Pose {
         Pose::from_local(self, self.rest_local.clone())
     }
 
-    /// The pose at `frame` (clamped to the animation; [`Animation::clamp`] says whether it was).
+    /// The pose at `frame` (clamped to the animation; [`Animation::clamp`] says whether it was),
+    /// helper bones applied ([`super::helper_bones`]).
     pub fn pose(&self, anim: &Animation, frame: f32) -> Pose {
         let f = anim.clamp(frame).frame;
         // Per bone: the sampled track (after its override flags) and whether it compensates
@@ -173,7 +193,12 @@ impl Skeleton {
                     * Mat4::from_scale(t.scale)
             })
             .collect();
-        Pose::from_local(self, local)
+        let mut pose = Pose::from_local(self, local);
+        if let Some(h) = &self.helpers {
+            h.apply(&self.order, &self.parents, &mut pose.local, &mut pose.world);
+            pose.update_skinning(self);
+        }
+        pose
     }
 
     /// Bones the animation's transform tracks name but the skeleton lacks (ignored when
@@ -229,21 +254,29 @@ pub struct Pose {
 impl Pose {
     fn from_local(skel: &Skeleton, local: Vec<Mat4>) -> Pose {
         let world = world_of(&skel.order, &skel.parents, &local);
-        let skinning: Vec<Mat4> = world
+        let mut pose = Pose {
+            local,
+            world,
+            skinning: Vec::new(),
+            skinning_normal: Vec::new(),
+        };
+        pose.update_skinning(skel);
+        pose
+    }
+
+    /// The skinning and normal matrices from the world ones.
+    fn update_skinning(&mut self, skel: &Skeleton) {
+        self.skinning = self
+            .world
             .iter()
             .zip(&skel.inv_rest_world)
             .map(|(w, inv)| *w * *inv)
             .collect();
-        let skinning_normal = skinning
+        self.skinning_normal = self
+            .skinning
             .iter()
             .map(|m| normal_matrix(Mat3::from_mat4(*m)))
             .collect();
-        Pose {
-            local,
-            world,
-            skinning,
-            skinning_normal,
-        }
     }
 }
 

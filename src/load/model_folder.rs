@@ -14,6 +14,7 @@ use crate::load::LoadError;
 use crate::scene::{Mesh, Scene, TextureData, UvSet};
 use glam::{Mat4, Vec2, Vec3, Vec4};
 use ssbh_data::adj_data::AdjData;
+use ssbh_data::hlpb_data::HlpbData;
 use ssbh_data::matl_data::MatlData;
 use ssbh_data::mesh_data::{MeshData, MeshObjectData, VectorData};
 use ssbh_data::meshex_data::MeshExData;
@@ -26,6 +27,8 @@ pub const MESH_FILE: &str = "model.numshb";
 pub const MODL_FILE: &str = "model.numdlb";
 pub const MATL_FILE: &str = "model.numatb";
 pub const SKEL_FILE: &str = "model.nusktb";
+/// Helper bones (aim and orient constraints), optional.
+pub const HLPB_FILE: &str = "model.nuhlpb";
 pub const ADJ_FILE: &str = "model.adjb";
 pub const MESHEX_FILE: &str = "model.numshexb";
 
@@ -42,6 +45,7 @@ pub struct ModelFolder {
     pub modl: Option<ModlData>,
     pub matl: Option<MatlData>,
     pub skel: Option<SkelData>,
+    pub hlpb: Option<HlpbData>,
     pub adj: Option<AdjData>,
     pub meshex: Option<MeshExData>,
     /// Keyed by lower-case file stem (how material texture names match).
@@ -117,6 +121,7 @@ pub fn read_folder(dir: &Path) -> Result<ModelFolder> {
     let modl = read_opt(dir, MODL_FILE, &mut errors, |p| ModlData::from_file(p));
     let matl = read_opt(dir, MATL_FILE, &mut errors, |p| MatlData::from_file(p));
     let skel = read_opt(dir, SKEL_FILE, &mut errors, |p| SkelData::from_file(p));
+    let hlpb = read_opt(dir, HLPB_FILE, &mut errors, |p| HlpbData::from_file(p));
     let adj = read_opt(dir, ADJ_FILE, &mut errors, |p| AdjData::from_file(p));
     let meshex = read_opt(dir, MESHEX_FILE, &mut errors, |p| MeshExData::from_file(p));
     let mut textures = BTreeMap::new();
@@ -152,6 +157,7 @@ pub fn read_folder(dir: &Path) -> Result<ModelFolder> {
         modl,
         matl,
         skel,
+        hlpb,
         adj,
         meshex,
         textures,
@@ -397,6 +403,14 @@ pub fn to_scene(folder: &ModelFolder) -> Scene {
             })
             .ok()
     });
+    if let (Some(skel), Some(hlpb)) = (&mut scene.skeleton, &folder.hlpb) {
+        for skipped in skel.set_helpers(hlpb) {
+            scene.warnings.push(format!(
+                "{}: constraint {skipped}; it is skipped",
+                folder.path(HLPB_FILE).display()
+            ));
+        }
+    }
     let flags = object_flags(mesh, folder.meshex.as_ref());
     for (index, o) in mesh.objects.iter().enumerate() {
         let (hidden, cast_shadow) = flags[index];

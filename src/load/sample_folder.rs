@@ -37,6 +37,8 @@ pub struct SampleFolder {
     pub modl: ModlData,
     pub matl: MatlData,
     pub skel: SkelData,
+    /// Helper bones (`model.nuhlpb`), written when present.
+    pub hlpb: Option<ssbh_data::hlpb_data::HlpbData>,
     pub adj: Option<AdjData>,
     pub meshex: Option<MeshExData>,
     /// File stem → texture.
@@ -228,6 +230,7 @@ impl SampleFolder {
                 entries: mats.iter().map(|m| to_entry(m, None)).collect(),
             },
             skel,
+            hlpb: None,
             adj: None,
             meshex: Some(meshex),
             textures,
@@ -261,6 +264,10 @@ impl SampleFolder {
         self.matl.write_to_file(&p).map_err(|e| enc(&p, &e))?;
         let p = dir.join("model.nusktb");
         self.skel.write_to_file(&p).map_err(|e| enc(&p, &e))?;
+        if let Some(h) = &self.hlpb {
+            let p = dir.join("model.nuhlpb");
+            h.write_to_file(&p).map_err(|e| enc(&p, &e))?;
+        }
         if let Some(adj) = &self.adj {
             let p = dir.join("model.adjb");
             adj.write_to_file(&p).map_err(|e| enc(&p, &e))?;

@@ -5,17 +5,29 @@
 //! naming nothing animates nothing).
 use super::check::{CheckReport, Severity};
 use crate::anim::{visibility_key, Animation, Skeleton, MAX_INFLUENCES};
-use crate::load::model_folder::{ModelFolder, MESH_FILE, SKEL_FILE};
+use crate::load::model_folder::{ModelFolder, HLPB_FILE, MESH_FILE, SKEL_FILE};
 use std::path::Path;
 
 /// How far a vertex's weights may sum from 1 (the files store weights as 32-bit floats;
 /// exporters normalise to about 1e-6).
 pub const WEIGHT_SUM_TOLERANCE: f32 = 0.01;
 
-/// The skinning rules for one folder.
+/// The skinning rules for one folder (and its helper bones).
 pub fn check_skinning(folder: &ModelFolder, r: &mut CheckReport) {
-    let Some(mesh) = &folder.mesh else { return };
     let skel = folder.skel.as_ref().and_then(|s| Skeleton::new(s).ok());
+    if let (Some(mut s), Some(h)) = (skel.clone(), &folder.hlpb) {
+        for skipped in s.set_helpers(h) {
+            r.push(
+                Severity::Warning,
+                "helper-unknown-bone",
+                &folder.path(HLPB_FILE),
+                "helper bones",
+                format!("constraint {skipped} in {SKEL_FILE}: the constraint does nothing"),
+                "rename the bones in model.nuhlpb to match the skeleton, or re-export it with it",
+            );
+        }
+    }
+    let Some(mesh) = &folder.mesh else { return };
     let mesh_path = folder.path(MESH_FILE);
     for o in &mesh.objects {
         let subject = format!("mesh '{}'", o.name);

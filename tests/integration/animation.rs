@@ -414,3 +414,76 @@ fn a_uv_transform_track_slides_the_texture_through_custom_vector6() {
     assert!(l1 < 0.05 && r1 > 0.9, "frame 1: slid by half: {seen:?}");
     assert_no_gpu_errors(&r);
 }
+
+/// A `model.nuhlpb` beside the model is read and applied on the GPU: an orient constraint
+/// that makes `SampleBone` copy `Trans`'s rotation cancels its 90° turn at frame 2, so the
+/// body's right edge, half on `SampleBone`, does not bend; the vertices match the CPU twin.
+#[test]
+fn helper_bones_from_the_folder_steer_the_skinned_mesh() {
+    use ssbh_data::hlpb_data::{HlpbData, OrientConstraintData};
+    use ssbh_data::{Vector3, Vector4};
+    let dir = temp_dir("anim_hlpb");
+    let anim_path = write_animated(&dir).unwrap();
+    let mut f = sample::animated_folder().unwrap();
+    f.hlpb = Some(HlpbData {
+        major_version: 1,
+        minor_version: 0,
+        aim_constraints: vec![],
+        orient_constraints: vec![OrientConstraintData {
+            name: "nuHelperBoneRotateInterp1".into(),
+            parent_bone_name1: "Trans".into(),
+            parent_bone_name2: "Trans".into(),
+            source_bone_name: "Trans".into(),
+            target_bone_name: smush_viewer::load::sample_folder::SAMPLE_BONE.into(),
+            unk_type: 1,
+            constraint_axes: Vector3::new(1.0, 1.0, 1.0),
+            quat1: Vector4::new(0.0, 0.0, 0.0, 1.0),
+            quat2: Vector4::new(0.0, 0.0, 0.0, 1.0),
+            range_min: Vector3::new(-180.0, -180.0, -180.0),
+            range_max: Vector3::new(180.0, 180.0, 180.0),
+        }],
+    });
+    f.write(&dir).unwrap();
+    let folder = read_folder(&dir).unwrap();
+    assert!(folder.errors.is_empty(), "{:?}", folder.errors);
+    let scene = to_scene(&folder);
+    assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
+    let skel = scene.skeleton.as_ref().unwrap();
+    assert!(skel.has_helpers());
+    let anim = Animation::from_file(&anim_path).unwrap();
+    let mut r = renderer();
+    let mut gpu = r.upload_scene(&scene);
+    let bound = BoundAnimation::new(anim.clone(), &scene, &gpu);
+    r.apply_frame(&mut gpu, &scene, &bound, 2.0);
+    r.render_frame(&gpu, &front_ortho(HALF_VIEW), &settings(SIZE, SIZE))
+        .unwrap();
+    let body = body_index(&scene);
+    let got = r.read_vertices(&gpu.meshes[body]).unwrap();
+    let object = folder
+        .mesh
+        .as_ref()
+        .unwrap()
+        .objects
+        .iter()
+        .find(|o| o.name == sample::BODY)
+        .unwrap();
+    let want = skin(
+        sample::BODY,
+        &SkinVertices::from_object(object),
+        &scene.meshes[body].binding,
+        &skel.pose(&anim, 2.0),
+    )
+    .unwrap();
+    for (v, g) in got.iter().enumerate() {
+        close3(g.position, want.positions[v], &format!("vertex {v}"));
+    }
+    // Unbent: the right edge sits where Trans alone puts it (x = -0.25 + 2 slides).
+    let x = sample::BODY_CENTER[0] + sample::HALF + 2.0 * sample::SLIDE;
+    assert!(
+        (got[1].position[0] - x).abs() < 1e-4,
+        "right edge at {:?}, want x = {x}",
+        got[1].position
+    );
+    assert_no_gpu_errors(&r);
+    let _ = std::fs::remove_dir_all(&dir);
+}

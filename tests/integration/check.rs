@@ -360,6 +360,7 @@ fn skin_weight_bone_and_animation_rules() {
         "skin-weights-sum",
         "unknown-bone",
         "too-many-influences",
+        "helper-unknown-bone",
         "anim-unknown-bone",
         "anim-unknown-mesh",
         "anim-unknown-material",
@@ -389,6 +390,25 @@ fn skin_weight_bone_and_animation_rules() {
             }],
         });
     }
+    // A helper-bone constraint whose source the skeleton lacks.
+    s.hlpb = Some(ssbh_data::hlpb_data::HlpbData {
+        major_version: 1,
+        minor_version: 0,
+        aim_constraints: vec![],
+        orient_constraints: vec![ssbh_data::hlpb_data::OrientConstraintData {
+            name: "nuHelperBoneRotateInterp9".into(),
+            parent_bone_name1: "Trans".into(),
+            parent_bone_name2: "Trans".into(),
+            source_bone_name: "GhostHelperSource".into(),
+            target_bone_name: "Trans".into(),
+            unk_type: 1,
+            constraint_axes: ssbh_data::Vector3::new(1.0, 1.0, 1.0),
+            quat1: ssbh_data::Vector4::new(0.0, 0.0, 0.0, 1.0),
+            quat2: ssbh_data::Vector4::new(0.0, 0.0, 0.0, 1.0),
+            range_min: ssbh_data::Vector3::new(-180.0, -180.0, -180.0),
+            range_max: ssbh_data::Vector3::new(180.0, 180.0, 180.0),
+        }],
+    });
     let dir = temp_dir("check_anim_bad");
     s.write(&dir).unwrap();
     let mut anim = sample_animation();
@@ -420,6 +440,7 @@ fn skin_weight_bone_and_animation_rules() {
     assert!(one("skin-weights-sum").contains("vertex 0: 0.500"));
     assert!(one("unknown-bone").contains("Ghost"));
     assert!(one("too-many-influences").contains("1 vertices"));
+    assert!(one("helper-unknown-bone").contains("GhostHelperSource"));
     assert!(one("anim-unknown-bone").contains("NoSuchBone"));
     assert!(one("anim-unknown-mesh").contains("Nothing"));
     assert!(one("anim-unknown-material").contains("no_such_material"));

@@ -14,6 +14,7 @@ use ssbh_data::Vector4;
 
 use super::*;
 
+mod helpers;
 mod pose;
 mod skinning;
 mod tracks;
