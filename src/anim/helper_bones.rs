@@ -92,6 +92,32 @@ impl HelperBones {
         (HelperBones { per_bone }, unknown)
     }
 
+    /// The constraints of several skeletons laid end to end (`Skeleton::concat`): each part's
+    /// bone indices move by the bones before it; `bone_counts` gives each part's count, and a
+    /// part without helper bones is `None`.
+    pub fn concat(parts: &[(Option<&HelperBones>, usize)]) -> HelperBones {
+        let mut per_bone = Vec::new();
+        for (h, count) in parts {
+            let offset = per_bone.len();
+            match h {
+                Some(h) => per_bone.extend(h.per_bone.iter().map(|(o, a)| {
+                    (
+                        o.map(|o| Orient {
+                            source: o.source + offset,
+                            ..o
+                        }),
+                        a.map(|a| Aim {
+                            at: a.at + offset,
+                            ..a
+                        }),
+                    )
+                })),
+                None => per_bone.extend(std::iter::repeat_n((None, None), *count)),
+            }
+        }
+        HelperBones { per_bone }
+    }
+
     /// Whether any constraint was resolved.
     pub fn is_empty(&self) -> bool {
         self.per_bone

@@ -123,6 +123,48 @@ impl Skeleton {
         skipped
     }
 
+    /// Several skeletons as one (the model folders of one scene): bones of later parts follow
+    /// those of earlier ones, their indices moved by the bones before them (the offsets are
+    /// returned, one per part). A bone name lookup finds the first part's bone first, so an
+    /// animation made for the first model (the fighter's body) drives it.
+    pub fn concat(parts: &[&Skeleton]) -> (Skeleton, Vec<usize>) {
+        let mut out = Skeleton {
+            names: Vec::new(),
+            parents: Vec::new(),
+            rest_local: Vec::new(),
+            rest_world: Vec::new(),
+            inv_rest_world: Vec::new(),
+            rest_parts: Vec::new(),
+            order: Vec::new(),
+            index: HashMap::new(),
+            helpers: None,
+        };
+        let mut offsets = Vec::with_capacity(parts.len());
+        for s in parts {
+            let offset = out.names.len();
+            offsets.push(offset);
+            out.names.extend(s.names.iter().cloned());
+            out.parents
+                .extend(s.parents.iter().map(|p| p.map(|p| p + offset)));
+            out.rest_local.extend_from_slice(&s.rest_local);
+            out.rest_world.extend_from_slice(&s.rest_world);
+            out.inv_rest_world.extend_from_slice(&s.inv_rest_world);
+            out.rest_parts.extend_from_slice(&s.rest_parts);
+            out.order.extend(s.order.iter().map(|i| i + offset));
+            for (i, n) in s.names.iter().enumerate() {
+                out.index.entry(n.clone()).or_insert(i + offset);
+            }
+        }
+        if parts.iter().any(|s| s.helpers.is_some()) {
+            let each: Vec<_> = parts
+                .iter()
+                .map(|s| (s.helpers.as_ref(), s.len()))
+                .collect();
+            out.helpers = Some(HelperBones::concat(&each));
+        }
+        (out, offsets)
+    }
+
     /// Whether animated poses apply helper-bone constraints.
     pub fn has_helpers(&self) -> bool {
         self.helpers.is_some()

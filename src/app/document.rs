@@ -30,7 +30,14 @@ impl Document {
             .map(super::playback::motion_files)
             .unwrap_or_default();
         Document {
-            rename_blocked: rename_blocked(path.as_deref()),
+            rename_blocked: if scene.parts.is_empty() {
+                rename_blocked(path.as_deref())
+            } else {
+                Some(
+                    "this scene is several model folders: rename a material in its folder's \
+                     own document",
+                )
+            },
             playback: None,
             motion,
             path,
@@ -42,6 +49,9 @@ impl Document {
     }
 
     pub fn title(&self) -> String {
+        if !self.scene.parts.is_empty() {
+            return self.scene.name.clone();
+        }
         match &self.path {
             Some(p) => p
                 .file_name()
@@ -96,6 +106,43 @@ fn rename_blocked(path: Option<&Path>) -> Option<&'static str> {
         }
         _ => Some("a glTF's or the demo's labels come from the model itself; rename it there"),
     }
+}
+
+impl Document {
+    /// The folders the document's files are in: each part of a scene of several, else its
+    /// own path.
+    pub fn folders(&self) -> Vec<PathBuf> {
+        if self.scene.parts.is_empty() {
+            self.path.iter().cloned().collect()
+        } else {
+            self.scene.parts.iter().map(|p| p.dir.clone()).collect()
+        }
+    }
+}
+
+/// [`load_scene`] of each folder, merged into one scene (`load::scene_group`). A folder that
+/// cannot be read is left out with a warning naming it; an error only when none can be.
+pub fn load_group(dirs: &[PathBuf]) -> crate::Result<Scene> {
+    let mut parts = Vec::new();
+    let mut failed = Vec::new();
+    let mut first_error = None;
+    for d in dirs {
+        match load_scene(d) {
+            Ok(s) => parts.push((d.clone(), s)),
+            Err(e) => {
+                failed.push(format!("{}: not opened: {e}", d.display()));
+                first_error.get_or_insert(e);
+            }
+        }
+    }
+    if parts.is_empty() {
+        if let Some(e) = first_error {
+            return Err(e);
+        }
+    }
+    let mut scene = load::scene_group::merge(parts);
+    scene.warnings.extend(failed);
+    Ok(scene)
 }
 
 /// CPU side of opening a model (parse + decode), run on a worker thread so the window keeps

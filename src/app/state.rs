@@ -1,7 +1,7 @@
 //! The viewer's state and its frame: menus, panels, viewport, shortcuts, loading, reloading
 //! and the unsaved-changes prompt. Free of eframe so tests drive it with egui_kittest.
 use super::camera::OrbitCamera;
-use super::document::{load_scene, Document};
+use super::document::{load_group, load_scene, Document};
 use super::history::History;
 use super::material_panel::MaterialPanel;
 use super::save::{JsonSaver, MaterialSaver};
@@ -123,22 +123,29 @@ impl Viewer {
     }
 
     /// Starts loading a model on a worker thread; the window keeps drawing meanwhile. A
-    /// directory holding several models (a fighter's folder: body, weapons, effects) opens each
-    /// as its own document, picked in the menu bar (the first [`MAX_OPENED`]); they are not yet
-    /// drawn together as one scene.
+    /// directory holding several models (a fighter's folder: body, weapons, effects) opens one
+    /// document per costume slot, its folders drawn together as one scene (`c00`: body +
+    /// weapons; `load::scene_group`), and a folder not named like a slot as its own; they are
+    /// picked in the menu bar (the first [`MAX_OPENED`]).
     pub fn open(&mut self, path: &Path) {
         if path.is_dir() && !crate::load::model_folder::is_model_folder(path) {
             if let Ok(found) = crate::load::find_models(path) {
                 if found.len() > 1 || found.first().is_some_and(|f| f != path) {
-                    for f in found.iter().take(MAX_OPENED) {
-                        self.open(f);
+                    let groups = crate::load::scene_group::slot_groups(&found);
+                    for g in groups.iter().take(MAX_OPENED) {
+                        match g.as_slice() {
+                            [one] => self.open(one),
+                            several => self.open_group(several),
+                        }
                     }
                     self.status = format!(
-                        "loading {} of the {} models in {} …",
-                        found.len().min(MAX_OPENED),
+                        "loading {} of the {} scenes ({} models) in {} …",
+                        groups.len().min(MAX_OPENED),
+                        groups.len(),
                         found.len(),
                         path.display()
                     );
+                    self.remember(path);
                     return;
                 }
             }
@@ -150,6 +157,23 @@ impl Viewer {
         });
         self.status = format!("loading {} …", path.display());
         self.loading.push((path.to_path_buf(), rx));
+        self.remember(path);
+    }
+
+    /// Starts loading model folders `dirs` as one scene (the first names the document).
+    pub fn open_group(&mut self, dirs: &[PathBuf]) {
+        let Some(first) = dirs.first() else { return };
+        let (tx, rx) = channel();
+        let all = dirs.to_vec();
+        std::thread::spawn(move || {
+            let _ = tx.send(load_group(&all));
+        });
+        self.status = format!("loading {} folders as one scene …", dirs.len());
+        self.loading.push((first.clone(), rx));
+    }
+
+    /// Puts `path` first in File → Recent.
+    fn remember(&mut self, path: &Path) {
         self.recent.retain(|r| r != path);
         self.recent.insert(0, path.to_path_buf());
         self.recent.truncate(10);
@@ -173,15 +197,20 @@ impl Viewer {
                 String::new()
             }
         );
-        if let (Some(w), Some(p)) = (self.watcher.as_mut(), &path) {
-            if let Err(e) = w.watch(p) {
-                log::warn!("not watching {}: {e}", p.display());
+        if let Some(w) = self.watcher.as_mut() {
+            for p in doc.folders() {
+                if let Err(e) = w.watch(&p) {
+                    log::warn!("not watching {}: {e}", p.display());
+                }
             }
         }
-        // Reopening a path replaces its document.
-        let existing = path
-            .as_ref()
-            .and_then(|p| self.docs.iter().position(|d| d.path.as_ref() == Some(p)));
+        // Reopening a path (or a scene of folders) replaces its document.
+        let group = !doc.scene.parts.is_empty();
+        let existing = path.as_ref().and_then(|p| {
+            self.docs
+                .iter()
+                .position(|d| d.path.as_ref() == Some(p) && d.scene.parts.is_empty() != group)
+        });
         let index = match existing {
             Some(i) => {
                 self.docs[i] = doc;
@@ -227,9 +256,9 @@ impl Viewer {
                 continue;
             }
             let Some(doc) = self.docs.iter().position(|d| {
-                d.path
-                    .as_deref()
-                    .is_some_and(|p| super::watch::belongs_to(p, &file))
+                d.folders()
+                    .iter()
+                    .any(|p| super::watch::belongs_to(p, &file))
             }) else {
                 continue;
             };
@@ -243,7 +272,11 @@ impl Viewer {
 
     /// Loads document `doc` again from disk (its edits are dropped).
     pub fn reload(&mut self, doc: usize) {
-        if let Some(p) = self.docs.get(doc).and_then(|d| d.path.clone()) {
+        let Some(d) = self.docs.get(doc) else { return };
+        if !d.scene.parts.is_empty() {
+            let dirs = d.folders();
+            self.open_group(&dirs);
+        } else if let Some(p) = d.path.clone() {
             self.open(&p);
         }
     }
@@ -412,8 +445,38 @@ impl Viewer {
             }
         }
         let renames = d.renames();
-        let target = d.path.as_deref().or(d.save_as.as_deref());
-        let files = self.saver.save(target, &d.scene.materials, &renames)?;
+        let files = if d.scene.parts.is_empty() {
+            let target = d.path.as_deref().or(d.save_as.as_deref());
+            self.saver.save(target, &d.scene.materials, &renames)?
+        } else {
+            // Each folder of the scene whose materials changed saves its own, under its own
+            // names (renames are blocked here, so there are none).
+            let mut files = Vec::new();
+            for part in &d.scene.parts {
+                let range = part.materials.clone();
+                if d.saved.get(range.clone()) == d.scene.materials.get(range.clone()) {
+                    continue;
+                }
+                let own = part.own_materials(&d.scene.materials);
+                match self.saver.save(Some(&part.dir), &own, &[]) {
+                    Ok(f) => {
+                        // That folder is saved even if a later one fails.
+                        if let (Some(saved), Some(now)) =
+                            (d.saved.get_mut(range.clone()), d.scene.materials.get(range))
+                        {
+                            saved.clone_from_slice(now);
+                        }
+                        files.extend(f);
+                    }
+                    Err(e) => {
+                        let now = std::time::Instant::now();
+                        self.written.extend(files.into_iter().map(|f| (f, now)));
+                        return Err(e);
+                    }
+                }
+            }
+            files
+        };
         d.saved = d.scene.materials.clone();
         let now = std::time::Instant::now();
         self.written.extend(files.iter().map(|f| (f.clone(), now)));

@@ -14,6 +14,7 @@ pub mod program_params;
 pub mod sample_animated;
 pub mod sample_folder;
 pub mod save;
+pub mod scene_group;
 pub mod stage;
 pub mod texture_error;
 

@@ -6,6 +6,7 @@ pub mod material;
 pub mod mesh;
 pub mod param_docs;
 pub mod params;
+pub mod part;
 pub mod settings;
 pub mod texture;
 
@@ -14,6 +15,7 @@ pub use debug::{DebugMode, Toggles, Transition};
 pub use error::SceneError;
 pub use material::{Material, RenderPass, ShaderLabel};
 pub use mesh::{ColorSet, Mesh, UvSet};
+pub use part::ScenePart;
 pub use settings::{Background, Light, RenderSettings};
 pub use texture::{TextureData, TextureDimension, TextureFormat};
 
@@ -34,6 +36,9 @@ pub struct Scene {
     /// The model's skeleton (`model.nusktb`), which skinned and rigid meshes follow; `None`
     /// for glTF, the demo, or a folder without a readable skeleton.
     pub skeleton: Option<crate::anim::Skeleton>,
+    /// The model folders a scene of several is made of (`load::scene_group`), in order;
+    /// empty for a scene of one model.
+    pub parts: Vec<ScenePart>,
 }
 
 impl Scene {

@@ -88,7 +88,7 @@ pub enum TextureDimension {
 }
 
 /// Pixel data of every mip of every layer: layer-major, then mip, tightly packed.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct TextureData {
     pub width: u32,
     pub height: u32,

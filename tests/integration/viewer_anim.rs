@@ -328,31 +328,110 @@ fn view_skeleton_draws_the_bones_and_names_the_one_under_the_pointer() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// Mean x and count of the warm (red over blue) pixels in the rows `from..to` (fractions of
+/// the height): the sample materials come out pale yellow, the ball pale blue.
+fn warm_in(img: &image::RgbaImage, from: f32, to: f32) -> (f32, usize) {
+    let (y0, y1) = (
+        (from * img.height() as f32) as u32,
+        (to * img.height() as f32) as u32,
+    );
+    let xs: Vec<f32> = img
+        .enumerate_pixels()
+        .filter(|(_, y, p)| (y0..y1).contains(y) && i32::from(p[0]) > i32::from(p[2]) + 60)
+        .map(|(x, _, _)| x as f32)
+        .collect();
+    (xs.iter().sum::<f32>() / xs.len().max(1) as f32, xs.len())
+}
+
+/// `view fighter/`: the folders of costume slot c00 (body + sword) open as one scene, the
+/// other slot's body as its own document. In the scene both models are drawn, the body's
+/// animation moves the body and not the sword (its bones are its own), and saving writes the
+/// sword's edit into the sword's folder only.
 #[test]
-fn a_directory_of_model_folders_opens_each_as_a_document() {
+fn a_fighters_folders_of_one_slot_open_as_one_scene() {
     let root = crate::common::temp_dir("viewer_anim_tree");
-    write_animated(&root.join("fighter/model/body/c00")).unwrap();
-    smush_viewer::load::sample_folder::SampleFolder::new(2, 1)
+    let model = root.join("fighter/model");
+    write_animated(&model.join("body/c00")).unwrap();
+    write_animated(&model.join("body/c01")).unwrap();
+    smush_viewer::load::sample_folder::SampleFolder::new(1, 1)
         .unwrap()
-        .write(&root.join("fighter/model/sword/c00"))
+        .write(&model.join("sword/c00"))
         .unwrap();
+    let body_numatb = std::fs::read(model.join("body/c00/model.numatb")).unwrap();
     let r2 = root.clone();
     let mut h = harness(move |r| Viewer::new(r, &[r2.join("fighter")]));
-    step_until(&mut h, "both models load", |v| {
+    step_until(&mut h, "both documents load", |v| {
         !v.is_loading() && v.docs.len() == 2
     });
     assert!(
         h.query_by_label("Document").is_some(),
         "the menu bar picks between them"
     );
-    let paths: Vec<_> = h
-        .state()
-        .0
-        .docs
+    let v = &h.state().0;
+    let titles: Vec<String> = v.docs.iter().map(|d| d.title()).collect();
+    let group = titles
         .iter()
-        .filter_map(|d| d.path.clone())
-        .collect();
-    assert!(paths.iter().any(|p| p.ends_with("body/c00")), "{paths:?}");
-    assert!(paths.iter().any(|p| p.ends_with("sword/c00")), "{paths:?}");
+        .position(|t| t == "c00: body + sword")
+        .unwrap_or_else(|| panic!("{titles:?}"));
+    assert!(titles.contains(&"c01".to_string()), "{titles:?}");
+    let doc = &v.docs[group];
+    assert_eq!(doc.scene.parts.len(), 2);
+    assert_eq!(doc.gpu.meshes.len(), 3, "body, ball and the sword's quad");
+    assert!(doc.rename_blocked().is_some());
+    h.state_mut().0.active = group;
+    h.state_mut().0.redraw = true;
+    // The body's animation (opened first: the timeline takes its height from the viewport).
+    let anim = model.join("body/c00").join(sample::ANIM_FILE);
+    {
+        let (v, r) = h.state_mut();
+        v.open_animation(r, &anim);
+        let p = v.docs[group].playback.as_ref().unwrap();
+        assert!(p.bound.warnings.is_empty(), "{:?}", p.bound.warnings);
+    }
+    away(&mut h);
+    let rest = frame(&h);
+    // The sword's quad sits above the body (on its own SampleBone, 0.5 up): the top of the
+    // picture is the sword's, the bottom the body's.
+    let sword_rest = warm_in(&rest, 0.0, 0.45);
+    assert!(sword_rest.1 > 50, "the sword is drawn: {sword_rest:?}");
+    let (body_x0, body_n) = warm_in(&rest, 0.6, 1.0);
+    assert!(body_n > 20, "the body is drawn too");
+
+    // Frame 1: the body slid, the sword stayed (its bones are its own).
+    settle(&mut h);
+    press(&mut h, "Next frame");
+    let moved = frame(&h);
+    let (body_x1, _) = warm_in(&moved, 0.6, 1.0);
+    assert!(
+        body_x1 > body_x0 + 2.0,
+        "the body slid: {body_x0} → {body_x1}"
+    );
+    let sword_moved = warm_in(&moved, 0.0, 0.45);
+    assert!(
+        (sword_moved.0 - sword_rest.0).abs() < 0.5 && sword_moved.1 == sword_rest.1,
+        "the sword stayed: {sword_rest:?} → {sword_moved:?}"
+    );
+
+    // Edit the sword's material and save: its own folder changes, the body's does not.
+    let blue = glam::Vec4::new(0.0, 0.0, 1.0, 1.0);
+    {
+        let (v, r) = h.state_mut();
+        let d = &v.docs[group];
+        let i = d.scene.parts[1].materials.start;
+        let mut m = d.scene.materials[i].clone();
+        m.vectors[cv::EMISSION_COLOR] = Some(blue);
+        v.edit_material(r, i, m, "test sword");
+        let written = v.save(group).unwrap();
+        assert!(written.ends_with("sword/c00/model.numatb"), "{written:?}");
+        assert!(!v.docs[group].is_modified());
+    }
+    let sword = smush_viewer::load::load_model(&model.join("sword/c00")).unwrap();
+    assert_eq!(sword.materials[0].label, "sample_mat0");
+    assert_eq!(sword.materials[0].vectors[cv::EMISSION_COLOR], Some(blue));
+    assert_eq!(
+        std::fs::read(model.join("body/c00/model.numatb")).unwrap(),
+        body_numatb,
+        "the body's materials are untouched"
+    );
     let _ = std::fs::remove_dir_all(&root);
 }
