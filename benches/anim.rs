@@ -281,13 +281,49 @@ fn bench_skinning() {
         }
         median(times)
     };
+    // Where an animated frame's extra time goes, pass by pass (msaa 1).
+    let s1 = RenderSettings {
+        msaa: 1,
+        ..s512.clone()
+    };
+    for (what, animate) in [("still", false), ("animated", true)] {
+        if animate {
+            r.apply_frame(&mut gpu, &scene, &bound, 3.5);
+        } else {
+            r.render_frame(&gpu, &cam, &s1).unwrap();
+        }
+        let p = r.profile_frame_with(&gpu, &cam, &s1, Timing::Cpu).unwrap();
+        let passes: Vec<String> = p
+            .passes
+            .iter()
+            .map(|(n, m)| format!("{n} {m:.1}"))
+            .collect();
+        println!(
+            "profile of a {what} frame, --msaa 1 (ms): {}",
+            passes.join(", ")
+        );
+    }
     for msaa in [4, 1] {
         let s = RenderSettings {
             msaa,
             ..s512.clone()
         };
-        let still = frame(&mut r, &mut gpu, &s, false);
-        let moving = frame(&mut r, &mut gpu, &s, true);
+        // Interleaved, one still frame then one new animation frame, so that the machine's
+        // drift (a 2-core box) falls on both alike.
+        frame(&mut r, &mut gpu, &s, false);
+        let (mut still, mut moving) = (Vec::new(), Vec::new());
+        for f in 0..7 {
+            let t = Instant::now();
+            r.render_frame(&gpu, &cam, &s).unwrap();
+            r.context().wait_idle();
+            still.push(t.elapsed());
+            let t = Instant::now();
+            r.apply_frame(&mut gpu, &scene, &bound, (f % FRAMES) as f32 + 0.5);
+            r.render_frame(&gpu, &cam, &s).unwrap();
+            r.context().wait_idle();
+            moving.push(t.elapsed());
+        }
+        let (still, moving) = (median(still), median(moving));
         println!(
             "frame 512x512 of that model, --msaa {msaa}: still {:.1} ms, animated {:.1} ms ({:.2}x)",
             ms(still),
