@@ -17,6 +17,8 @@ pub struct Document {
     pub playback: Option<super::playback::Playback>,
     /// The fighter's animations found beside the model (`motion/…`), for the timeline.
     pub motion: Vec<PathBuf>,
+    /// `check`'s findings for the model's folders (filled in the background after opening).
+    pub findings: Vec<crate::validate::check::Finding>,
     rename_blocked: Option<&'static str>,
 }
 
@@ -39,6 +41,7 @@ impl Document {
                 )
             },
             playback: None,
+            findings: Vec::new(),
             motion,
             path,
             saved: scene.materials.clone(),
@@ -82,6 +85,28 @@ impl Document {
     /// Why material labels cannot be edited here, or `None` when they can.
     pub fn rename_blocked(&self) -> Option<&'static str> {
         self.rename_blocked
+    }
+
+    /// `check`'s findings about material `i` (its `(!)` marker in the list).
+    pub fn material_findings(&self, i: usize) -> Vec<&crate::validate::check::Finding> {
+        let Some(m) = self.scene.materials.get(i) else {
+            return Vec::new();
+        };
+        // In a scene of several folders, a finding names the label the folder itself uses.
+        let part = self.scene.parts.iter().find(|p| p.materials.contains(&i));
+        let own = part
+            .and_then(|p| {
+                p.renamed_labels
+                    .iter()
+                    .find(|(merged, _)| *merged == m.label)
+            })
+            .map_or(m.label.as_str(), |(_, own)| own.as_str());
+        let subject = format!("material '{own}'");
+        self.findings
+            .iter()
+            .filter(|f| f.subject == subject)
+            .filter(|f| part.is_none_or(|p| f.file.starts_with(&p.dir)))
+            .collect()
     }
 
     /// Meshes that use material `i`, by index.

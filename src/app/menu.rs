@@ -172,6 +172,8 @@ fn document_picker(v: &mut Viewer, ui: &mut egui::Ui) {
     if v.active != before {
         if let Some(d) = v.docs.get(v.active) {
             v.camera.set_bounds(d.scene.bounds());
+            // The status line names what is shown, not the last model opened.
+            v.status = format!("showing {}", d.title());
         }
         v.panel.selected = None;
         v.redraw = true;

@@ -14,6 +14,7 @@ pub mod error;
 pub mod history;
 pub mod material_panel;
 mod menu;
+pub mod messages;
 pub mod playback;
 pub mod presets;
 mod recent;
@@ -102,6 +103,9 @@ impl eframe::App for ViewerApp {
             let ready = self.frames >= *after && !self.viewer.is_loading();
             if ready && !self.shot_requested {
                 self.shot_requested = true;
+                // Nobody is there to answer an unsaved-changes prompt: the close the
+                // screenshot sends must not ask.
+                self.viewer.close_confirmed = true;
                 let path = path.clone();
                 let ctx = ui.ctx().clone();
                 let result = self.shot_result.clone();

@@ -9,11 +9,19 @@ fn file() -> Option<PathBuf> {
     super::presets::user_file().map(|p| p.with_file_name("recent.json"))
 }
 
+/// The list as saved, without the relative paths and repeats older versions kept.
 pub fn load() -> Vec<PathBuf> {
-    file()
+    let list: Vec<PathBuf> = file()
         .and_then(|f| std::fs::read_to_string(f).ok())
         .and_then(|t| serde_json::from_str(&t).ok())
-        .unwrap_or_default()
+        .unwrap_or_default();
+    let mut out: Vec<PathBuf> = Vec::new();
+    for p in list {
+        if p.is_absolute() && !out.contains(&p) {
+            out.push(p);
+        }
+    }
+    out
 }
 
 pub fn save(list: &[PathBuf]) {

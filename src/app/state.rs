@@ -63,10 +63,17 @@ pub struct Viewer {
     pub shader_reload: Option<super::shader_reload::ShaderReload>,
     /// The last "Profile frame" of the settings panel, shown there until the next one.
     pub profile: Option<crate::render::FrameProfile>,
+    /// Load warnings, check findings, saves and shader reloads (the Messages window).
+    pub messages: super::messages::Messages,
+    /// `check` running on the folders of opened models: (folder, its report).
+    checking: Vec<(PathBuf, Receiver<crate::validate::check::CheckReport>)>,
+    /// Models loading on worker threads: the document's path and the result.
     loading: Vec<(PathBuf, Receiver<crate::Result<Scene>>)>,
     /// Animations asked for (menu, drop, timeline) and opened at the next frame.
     pending_animation: Option<PathBuf>,
     watcher: Option<FileWatcher>,
+    /// Whether the watcher wakes the window yet (set at the first frame).
+    waker_set: bool,
     /// Files this process just wrote, with when: their change events are not reloads.
     written: Vec<(PathBuf, std::time::Instant)>,
     last_size: (u32, u32),
@@ -110,9 +117,12 @@ impl Viewer {
             dialogs: Box::new(super::dialogs::RfdDialogs),
             shader_reload: None,
             profile: None,
+            messages: Default::default(),
+            checking: Vec::new(),
             loading: Vec::new(),
             pending_animation: None,
             watcher: FileWatcher::new().ok(),
+            waker_set: false,
             written: Vec::new(),
             last_size: (0, 0),
         }
@@ -127,14 +137,19 @@ impl Viewer {
     /// document per costume slot, its folders drawn together as one scene (`c00`: body +
     /// weapons; `load::scene_group`), and a folder not named like a slot as its own; they are
     /// picked in the menu bar (the first [`MAX_OPENED`]).
+    /// Recent files get the path (absolute) at once, and lose it again if it fails to open.
     pub fn open(&mut self, path: &Path) {
+        self.open_as(path, true);
+    }
+
+    fn open_as(&mut self, path: &Path, remember: bool) {
         if path.is_dir() && !crate::load::model_folder::is_model_folder(path) {
             if let Ok(found) = crate::load::find_models(path) {
                 if found.len() > 1 || found.first().is_some_and(|f| f != path) {
                     let groups = crate::load::scene_group::slot_groups(&found);
                     for g in groups.iter().take(MAX_OPENED) {
                         match g.as_slice() {
-                            [one] => self.open(one),
+                            [one] => self.open_as(one, false),
                             several => self.open_group(several),
                         }
                     }
@@ -145,7 +160,9 @@ impl Viewer {
                         found.len(),
                         path.display()
                     );
-                    self.remember(path);
+                    if remember {
+                        self.remember(path);
+                    }
                     return;
                 }
             }
@@ -157,7 +174,9 @@ impl Viewer {
         });
         self.status = format!("loading {} …", path.display());
         self.loading.push((path.to_path_buf(), rx));
-        self.remember(path);
+        if remember {
+            self.remember(path);
+        }
     }
 
     /// Starts loading model folders `dirs` as one scene (the first names the document).
@@ -172,12 +191,24 @@ impl Viewer {
         self.loading.push((first.clone(), rx));
     }
 
-    /// Puts `path` first in File → Recent.
+    /// Puts `path` first in File → Recent, absolute (a relative path means nothing once the
+    /// viewer starts elsewhere), once.
     fn remember(&mut self, path: &Path) {
-        self.recent.retain(|r| r != path);
-        self.recent.insert(0, path.to_path_buf());
+        let path = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+        self.recent.retain(|r| *r != path);
+        self.recent.insert(0, path);
         self.recent.truncate(10);
         super::recent::save(&self.recent);
+    }
+
+    /// Takes `path` out of File → Recent (it failed to open).
+    fn forget(&mut self, path: &Path) {
+        let path = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+        let before = self.recent.len();
+        self.recent.retain(|r| *r != path);
+        if self.recent.len() != before {
+            super::recent::save(&self.recent);
+        }
     }
 
     pub fn is_loading(&self) -> bool {
@@ -188,6 +219,22 @@ impl Viewer {
         let warnings = scene.warnings.len();
         let doc = Document::new(path.clone(), scene, renderer);
         let warnings = warnings + doc.gpu.warnings.len();
+        let title = doc.title();
+        for w in doc.scene.warnings.iter().chain(&doc.gpu.warnings) {
+            self.messages
+                .push(super::messages::Level::Warning, &title, w.clone());
+        }
+        // `check` in the background: its findings reach the Messages window and the `(!)` markers.
+        for dir in doc.folders() {
+            if crate::load::model_folder::is_model_folder(&dir) {
+                let (tx, rx) = channel();
+                let d = dir.clone();
+                std::thread::spawn(move || {
+                    let _ = tx.send(crate::validate::check_path(&d));
+                });
+                self.checking.push((dir, rx));
+            }
+        }
         self.status = format!(
             "opened {}{}",
             doc.title(),
@@ -241,7 +288,29 @@ impl Viewer {
             let (path, _) = self.loading.remove(i);
             match r {
                 Ok(scene) => self.add_document(renderer, Some(path), scene),
-                Err(e) => self.status = format!("could not open: {e}"),
+                Err(e) => {
+                    self.status = format!("could not open: {e}");
+                    self.forget(&path);
+                }
+            }
+        }
+    }
+
+    /// Hands finished `check` reports to their documents and the Messages window.
+    fn poll_checks(&mut self) {
+        let mut i = 0;
+        while i < self.checking.len() {
+            let Ok(report) = self.checking[i].1.try_recv() else {
+                i += 1;
+                continue;
+            };
+            let (dir, _) = self.checking.remove(i);
+            if let Some(doc) = self.docs.iter_mut().find(|d| d.folders().contains(&dir)) {
+                let title = doc.title();
+                for f in &report.findings {
+                    self.messages.push_finding(&title, f);
+                }
+                doc.findings.extend(report.findings);
             }
         }
     }
@@ -482,6 +551,8 @@ impl Viewer {
         self.written.extend(files.iter().map(|f| (f.clone(), now)));
         let names: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
         self.status = format!("saved {}", names.join(", "));
+        self.messages
+            .push(super::messages::Level::Info, "save", self.status.clone());
         files
             .into_iter()
             .next()
@@ -503,14 +574,33 @@ impl Viewer {
 
     /// One frame of the whole window.
     pub fn ui(&mut self, ui: &mut egui::Ui, renderer: &mut Renderer, host: &mut dyn ViewportHost) {
+        if !self.waker_set {
+            // A file event or a finished load wakes the window (no waiting for the mouse).
+            self.waker_set = true;
+            if let Some(w) = &self.watcher {
+                let ctx = ui.ctx().clone();
+                w.set_waker(Box::new(move || ctx.request_repaint()));
+            }
+        }
         self.poll_loading(renderer);
+        self.poll_checks();
         self.poll_watcher();
         if let Some(r) = &mut self.shader_reload {
+            let before = r.error.clone();
             if r.poll(renderer) {
                 self.redraw = true;
+                self.messages
+                    .push(super::messages::Level::Info, "shaders", "reloaded");
+            }
+            if r.error != before {
+                if let Some(e) = &r.error {
+                    self.messages
+                        .push(super::messages::Level::Error, "shaders", e.clone());
+                }
             }
             r.ui(ui.ctx());
         }
+        self.messages.window(ui.ctx());
         self.shortcuts(ui, renderer);
         self.handle_dropped_files(ui);
         self.handle_close_request(ui);
@@ -518,6 +608,7 @@ impl Viewer {
         self.playback_ui(ui, renderer);
         egui::Panel::bottom("status").show(ui, |ui| {
             ui.horizontal(|ui| {
+                self.messages.button(ui);
                 if self.is_loading() {
                     ui.spinner();
                 }
@@ -584,6 +675,8 @@ impl Viewer {
     pub fn report(&mut self, r: crate::Result<()>) {
         if let Err(e) = r {
             self.status = format!("error: {e}");
+            self.messages
+                .push(super::messages::Level::Error, "save", e.to_string());
         }
     }
 

@@ -12,8 +12,14 @@ use std::hash::{Hash, Hasher};
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{channel, Receiver};
 
+/// Called from the watcher's thread when an event arrives: the viewer wakes its window with
+/// it, so a change on disk is handled without waiting for the mouse to move.
+pub type Waker = std::sync::Arc<std::sync::Mutex<Option<Box<dyn Fn() + Send>>>>;
+
 pub struct FileWatcher {
     watcher: notify::RecommendedWatcher,
+    /// Set once the window exists ([`FileWatcher::set_waker`]).
+    waker: Waker,
     events: Receiver<notify::Result<notify::Event>>,
     folders: Vec<PathBuf>,
     /// Content hash of each file when it was last reported.
@@ -23,15 +29,30 @@ pub struct FileWatcher {
 impl FileWatcher {
     pub fn new() -> notify::Result<Self> {
         let (tx, events) = channel();
+        let waker: Waker = Default::default();
+        let wake = waker.clone();
         let watcher = notify::recommended_watcher(move |e| {
             let _ = tx.send(e);
+            if let Ok(w) = wake.lock() {
+                if let Some(w) = w.as_ref() {
+                    w();
+                }
+            }
         })?;
         Ok(FileWatcher {
             watcher,
+            waker,
             events,
             folders: Vec::new(),
             reported: HashMap::new(),
         })
+    }
+
+    /// `wake` is called (on the watcher's thread) for every event from now on.
+    pub fn set_waker(&self, wake: Box<dyn Fn() + Send>) {
+        if let Ok(mut w) = self.waker.lock() {
+            *w = Some(wake);
+        }
     }
 
     /// Watches the folder holding `model` (or the folder itself), once.

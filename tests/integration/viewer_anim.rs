@@ -378,8 +378,14 @@ fn a_fighters_folders_of_one_slot_open_as_one_scene() {
     assert_eq!(doc.scene.parts.len(), 2);
     assert_eq!(doc.gpu.meshes.len(), 3, "body, ball and the sword's quad");
     assert!(doc.rename_blocked().is_some());
-    h.state_mut().0.active = group;
-    h.state_mut().0.redraw = true;
+    // Picking the other document in the menu bar: the status line names it.
+    let other = titles[1 - v.active].clone();
+    click(&mut h, "Document");
+    click(&mut h, &other);
+    assert_eq!(h.state().0.status, format!("showing {other}"));
+    click(&mut h, "Document");
+    click(&mut h, "c00: body + sword");
+    assert_eq!(h.state().0.active, group);
     // The body's animation (opened first: the timeline takes its height from the viewport).
     let anim = model.join("body/c00").join(sample::ANIM_FILE);
     {

@@ -536,6 +536,114 @@ fn the_recent_list_records_opened_files_newest_first_once() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// File → Recent keeps absolute paths (a relative one means nothing once the viewer starts
+/// elsewhere) and drops an open that failed.
+#[test]
+fn the_recent_list_keeps_absolute_paths_and_drops_failed_opens() {
+    let rel = PathBuf::from("target").join(format!("recent_rel_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&rel);
+    std::fs::create_dir_all(&rel).unwrap();
+    let a = rel.join("a.glb");
+    crate::gltf_import::write_glb(&a, crate::gltf_import::OPAQUE_MATERIAL);
+    let missing = rel.join("missing.glb");
+    let (a2, m2) = (a.clone(), missing.clone());
+    let mut h = harness(move |r| Viewer::new(r, &[a2, m2]));
+    step_until(&mut h, "the good file opens and the bad one fails", |v| {
+        !v.is_loading() && v.docs.len() == 1
+    });
+    let recent = h.state().0.recent.clone();
+    let abs = std::fs::canonicalize(&a).unwrap();
+    assert!(abs.is_absolute());
+    assert_eq!(recent.first(), Some(&abs), "{recent:?}");
+    assert!(
+        !recent.iter().any(|p| p.ends_with("missing.glb")),
+        "a failed open is not kept: {recent:?}"
+    );
+    let _ = std::fs::remove_dir_all(&rel);
+}
+
+/// A change on disk wakes the window by itself: no input is needed for the reload to run.
+#[test]
+fn a_file_change_requests_a_repaint_without_input() {
+    let dir = temp_dir("wake_on_change");
+    SampleFolder::new(1, 1).unwrap().write(&dir).unwrap();
+    let d = dir.clone();
+    let mut h = harness(move |r| Viewer::new(r, &[d]));
+    open(&mut h);
+    settle(&mut h);
+    assert!(!h.ctx.has_requested_repaint(), "idle after settling");
+    let mut on_disk = smush_viewer::load::load_model(&dir).unwrap().materials;
+    on_disk[0].vectors[cv::EMISSION_COLOR] = Some(Vec4::new(0.1, 0.2, 0.3, 1.0));
+    JsonSaver.save(Some(&dir), &on_disk, &[]).unwrap();
+    assert!(
+        wait_until(Duration::from_secs(10), || h.ctx.has_requested_repaint()),
+        "the watcher asked for a frame"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A texture the folder lacks: the load warning and `check`'s finding reach the Messages
+/// window (opened from the status bar), and the material gets a (!) marker whose tooltip names
+/// the finding.
+#[test]
+fn messages_list_load_warnings_and_findings_and_mark_the_material() {
+    use smush_viewer::app::messages::Level;
+    use ssbh_data::matl_data::ParamId;
+    let dir = temp_dir("messages");
+    let mut s = SampleFolder::new(1, 1).unwrap();
+    s.matl.entries[0]
+        .textures
+        .iter_mut()
+        .find(|t| t.param_id == ParamId::Texture0)
+        .unwrap()
+        .data = "no_such_texture".into();
+    s.write(&dir).unwrap();
+    let d = dir.clone();
+    let mut h = harness(move |r| Viewer::new(r, &[d]));
+    open(&mut h);
+    step_until(&mut h, "check's findings arrive", |v| {
+        !v.docs[0].findings.is_empty()
+    });
+    settle(&mut h);
+    let v = &h.state().0;
+    let list = &v.messages.list;
+    assert!(
+        list.iter()
+            .any(|m| m.level == Level::Warning && m.text.contains("no_such_texture")),
+        "the load warning: {list:?}"
+    );
+    assert!(
+        list.iter()
+            .any(|m| m.level == Level::Error && m.text.contains("[missing-texture]")),
+        "the finding: {list:?}"
+    );
+    assert_eq!(v.docs[0].material_findings(0).len(), 1);
+    let marker = h.get_by_label_contains("(!) sample_mat0");
+    marker.hover();
+    settle(&mut h);
+    assert!(
+        h.query_by_label_contains("[missing-texture]").is_some(),
+        "tooltip"
+    );
+    h.hover_at(egui::pos2(600.0, 300.0));
+    settle(&mut h);
+    assert!(
+        h.query_by_label("Clear").is_none(),
+        "the window starts closed"
+    );
+    h.get_by_label_contains("Messages:").click();
+    settle(&mut h);
+    assert!(h.query_by_label("Clear").is_some(), "the window opened");
+    assert!(
+        h.query_all_by_label_contains("[missing-texture]").count() >= 1,
+        "the window lists the finding"
+    );
+    h.get_by_label("Clear").click();
+    settle(&mut h);
+    assert!(h.state().0.messages.list.is_empty());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn the_prm_converters_edit_customvector47_and_draw_their_labels() {
     let mut scene = one_quad();

@@ -178,8 +178,10 @@ fn material_list(
                     continue;
                 }
                 let meshes = doc.meshes_of(i);
+                let findings = doc.material_findings(i);
                 let text = format!(
-                    "{}{}  ({} mesh{})",
+                    "{}{}{}  ({} mesh{})",
+                    if findings.is_empty() { "" } else { "(!) " },
                     m.label,
                     if doc.material_modified(i) { " *" } else { "" },
                     meshes.len(),
@@ -193,11 +195,15 @@ fn material_list(
                     .iter()
                     .map(|&k| doc.scene.meshes[k].name.as_str())
                     .collect();
-                let r = r.on_hover_text(if names.is_empty() {
+                let mut tip = if names.is_empty() {
                     "used by no mesh".to_string()
                 } else {
                     names.join("\n")
-                });
+                };
+                for f in &findings {
+                    tip.push_str(&format!("\n(!) [{}] {}", f.rule, f.message));
+                }
+                let r = r.on_hover_text(tip);
                 if r.clicked() {
                     clicked = Some(i);
                 }
