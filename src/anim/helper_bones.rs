@@ -137,7 +137,10 @@ impl HelperBones {
         for &i in order {
             let parent = parents[i].map_or(Mat4::IDENTITY, |p| world[p]);
             let mut w = parent * local[i];
-            if let Some((orient, aim)) = self.per_bone.get(i) {
+            // A parent scaled to nothing (the game hides parts that way) has no inverse to
+            // take the constrained matrix back to local space; the bone is hidden anyway.
+            let invertible = parent.determinant().abs() > 1e-12;
+            if let Some((orient, aim)) = self.per_bone.get(i).filter(|_| invertible) {
                 if let Some(o) = orient {
                     w = oriented(w, world[o.source], o.axes);
                 }

@@ -160,3 +160,18 @@ fn constraints_naming_missing_bones_are_skipped_and_listed() {
     assert!(skipped[0].contains("Nope") && skipped[1].contains("Gone"));
     assert!(!skel.has_helpers());
 }
+
+#[test]
+fn a_constrained_bone_under_a_parent_scaled_to_nothing_stays_finite() {
+    let mut data = skeleton();
+    data.bones[0].transform = Mat4::from_scale(Vec3::ZERO).to_cols_array_2d();
+    let mut skel = Skeleton::new(&data).unwrap();
+    skel.set_helpers(&hlpb(
+        vec![orient("Helper", "Driver", Vec3::ONE)],
+        vec![aim("Helper", "Target")],
+    ));
+    let pose = skel.pose(&turn(0.8), 1.0);
+    for (i, m) in pose.local.iter().chain(&pose.world).enumerate() {
+        assert!(m.is_finite(), "matrix {i}: {m}");
+    }
+}
