@@ -10,12 +10,13 @@ use std::io::Cursor;
 use std::path::Path;
 
 /// The input kinds, named as the fuzz targets and the corpus folders are.
-pub const KINDS: [&str; 10] = [
+pub const KINDS: [&str; 11] = [
     "gltf",
     "numshb",
     "numdlb",
     "numatb",
     "nusktb",
+    "nuhlpb",
     "adjb",
     "nuanmb",
     "nutexb",
@@ -31,6 +32,7 @@ pub fn run(kind: &str, data: &[u8]) -> Result<(), String> {
         "gltf" => gltf(data),
         "numshb" | "numdlb" | "numatb" | "nusktb" | "adjb" => ssbh(kind, data),
         "nuanmb" => nuanmb(data),
+        "nuhlpb" => nuhlpb(data),
         "nutexb" => crate::load::nutexb::parse(data)
             .map(drop)
             .map_err(|e| e.to_string()),
@@ -81,6 +83,52 @@ pub fn ssbh(kind: &str, data: &[u8]) -> Result<(), String> {
     }
     let scene = to_scene(&folder);
     crate::load::ensure_drawable(&scene, Path::new("fuzz")).map_err(|e| e.to_string())
+}
+
+/// A `model.nuhlpb`, resolved against a chain of bones named after every bone it names and
+/// applied to a pose, as an animated model's helper bones are.
+pub fn nuhlpb(data: &[u8]) -> Result<(), String> {
+    let hlpb: ssbh_data::hlpb_data::HlpbData = read(data)?;
+    let mut names: Vec<String> = Vec::new();
+    let mut add = |n: &str| {
+        if !names.iter().any(|m| m == n) {
+            names.push(n.to_string());
+        }
+    };
+    for c in &hlpb.orient_constraints {
+        add(&c.source_bone_name);
+        add(&c.target_bone_name);
+    }
+    for c in &hlpb.aim_constraints {
+        add(&c.aim_bone_name1);
+        add(&c.target_bone_name1);
+    }
+    let bones = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| ssbh_data::skel_data::BoneData {
+            name: n.clone(),
+            transform: glam::Mat4::from_translation(glam::Vec3::X * i as f32).to_cols_array_2d(),
+            parent_index: i.checked_sub(1),
+            billboard_type: ssbh_data::skel_data::BillboardType::Disabled,
+        })
+        .collect();
+    let skel_data = ssbh_data::skel_data::SkelData {
+        major_version: 1,
+        minor_version: 0,
+        bones,
+    };
+    let mut skel = crate::anim::Skeleton::new(&skel_data).map_err(|e| e.to_string())?;
+    skel.set_helpers(&hlpb);
+    let still = ssbh_data::anim_data::AnimData {
+        major_version: 2,
+        minor_version: 0,
+        final_frame_index: 0.0,
+        groups: Vec::new(),
+    };
+    let anim = crate::anim::Animation::from_data(&still).map_err(|e| e.to_string())?;
+    let _ = skel.pose(&anim, 0.0);
+    Ok(())
 }
 
 /// A `light00.nuanmb`: parsed and read for lights as `--stage-render` does.

@@ -82,3 +82,66 @@ fn write_hand_made_regressions() {
         std::fs::write(json.join(name), text).expect("write");
     }
 }
+
+#[test]
+#[ignore = "writes the hand-made nuhlpb inputs into fuzz/regressions (run once)"]
+fn write_nuhlpb_regressions() {
+    use ssbh_data::hlpb_data::{AimConstraintData, HlpbData, OrientConstraintData};
+    use ssbh_data::{SsbhData, Vector3, Vector4};
+    let dir = corpus_dir().join("nuhlpb");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let nan = f32::NAN;
+    // A bone aiming at itself along a NaN axis, one following itself with NaN and huge
+    // weights, and one constraint naming no bone.
+    let hlpb = HlpbData {
+        major_version: 1,
+        minor_version: 0,
+        aim_constraints: vec![AimConstraintData {
+            name: "aim_self".into(),
+            aim_bone_name1: "A".into(),
+            aim_bone_name2: "A".into(),
+            aim_type1: "DEFAULT".into(),
+            aim_type2: "DEFAULT".into(),
+            target_bone_name1: "A".into(),
+            target_bone_name2: "A".into(),
+            unk1: 0,
+            unk2: 1,
+            aim: Vector3::new(nan, 0.0, 0.0),
+            up: Vector3::new(0.0, nan, 0.0),
+            quat1: Vector4::new(nan, nan, nan, nan),
+            quat2: Vector4::new(0.0, 0.0, 0.0, 0.0),
+        }],
+        orient_constraints: vec![
+            OrientConstraintData {
+                name: "orient_self".into(),
+                parent_bone_name1: "".into(),
+                parent_bone_name2: "".into(),
+                source_bone_name: "B".into(),
+                target_bone_name: "B".into(),
+                unk_type: 7,
+                constraint_axes: Vector3::new(1e30, -1e30, nan),
+                quat1: Vector4::new(0.0, 0.0, 0.0, 0.0),
+                quat2: Vector4::new(nan, 0.0, 0.0, 1.0),
+                range_min: Vector3::new(nan, nan, nan),
+                range_max: Vector3::new(-1.0, -1.0, -1.0),
+            },
+            OrientConstraintData {
+                name: "orient_big".into(),
+                parent_bone_name1: "".into(),
+                parent_bone_name2: "".into(),
+                source_bone_name: "A".into(),
+                target_bone_name: "C".into(),
+                unk_type: 1,
+                constraint_axes: Vector3::new(1e30, 1e30, 1e30),
+                quat1: Vector4::new(0.0, 0.0, 0.0, 1.0),
+                quat2: Vector4::new(0.0, 0.0, 0.0, 1.0),
+                range_min: Vector3::new(-180.0, -180.0, -180.0),
+                range_max: Vector3::new(180.0, 180.0, 180.0),
+            },
+        ],
+    };
+    let path = dir.join("nan_and_self_constraints.nuhlpb");
+    hlpb.write_to_file(&path).expect("write");
+    let bytes = std::fs::read(&path).expect("read");
+    std::fs::write(dir.join("truncated.nuhlpb"), &bytes[..bytes.len() / 2]).expect("write");
+}
