@@ -87,7 +87,7 @@ fn write_hand_made_regressions() {
 #[ignore = "writes the hand-made nuhlpb inputs into fuzz/regressions (run once)"]
 fn write_nuhlpb_regressions() {
     use ssbh_data::hlpb_data::{AimConstraintData, HlpbData, OrientConstraintData};
-    use ssbh_data::{SsbhData, Vector3, Vector4};
+    use ssbh_data::{Vector3, Vector4};
     let dir = corpus_dir().join("nuhlpb");
     std::fs::create_dir_all(&dir).expect("dir");
     let nan = f32::NAN;
