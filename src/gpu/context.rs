@@ -10,6 +10,9 @@ pub const REQUESTED_FEATURES: wgpu::Features = wgpu::Features::TEXTURE_COMPRESSI
     .union(wgpu::Features::POLYGON_MODE_LINE)
     .union(wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES)
     .union(wgpu::Features::FLOAT32_FILTERABLE)
+    // The game's ClampToBorder wrap mode (material samplers).
+    .union(wgpu::Features::ADDRESS_MODE_CLAMP_TO_BORDER)
+    .union(wgpu::Features::ADDRESS_MODE_CLAMP_TO_ZERO)
     .union(crate::render::view_builder::TIMESTAMP_FEATURES);
 
 /// Device, queue and the errors wgpu reported outside an error scope.

@@ -324,7 +324,7 @@ fn unreachable_texture(device: &wgpu::Device) -> Arc<GpuTexture> {
 }
 
 /// The fields of a material sampler that change the wgpu sampler, as numbers.
-type SamplerKey = (u32, u32, u32, u32, u32, u32);
+type SamplerKey = (u32, u32, u32, u32, u32, u32, Option<u32>);
 
 /// Samplers keyed by the fields that change the wgpu sampler; cheap to look up, costly once.
 #[derive(Default)]
@@ -339,6 +339,7 @@ impl SamplerCache {
         s: &ssbh_data::matl_data::SamplerData,
     ) -> Arc<wgpu::Sampler> {
         use ssbh_data::matl_data::{MagFilter, MinFilter, WrapMode};
+        let border = border_color(device.features(), s);
         let key = (
             s.wraps as u32,
             s.wrapt as u32,
@@ -346,6 +347,7 @@ impl SamplerCache {
             s.min_filter as u32,
             s.mag_filter as u32,
             s.max_anisotropy as u32,
+            border.map(|b| b as u32),
         );
         self.samplers
             .entry(key)
@@ -354,7 +356,9 @@ impl SamplerCache {
                     WrapMode::Repeat => wgpu::AddressMode::Repeat,
                     WrapMode::ClampToEdge => wgpu::AddressMode::ClampToEdge,
                     WrapMode::MirroredRepeat => wgpu::AddressMode::MirrorRepeat,
-                    // ClampToBorder needs an optional feature; edge clamping is the closest portable mode.
+                    // ClampToBorder needs an optional feature; without it edge clamping is
+                    // the closest mode.
+                    WrapMode::ClampToBorder if border.is_some() => wgpu::AddressMode::ClampToBorder,
                     WrapMode::ClampToBorder => wgpu::AddressMode::ClampToEdge,
                 };
                 let min = if s.min_filter == MinFilter::Nearest {
@@ -386,11 +390,38 @@ impl SamplerCache {
                         wgpu::MipmapFilterMode::Linear
                     },
                     anisotropy_clamp: aniso.max(1),
+                    border_color: border,
                     ..Default::default()
                 }))
             })
             .clone()
     }
+}
+
+/// The border a ClampToBorder sampler returns, when one of its axes uses it and the device
+/// can: wgpu offers transparent black, opaque black and opaque white, so the game's RGBA
+/// `border_color` takes the nearest (alpha below ½ → transparent black, else by its mean
+/// brightness). `None` when no axis clamps to the border or the device lacks the feature.
+pub fn border_color(
+    features: wgpu::Features,
+    s: &ssbh_data::matl_data::SamplerData,
+) -> Option<wgpu::SamplerBorderColor> {
+    use ssbh_data::matl_data::WrapMode::ClampToBorder;
+    let wanted = [s.wraps, s.wrapt, s.wrapr].contains(&ClampToBorder);
+    let can = features.contains(
+        wgpu::Features::ADDRESS_MODE_CLAMP_TO_BORDER | wgpu::Features::ADDRESS_MODE_CLAMP_TO_ZERO,
+    );
+    if !(wanted && can) {
+        return None;
+    }
+    let c = &s.border_color;
+    Some(if c.a < 0.5 {
+        wgpu::SamplerBorderColor::TransparentBlack
+    } else if (c.r + c.g + c.b) / 3.0 >= 0.5 {
+        wgpu::SamplerBorderColor::OpaqueWhite
+    } else {
+        wgpu::SamplerBorderColor::OpaqueBlack
+    })
 }
 
 /// The dimension a material slot binds (shaders/model_bindings.wgsl).

@@ -1153,3 +1153,38 @@ fn programs_without_light_inputs_show_their_albedo_unlit() {
         "Texture0 × colorSet2",
     );
 }
+
+/// "Clamp to border" returns the sampler's border colour outside 0–1: the emission map (black)
+/// stretched twice over the quad by CustomVector6 shows white on its right half with a white
+/// border, black with a black one, and the edge texel (black) with "clamp to edge".
+#[test]
+fn clamp_to_border_samples_the_border_colour() {
+    let render = |wrap: WrapMode, border: f32| {
+        let mut scene = Scene::default();
+        let mut m = unlit_material(&mut scene, "border", RenderPass::Opaque, [0, 0, 0], 255);
+        m.vectors[cv::UV_TRANSFORM_MAP1] = Some(Vec4::new(2.0, 1.0, 0.0, 0.0));
+        let mut s = smush_viewer::scene::material::default_sampler(false);
+        s.wraps = wrap;
+        s.wrapt = wrap;
+        // Nearest: with a 1-texel map, linear filtering would blend the border in everywhere.
+        s.min_filter = MinFilter::Nearest;
+        s.mag_filter = MagFilter::Nearest;
+        (s.border_color.r, s.border_color.g, s.border_color.b) = (border, border, border);
+        s.border_color.a = 1.0;
+        m.samplers[TextureSlot::Emi.index()] = Some(s);
+        add_quad(&mut scene, m, Vec3::ZERO, Vec2::splat(1.0));
+        let mut r = renderer();
+        let img = render_hdr(&mut r, &scene, &front_ortho(1.0), &settings(W, W));
+        let (left, right) = (
+            pixel(&img, W, W / 8, W / 2),
+            pixel(&img, W, W - W / 8, W / 2),
+        );
+        (left[0], right[0])
+    };
+    let (l, r) = render(WrapMode::ClampToBorder, 1.0);
+    assert!(l < 0.05 && r > 0.9, "white border: left {l}, right {r}");
+    let (_, r) = render(WrapMode::ClampToBorder, 0.0);
+    assert!(r < 0.05, "black border: right {r}");
+    let (_, r) = render(WrapMode::ClampToEdge, 1.0);
+    assert!(r < 0.05, "clamp to edge ignores the border: right {r}");
+}

@@ -80,7 +80,7 @@ fn texture_edit_rebinds_one_material(h: &mut Harness<'_, State>, emi: usize, lit
     assert_eq!(center_pixel(&h.state().1), lit, "undo restores the pixels");
 }
 
-/// Sampler5: wrap S (rebinds, no buffer) and LOD bias.
+/// Sampler5: wrap S (rebinds, no buffer), LOD bias, max anisotropy and border colour.
 fn sampler_edits(h: &mut Harness<'_, State>, emi: usize) {
     click(h, &format!("Sampler{emi}"));
     let base = counters::counts();
@@ -105,6 +105,25 @@ fn sampler_edits(h: &mut Harness<'_, State>, emi: usize) {
         (s.lod_bias - 2.0).abs() < 1e-6,
         "typed LOD bias: {}",
         s.lod_bias
+    );
+    // Max anisotropy and the border colour (what "Clamp to border" returns).
+    pick(h, &format!("Sampler{emi} max anisotropy"), "4");
+    let s = glow(h).samplers[emi].clone().expect("sampler");
+    assert_eq!(
+        s.max_anisotropy,
+        smush_viewer::scene::material::MaxAnisotropy::Four
+    );
+    let red = format!("Sampler{emi} border R");
+    h.get_by_label(&red).focus();
+    settle(h);
+    h.get_by_label(&red).type_text("0.5");
+    h.key_press(egui::Key::Enter);
+    settle(h);
+    let s = glow(h).samplers[emi].clone().expect("sampler");
+    assert!(
+        (s.border_color.r - 0.5).abs() < 1e-6,
+        "typed border red: {}",
+        s.border_color.r
     );
 }
 

@@ -4,7 +4,8 @@
 use super::params::doc_label;
 use super::Changed;
 use crate::scene::material::{
-    blend_presets, BlendFactor, CullMode, FillMode, MagFilter, MinFilter, SamplerData, WrapMode,
+    blend_presets, BlendFactor, CullMode, FillMode, MagFilter, MaxAnisotropy, MinFilter,
+    SamplerData, WrapMode,
 };
 use crate::scene::param_docs;
 use crate::scene::params::{TextureSlot, TEXTURE_COUNT};
@@ -220,6 +221,35 @@ fn sampler_editor(ui: &mut egui::Ui, sampler: &str, s: &mut SamplerData) {
         ui.label("LOD bias");
         ui.add(egui::DragValue::new(&mut s.lod_bias).speed(0.01))
             .accessible_name(format!("{sampler} LOD bias"));
+    });
+    enum_combo(
+        ui,
+        "Max anisotropy",
+        &format!("{sampler} max anisotropy"),
+        &mut s.max_anisotropy,
+        &[
+            (MaxAnisotropy::One, "1 (off)"),
+            (MaxAnisotropy::Two, "2"),
+            (MaxAnisotropy::Four, "4"),
+            (MaxAnisotropy::Eight, "8"),
+            (MaxAnisotropy::Sixteen, "16"),
+        ],
+    );
+    ui.horizontal(|ui| {
+        ui.label("Border").on_hover_text(
+            "The colour \"Clamp to border\" returns outside 0–1. The GPU offers transparent \
+                 black, opaque black and opaque white: the nearest is drawn.",
+        );
+        let c = &mut s.border_color;
+        for (v, n) in [
+            (&mut c.r, "R"),
+            (&mut c.g, "G"),
+            (&mut c.b, "B"),
+            (&mut c.a, "A"),
+        ] {
+            ui.add(egui::DragValue::new(v).speed(0.01).range(0.0..=1.0))
+                .accessible_name(format!("{sampler} border {n}"));
+        }
     });
 }
 
