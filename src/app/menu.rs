@@ -60,10 +60,31 @@ fn open_items(v: &mut Viewer, ui: &mut egui::Ui) {
     }
     if ui.button("Open folder…").clicked() {
         ui.close();
-        if let Some(d) = v.dialogs.open_folder() {
-            v.open(&d);
+        match v.dialogs.open_folder() {
+            Some(d) => v.open(&d),
+            // Without an XDG portal rfd returns at once, as for a cancel: say where else.
+            None => {
+                v.status = "no folder chosen (no dialog showed? type the path in File → \
+                            Open path)"
+                    .into()
+            }
         }
     }
+    // The fallback for machines where the platform dialog cannot open (no portal).
+    ui.horizontal(|ui| {
+        ui.label("Open path");
+        let field = ui.add(
+            egui::TextEdit::singleline(&mut v.open_path)
+                .hint_text("file or folder")
+                .desired_width(220.0),
+        );
+        let field = field.accessible_name("Path to open");
+        let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        if ui.button("Open").clicked() || entered {
+            ui.close();
+            open_typed_path(v);
+        }
+    });
     if ui.button("Open animation…").clicked() {
         ui.close();
         if let Some(f) = v.dialogs.open_file("animation", &["nuanmb"]) {
@@ -80,6 +101,23 @@ fn open_items(v: &mut Viewer, ui: &mut egui::Ui) {
             }
         }
     });
+}
+
+/// Opens File → Open path's text (`~/` is the home folder); a path that does not exist is
+/// reported, not opened.
+fn open_typed_path(v: &mut Viewer) {
+    let text = v.open_path.trim();
+    let path = match (text.strip_prefix("~/"), std::env::var_os("HOME")) {
+        (Some(rest), Some(home)) => std::path::PathBuf::from(home).join(rest),
+        _ => std::path::PathBuf::from(text),
+    };
+    if text.is_empty() {
+        v.status = "type a file or folder path first".into();
+    } else if path.exists() {
+        v.open(&path);
+    } else {
+        v.status = format!("no such file or folder: {}", path.display());
+    }
 }
 
 /// The screenshot command and its size and background options.

@@ -72,6 +72,8 @@ pub struct Viewer {
     /// Animations asked for (menu, drop, timeline) and opened at the next frame.
     pending_animation: Option<PathBuf>,
     watcher: Option<FileWatcher>,
+    /// The text of File → Open path.
+    pub open_path: String,
     /// Whether the watcher wakes the window yet (set at the first frame).
     waker_set: bool,
     /// Files this process just wrote, with when: their change events are not reloads.
@@ -123,6 +125,7 @@ impl Viewer {
             pending_animation: None,
             watcher: FileWatcher::new().ok(),
             waker_set: false,
+            open_path: String::new(),
             written: Vec::new(),
             last_size: (0, 0),
         }

@@ -644,6 +644,39 @@ fn messages_list_load_warnings_and_findings_and_mark_the_material() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// File → Open path, the way in where the platform dialog cannot open (no XDG portal): a typed
+/// folder opens; a path that does not exist is reported and opens nothing.
+#[test]
+fn a_typed_path_opens_from_the_file_menu() {
+    let dir = temp_dir("open_path");
+    SampleFolder::new(1, 1).unwrap().write(&dir).unwrap();
+    let mut h = harness(|r| Viewer::new(r, &[]));
+    settle(&mut h);
+    assert_eq!(h.state().0.docs.len(), 1, "the demo");
+    let typed = |h: &mut Harness<'_, State>, text: &str| {
+        click(h, "File");
+        h.get_by_label("Path to open").focus();
+        settle(h);
+        h.get_by_label("Path to open").type_text(text);
+        settle(h);
+        click(h, "Open");
+    };
+    typed(&mut h, &dir.join("nothing_here").display().to_string());
+    assert!(
+        h.state().0.status.starts_with("no such file or folder"),
+        "{}",
+        h.state().0.status
+    );
+    assert_eq!(h.state().0.docs.len(), 1);
+    h.state_mut().0.open_path.clear();
+    typed(&mut h, &dir.display().to_string());
+    step_until(&mut h, "the typed folder opens", |v| {
+        !v.is_loading() && v.docs.len() == 2
+    });
+    assert_eq!(h.state().0.docs[1].path.as_deref(), Some(dir.as_path()));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn the_prm_converters_edit_customvector47_and_draw_their_labels() {
     let mut scene = one_quad();
