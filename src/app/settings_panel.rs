@@ -73,11 +73,19 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
 
 /// Debug mode and channel mask.
 fn debug_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
+    // Grouped by what the modes show and named by meaning; the tooltip gives the name
+    // `render --debug-mode` takes.
     egui::ComboBox::from_label("Debug mode")
-        .selected_text(s.debug_mode.name())
+        .selected_text(s.debug_mode.label())
+        .height(480.0)
         .show_ui(ui, |ui| {
-            for m in DebugMode::all() {
-                ui.selectable_value(&mut s.debug_mode, m, m.name());
+            let all = DebugMode::all();
+            for group in DebugMode::GROUPS {
+                ui.label(egui::RichText::new(group).strong());
+                for m in all.iter().filter(|m| m.group() == group) {
+                    ui.selectable_value(&mut s.debug_mode, *m, m.label())
+                        .on_hover_text(format!("render --debug-mode {}", m.name()));
+                }
             }
         });
     ui.horizontal(|ui| {

@@ -89,6 +89,91 @@ impl DebugMode {
         }
     }
 
+    /// The group the viewer lists the mode under.
+    pub fn group(self) -> &'static str {
+        match self {
+            DebugMode::Shaded
+            | DebugMode::Basic
+            | DebugMode::Unlit
+            | DebugMode::Albedo
+            | DebugMode::ShaderComplexity => "Shading",
+            DebugMode::Normals | DebugMode::Bitangents => "Surface vectors",
+            DebugMode::Position0 | DebugMode::Normal0 | DebugMode::Tangent0 => "Vertex attributes",
+            DebugMode::Texture(_) => "Textures",
+            DebugMode::Uv(_) => "UV sets",
+            DebugMode::ColorSet(_) | DebugMode::ColorSetRaw(_) => "Colour sets",
+        }
+    }
+
+    /// The groups in the order the viewer lists them.
+    pub const GROUPS: [&'static str; 6] = [
+        "Shading",
+        "Surface vectors",
+        "Vertex attributes",
+        "Textures",
+        "UV sets",
+        "Colour sets",
+    ];
+
+    /// What the viewer calls the mode: the game's name with what it holds
+    /// (material_facts §2 and §4: "Texture6 (PRM)", "colorSet5 (layer blend)").
+    pub fn label(self) -> String {
+        const TEXTURES: [&str; 17] = [
+            "Col",
+            "Col layer 2",
+            "irradiance cube",
+            "baked AO",
+            "NOR",
+            "Emi",
+            "PRM",
+            "specular cube",
+            "diffuse cube",
+            "baked light",
+            "diffuse layer 1",
+            "diffuse layer 2",
+            "diffuse layer 3",
+            "projection light",
+            "Emi layer 2",
+            "shadow",
+            "ink NOR",
+        ];
+        const COLOR_SETS: [&str; 7] = [
+            "vertex colour",
+            "baked light",
+            "vertex colour 2",
+            "specular tint?",
+            "layer blend",
+            "plant warp",
+            "fog",
+        ];
+        let uv = ["map1", "uvSet", "uvSet1", "uvSet2", "bake1"];
+        match self {
+            DebugMode::Shaded => "Shaded (the game's look)".into(),
+            DebugMode::Basic => "Basic (plain lighting)".into(),
+            DebugMode::Unlit => "Unlit".into(),
+            DebugMode::Albedo => "Albedo".into(),
+            DebugMode::ShaderComplexity => "Shader complexity".into(),
+            DebugMode::Normals => "Normals (after NOR)".into(),
+            DebugMode::Bitangents => "Bitangents".into(),
+            DebugMode::Position0 => "Position0".into(),
+            DebugMode::Normal0 => "Normal0".into(),
+            DebugMode::Tangent0 => "Tangent0".into(),
+            DebugMode::Texture(n) => {
+                let n = n.min(16);
+                format!("Texture{n} ({})", TEXTURES[n as usize])
+            }
+            DebugMode::Uv(n) => format!("{} (test pattern)", uv[n.min(4) as usize]),
+            DebugMode::ColorSet(n) => {
+                let n = n.clamp(1, 7);
+                format!("colorSet{n} ({})", COLOR_SETS[n as usize - 1])
+            }
+            DebugMode::ColorSetRaw(n) => {
+                let n = n.clamp(1, 7);
+                format!("colorSet{n} raw ({})", COLOR_SETS[n as usize - 1])
+            }
+        }
+    }
+
     /// Parses a mode name (case-insensitive), as listed by [`DebugMode::all`].
     pub fn parse(s: &str) -> Result<Self, SceneError> {
         let lower = s.to_ascii_lowercase();
@@ -198,5 +283,27 @@ impl Toggles {
         ]
         .iter()
         .fold(0, |m, (on, bit)| if *on { m | bit } else { m })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_debug_mode_is_grouped_and_named_by_meaning() {
+        let all = DebugMode::all();
+        let mut labels: Vec<String> = all.iter().map(|m| m.label()).collect();
+        for m in &all {
+            assert!(DebugMode::GROUPS.contains(&m.group()), "{m:?}");
+        }
+        assert_eq!(DebugMode::Texture(6).label(), "Texture6 (PRM)");
+        assert_eq!(DebugMode::Texture(4).label(), "Texture4 (NOR)");
+        assert_eq!(DebugMode::ColorSet(5).label(), "colorSet5 (layer blend)");
+        assert_eq!(DebugMode::Uv(4).label(), "bake1 (test pattern)");
+        labels.sort();
+        let n = labels.len();
+        labels.dedup();
+        assert_eq!(labels.len(), n, "labels are unique");
     }
 }

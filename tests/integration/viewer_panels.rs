@@ -163,7 +163,7 @@ fn the_debug_mode_combo_switches_the_view_and_the_pixels() {
     );
 
     // Normals: the +Z quad's normal (0, 0, 1) shows as (0.5, 0.5, 1).
-    pick(&mut h, "Debug mode", "normals");
+    pick(&mut h, "Debug mode", "Normals (after NOR)");
     assert_eq!(h.state().0.options.settings.debug_mode, DebugMode::Normals);
     let n = center(&frame(&h));
     assert_eq!(n[2], 255, "normal z = 1: {n:?}");
@@ -173,12 +173,12 @@ fn the_debug_mode_combo_switches_the_view_and_the_pixels() {
     );
 
     // Albedo: the emission-only material's albedo is black.
-    pick(&mut h, "Debug mode", "albedo");
+    pick(&mut h, "Debug mode", "Albedo");
     assert_eq!(h.state().0.options.settings.debug_mode, DebugMode::Albedo);
     let a = center(&frame(&h));
     assert_eq!(&a[..3], &[0, 0, 0], "black albedo: {a:?}");
 
-    pick(&mut h, "Debug mode", "shaded");
+    pick(&mut h, "Debug mode", "Shaded (the game's look)");
     assert_eq!(h.state().0.options.settings.debug_mode, DebugMode::Shaded);
     assert_same(&frame(&h), &shaded, "back to shaded");
     assert_no_gpu_errors(&h.state().1);
