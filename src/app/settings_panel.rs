@@ -74,9 +74,10 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
 /// Debug mode and channel mask.
 fn debug_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
     // Grouped by what the modes show and named by meaning; the tooltip gives the name
-    // `render --debug-mode` takes.
+    // `render --debug-mode` takes, which the closed box shows (short: a long label there
+    // widened the panel and moved the viewport).
     egui::ComboBox::from_label("Debug mode")
-        .selected_text(s.debug_mode.label())
+        .selected_text(s.debug_mode.name())
         .height(480.0)
         .show_ui(ui, |ui| {
             let all = DebugMode::all();
