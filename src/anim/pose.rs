@@ -192,7 +192,7 @@ impl Skeleton {
     /// The rest pose (what a model shows with no animation): skinning matrices are identity.
     /// Helper bones are not applied: this is the pose the files store.
     pub fn rest_pose(&self) -> Pose {
-        Pose::from_local(self, self.rest_local.clone())
+        Pose::from_local(self, self.rest_local.clone(), None)
     }
 
     /// The pose at `frame` (clamped to the animation; [`Animation::clamp`] says whether it was),
@@ -235,12 +235,7 @@ impl Skeleton {
                     * Mat4::from_scale(t.scale)
             })
             .collect();
-        let mut pose = Pose::from_local(self, local);
-        if let Some(h) = &self.helpers {
-            h.apply(&self.order, &self.parents, &mut pose.local, &mut pose.world);
-            pose.update_skinning(self);
-        }
-        pose
+        Pose::from_local(self, local, self.helpers.as_ref())
     }
 
     /// Bones the animation's transform tracks name but the skeleton lacks (ignored when
@@ -294,8 +289,13 @@ pub struct Pose {
 }
 
 impl Pose {
-    fn from_local(skel: &Skeleton, local: Vec<Mat4>) -> Pose {
-        let world = world_of(&skel.order, &skel.parents, &local);
+    /// The pose of `local`, with `helpers`' constraints applied before the skinning matrices
+    /// are made (once).
+    fn from_local(skel: &Skeleton, mut local: Vec<Mat4>, helpers: Option<&HelperBones>) -> Pose {
+        let mut world = world_of(&skel.order, &skel.parents, &local);
+        if let Some(h) = helpers {
+            h.apply(&skel.order, &skel.parents, &mut local, &mut world);
+        }
         let mut pose = Pose {
             local,
             world,

@@ -101,10 +101,17 @@ impl Document {
                     .find(|(merged, _)| *merged == m.label)
             })
             .map_or(m.label.as_str(), |(_, own)| own.as_str());
-        let subject = format!("material '{own}'");
+        // Subjects read `material 'LABEL'` (validate::check); compared without formatting one
+        // per material per frame.
+        let names_own = |f: &&crate::validate::check::Finding| {
+            f.subject
+                .strip_prefix("material '")
+                .and_then(|s| s.strip_suffix('\''))
+                == Some(own)
+        };
         self.findings
             .iter()
-            .filter(|f| f.subject == subject)
+            .filter(names_own)
             .filter(|f| part.is_none_or(|p| f.file.starts_with(&p.dir)))
             .collect()
     }

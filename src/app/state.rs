@@ -170,13 +170,9 @@ impl Viewer {
                 }
             }
         }
-        let (tx, rx) = channel();
         let p = path.to_path_buf();
-        std::thread::spawn(move || {
-            let _ = tx.send(load_scene(&p));
-        });
+        self.load_in_background(path, move || load_scene(&p));
         self.status = format!("loading {} …", path.display());
-        self.loading.push((path.to_path_buf(), rx));
         if remember {
             self.remember(path);
         }
@@ -185,13 +181,22 @@ impl Viewer {
     /// Starts loading model folders `dirs` as one scene (the first names the document).
     pub fn open_group(&mut self, dirs: &[PathBuf]) {
         let Some(first) = dirs.first() else { return };
-        let (tx, rx) = channel();
         let all = dirs.to_vec();
-        std::thread::spawn(move || {
-            let _ = tx.send(load_group(&all));
-        });
+        self.load_in_background(first, move || load_group(&all));
         self.status = format!("loading {} folders as one scene …", dirs.len());
-        self.loading.push((first.clone(), rx));
+    }
+
+    /// Runs `load` on a worker thread; its scene opens as document `path` when it arrives.
+    fn load_in_background(
+        &mut self,
+        path: &Path,
+        load: impl FnOnce() -> crate::Result<Scene> + Send + 'static,
+    ) {
+        let (tx, rx) = channel();
+        std::thread::spawn(move || {
+            let _ = tx.send(load());
+        });
+        self.loading.push((path.to_path_buf(), rx));
     }
 
     /// Puts `path` first in File → Recent, absolute (a relative path means nothing once the

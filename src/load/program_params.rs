@@ -35,11 +35,11 @@ pub fn fill_program_params(m: &mut Material) {
     for i in 0..m.textures.len() {
         if p.reads_texture(i) {
             if m.textures[i].is_none() {
-                m.textures[i] = slot_from_index(i).map(|s| s.default_texture().to_string());
+                m.textures[i] = TextureSlot::from_index(i).map(|s| s.default_texture().to_string());
             }
             if m.samplers[i].is_none() {
                 m.samplers[i] = Some(default_sampler(
-                    slot_from_index(i).is_some_and(|s| s.is_cube()),
+                    TextureSlot::from_index(i).is_some_and(|s| s.is_cube()),
                 ));
             }
         } else {
@@ -57,29 +57,4 @@ pub fn fill_program_params(m: &mut Material) {
     {
         m.rasterizer_state = Some(Default::default());
     }
-}
-
-pub fn slot_from_index(i: usize) -> Option<TextureSlot> {
-    use TextureSlot::*;
-    [
-        Col,
-        Col2,
-        IrradianceCube,
-        BakedAo,
-        Nor,
-        Emi,
-        Prm,
-        SpecularCube,
-        DiffuseCube,
-        BakeLit,
-        Diffuse,
-        Diffuse2,
-        Diffuse3,
-        ProjectionLight,
-        Emi2,
-        Shadow,
-        InkNor,
-    ]
-    .get(i)
-    .copied()
 }

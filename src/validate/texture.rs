@@ -3,7 +3,6 @@
 use super::check::{CheckReport, Severity};
 use crate::gpu::textures::texture_key;
 use crate::load::model_folder::{ModelFolder, MATL_FILE};
-use crate::load::program_params::slot_from_index;
 use crate::scene::params::{default_texture_rgba, TextureSlot, REPLACE_CUBEMAP};
 use crate::scene::{Material, TextureDimension};
 use crate::shader_db::Program;
@@ -67,7 +66,8 @@ pub fn check_textures(
         subject: format!("material '{}'", m.label),
     };
     for (i, name) in m.textures.iter().enumerate() {
-        let (Some(name), Some(slot)) = (name, slot_from_index(i)) else {
+        let (Some(name), Some(slot)) = (name, crate::scene::params::TextureSlot::from_index(i))
+        else {
             continue;
         };
         if program.reads_texture(i) {

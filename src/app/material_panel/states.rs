@@ -117,7 +117,7 @@ fn texture_row(
     let name = format!("Texture{i}");
     ui.horizontal(|ui| {
         doc_label(ui, &name, param_docs::texture(i), used);
-        let slot = crate::load::program_params::slot_from_index(i);
+        let slot = crate::scene::params::TextureSlot::from_index(i);
         let current = texture_combo(ui, &name, i, m.textures[i].clone(), slot, folder);
         if current != m.textures[i] {
             if current.is_some() && m.samplers[i].is_none() {
