@@ -383,8 +383,10 @@ fn a_fighters_folders_of_one_slot_open_as_one_scene() {
     click(&mut h, "Document");
     click(&mut h, &other);
     assert_eq!(h.state().0.status, format!("showing {other}"));
-    click(&mut h, "Document");
-    click(&mut h, "c00: body + sword");
+    if h.state().0.active != group {
+        click(&mut h, "Document");
+        click(&mut h, "c00: body + sword");
+    }
     assert_eq!(h.state().0.active, group);
     // The body's animation (opened first: the timeline takes its height from the viewport).
     let anim = model.join("body/c00").join(sample::ANIM_FILE);
