@@ -3,6 +3,8 @@
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
+pub mod query;
+
 const TABLE: &str = include_str!("../../assets/shader_programs.txt");
 
 /// Kind of a required parameter.
@@ -168,6 +170,21 @@ impl ShaderDatabase {
 
     pub fn is_empty(&self) -> bool {
         self.programs.is_empty()
+    }
+
+    /// Every vertex attribute name some program requires, sorted (found once).
+    pub fn attribute_names(&'static self) -> &'static [String] {
+        static NAMES: OnceLock<Vec<String>> = OnceLock::new();
+        NAMES.get_or_init(|| {
+            let mut names: Vec<String> = self
+                .programs
+                .values()
+                .flat_map(|p| p.attributes.iter().map(|(a, _)| a.clone()))
+                .collect();
+            names.sort();
+            names.dedup();
+            names
+        })
     }
 
     /// The first program (in name order) matching a predicate.
