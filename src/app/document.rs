@@ -11,6 +11,12 @@ pub struct Document {
     pub gpu: GpuScene,
     /// The materials as last loaded or saved, for the modified marker.
     pub saved: Vec<crate::scene::Material>,
+    /// Per material now: its index in `saved` (`None`: added since). Identity until the list
+    /// changes; it tells a moved material from an edited one and finds a renamed one's entry.
+    pub origin: Vec<Option<usize>>,
+    /// Per scene mesh: the material label it had when last loaded or saved; the mesh
+    /// assignment `model.numdlb` needs follows from it ([`Document::mesh_relabels`]).
+    pub saved_mesh_labels: Vec<Option<String>>,
     /// Where a model without a file (the demo) saves its materials JSON, once asked.
     pub save_as: Option<PathBuf>,
     /// The animation playing on the model, if one was opened.
@@ -45,6 +51,8 @@ impl Document {
             motion,
             path,
             saved: scene.materials.clone(),
+            origin: (0..scene.materials.len()).map(Some).collect(),
+            saved_mesh_labels: mesh_labels(&scene),
             save_as: None,
             scene,
             gpu,
@@ -64,22 +72,73 @@ impl Document {
         }
     }
 
+    /// Whether material `i` differs from what was saved (an added one always does).
     pub fn material_modified(&self, i: usize) -> bool {
-        self.saved.get(i) != self.scene.materials.get(i)
+        let saved = self
+            .origin
+            .get(i)
+            .copied()
+            .flatten()
+            .and_then(|o| self.saved.get(o));
+        saved.is_none() || saved != self.scene.materials.get(i)
     }
 
     pub fn is_modified(&self) -> bool {
-        self.saved != self.scene.materials
+        self.saved != self.scene.materials || self.saved_mesh_labels != mesh_labels(&self.scene)
     }
 
-    /// Materials renamed since the last load or save, as (old label, new label).
+    /// Materials renamed since the last load or save, as (old label, new label): what finds a
+    /// renamed material's original `model.numatb` entry.
     pub fn renames(&self) -> Vec<(String, String)> {
-        self.saved
+        self.origin
             .iter()
             .zip(&self.scene.materials)
+            .filter_map(|(o, m)| Some((self.saved.get((*o)?)?, m)))
             .filter(|(a, b)| a.label != b.label)
             .map(|(a, b)| (a.label.clone(), b.label.clone()))
             .collect()
+    }
+
+    /// How the meshes' material labels changed since the last load or save, as (old, new)
+    /// label pairs for `model.numdlb`: a rename, or a deleted material's meshes moved to
+    /// another. Meshes move as a whole label group, so one old label has one new one.
+    pub fn mesh_relabels(&self) -> Vec<(String, String)> {
+        let mut pairs: Vec<(String, String)> = Vec::new();
+        for (old, mesh) in self.saved_mesh_labels.iter().zip(&self.scene.meshes) {
+            let (Some(old), Some(new)) = (old, &mesh.material) else {
+                continue;
+            };
+            if old != new && !pairs.iter().any(|(o, _)| o == old) {
+                pairs.push((old.clone(), new.clone()));
+            }
+        }
+        pairs
+    }
+
+    /// The material list as it is now, for an undo step.
+    pub fn layout(&self) -> Layout {
+        Layout {
+            materials: self.scene.materials.clone(),
+            mesh_materials: mesh_labels(&self.scene),
+            origin: self.origin.clone(),
+        }
+    }
+
+    /// Cheap (CPU): makes `layout` the scene's material list and mesh assignment; the caller
+    /// rebuilds the GPU materials ([`Renderer::rebuild_materials`]).
+    pub fn set_layout(&mut self, layout: Layout) {
+        for (mesh, label) in self.scene.meshes.iter_mut().zip(layout.mesh_materials) {
+            mesh.material = label;
+        }
+        self.scene.materials = layout.materials;
+        self.origin = layout.origin;
+    }
+
+    /// What was written is now the saved state.
+    pub fn mark_saved(&mut self) {
+        self.saved = self.scene.materials.clone();
+        self.origin = (0..self.saved.len()).map(Some).collect();
+        self.saved_mesh_labels = mesh_labels(&self.scene);
     }
 
     /// Why material labels cannot be edited here, or `None` when they can.
@@ -125,6 +184,21 @@ impl Document {
             .filter(|&m| self.scene.meshes[m].material.as_deref() == Some(label))
             .collect()
     }
+}
+
+/// A document's material list and which material each mesh uses: what a structural edit
+/// (add, duplicate, delete, move) changes, kept whole in its undo step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Layout {
+    pub materials: Vec<crate::scene::Material>,
+    /// Per scene mesh, its material label.
+    pub mesh_materials: Vec<Option<String>>,
+    /// [`Document::origin`].
+    pub origin: Vec<Option<usize>>,
+}
+
+fn mesh_labels(scene: &Scene) -> Vec<Option<String>> {
+    scene.meshes.iter().map(|m| m.material.clone()).collect()
 }
 
 /// Material labels can be edited only in a model folder, whose `model.numdlb` (the mesh →

@@ -41,6 +41,13 @@ impl Playback {
         }
     }
 
+    /// Cheap (CPU): binds the tracks again after the material list changed (material tracks
+    /// name their material by index); the next frame is written again.
+    pub fn rebind(&mut self, scene: &crate::scene::Scene, gpu: &crate::render::GpuScene) {
+        self.bound = BoundAnimation::new(self.bound.animation.clone(), scene, gpu);
+        self.applied = None;
+    }
+
     pub fn final_frame(&self) -> f32 {
         self.bound.animation.final_frame
     }

@@ -1,6 +1,7 @@
 //! Saving materials from the viewer. A model folder saves its `model.numatb` (through
 //! ssbh_data, atomically, the original kept once as `model.numatb.bak`: `load::save`), and its
-//! `model.numdlb` too when a material was renamed (the meshes follow the new label); a glTF or
+//! `model.numdlb` too when meshes changed material label (a rename, or a deleted material's
+//! meshes moved to another); a glTF or
 //! the demo scene saves `<model>.materials.json` (the demo: where the user chose, asked once) in
 //! ssbh_data_json's format, which
 //! `render --materials` and `view` read back. Parameters the editor does not model
@@ -15,12 +16,14 @@ use std::path::{Path, PathBuf};
 pub trait MaterialSaver {
     /// Writes the materials of the model at `model` (or of a demo scene with no path) and
     /// returns the files written, the material file first. `renames` lists the materials
-    /// relabelled since the last save as (old, new): the mesh assignments follow them.
+    /// relabelled since the last save as (old, new), to find their original entries;
+    /// `mesh_relabels` the (old, new) material labels of the meshes, for the mesh assignment.
     fn save(
         &self,
         model: Option<&Path>,
         materials: &[Material],
         renames: &[(String, String)],
+        mesh_relabels: &[(String, String)],
     ) -> Result<Vec<PathBuf>>;
 }
 
@@ -34,21 +37,22 @@ impl MaterialSaver for JsonSaver {
         model: Option<&Path>,
         materials: &[Material],
         renames: &[(String, String)],
+        mesh_relabels: &[(String, String)],
     ) -> Result<Vec<PathBuf>> {
         if let Some(dir) = model.filter(|m| m.join("model.numatb").is_file()) {
             let path = dir.join("model.numatb");
             let modl = dir.join("model.numdlb");
-            if !renames.is_empty() && !modl.is_file() {
+            if !mesh_relabels.is_empty() && !modl.is_file() {
                 return Err(AppError::RenameWithoutMeshes(modl).into());
             }
             save_numatb(&path, materials, renames)?;
-            if renames.is_empty() {
+            if mesh_relabels.is_empty() {
                 return Ok(vec![path]);
             }
-            save_numdlb_renames(&modl, renames)?;
+            save_numdlb_renames(&modl, mesh_relabels)?;
             return Ok(vec![path, modl]);
         }
-        if !renames.is_empty() {
+        if !renames.is_empty() || !mesh_relabels.is_empty() {
             return Err(AppError::RenameNeedsModelFolder.into());
         }
         let path = json_path(model);
@@ -116,7 +120,7 @@ mod tests {
         let before = std::fs::read(dir.join("model.numatb")).expect("numatb");
         scene.materials[0].vectors[3] = Some(Vec4::new(0.25, 0.5, 0.75, 1.0));
         let written = JsonSaver
-            .save(Some(&dir), &scene.materials, &[])
+            .save(Some(&dir), &scene.materials, &[], &[])
             .expect("save");
         assert_eq!(written, vec![dir.join("model.numatb")]);
         assert_eq!(

@@ -1,7 +1,7 @@
 //! The viewer's state and its frame: menus, panels, viewport, shortcuts, loading, reloading
 //! and the unsaved-changes prompt. Free of eframe so tests drive it with egui_kittest.
 use super::camera::OrbitCamera;
-use super::document::{load_group, load_scene, Document};
+use super::document::{load_group, load_scene, Document, Layout};
 use super::history::History;
 use super::material_panel::MaterialPanel;
 use super::save::{JsonSaver, MaterialSaver};
@@ -499,13 +499,66 @@ impl Viewer {
 
     pub fn undo(&mut self, renderer: &mut Renderer) {
         if let Some(c) = self.history.undo() {
-            self.set_material(renderer, c.doc, c.material, c.to);
+            self.apply_change(renderer, c);
         }
     }
 
     pub fn redo(&mut self, renderer: &mut Renderer) {
         if let Some(c) = self.history.redo() {
-            self.set_material(renderer, c.doc, c.material, c.to);
+            self.apply_change(renderer, c);
+        }
+    }
+
+    fn apply_change(&mut self, renderer: &mut Renderer, c: super::history::Change) {
+        match c {
+            super::history::Change::Material {
+                doc, material, to, ..
+            } => self.set_material(renderer, doc, material, to),
+            super::history::Change::Layout { doc, to } => self.set_layout(renderer, doc, *to),
+        }
+    }
+
+    /// Costly (rebuilds the document's GPU materials): makes `layout` document `doc`'s
+    /// material list. The selection follows the material it showed, when it is still there.
+    pub fn set_layout(&mut self, renderer: &mut Renderer, doc: usize, layout: Layout) {
+        let Some(d) = self.docs.get_mut(doc) else {
+            return;
+        };
+        let selected = self
+            .panel
+            .selected
+            .and_then(|i| d.scene.materials.get(i))
+            .map(|m| m.label.clone());
+        d.set_layout(layout);
+        let warnings = renderer.rebuild_materials(&mut d.gpu, &d.scene);
+        for w in warnings {
+            self.messages
+                .push(super::messages::Level::Warning, "materials", w);
+        }
+        if let Some(p) = &mut d.playback {
+            // Material tracks are bound by index.
+            p.rebind(&d.scene, &d.gpu);
+        }
+        if doc == self.active {
+            self.panel.selected = selected.and_then(|l| d.scene.material_index(&l));
+        }
+        self.redraw = true;
+    }
+
+    /// A change of the active document's material list from the panel: applied and recorded
+    /// as one undo step; `select` is the material to show afterwards.
+    pub fn edit_layout(&mut self, renderer: &mut Renderer, layout: Layout, select: Option<usize>) {
+        let doc = self.active;
+        let Some(before) = self.docs.get(doc).map(Document::layout) else {
+            return;
+        };
+        if before == layout {
+            return;
+        }
+        self.history.record_layout(doc, before, layout.clone());
+        self.set_layout(renderer, doc, layout);
+        if select.is_some() {
+            self.panel.selected = select;
         }
     }
 
@@ -522,9 +575,11 @@ impl Viewer {
             }
         }
         let renames = d.renames();
+        let relabels = d.mesh_relabels();
         let files = if d.scene.parts.is_empty() {
             let target = d.path.as_deref().or(d.save_as.as_deref());
-            self.saver.save(target, &d.scene.materials, &renames)?
+            self.saver
+                .save(target, &d.scene.materials, &renames, &relabels)?
         } else {
             // Each folder of the scene whose materials changed saves its own, under its own
             // names (renames are blocked here, so there are none).
@@ -535,7 +590,7 @@ impl Viewer {
                     continue;
                 }
                 let own = part.own_materials(&d.scene.materials);
-                match self.saver.save(Some(&part.dir), &own, &[]) {
+                match self.saver.save(Some(&part.dir), &own, &[], &[]) {
                     Ok(f) => {
                         // That folder is saved even if a later one fails.
                         if let (Some(saved), Some(now)) =
@@ -554,7 +609,7 @@ impl Viewer {
             }
             files
         };
-        d.saved = d.scene.materials.clone();
+        d.mark_saved();
         let now = std::time::Instant::now();
         self.written.extend(files.iter().map(|f| (f.clone(), now)));
         let names: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();

@@ -33,6 +33,9 @@ pub struct GpuScene {
     /// Whether a drawn material's program receives shadows (the shadow pass runs only then).
     pub receives_shadow: bool,
     pub meshes: Vec<GpuMesh>,
+    /// Per GPU mesh: its index in `Scene::meshes` (a mesh that failed its check is not
+    /// uploaded, so the two lists can differ).
+    pub mesh_sources: Vec<usize>,
     pub materials: Vec<GpuMaterial>,
     /// Per material: the pipeline key and the pass it draws in.
     pub material_state: Vec<(PipelineKey, RenderPass)>,
@@ -65,6 +68,25 @@ pub(super) fn drawn_bounds(meshes: &[GpuMesh]) -> Option<(glam::Vec3, glam::Vec3
         .filter(|m| m.material.is_some())
         .filter_map(|m| m.world_bounds)
         .reduce(crate::anim::bounds::union)
+}
+
+/// Whether a material's program receives shadows (the shadow pass runs only then).
+pub(super) fn receives_shadow(materials: &[Material]) -> bool {
+    materials.iter().any(|m| {
+        crate::shader_db::ShaderDatabase::get()
+            .program(&m.shader.program)
+            .is_some_and(|p| p.receives_shadow)
+    })
+}
+
+/// The scene's own MSAA need: alpha-to-coverage needs 4 samples, so the whole frame gets 4
+/// when one material uses it.
+pub(super) fn scene_samples(materials: &[Material]) -> u32 {
+    if materials.iter().any(|m| m.blend().alpha_sample_to_coverage) {
+        4
+    } else {
+        1
+    }
 }
 
 pub struct Renderer {
@@ -206,15 +228,7 @@ impl Renderer {
         let mut materials = Vec::new();
         let mut material_state = Vec::new();
         // Alpha-to-coverage needs MSAA: the whole frame gets 4 samples when one material uses it.
-        let sample_count = if scene
-            .materials
-            .iter()
-            .any(|m| m.blend().alpha_sample_to_coverage)
-        {
-            4
-        } else {
-            1
-        };
+        let sample_count = scene_samples(&scene.materials);
         for m in &scene.materials {
             let ((gpu, state), error) =
                 scoped(&device, || self.build_material(m, &textures, sample_count));
@@ -230,8 +244,9 @@ impl Renderer {
             material_state.push(state);
         }
         let mut meshes = Vec::new();
+        let mut mesh_sources = Vec::new();
         let mut uploaded = Vec::new();
-        for mesh in &scene.meshes {
+        for (source, mesh) in scene.meshes.iter().enumerate() {
             if let Err(e) = mesh.check() {
                 warnings.push(e.to_string());
                 continue;
@@ -249,6 +264,7 @@ impl Renderer {
                 ));
             }
             let (vertices, bits) = crate::gpu::mesh::interleave(mesh);
+            mesh_sources.push(source);
             meshes.push(GpuMesh::from_vertices(
                 &self.ctx.device,
                 &self.mesh_layout,
@@ -268,15 +284,12 @@ impl Renderer {
             .collect();
         let bounds = drawn_bounds(&meshes);
         static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
-        let receives_shadow = scene.materials.iter().any(|m| {
-            crate::shader_db::ShaderDatabase::get()
-                .program(&m.shader.program)
-                .is_some_and(|p| p.receives_shadow)
-        });
+        let receives_shadow = receives_shadow(&scene.materials);
         GpuScene {
             id: NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             receives_shadow,
             meshes,
+            mesh_sources,
             materials,
             material_state,
             textures,

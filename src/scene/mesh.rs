@@ -78,6 +78,25 @@ pub struct Mesh {
 }
 
 impl Mesh {
+    /// Whether the mesh has the game's vertex attribute `name` (`map1`, `colorSet5`,
+    /// `Normal0`…); `None` for one this viewer does not keep (`colorSet2_1`…) or that the game
+    /// makes at run time (`ink_color_set`), which cannot be checked.
+    pub fn has_attribute(&self, name: &str) -> Option<bool> {
+        if let Some(set) = UvSet::ALL.into_iter().find(|s| s.name() == name) {
+            return Some(self.uvs[set as usize].is_some());
+        }
+        match name {
+            "Position0" => return Some(!self.positions.is_empty()),
+            "Normal0" => return Some(self.normals.is_some()),
+            "Tangent0" => return Some(self.tangents.is_some()),
+            _ => {}
+        }
+        let n: usize = name.strip_prefix("colorSet")?.parse().ok()?;
+        (1..=7)
+            .contains(&n)
+            .then(|| self.color_sets[n - 1].is_some())
+    }
+
     pub fn new(name: &str) -> Self {
         Mesh {
             name: name.to_string(),

@@ -31,5 +31,6 @@ mod shards;
 mod viewer;
 mod viewer_anim;
 mod viewer_features;
+mod viewer_list;
 mod viewer_panels;
 mod viewer_states;

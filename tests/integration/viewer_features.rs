@@ -470,7 +470,7 @@ fn a_model_changed_on_disk_reloads_or_asks_when_edited() {
     // Unedited: another program rewrites the numatb, and the scene follows.
     let outside = Vec4::new(0.2, 0.4, 0.6, 1.0);
     on_disk[0].vectors[cv::EMISSION_COLOR] = Some(outside);
-    JsonSaver.save(Some(&dir), &on_disk, &[]).unwrap();
+    JsonSaver.save(Some(&dir), &on_disk, &[], &[]).unwrap();
     step_until(&mut h, "the reload", |v| {
         !v.is_loading() && cv3(v, 0) == Some(outside)
     });
@@ -483,7 +483,7 @@ fn a_model_changed_on_disk_reloads_or_asks_when_edited() {
     let mine = Vec4::new(0.9, 0.1, 0.1, 1.0);
     edit_cv3(&mut h, mine);
     on_disk[0].vectors[cv::EMISSION_COLOR] = Some(Vec4::new(0.3, 0.3, 0.3, 1.0));
-    JsonSaver.save(Some(&dir), &on_disk, &[]).unwrap();
+    JsonSaver.save(Some(&dir), &on_disk, &[], &[]).unwrap();
     step_until(&mut h, "the reload prompt", |v| v.prompt.is_some());
     assert!(
         matches!(&h.state().0.prompt, Some(Prompt::Reload { doc: 0, .. })),
@@ -504,7 +504,7 @@ fn a_model_changed_on_disk_reloads_or_asks_when_edited() {
     // Asked again, "Reload" drops the edits for what is on disk.
     let theirs = Vec4::new(0.7, 0.6, 0.5, 1.0);
     on_disk[0].vectors[cv::EMISSION_COLOR] = Some(theirs);
-    JsonSaver.save(Some(&dir), &on_disk, &[]).unwrap();
+    JsonSaver.save(Some(&dir), &on_disk, &[], &[]).unwrap();
     step_until(&mut h, "the second prompt", |v| v.prompt.is_some());
     h.get_by_label("Reload (drop my edits)").click();
     settle(&mut h);
@@ -574,7 +574,7 @@ fn a_file_change_requests_a_repaint_without_input() {
     assert!(!h.ctx.has_requested_repaint(), "idle after settling");
     let mut on_disk = smush_viewer::load::load_model(&dir).unwrap().materials;
     on_disk[0].vectors[cv::EMISSION_COLOR] = Some(Vec4::new(0.1, 0.2, 0.3, 1.0));
-    JsonSaver.save(Some(&dir), &on_disk, &[]).unwrap();
+    JsonSaver.save(Some(&dir), &on_disk, &[], &[]).unwrap();
     assert!(
         wait_until(Duration::from_secs(10), || h.ctx.has_requested_repaint()),
         "the watcher asked for a frame"
@@ -684,7 +684,9 @@ fn the_prm_converters_edit_customvector47_and_draw_their_labels() {
     let mut h = harness(move |r| Viewer::with_scene(r, scene));
     h.get_by_label_contains("glow").click();
     settle(&mut h);
-    h.get_by_label("Converters").click();
+    click(&mut h, "Converters");
+    // Its rows into view (the editor is taller than the window).
+    h.get_by_label("Converters").scroll_to_me();
     settle(&mut h);
     // Drawing the open section and its tooltips needs every glyph in egui's fonts.
     for i in 0..2 {
@@ -809,7 +811,9 @@ fn viewer_errors_without_a_document_or_a_model_folder_are_typed() {
         [0.0, 0.5, 1.0, 0.0],
     );
     let renames = [("a".to_string(), "b".to_string())];
-    let e = JsonSaver.save(Some(&dir), &[m], &renames).unwrap_err();
+    let e = JsonSaver
+        .save(Some(&dir), &[m], &renames, &renames)
+        .unwrap_err();
     assert!(
         matches!(
             e,

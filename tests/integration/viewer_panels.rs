@@ -510,12 +510,13 @@ fn apply_a_builtin_preset(h: &mut Harness<'_, State>) {
         .find(|p| p.name == "Strong bloom emission")
         .unwrap();
     click(h, &strong.name);
+    assert!(!strong.whole, "a parameter preset");
     let mut expected = before.clone();
-    for (&i, v) in &strong.vectors {
-        expected.vectors[i] = Some(Vec4::from_array(*v));
+    for i in 0..expected.vectors.len() {
+        expected.vectors[i] = strong.material.vectors[i].or(expected.vectors[i]);
     }
-    for (&i, v) in &strong.floats {
-        expected.floats[i] = Some(*v);
+    for i in 0..expected.floats.len() {
+        expected.floats[i] = strong.material.floats[i].or(expected.floats[i]);
     }
     assert_eq!(mat(h, 0), expected);
     assert_eq!(
@@ -555,7 +556,8 @@ fn save_the_current_material_as_a_preset(h: &mut Harness<'_, State>, file: &Path
 }
 
 /// The user preset ("mine", offered as a button) applied to the other material: glow's
-/// parameters and shader, its own textures; undo takes back only that step.
+/// whole material (shader and parameters), the other's own textures; undo takes back only
+/// that step.
 fn apply_the_user_preset_to_the_other_material(h: &mut Harness<'_, State>, glow: &Material) {
     h.get_by_label_contains("other").click();
     settle(h);
@@ -564,25 +566,16 @@ fn apply_the_user_preset_to_the_other_material(h: &mut Harness<'_, State>, glow:
     click(h, "mine");
     let got = mat(h, 1);
     assert_eq!(got.shader, glow.shader);
-    assert_eq!(got.textures, other.textures, "a preset carries no textures");
-    for i in 0..got.vectors.len() {
-        let want = glow.vectors[i].or(other.vectors[i]);
-        assert_eq!(got.vectors[i], want, "CustomVector{i}");
-    }
-    for i in 0..got.floats.len() {
-        assert_eq!(
-            got.floats[i],
-            glow.floats[i].or(other.floats[i]),
-            "CustomFloat{i}"
-        );
-    }
-    for i in 0..got.booleans.len() {
-        assert_eq!(
-            got.booleans[i],
-            glow.booleans[i].or(other.booleans[i]),
-            "CustomBoolean{i}"
-        );
-    }
+    assert_eq!(
+        got.textures, other.textures,
+        "a material keeps its own textures in the slots it fills"
+    );
+    assert_eq!(got.label, "other");
+    assert_eq!(
+        (got.vectors, got.floats, got.booleans),
+        (glow.vectors, glow.floats, glow.booleans),
+        "the whole preset's parameters"
+    );
     assert_eq!(h.state().0.history.undo_len(), 2);
     h.hover_at(VIEWPORT);
     settle(h);

@@ -11,10 +11,14 @@ use crate::render::Renderer;
 use crate::scene::Material;
 
 mod fit;
+mod list_bar;
+pub mod list_ops;
 mod params;
+mod shader_tools;
 mod states;
 
 pub use fit::{add_missing, remove_unused};
+pub use shader_tools::{apply_program, ShaderFinder};
 
 #[derive(Default)]
 pub struct MaterialPanel {
@@ -30,6 +34,11 @@ pub struct MaterialPanel {
     /// Where user presets are kept: `None` is `~/.config/smush_viewer/presets.json`
     /// ([`presets::user_file`]); tests point it elsewhere.
     pub presets_path: Option<std::path::PathBuf>,
+    /// The whole preset "New" starts a material from (index among the whole presets).
+    pub new_preset: usize,
+    /// Where a deleted material's meshes go (index in the list before the delete).
+    pub delete_target: Option<usize>,
+    pub finder: ShaderFinder,
 }
 
 impl MaterialPanel {
@@ -78,6 +87,10 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     if let Some(i) = material_list(ui, doc, &mut v.panel) {
         v.panel.selected = Some(i);
     }
+    v.panel.load_user_presets(&mut v.status);
+    if let Some(e) = list_bar::ui(ui, doc, &mut v.panel) {
+        v.edit_layout(renderer, e.layout, e.select);
+    }
     if let Some(d) = v.docs.get_mut(v.active) {
         if mesh_list(ui, d) {
             v.redraw = true;
@@ -95,7 +108,6 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     let mut m = original.clone();
     let mut folder_textures: Vec<String> = doc.scene.textures.keys().cloned().collect();
     folder_textures.sort();
-    v.panel.load_user_presets(&mut v.status);
     let rename_blocked = doc.rename_blocked();
     let animated = doc
         .playback
@@ -103,15 +115,35 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
         .map(|p| p.animated_params(index))
         .unwrap_or_default();
     let mut changed = Changed(None);
+    let meshes: Vec<shader_tools::MeshAttributes> = doc
+        .meshes_of(index)
+        .into_iter()
+        .filter_map(|k| doc.scene.meshes.get(k))
+        .map(shader_tools::MeshAttributes::of)
+        .collect();
     let typed = egui::ScrollArea::vertical()
         .id_salt("material editor")
         .show(ui, |ui| {
             presets_ui(v, ui, &mut m, &mut changed);
             let typed = label_row(ui, &m, index, rename_blocked, &mut v.panel.label_draft);
+            ui.horizontal(|ui| {
+                if ui
+                    .button("Shader Finder")
+                    .on_hover_text("Search the game's programs by parameters, attributes and flags")
+                    .clicked()
+                {
+                    v.panel.finder.open = true;
+                }
+            });
+            let program = crate::shader_db::ShaderDatabase::get().program(&m.shader.program);
+            shader_tools::info(ui, program, &meshes);
             params::editor(ui, &mut m, &folder_textures, &animated, &mut changed);
             typed
         })
         .inner;
+    if v.panel.finder.open {
+        shader_tools::finder_window(ui.ctx(), &mut v.panel.finder, &mut m, &meshes, &mut changed);
+    }
     if let Some(text) = typed {
         apply_typed_label(v, index, text, &mut m, &mut changed);
     }
@@ -240,40 +272,126 @@ fn presets_ui(v: &mut Viewer, ui: &mut egui::Ui, m: &mut Material, changed: &mut
         .id_salt("presets")
         .show(ui, |ui| {
             let user = v.panel.user_presets.clone().unwrap_or_default();
+            let builtin = presets::builtin();
             ui.horizontal_wrapped(|ui| {
-                for p in presets::builtin().iter().chain(user.iter()) {
-                    if ui
-                        .button(&p.name)
-                        .on_hover_text("Apply: sets only the parameters the preset lists")
-                        .clicked()
-                    {
-                        p.apply(m);
-                        changed.0 = Some(format!("preset {}", p.name));
+                for p in &builtin {
+                    preset_button(ui, p, m, changed);
+                }
+            });
+            let mut delete = None;
+            if !user.is_empty() {
+                ui.label("Yours");
+                ui.horizontal_wrapped(|ui| {
+                    for (i, p) in user.iter().enumerate() {
+                        preset_button(ui, p, m, changed);
+                        if ui
+                            .small_button("x")
+                            .on_hover_text(format!("Delete the preset {}", p.name))
+                            .clicked()
+                        {
+                            delete = Some(i);
+                        }
                     }
+                });
+            }
+            ui.horizontal(|ui| {
+                ui.add(egui::TextEdit::singleline(&mut v.panel.preset_name).desired_width(140.0))
+                    .accessible_name("Preset name");
+                if ui
+                    .button("Save current as preset")
+                    .on_hover_text("The whole material, shader included; a preset of that name is replaced")
+                    .clicked()
+                    && !v.panel.preset_name.is_empty()
+                {
+                    let mut list = user.clone();
+                    list.retain(|p| p.name != v.panel.preset_name);
+                    list.push(Preset::from_material(&v.panel.preset_name, m));
+                    store_user_presets(v, list);
                 }
             });
             ui.horizontal(|ui| {
-                ui.text_edit_singleline(&mut v.panel.preset_name)
-                    .accessible_name("Preset name");
-                if ui.button("Save current as preset").clicked() && !v.panel.preset_name.is_empty()
+                if ui
+                    .button("Import presets")
+                    .on_hover_text("Read an ssbh_data_json material file (SSBH Editor's presets.json is one); each material becomes a preset")
+                    .clicked()
                 {
-                    let mut list = user;
-                    list.retain(|p| p.name != v.panel.preset_name);
-                    list.push(Preset::from_material(&v.panel.preset_name, m));
-                    match v.panel.presets_file() {
-                        Some(f) => match presets::save_user(&f, &list) {
-                            Ok(()) => v.status = format!("preset saved to {}", f.display()),
-                            Err(e) => v.status = format!("error: {e}"),
-                        },
-                        None => {
-                            v.status =
-                                "no config folder (HOME unset); preset kept for this session".into()
-                        }
-                    }
-                    v.panel.user_presets = Some(list);
+                    import_presets(v, user.clone());
+                }
+                if ui
+                    .button("Export presets")
+                    .on_hover_text("Write your presets as an ssbh_data_json material file, which SSBH Editor reads as presets")
+                    .clicked()
+                {
+                    export_presets(v, &user);
                 }
             });
+            if let Some(i) = delete {
+                let mut list = user;
+                list.remove(i);
+                store_user_presets(v, list);
+            }
         });
+}
+
+fn preset_button(ui: &mut egui::Ui, p: &Preset, m: &mut Material, changed: &mut Changed) {
+    let tip = if p.whole {
+        format!(
+            "Apply: shader {} and its parameters; keeps the label and the material's own textures",
+            p.material.shader.to_label()
+        )
+    } else {
+        "Apply: sets only the parameters the preset lists".to_string()
+    };
+    if ui.button(&p.name).on_hover_text(tip).clicked() {
+        p.apply(m);
+        changed.0 = Some(format!("preset {}", p.name));
+    }
+}
+
+/// Saves the user presets (or keeps them for the session when there is no config folder).
+fn store_user_presets(v: &mut Viewer, list: Vec<Preset>) {
+    match v.panel.presets_file() {
+        Some(f) => match presets::save_user(&f, &list) {
+            Ok(()) => v.status = format!("presets saved to {}", f.display()),
+            Err(e) => v.status = format!("error: {e}"),
+        },
+        None => v.status = "no config folder (HOME unset); presets kept for this session".into(),
+    }
+    v.panel.user_presets = Some(list);
+}
+
+/// Adds the presets of a file the user picks; one of the same name is replaced.
+fn import_presets(v: &mut Viewer, mut list: Vec<Preset>) {
+    let Some(path) = v.dialogs.open_file("material presets", &["json"]) else {
+        return;
+    };
+    match presets::import(&path) {
+        Ok(new) => {
+            let n = new.len();
+            list.retain(|p| !new.iter().any(|q| q.name == p.name));
+            list.extend(new);
+            store_user_presets(v, list);
+            v.status = format!("imported {n} presets from {}", path.display());
+        }
+        Err(e) => v.status = format!("presets not imported: {e}"),
+    }
+}
+
+fn export_presets(v: &mut Viewer, list: &[Preset]) {
+    if list.is_empty() {
+        v.status = "no presets of yours to export (save one first)".into();
+        return;
+    }
+    let Some(path) = v
+        .dialogs
+        .save_file("material presets", "json", "presets.json")
+    else {
+        return;
+    };
+    v.status = match presets::export(&path, list) {
+        Ok(()) => format!("exported {} presets to {}", list.len(), path.display()),
+        Err(e) => format!("presets not exported: {e}"),
+    };
 }
 
 /// The material label: edited in place for a model folder (the meshes follow the new label, and

@@ -1,0 +1,210 @@
+//! The buttons under the material list: new (from a whole preset), duplicate, delete (moving
+//! the meshes to another material), move up / down and sort. Each builds the next
+//! [`Layout`] ([`super::list_ops`]); the viewer applies it as one undo step.
+use super::list_ops;
+use super::presets::{self, Preset};
+use super::MaterialPanel;
+use crate::app::document::{Document, Layout};
+
+/// What the bar asks for: the next layout and the material to select in it.
+pub struct LayoutEdit {
+    pub layout: Layout,
+    pub select: Option<usize>,
+}
+
+/// The label a material made from preset `name` starts with (`PRM opaque` → `prm_opaque`).
+fn label_from(name: &str) -> String {
+    let s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let s = s.trim_matches('_').to_string();
+    if s.is_empty() {
+        "new_material".into()
+    } else {
+        s
+    }
+}
+
+pub fn ui(ui: &mut egui::Ui, doc: &Document, panel: &mut MaterialPanel) -> Option<LayoutEdit> {
+    let blocked = doc.rename_blocked();
+    let whole: Vec<Preset> = presets::builtin()
+        .into_iter()
+        .chain(panel.user_presets.clone().unwrap_or_default())
+        .filter(|p| p.whole)
+        .collect();
+    let selected = panel.selected.filter(|&i| i < doc.scene.materials.len());
+    let layout = doc.layout();
+    let mut edit = None;
+    ui.add_enabled_ui(blocked.is_none(), |ui| {
+        ui.horizontal_wrapped(|ui| {
+            let chosen = panel.new_preset.min(whole.len().saturating_sub(1));
+            egui::ComboBox::from_id_salt("new material preset")
+                .selected_text(whole.get(chosen).map_or("", |p| p.name.as_str()))
+                .width(130.0)
+                .show_ui(ui, |ui| {
+                    for (i, p) in whole.iter().enumerate() {
+                        ui.selectable_value(&mut panel.new_preset, i, &p.name);
+                    }
+                })
+                .response
+                .accessible_name("New material preset");
+            if ui
+                .button("New")
+                .on_hover_text("Add a material made from the preset beside, after the selected one")
+                .clicked()
+            {
+                if let Some(p) = whole.get(chosen) {
+                    let mut m = p.material.clone();
+                    m.label = label_from(&p.name);
+                    let at = selected.map_or(layout.materials.len(), |i| i + 1);
+                    let (layout, i) = list_ops::insert(&layout, m, at);
+                    edit = Some(LayoutEdit {
+                        layout,
+                        select: Some(i),
+                    });
+                }
+            }
+            ui.add_enabled_ui(selected.is_some(), |ui| {
+                if ui
+                    .button("Duplicate")
+                    .on_hover_text("A copy of the selected material, used by no mesh yet")
+                    .clicked()
+                {
+                    if let Some((layout, i)) =
+                        selected.and_then(|s| list_ops::duplicate(&layout, s))
+                    {
+                        edit = Some(LayoutEdit {
+                            layout,
+                            select: Some(i),
+                        });
+                    }
+                }
+                if ui
+                    .button("Up")
+                    .on_hover_text("Move the selected material up")
+                    .clicked()
+                {
+                    edit = selected
+                        .filter(|&s| s > 0)
+                        .and_then(|s| list_ops::move_to(&layout, s, s - 1))
+                        .map(|(layout, i)| LayoutEdit {
+                            layout,
+                            select: Some(i),
+                        });
+                }
+                if ui
+                    .button("Down")
+                    .on_hover_text("Move the selected material down")
+                    .clicked()
+                {
+                    edit = selected
+                        .and_then(|s| list_ops::move_to(&layout, s, s + 1))
+                        .map(|(layout, i)| LayoutEdit {
+                            layout,
+                            select: Some(i),
+                        });
+                }
+            });
+            if ui
+                .button("Sort")
+                .on_hover_text("Sort the materials by label")
+                .clicked()
+            {
+                let sorted = list_ops::sort_by_label(&layout);
+                let select = selected
+                    .and_then(|s| layout.materials.get(s))
+                    .and_then(|m| sorted.materials.iter().position(|o| o.label == m.label));
+                edit = Some(LayoutEdit {
+                    layout: sorted,
+                    select,
+                });
+            }
+        });
+        if let Some(s) = selected {
+            if let Some(e) = delete_row(ui, doc, &layout, s, &mut panel.delete_target) {
+                edit = Some(e);
+            }
+        }
+    })
+    .response
+    .on_disabled_hover_text(format!(
+        "The material list cannot change here: {}.",
+        blocked.unwrap_or("")
+    ));
+    edit
+}
+
+/// Delete, with the material the deleted one's meshes move to when meshes use it.
+fn delete_row(
+    ui: &mut egui::Ui,
+    doc: &Document,
+    layout: &Layout,
+    selected: usize,
+    target: &mut Option<usize>,
+) -> Option<LayoutEdit> {
+    let users = doc.meshes_of(selected).len();
+    if target.is_some_and(|t| t == selected || t >= layout.materials.len()) {
+        *target = None;
+    }
+    let mut edit = None;
+    ui.horizontal_wrapped(|ui| {
+        let refused = list_ops::delete(layout, selected, *target).err();
+        let r = ui.add_enabled(refused.is_none(), egui::Button::new("Delete"));
+        let r = match &refused {
+            Some(why) => r.on_disabled_hover_text(format!("Not deleted: {why}.")),
+            None => r.on_hover_text("Delete the selected material (undo brings it back)"),
+        };
+        if r.clicked() {
+            if let Ok((layout, _)) = list_ops::delete(layout, selected, *target) {
+                edit = Some(LayoutEdit {
+                    select: selected
+                        .checked_sub(1)
+                        .or(Some(0))
+                        .filter(|_| !layout.materials.is_empty()),
+                    layout,
+                });
+                *target = None;
+            }
+        }
+        if users > 0 {
+            ui.label(format!(
+                "its {users} mesh{} go{} to",
+                if users == 1 { "" } else { "es" },
+                if users == 1 { "es" } else { "" }
+            ));
+            let text = target
+                .and_then(|t| layout.materials.get(t))
+                .map_or("(pick)", |m| m.label.as_str());
+            egui::ComboBox::from_id_salt("delete meshes to")
+                .selected_text(text)
+                .width(120.0)
+                .show_ui(ui, |ui| {
+                    for (i, m) in layout.materials.iter().enumerate() {
+                        if i != selected {
+                            ui.selectable_value(target, Some(i), &m.label);
+                        }
+                    }
+                })
+                .response
+                .accessible_name("Move its meshes to");
+        }
+    });
+    edit
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_new_materials_label_comes_from_the_preset_name() {
+        assert_eq!(super::label_from("PRM opaque"), "prm_opaque");
+        assert_eq!(super::label_from("Skin (fake SSS)"), "skin__fake_sss");
+        assert_eq!(super::label_from("  "), "new_material");
+    }
+}
