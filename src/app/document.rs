@@ -25,6 +25,9 @@ pub struct Document {
     pub motion: Vec<PathBuf>,
     /// `check`'s findings for the model's folders (filled in the background after opening).
     pub findings: Vec<crate::validate::check::Finding>,
+    /// While the viewport shows the saved materials (A/B compare, [`super::compare`]): per
+    /// material, what its GPU block shows instead of the scene's (`None`: the scene's).
+    pub comparing: Option<Vec<Option<crate::scene::Material>>>,
     rename_blocked: Option<&'static str>,
 }
 
@@ -47,6 +50,7 @@ impl Document {
                 )
             },
             playback: None,
+            comparing: None,
             findings: Vec::new(),
             motion,
             path,

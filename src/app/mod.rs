@@ -7,6 +7,7 @@
 //! `menu`, `playback` (animation and the timeline), `dialogs` (rfd behind a trait), `presets`, `recent`, `watch` (reload from disk),
 //! `save`, `convert`.
 pub mod camera;
+pub mod compare;
 pub mod convert;
 pub mod dialogs;
 pub mod document;

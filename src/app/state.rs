@@ -366,6 +366,7 @@ impl Viewer {
         index: usize,
         new: Material,
     ) {
+        self.end_compare(renderer, doc);
         let Some(d) = self.docs.get_mut(doc) else {
             return;
         };
@@ -521,6 +522,7 @@ impl Viewer {
     /// Costly (rebuilds the document's GPU materials): makes `layout` document `doc`'s
     /// material list. The selection follows the material it showed, when it is still there.
     pub fn set_layout(&mut self, renderer: &mut Renderer, doc: usize, layout: Layout) {
+        self.end_compare(renderer, doc);
         let Some(d) = self.docs.get_mut(doc) else {
             return;
         };

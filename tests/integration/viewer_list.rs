@@ -305,3 +305,57 @@ fn the_shader_finder_searches_and_applies_and_the_info_marks_missing_attributes(
     let fitting = count(&h);
     assert!(fitting < all && fitting > 0, "{fitting} of {all}");
 }
+
+#[test]
+fn compare_shows_the_saved_materials_and_an_edit_returns_to_the_edited_ones() {
+    use smush_viewer::gpu::counters;
+    use smush_viewer::scene::params::cv;
+    let mut h = harness(|r| Viewer::with_scene(r, crate::viewer_features::one_quad()));
+    settle(&mut h);
+    let center = |h: &H| crate::viewer_features::center_pixel(&h.state().1);
+    let saved = center(&h);
+    assert!(
+        h.get_by_label("Compare: edited (A)")
+            .accesskit_node()
+            .is_disabled(),
+        "nothing to compare before an edit"
+    );
+    let edit = |h: &mut H, value: glam::Vec4| {
+        let s = h.state_mut();
+        let mut m = s.0.docs[0].scene.materials[0].clone();
+        m.vectors[cv::EMISSION_COLOR] = Some(value);
+        s.0.edit_material(&mut s.1, 0, m, "test");
+        settle(h);
+    };
+    edit(&mut h, glam::Vec4::new(0.1, 0.1, 0.1, 1.0));
+    let edited = center(&h);
+    assert_ne!(edited, saved);
+
+    // B: the saved look, through queue writes only; the scene keeps the edit.
+    let before = (h.state().1.pipeline_count(), counters::counts());
+    click(&mut h, "Compare: edited (A)");
+    assert_eq!(
+        (h.state().1.pipeline_count(), counters::counts()),
+        before,
+        "no pipeline, bind group or buffer for a compare"
+    );
+    assert_eq!(center(&h), saved);
+    assert_eq!(
+        h.state().0.docs[0].scene.materials[0].vectors[cv::EMISSION_COLOR],
+        Some(glam::Vec4::new(0.1, 0.1, 0.1, 1.0))
+    );
+    assert!(h.state().0.docs[0].is_modified());
+    // A again.
+    click(&mut h, "Compare: saved (B)");
+    assert_eq!(center(&h), edited);
+
+    // An edit while B is shown returns to A with the edit on it.
+    click(&mut h, "Compare: edited (A)");
+    assert_eq!(center(&h), saved);
+    edit(&mut h, glam::Vec4::new(0.4, 0.4, 0.4, 1.0));
+    assert!(h.state().0.docs[0].comparing.is_none());
+    assert!(h.query_by_label("Compare: edited (A)").is_some());
+    let brighter = center(&h);
+    assert!(brighter[0] > edited[0], "{brighter:?} vs {edited:?}");
+    assert_no_gpu_errors(&h.state().1);
+}

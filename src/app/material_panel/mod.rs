@@ -75,15 +75,19 @@ impl Changed {
 
 pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     v.panel.hovered = None;
-    let Some(doc) = v.docs.get(v.active) else {
+    if v.docs.get(v.active).is_none() {
         ui.label("No model open (File > Open, or drop a file here).");
         return;
-    };
+    }
     ui.horizontal(|ui| {
         ui.label("Filter");
-        ui.text_edit_singleline(&mut v.panel.filter)
+        ui.add(egui::TextEdit::singleline(&mut v.panel.filter).desired_width(150.0))
             .accessible_name("Filter materials");
+        super::compare::toggle(v, ui, renderer);
     });
+    let Some(doc) = v.docs.get(v.active) else {
+        return;
+    };
     if let Some(i) = material_list(ui, doc, &mut v.panel) {
         v.panel.selected = Some(i);
     }
