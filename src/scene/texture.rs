@@ -224,6 +224,74 @@ impl TextureData {
         Ok(out)
     }
 
+    /// A small picture of the texture for the editor: the first mip of layer 0 (a cube's +X
+    /// face) no bigger than `max` on a side, decoded to RGBA8 (the stored bytes: sRGB data
+    /// stays sRGB, as egui shows it), then point-sampled down to `max` when even the last mip
+    /// is bigger. Cheap for a texture with mips (one small mip decoded); a texture without
+    /// mips decodes its whole first level once.
+    pub fn thumbnail(&self, max: u32) -> Result<(u32, u32, Vec<u8>), SceneError> {
+        let max = max.max(1);
+        let level = |m: u32| ((self.width >> m).max(1), (self.height >> m).max(1));
+        let mip = (0..self.mip_count.max(1))
+            .find(|&m| {
+                let (w, h) = level(m);
+                w.max(h) <= max
+            })
+            .unwrap_or(self.mip_count.max(1) - 1);
+        let depth = |m: u32| {
+            if self.dimension == TextureDimension::D3 {
+                (self.depth_or_layers >> m).max(1)
+            } else {
+                1
+            }
+        };
+        let offset: usize = (0..mip)
+            .map(|m| {
+                let (w, h) = level(m);
+                self.format.mip_bytes(w, h, depth(m))
+            })
+            .sum();
+        let (w, h) = level(mip);
+        // One slice of a volume: its first.
+        let len = self.format.mip_bytes(w, h, 1);
+        let bytes = self
+            .data
+            .get(offset..offset + len)
+            .ok_or(SceneError::ShortData {
+                format: self.format,
+                len: self.data.len(),
+            })?;
+        let one = TextureData {
+            width: w,
+            height: h,
+            depth_or_layers: 1,
+            mip_count: 1,
+            format: self.format,
+            dimension: TextureDimension::D2,
+            data: bytes.to_vec(),
+        };
+        let rgba = one.base_rgba8()?;
+        let (tw, th) = if w.max(h) <= max {
+            (w, h)
+        } else if w >= h {
+            (max, (h * max / w).max(1))
+        } else {
+            ((w * max / h).max(1), max)
+        };
+        if (tw, th) == (w, h) {
+            return Ok((w, h, rgba));
+        }
+        let mut out = Vec::with_capacity((tw * th * 4) as usize);
+        for y in 0..th {
+            for x in 0..tw {
+                let (sx, sy) = (x * w / tw, y * h / th);
+                let i = ((sy * w + sx) * 4) as usize;
+                out.extend_from_slice(rgba.get(i..i + 4).unwrap_or(&[0, 0, 0, 255]));
+            }
+        }
+        Ok((tw, th, out))
+    }
+
     /// Mip 0 of every layer (or the whole volume) as straight RGBA8 bytes, for checks on the
     /// CPU (brightness advice). Costly for block formats.
     pub fn base_rgba8(&self) -> Result<Vec<u8>, SceneError> {
@@ -271,5 +339,41 @@ impl TextureData {
             }
         }
         Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_thumbnail_is_the_first_small_enough_mip_or_a_point_sampled_first_level() {
+        // Mip 0 4×4 red, mip 1 2×2 green: a 2-pixel thumbnail is mip 1 as stored.
+        let mut data = [255u8, 0, 0, 255].repeat(16);
+        data.extend([0u8, 255, 0, 255].repeat(4));
+        let t = TextureData {
+            width: 4,
+            height: 4,
+            depth_or_layers: 1,
+            mip_count: 2,
+            format: TextureFormat::Rgba8Srgb,
+            dimension: TextureDimension::D2,
+            data,
+        };
+        assert_eq!(t.thumbnail(2).unwrap(), (2, 2, [0, 255, 0, 255].repeat(4)));
+        assert_eq!(t.thumbnail(8).unwrap().0, 4, "mip 0 when it fits");
+        // No mips, 8×4 with a white right half: sampled down to 4×2, the aspect kept.
+        let mut px = Vec::new();
+        for _y in 0..4 {
+            for x in 0..8 {
+                px.extend(if x < 4 { [0, 0, 0, 255] } else { [255; 4] });
+            }
+        }
+        let (w, h, small) = TextureData::from_rgba8(8, 4, px, true)
+            .thumbnail(4)
+            .unwrap();
+        assert_eq!((w, h), (4, 2));
+        assert_eq!(&small[0..4], &[0, 0, 0, 255]);
+        assert_eq!(&small[12..16], &[255; 4]);
     }
 }

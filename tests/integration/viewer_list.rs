@@ -359,3 +359,50 @@ fn compare_shows_the_saved_materials_and_an_edit_returns_to_the_edited_ones() {
     assert!(brighter[0] > edited[0], "{brighter:?} vs {edited:?}");
     assert_no_gpu_errors(&h.state().1);
 }
+
+#[test]
+fn texture_pickers_list_the_slots_dimension_with_thumbnails() {
+    use smush_viewer::scene::{TextureData, TextureDimension, TextureFormat};
+    let mut scene = crate::viewer_features::one_quad();
+    scene.add_texture(
+        "my_2d",
+        TextureData::from_rgba8(8, 8, [200, 30, 30, 255].repeat(64), true),
+    );
+    scene.add_texture(
+        "my_cube",
+        TextureData {
+            width: 4,
+            height: 4,
+            depth_or_layers: 6,
+            mip_count: 1,
+            format: TextureFormat::Rgba8Unorm,
+            dimension: TextureDimension::Cube,
+            data: [40, 40, 200, 255].repeat(16 * 6),
+        },
+    );
+    let mut h = harness(|r| Viewer::with_scene(r, scene));
+    h.get_by_label_contains("glow").click();
+    settle(&mut h);
+    click(&mut h, "Textures and samplers");
+    assert!(
+        h.state().0.panel.thumbnails.len() >= 2,
+        "a picture for each texture of the model"
+    );
+    // Texture0 (Col) is 2D: the cube is not offered.
+    click(&mut h, "Texture0");
+    assert!(h.query_by_label("my_2d").is_some());
+    assert!(h.query_by_label("my_cube").is_none());
+    h.key_press(egui::Key::Escape);
+    settle(&mut h);
+    // Texture7 (the specular cube) takes cube maps only.
+    click(&mut h, "Texture7");
+    assert!(h.query_by_label("my_cube").is_some());
+    assert!(h.query_by_label("my_2d").is_none());
+    h.get_by_label("my_cube").click();
+    settle(&mut h);
+    assert_eq!(
+        h.state().0.docs[0].scene.materials[0].textures[7].as_deref(),
+        Some("my_cube")
+    );
+    assert_no_gpu_errors(&h.state().1);
+}

@@ -39,6 +39,65 @@ pub struct MaterialPanel {
     /// Where a deleted material's meshes go (index in the list before the delete).
     pub delete_target: Option<usize>,
     pub finder: ShaderFinder,
+    pub thumbnails: Thumbnails,
+}
+
+/// The texture pickers' pictures, made once a texture (per upload of a model: a reload makes
+/// them again). Costly the first time a texture is shown (a small mip decoded on the CPU and
+/// one egui texture), then free.
+#[derive(Default)]
+pub struct Thumbnails {
+    made: std::collections::HashMap<(u64, String), Option<egui::TextureHandle>>,
+}
+
+impl Thumbnails {
+    /// Pixels on a side.
+    const SIZE: u32 = 64;
+
+    /// The document's textures by name, with their dimension and thumbnail.
+    fn folder_textures(
+        &mut self,
+        ctx: &egui::Context,
+        doc: &super::document::Document,
+    ) -> Vec<states::FolderTexture> {
+        let mut names: Vec<&String> = doc.scene.textures.keys().collect();
+        names.sort();
+        names
+            .into_iter()
+            .map(|name| {
+                let data = &doc.scene.textures[name];
+                let handle = self
+                    .made
+                    .entry((doc.gpu.id, name.clone()))
+                    .or_insert_with(|| {
+                        let (w, h, rgba) = data.thumbnail(Self::SIZE).ok()?;
+                        let image = egui::ColorImage::from_rgba_unmultiplied(
+                            [w as usize, h as usize],
+                            &rgba,
+                        );
+                        Some(ctx.load_texture(
+                            format!("thumbnail {name}"),
+                            image,
+                            egui::TextureOptions::LINEAR,
+                        ))
+                    });
+                states::FolderTexture {
+                    name: name.clone(),
+                    dimension: data.dimension,
+                    thumbnail: handle.as_ref().map(|h| h.id()),
+                }
+            })
+            .collect()
+    }
+
+    /// How many pictures exist (for tests).
+    pub fn len(&self) -> usize {
+        self.made.values().filter(|h| h.is_some()).count()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
 }
 
 impl MaterialPanel {
@@ -110,8 +169,7 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     };
     let original = doc.scene.materials[index].clone();
     let mut m = original.clone();
-    let mut folder_textures: Vec<String> = doc.scene.textures.keys().cloned().collect();
-    folder_textures.sort();
+    let folder_textures = v.panel.thumbnails.folder_textures(ui.ctx(), doc);
     let rename_blocked = doc.rename_blocked();
     let animated = doc
         .playback

@@ -38,7 +38,7 @@ pub(super) fn doc_label(
 pub(super) fn editor(
     ui: &mut egui::Ui,
     m: &mut Material,
-    folder_textures: &[String],
+    folder_textures: &[super::states::FolderTexture],
     animated: &[String],
     changed: &mut Changed,
 ) {

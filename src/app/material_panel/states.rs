@@ -9,14 +9,41 @@ use crate::scene::material::{
 };
 use crate::scene::param_docs;
 use crate::scene::params::{TextureSlot, TEXTURE_COUNT};
+use crate::scene::texture::TextureDimension;
 use crate::scene::Material;
 use crate::shader_db::ParamKind;
+
+/// A texture of the model for the pickers: its name, dimension and thumbnail.
+pub struct FolderTexture {
+    pub name: String,
+    pub dimension: TextureDimension,
+    /// The editor's small picture of it ([`crate::scene::TextureData::thumbnail`]); `None`
+    /// when it could not be decoded.
+    pub thumbnail: Option<egui::TextureId>,
+}
+
+/// Whether a texture of `dimension` can go in `slot` (a cube slot takes cube maps, a 2D slot
+/// 2D textures; a slot the guide does not name takes any).
+fn fits(slot: Option<TextureSlot>, dimension: TextureDimension) -> bool {
+    match slot {
+        Some(s) if s.is_cube() => dimension == TextureDimension::Cube,
+        Some(_) => dimension == TextureDimension::D2,
+        None => true,
+    }
+}
+
+fn thumbnail(ui: &mut egui::Ui, id: egui::TextureId, name: &str) {
+    ui.image((id, egui::vec2(18.0, 18.0))).on_hover_ui(|ui| {
+        ui.label(name);
+        ui.image((id, egui::vec2(96.0, 96.0)));
+    });
+}
 
 pub(super) fn textures_ui(
     ui: &mut egui::Ui,
     m: &mut Material,
     reads: &dyn Fn(ParamKind, usize) -> Option<u8>,
-    folder_textures: &[String],
+    folder_textures: &[FolderTexture],
     changed: &mut Changed,
 ) {
     egui::CollapsingHeader::new("Textures and samplers")
@@ -111,13 +138,25 @@ fn texture_row(
     m: &mut Material,
     i: usize,
     used: bool,
-    folder: &[String],
+    folder: &[FolderTexture],
     changed: &mut Changed,
 ) {
     let name = format!("Texture{i}");
     ui.horizontal(|ui| {
         doc_label(ui, &name, param_docs::texture(i), used);
         let slot = crate::scene::params::TextureSlot::from_index(i);
+        let shown = m.textures[i].as_deref().and_then(|t| {
+            folder
+                .iter()
+                .find(|f| f.name.eq_ignore_ascii_case(t))
+                .and_then(|f| f.thumbnail)
+        });
+        match shown {
+            Some(id) => thumbnail(ui, id, m.textures[i].as_deref().unwrap_or("")),
+            None => {
+                ui.add_space(18.0 + ui.spacing().item_spacing.x);
+            }
+        }
         let current = texture_combo(ui, &name, i, m.textures[i].clone(), slot, folder);
         if current != m.textures[i] {
             if current.is_some() && m.samplers[i].is_none() {
@@ -148,17 +187,23 @@ fn texture_combo(
     i: usize,
     mut current: Option<String>,
     slot: Option<TextureSlot>,
-    folder: &[String],
+    folder: &[FolderTexture],
 ) -> Option<String> {
     let shown = current
         .clone()
         .unwrap_or_else(|| "(missing: slot default)".into());
     egui::ComboBox::from_id_salt(("texture", i))
         .selected_text(shown)
-        .width(180.0)
+        .width(160.0)
         .show_ui(ui, |ui| {
-            for t in folder {
-                ui.selectable_value(&mut current, Some(t.clone()), t);
+            // The model's textures of the slot's dimension, with their pictures.
+            for t in folder.iter().filter(|t| fits(slot, t.dimension)) {
+                ui.horizontal(|ui| {
+                    if let Some(id) = t.thumbnail {
+                        thumbnail(ui, id, &t.name);
+                    }
+                    ui.selectable_value(&mut current, Some(t.name.clone()), &t.name);
+                });
             }
             ui.separator();
             if let Some(s) = slot {
