@@ -188,6 +188,9 @@ fn view_menu(v: &mut Viewer, ui: &mut egui::Ui) {
     // Bone lines over the model, at the pose shown; the viewport names the bone under the
     // pointer (`render --skeleton`).
     ui.checkbox(&mut v.options.settings.skeleton, "Skeleton");
+    ui.separator();
+    ui.checkbox(&mut v.show_materials, "Material panel");
+    ui.checkbox(&mut v.show_settings, "Render settings panel");
     v.redraw = true;
 }
 

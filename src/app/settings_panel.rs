@@ -50,6 +50,9 @@ impl Default for ViewOptions {
 /// Returns whether anything changed that needs a new frame.
 pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
     let before = v.options.clone();
+    // Everything fits the panel's width (rows wrap; a slider's name is on the line above it and
+    // the slider takes what its value box leaves), so the panel keeps the width it was given.
+    ui.spacing_mut().slider_width = (ui.available_width() - 72.0).max(40.0);
     ui.heading("Render settings");
     debug_controls(&mut v.options.settings, ui);
     toggle_controls(&mut v.options.settings, ui);
@@ -89,7 +92,7 @@ fn debug_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
                 }
             }
         });
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("Channels");
         for (bit, n) in [(1u8, "R"), (2, "G"), (4, "B"), (8, "A")] {
             let mut on = s.channel_mask & bit != 0;
@@ -131,7 +134,7 @@ fn toggle_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
 }
 
 fn transition_controls(o: &mut ViewOptions, ui: &mut egui::Ui) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.checkbox(&mut o.transition_on, "Transition");
         egui::ComboBox::from_label("Kind")
             .selected_text(format!("{:?}", o.transition_kind))
@@ -146,7 +149,7 @@ fn transition_controls(o: &mut ViewOptions, ui: &mut egui::Ui) {
                 }
             });
     });
-    ui.add(egui::Slider::new(&mut o.transition_threshold, 0.0..=1.0).text("Threshold"));
+    slider(ui, &mut o.transition_threshold, 0.0..=1.0, "Threshold");
     o.settings.transition = o
         .transition_on
         .then_some((o.transition_kind, o.transition_threshold));
@@ -171,7 +174,7 @@ fn lut_controls(
             .on_hover_text(name);
     });
     let mut action = None;
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         if ui.button("Load LUT…").clicked() {
             action = dialogs.open_file("LUT", &["png", "cube"]).map(Some);
         }
@@ -196,7 +199,7 @@ fn apply_lut(v: &mut Viewer, renderer: &mut Renderer, choice: Option<PathBuf>) {
 }
 
 fn background_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("Background");
         let mut transparent = s.background == Background::Transparent;
         ui.checkbox(&mut transparent, "transparent");
@@ -215,12 +218,20 @@ fn background_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
 
 fn light_controls(o: &mut ViewOptions, ui: &mut egui::Ui) {
     ui.label("Light");
-    ui.add(egui::Slider::new(&mut o.light_yaw, -180.0..=180.0).text("yaw°"));
-    ui.add(egui::Slider::new(&mut o.light_pitch, -89.0..=89.0).text("pitch°"));
-    ui.add(egui::Slider::new(&mut o.settings.light.intensity, 0.0..=4.0).text("intensity"));
+    slider(ui, &mut o.light_yaw, -180.0..=180.0, "yaw°");
+    slider(ui, &mut o.light_pitch, -89.0..=89.0, "pitch°");
+    slider(ui, &mut o.settings.light.intensity, 0.0..=4.0, "intensity");
     // The shader's N·L takes the direction toward the light: the direction it is seen in.
     o.settings.light.direction =
         crate::scene::Light::direction_from_yaw_pitch(o.light_yaw, o.light_pitch);
+}
+
+/// A slider under its name (beside it, the name would widen a narrow panel); the name is
+/// also the slider's accessible name.
+fn slider(ui: &mut egui::Ui, value: &mut f32, range: std::ops::RangeInclusive<f32>, name: &str) {
+    ui.label(name);
+    ui.add(egui::Slider::new(value, range))
+        .accessible_name(name);
 }
 
 /// Returns whether the camera changed.
@@ -228,7 +239,7 @@ fn camera_controls(cam: &mut OrbitCamera, ui: &mut egui::Ui) -> bool {
     ui.label("Camera");
     let cam_before = cam.clone();
     ui.checkbox(&mut cam.ortho, "Orthographic");
-    ui.add(egui::Slider::new(&mut cam.fov, 10.0..=120.0).text("field of view°"));
+    slider(ui, &mut cam.fov, 10.0..=120.0, "field of view°");
     *cam != cam_before
 }
 
@@ -236,7 +247,7 @@ fn camera_controls(cam: &mut OrbitCamera, ui: &mut egui::Ui) -> bool {
 /// (GPU timestamps where the device has them, else CPU timing; the table says which), and the
 /// last result stays in a table below the button.
 fn profile_controls(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("Profile");
         if ui.button("Profile frame").clicked() {
             profile_viewport(v, renderer);
@@ -248,19 +259,17 @@ fn profile_controls(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) 
     ui.add(egui::Label::new(
         egui::RichText::new(format!("{}×{}, {}", p.width, p.height, p.timing.describe())).weak(),
     ));
-    egui::Grid::new("profile table")
-        .num_columns(2)
-        .striped(true)
-        .show(ui, |ui| {
-            for (pass, ms) in &p.passes {
-                ui.label(*pass);
-                ui.label(format!("{ms:.2} ms"));
-                ui.end_row();
-            }
-            ui.strong("total");
-            ui.strong(format!("{:.2} ms", p.total_ms()));
-            ui.end_row();
+    // A row a pass, wrapping in a narrow panel (a grid would widen it).
+    for (pass, ms) in &p.passes {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(*pass);
+            ui.label(format!("{ms:.2} ms"));
         });
+    }
+    ui.horizontal_wrapped(|ui| {
+        ui.strong("total");
+        ui.strong(format!("{:.2} ms", p.total_ms()));
+    });
 }
 
 /// Profiles the active document's frame at the viewport's size; failures go to the status line.
@@ -283,7 +292,7 @@ fn profile_viewport(v: &mut Viewer, renderer: &mut Renderer) {
 /// A LUT, stage or cube map chosen in the viewer is not part of it.
 fn command_line_controls(v: &mut Viewer, ui: &mut egui::Ui) {
     let command = viewport_command(v);
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("Command line");
         if ui.button("Copy").clicked() {
             ui.ctx().copy_text(command.clone());

@@ -37,6 +37,11 @@ pub enum Prompt {
     Reload { doc: usize, file: PathBuf },
 }
 
+/// The side panels' default widths (logical points, margins and scroll bars come on top): the
+/// viewport gets two thirds of a 1280-px window.
+pub const MATERIALS_WIDTH: f32 = 236.0;
+pub const SETTINGS_WIDTH: f32 = 172.0;
+
 /// The most models one directory opens at once.
 pub const MAX_OPENED: usize = 16;
 
@@ -63,6 +68,10 @@ pub struct Viewer {
     pub shader_reload: Option<super::shader_reload::ShaderReload>,
     /// The last "Profile frame" of the settings panel, shown there until the next one.
     pub profile: Option<crate::render::FrameProfile>,
+    /// Whether the material panel (left) and the render settings panel (right) are open
+    /// (View menu; dragging a panel's edge closed works too).
+    pub show_materials: bool,
+    pub show_settings: bool,
     /// Load warnings, check findings, saves and shader reloads (the Messages window).
     pub messages: super::messages::Messages,
     /// `check` running on the folders of opened models: (folder, its report).
@@ -119,6 +128,8 @@ impl Viewer {
             dialogs: Box::new(super::dialogs::RfdDialogs),
             shader_reload: None,
             profile: None,
+            show_materials: true,
+            show_settings: true,
             messages: Default::default(),
             checking: Vec::new(),
             loading: Vec::new(),
@@ -680,18 +691,35 @@ impl Viewer {
                 ui.label(&self.status);
             });
         });
+        // Side panels of stable widths: resizable by their edge, collapsible (View menu or
+        // dragged shut). Their content wraps to the width given (nothing in them is wider
+        // than it), so a selection or an open section never moves the viewport. The defaults
+        // leave the viewport two thirds of a 1280-px window.
+        let mut show = self.show_settings;
         egui::Panel::right("render settings")
-            .default_size(260.0)
-            .show(ui, |ui| {
-                if super::settings_panel::ui(self, ui, renderer) {
-                    self.redraw = true;
-                }
+            .resizable(true)
+            .default_size(SETTINGS_WIDTH)
+            .size_range(150.0..=480.0)
+            .show_collapsible(ui, &mut show, |ui| {
+                egui::ScrollArea::vertical()
+                    .id_salt("render settings")
+                    .show(ui, |ui| {
+                        if super::settings_panel::ui(self, ui, renderer) {
+                            self.redraw = true;
+                        }
+                    });
             });
+        self.show_settings = show;
+        let mut show = self.show_materials;
         egui::Panel::left("materials")
-            .default_size(380.0)
-            .show(ui, |ui| {
+            .resizable(true)
+            .default_size(MATERIALS_WIDTH)
+            .size_range(180.0..=640.0)
+            .show_collapsible(ui, &mut show, |ui| {
+                // Its list and editor scroll (vertically) themselves.
                 super::material_panel::ui(self, ui, renderer);
             });
+        self.show_materials = show;
         egui::CentralPanel::default().show(ui, |ui| {
             super::viewport::ui(self, ui, renderer, host);
         });

@@ -107,6 +107,8 @@ fn type_float_and_toggle_boolean(h: &mut Harness<'_, State>) -> Option<bool> {
     let m = h.state().0.docs[0].scene.materials[0].clone();
     assert_eq!(m.floats[8], Some(0.75), "typed CustomFloat8");
     let b4 = m.booleans[4];
+    h.get_by_label("CustomBoolean4").scroll_to_me();
+    h.run();
     h.get_by_label("CustomBoolean4").click();
     h.run();
     assert_eq!(
@@ -190,8 +192,10 @@ fn a_texture_edit_rebinds_one_material_and_a_blend_edit_creates_no_buffers() {
     assert_no_gpu_errors(&r);
 }
 
-/// Runs the real binary in a virtual X server and checks the window screenshot shows the panel
-/// (text on the left) and a non-empty viewport (many colours in the middle).
+/// Runs the real binary in a virtual X server at 1280×800 and checks the window screenshot
+/// shows the panel (text on the left), a non-empty viewport (many colours in the middle), and
+/// that the viewport (its #333333 background along a row above the model) spans ≥ 65 % of the
+/// width.
 #[test]
 fn the_real_window_screenshots_panel_and_viewport_under_xvfb() {
     let ci = std::env::var_os("CI").is_some();
@@ -211,16 +215,16 @@ fn the_real_window_screenshots_panel_and_viewport_under_xvfb() {
     let dir = temp_dir("xvfb");
     let out = dir.join("window.png");
     let o = std::process::Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1024x768x24"])
+        .args(["-a", "-s", "-screen 0 1360x900x24"])
         .arg(env!("CARGO_BIN_EXE_smush-viewer"))
         .args([
             "view",
             "--after-frames",
             "3",
             "--width",
-            "900",
+            "1280",
             "--height",
-            "600",
+            "800",
             "--screenshot",
         ])
         .arg(&out)
@@ -235,7 +239,7 @@ fn the_real_window_screenshots_panel_and_viewport_under_xvfb() {
     }
     assert!(o.status.success(), "view --screenshot failed: {stderr}");
     let img = image::open(&out).expect("screenshot PNG").to_rgba8();
-    assert_eq!((img.width(), img.height()), (900, 600), "the whole window");
+    assert_eq!((img.width(), img.height()), (1280, 800), "the whole window");
     // The material panel (left): light text on a dark panel.
     let text = (0..300)
         .flat_map(|x| (40..240).map(move |y| (x, y)))
@@ -259,6 +263,18 @@ fn the_real_window_screenshots_panel_and_viewport_under_xvfb() {
     assert!(
         (bg[0] as i32 - 51).abs() <= 3,
         "viewport background should be #333333, got {bg:?}"
+    );
+    let is_bg = |x: u32| {
+        let p = img.get_pixel(x, 45).0;
+        (0..3).all(|c| (p[c] as i32 - 51).abs() <= 3)
+    };
+    let left = (0..img.width()).find(|&x| is_bg(x)).unwrap();
+    let right = (0..img.width()).rev().find(|&x| is_bg(x)).unwrap();
+    let share = (right + 1 - left) as f32 / img.width() as f32;
+    assert!(
+        share >= 0.65,
+        "the viewport spans x {left}..={right}: {:.0} % of the window",
+        share * 100.0
     );
 }
 

@@ -294,16 +294,36 @@ fn view_skeleton_draws_the_bones_and_names_the_one_under_the_pointer() {
             })
             .count()
     };
-    let before = orange(&frame(&h));
+    let plain = frame(&h);
+    let before = orange(&plain);
     h.get_by_label("View").click();
     settle(&mut h);
     h.get_by_label("Skeleton").click();
     away(&mut h);
     assert!(h.state().0.options.settings.skeleton);
-    let after = orange(&frame(&h));
+    // A one-pixel line: with MSAA it is orange where it covers a pixel column and paler
+    // where it straddles two (which depends on the viewport's width), so the changed pixels
+    // count it, and their mean shows its colour (red well above blue).
+    let lined = frame(&h);
+    let changed: Vec<[u8; 4]> = plain
+        .pixels()
+        .zip(lined.pixels())
+        .filter(|(a, b)| a != b)
+        .map(|(_, b)| b.0)
+        .collect();
     assert!(
-        after > before + 20,
-        "the bone line shows ({before} → {after} px)"
+        changed.len() > 100,
+        "the bone line shows ({} px changed)",
+        changed.len()
+    );
+    let mean =
+        |c: usize| changed.iter().map(|p| f32::from(p[c])).sum::<f32>() / changed.len() as f32;
+    assert!(
+        mean(0) > mean(2) + 40.0,
+        "the line is orange: mean rgb {:.0} {:.0} {:.0} ({before} orange px before)",
+        mean(0),
+        mean(1),
+        mean(2)
     );
 
     // The joint of SampleBone, projected into the viewport, names it; far from any joint, none.

@@ -26,18 +26,25 @@ pub fn harness(make: impl FnOnce(&mut Renderer) -> Viewer) -> Harness<'static, S
 /// [`harness`] on a renderer guard the test chose, e.g. `renderer().restoring(Shared::Lut)`
 /// for a test that changes renderer-wide state through the panel.
 pub fn harness_on(
+    guard: SharedRenderer,
+    make: impl FnOnce(&mut Renderer) -> Viewer,
+) -> Harness<'static, State> {
+    harness_sized(guard, [1000.0, 700.0], make)
+}
+
+/// [`harness_on`] in a window of `size` logical points.
+pub fn harness_sized(
     mut guard: SharedRenderer,
+    size: [f32; 2],
     make: impl FnOnce(&mut Renderer) -> Viewer,
 ) -> Harness<'static, State> {
     std::env::set_var("SMUSH_VIEWER_NO_STATE", "1");
     let mut viewer = make(&mut guard);
     viewer.options.settings.bloom = false;
-    let mut h = Harness::builder()
-        .with_size([1000.0, 700.0])
-        .build_ui_state(
-            |ui, s: &mut State| s.0.ui(ui, &mut s.1, &mut NoHost),
-            (viewer, guard),
-        );
+    let mut h = Harness::builder().with_size(size).build_ui_state(
+        |ui, s: &mut State| s.0.ui(ui, &mut s.1, &mut NoHost),
+        (viewer, guard),
+    );
     settle(&mut h);
     h
 }

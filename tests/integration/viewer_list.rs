@@ -406,3 +406,67 @@ fn texture_pickers_list_the_slots_dimension_with_thumbnails() {
     );
     assert_no_gpu_errors(&h.state().1);
 }
+
+/// The viewport's width in the last frame (the renderer's output is the viewport's size).
+fn viewport_width(h: &H) -> u32 {
+    h.state()
+        .1
+        .read_output()
+        .expect("read the viewport")
+        .width()
+}
+
+/// At 1280×800 the viewport gets ≥ 65 % of the width; selecting a material and opening its
+/// textures (wide rows) does not move the panels; the View menu closes and reopens each panel.
+#[test]
+fn the_viewport_keeps_two_thirds_of_the_window_and_the_panels_stay_put() {
+    let dir = temp_dir("layout");
+    SampleFolder::new(4, 3).unwrap().write(&dir).unwrap();
+    let d = dir.clone();
+    let mut h = crate::viewer_features::harness_sized(renderer(), [1280.0, 800.0], move |r| {
+        Viewer::new(r, &[d])
+    });
+    open(&mut h);
+    settle(&mut h);
+    let away = egui::pos2(640.0, 300.0);
+    let w0 = viewport_width(&h);
+    assert!(
+        w0 as f32 >= 0.65 * 1280.0,
+        "viewport {w0} px of 1280 ({:.0} %)",
+        w0 as f32 / 12.8
+    );
+    select(&mut h, "sample_mat1");
+    click(&mut h, "Textures and samplers");
+    click(&mut h, "Presets");
+    h.hover_at(away);
+    settle(&mut h);
+    assert_eq!(h.state().0.panel.selected, Some(1));
+    assert_eq!(viewport_width(&h), w0, "the editor moved the panels");
+    click(&mut h, "View");
+    click(&mut h, "Material panel");
+    h.hover_at(away);
+    settle(&mut h);
+    assert!(!h.state().0.show_materials);
+    let wide = viewport_width(&h);
+    assert!(
+        wide >= w0 + 200,
+        "the closed panel gave its width: {w0} → {wide}"
+    );
+    click(&mut h, "View");
+    click(&mut h, "Material panel");
+    click(&mut h, "View");
+    click(&mut h, "Render settings panel");
+    h.hover_at(away);
+    settle(&mut h);
+    assert!(h.state().0.show_materials && !h.state().0.show_settings);
+    assert!(
+        viewport_width(&h) >= w0 + 150,
+        "the settings panel gave its width"
+    );
+    click(&mut h, "View");
+    click(&mut h, "Render settings panel");
+    h.hover_at(away);
+    settle(&mut h);
+    assert_eq!(viewport_width(&h), w0, "both reopened at their widths");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -91,6 +91,9 @@ fn press_at(h: &mut Harness<'_, State>, pos: Pos2) {
 
 /// Clicks the start or the end of a slider's rail: its minimum or maximum.
 fn slider_to_end(h: &mut Harness<'_, State>, label: &str, max: bool) {
+    // Into view first: the settings panel scrolls.
+    h.get_by_role_and_label(Role::Slider, label).scroll_to_me();
+    settle(h);
     let r = h.get_by_role_and_label(Role::Slider, label).rect();
     let x = if max { r.right() - 1.0 } else { r.left() + 1.0 };
     press_at(h, pos2(x, r.center().y));
@@ -857,6 +860,12 @@ fn view_menu_presets_orthographic_and_field_of_view() {
     );
 
     // The settings panel's checkbox turns it back.
+    let panel_ortho = h
+        .get_all_by_role_and_label(Role::CheckBox, "Orthographic")
+        .max_by(|a, b| a.rect().left().total_cmp(&b.rect().left()))
+        .unwrap();
+    panel_ortho.scroll_to_me();
+    settle(&mut h);
     let panel_ortho = h
         .get_all_by_role_and_label(Role::CheckBox, "Orthographic")
         .max_by(|a, b| a.rect().left().total_cmp(&b.rect().left()))

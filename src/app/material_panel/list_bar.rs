@@ -71,47 +71,46 @@ pub fn ui(ui: &mut egui::Ui, doc: &Document, panel: &mut MaterialPanel) -> Optio
                     });
                 }
             }
-            ui.add_enabled_ui(selected.is_some(), |ui| {
-                if ui
-                    .button("Duplicate")
-                    .on_hover_text("A copy of the selected material, used by no mesh yet")
-                    .clicked()
-                {
-                    if let Some((layout, i)) =
-                        selected.and_then(|s| list_ops::duplicate(&layout, s))
-                    {
-                        edit = Some(LayoutEdit {
-                            layout,
-                            select: Some(i),
-                        });
-                    }
+            // Buttons enabled one by one: a scope inside a wrapping row would be laid out
+            // before the row wraps (and squeezed into what is left of the line).
+            let one = selected.is_some();
+            if ui
+                .add_enabled(one, egui::Button::new("Duplicate"))
+                .on_hover_text("A copy of the selected material, used by no mesh yet")
+                .clicked()
+            {
+                if let Some((layout, i)) = selected.and_then(|s| list_ops::duplicate(&layout, s)) {
+                    edit = Some(LayoutEdit {
+                        layout,
+                        select: Some(i),
+                    });
                 }
-                if ui
-                    .button("Up")
-                    .on_hover_text("Move the selected material up")
-                    .clicked()
-                {
-                    edit = selected
-                        .filter(|&s| s > 0)
-                        .and_then(|s| list_ops::move_to(&layout, s, s - 1))
-                        .map(|(layout, i)| LayoutEdit {
-                            layout,
-                            select: Some(i),
-                        });
-                }
-                if ui
-                    .button("Down")
-                    .on_hover_text("Move the selected material down")
-                    .clicked()
-                {
-                    edit = selected
-                        .and_then(|s| list_ops::move_to(&layout, s, s + 1))
-                        .map(|(layout, i)| LayoutEdit {
-                            layout,
-                            select: Some(i),
-                        });
-                }
-            });
+            }
+            if ui
+                .add_enabled(one, egui::Button::new("Up"))
+                .on_hover_text("Move the selected material up")
+                .clicked()
+            {
+                edit = selected
+                    .filter(|&s| s > 0)
+                    .and_then(|s| list_ops::move_to(&layout, s, s - 1))
+                    .map(|(layout, i)| LayoutEdit {
+                        layout,
+                        select: Some(i),
+                    });
+            }
+            if ui
+                .add_enabled(one, egui::Button::new("Down"))
+                .on_hover_text("Move the selected material down")
+                .clicked()
+            {
+                edit = selected
+                    .and_then(|s| list_ops::move_to(&layout, s, s + 1))
+                    .map(|(layout, i)| LayoutEdit {
+                        layout,
+                        select: Some(i),
+                    });
+            }
             if ui
                 .button("Sort")
                 .on_hover_text("Sort the materials by label")

@@ -138,7 +138,7 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
         ui.label("No model open (File > Open, or drop a file here).");
         return;
     }
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("Filter");
         ui.add(egui::TextEdit::singleline(&mut v.panel.filter).desired_width(150.0))
             .accessible_name("Filter materials");
@@ -188,7 +188,7 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
         .show(ui, |ui| {
             presets_ui(v, ui, &mut m, &mut changed);
             let typed = label_row(ui, &m, index, rename_blocked, &mut v.panel.label_draft);
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 if ui
                     .button("Shader Finder")
                     .on_hover_text("Search the game's programs by parameters, attributes and flags")
@@ -263,9 +263,14 @@ fn material_list(
     let mut clicked = None;
     egui::ScrollArea::vertical()
         .id_salt("material list")
-        // A third of the panel, so a model with many materials shows more of its list while the
-        // editor below keeps most of the height.
-        .max_height((ui.available_height() / 3.0).max(180.0))
+        // The height there is while nothing is selected (below it, the buttons and the mesh
+        // list); with the editor below, two fifths of it, so a model with many materials
+        // still shows many rows.
+        .max_height(if panel.selected.is_some() {
+            (ui.available_height() * 0.4).max(160.0)
+        } else {
+            (ui.available_height() - 90.0).max(160.0)
+        })
         .show(ui, |ui| {
             for (i, m) in doc.scene.materials.iter().enumerate() {
                 if !filter.is_empty() && !m.label.to_lowercase().contains(&filter) {
@@ -356,7 +361,7 @@ fn presets_ui(v: &mut Viewer, ui: &mut egui::Ui, m: &mut Material, changed: &mut
                     }
                 });
             }
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 ui.add(egui::TextEdit::singleline(&mut v.panel.preset_name).desired_width(140.0))
                     .accessible_name("Preset name");
                 if ui
@@ -371,7 +376,7 @@ fn presets_ui(v: &mut Viewer, ui: &mut egui::Ui, m: &mut Material, changed: &mut
                     store_user_presets(v, list);
                 }
             });
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 if ui
                     .button("Import presets")
                     .on_hover_text("Read an ssbh_data_json material file (SSBH Editor's presets.json is one); each material becomes a preset")
@@ -482,11 +487,14 @@ fn label_row(
                 Some((_, t, _)) => t.clone(),
                 None => m.label.clone(),
             };
-            ui.add(egui::TextEdit::singleline(&mut text).desired_width(220.0))
-                .accessible_name("Material label")
-                .on_hover_text("The material's label; the meshes using it follow a rename.")
-                .changed()
-                .then_some(text)
+            ui.add(
+                egui::TextEdit::singleline(&mut text)
+                    .desired_width((ui.available_width() - 8.0).clamp(80.0, 220.0)),
+            )
+            .accessible_name("Material label")
+            .on_hover_text("The material's label; the meshes using it follow a rename.")
+            .changed()
+            .then_some(text)
         })
         .inner;
     // On its own line, so the panel does not widen (and squeeze the viewport) while typing.

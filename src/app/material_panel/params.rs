@@ -94,11 +94,14 @@ pub(super) fn editor(
 
 /// The shader label, editable, flagged when the program table does not know it.
 fn shader_row(ui: &mut egui::Ui, m: &mut Material, known: bool, changed: &mut Changed) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("Shader");
         let mut program_name = m.shader.program.clone();
         let r = ui
-            .text_edit_singleline(&mut program_name)
+            .add(
+                egui::TextEdit::singleline(&mut program_name)
+                    .desired_width((ui.available_width() - 8.0).clamp(120.0, 220.0)),
+            )
             .accessible_name("Shader label");
         if r.changed() {
             m.shader.program = program_name;
@@ -112,7 +115,7 @@ fn shader_row(ui: &mut egui::Ui, m: &mut Material, known: bool, changed: &mut Ch
 }
 
 fn pass_row(ui: &mut egui::Ui, m: &mut Material, changed: &mut Changed) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("Render pass");
         let mut pass = m.shader.render_pass();
         egui::ComboBox::from_id_salt("pass")
@@ -138,7 +141,7 @@ fn fit_buttons(
     program: Option<&Program>,
     changed: &mut Changed,
 ) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         if ui
             .button("Add missing required")
             .on_hover_text("Adds every parameter the program reads with its no-effect default")
@@ -178,7 +181,7 @@ fn float_row(
     changed: &mut Changed,
 ) {
     let name = format!("CustomFloat{i}");
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         doc_label(ui, &name, param_docs::float(i), used);
         animated_marker(ui, animated, &name);
         match &mut m.floats[i] {
@@ -212,7 +215,7 @@ fn boolean_row(
     changed: &mut Changed,
 ) {
     let name = format!("CustomBoolean{i}");
-    ui.horizontal(|ui| match &mut m.booleans[i] {
+    ui.horizontal_wrapped(|ui| match &mut m.booleans[i] {
         Some(b) => {
             let r = ui.checkbox(b, "").accessible_name(name.clone());
             changed.mark(&r, || name.clone());
@@ -244,7 +247,7 @@ fn vector_row(
 ) {
     let name = format!("CustomVector{i}");
     let doc = param_docs::vector(i);
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         doc_label(ui, &name, doc, mask.is_some());
         animated_marker(ui, animated, &name);
         match m.vectors[i] {
@@ -266,7 +269,7 @@ fn vector_row(
     let Some(mut value) = m.vectors[i] else {
         return;
     };
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         if doc.is_some_and(|d| d.color) {
             let mut rgba = value.to_array();
             let r = ui.color_edit_button_rgba_unmultiplied(&mut rgba);
@@ -278,19 +281,21 @@ fn vector_row(
         for (c, label) in ["x", "y", "z", "w"].iter().enumerate() {
             let read = mask.is_some_and(|k| k & (1 << c) != 0);
             let mut comp = value[c];
+            // The weak colour is set and restored around the widget, not in a `scope`: a
+            // scope is placed before the row wraps, so a component would overflow the panel
+            // instead of going to the next line.
+            let text_color = ui.visuals().override_text_color;
+            if !read {
+                ui.visuals_mut().override_text_color = Some(ui.visuals().weak_text_color());
+            }
             let r = ui
-                .scope(|ui| {
-                    if !read {
-                        ui.visuals_mut().override_text_color = Some(ui.visuals().weak_text_color());
-                    }
-                    ui.add(
-                        egui::DragValue::new(&mut comp)
-                            .speed(0.01)
-                            .prefix(format!("{} ", label.to_uppercase())),
-                    )
-                })
-                .inner
+                .add(
+                    egui::DragValue::new(&mut comp)
+                        .speed(0.01)
+                        .prefix(format!("{} ", label.to_uppercase())),
+                )
                 .accessible_name(format!("{name}.{label}"));
+            ui.visuals_mut().override_text_color = text_color;
             let r = if read {
                 r
             } else {

@@ -121,7 +121,7 @@ pub(super) fn raster_ui(ui: &mut egui::Ui, m: &mut Material, changed: &mut Chang
                     (CullMode::Disabled, "None"),
                 ],
             );
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 ui.label("Depth bias");
                 ui.add(egui::DragValue::new(&mut r.depth_bias).speed(0.001))
                     .accessible_name("RasterizerState0 depth bias");
@@ -142,7 +142,7 @@ fn texture_row(
     changed: &mut Changed,
 ) {
     let name = format!("Texture{i}");
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         doc_label(ui, &name, param_docs::texture(i), used);
         let slot = crate::scene::params::TextureSlot::from_index(i);
         let shown = m.textures[i].as_deref().and_then(|t| {
@@ -194,7 +194,9 @@ fn texture_combo(
         .unwrap_or_else(|| "(missing: slot default)".into());
     egui::ComboBox::from_id_salt(("texture", i))
         .selected_text(shown)
-        .width(160.0)
+        .width((ui.available_width() - 8.0).clamp(100.0, 180.0))
+        // A long default path must not widen the panel (the tooltip has it whole).
+        .truncate()
         .show_ui(ui, |ui| {
             // The model's textures of the slot's dimension, with their pictures.
             for t in folder.iter().filter(|t| fits(slot, t.dimension)) {
@@ -262,7 +264,7 @@ fn sampler_editor(ui: &mut egui::Ui, sampler: &str, s: &mut SamplerData) {
             (MagFilter::Linear2, "Linear 2"),
         ],
     );
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("LOD bias");
         ui.add(egui::DragValue::new(&mut s.lod_bias).speed(0.01))
             .accessible_name(format!("{sampler} LOD bias"));
@@ -280,7 +282,7 @@ fn sampler_editor(ui: &mut egui::Ui, sampler: &str, s: &mut SamplerData) {
             (MaxAnisotropy::Sixteen, "16"),
         ],
     );
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("Border").on_hover_text(
             "The colour \"Clamp to border\" returns outside 0–1. The GPU offers transparent \
                  black, opaque black and opaque white: the nearest is drawn.",
@@ -330,7 +332,7 @@ fn enum_combo<T: PartialEq + Copy>(
     value: &mut T,
     options: &[(T, &str)],
 ) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label(label);
         let current = options
             .iter()
