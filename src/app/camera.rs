@@ -41,6 +41,11 @@ pub enum ViewPreset {
     Back,
 }
 
+/// The share of the view's height the framed bounding sphere takes. The bloom's coarsest
+/// level (1/64 of the game's 1080 rows, blurred a few texels wide) spreads a highlight's glow
+/// by roughly a tenth of the frame height on each side; 0.8 leaves that room.
+pub const FRAMED_SHARE: f32 = 0.8;
+
 impl OrbitCamera {
     /// Frames bounds (lo, hi); `None` keeps a unit sphere at the origin.
     pub fn set_bounds(&mut self, bounds: Option<(Vec3, Vec3)>) {
@@ -50,11 +55,13 @@ impl OrbitCamera {
         self.frame_all();
     }
 
-    /// F: the orbit target back to the bounds centre at a distance that shows all of it.
+    /// F: the orbit target back to the bounds centre at a distance that shows all of it, with
+    /// room for its glow around it: the bounding sphere fills [`FRAMED_SHARE`] of the view's
+    /// height, so a bloom halo is not cut by the viewport's edge.
     pub fn frame_all(&mut self) {
         self.target = self.center;
         let half = (self.fov.to_radians() * 0.5).max(1e-3);
-        self.distance = self.radius / half.sin() * 1.05;
+        self.distance = self.radius / (half.tan() * FRAMED_SHARE).atan().sin();
     }
 
     pub fn preset(&mut self, p: ViewPreset) {
@@ -141,5 +148,17 @@ mod tests {
         assert_eq!(c.target, c.center);
         c.preset(ViewPreset::Back);
         assert!(c.camera(1.0).eye().z < c.center.z);
+    }
+
+    #[test]
+    fn framing_leaves_a_tenth_of_the_height_around_the_bounds_for_glows() {
+        let mut c = OrbitCamera::default();
+        c.set_bounds(Some((Vec3::splat(-1.0), Vec3::splat(1.0))));
+        // The sphere's silhouette radius on screen, as a share of the half-height.
+        let half = (c.fov.to_radians() * 0.5).tan();
+        let angular = (c.radius / c.distance).asin().tan();
+        let share = angular / half;
+        assert!((share - FRAMED_SHARE).abs() < 1e-4, "{share}");
+        assert!(1.0 - share >= 0.2 - 1e-4, "a tenth of the height on each side");
     }
 }
