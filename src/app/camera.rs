@@ -159,6 +159,9 @@ mod tests {
         let angular = (c.radius / c.distance).asin().tan();
         let share = angular / half;
         assert!((share - FRAMED_SHARE).abs() < 1e-4, "{share}");
-        assert!(1.0 - share >= 0.2 - 1e-4, "a tenth of the height on each side");
+        assert!(
+            1.0 - share >= 0.2 - 1e-4,
+            "a tenth of the height on each side"
+        );
     }
 }

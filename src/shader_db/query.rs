@@ -76,6 +76,8 @@ pub struct Query {
     pub name: String,
     /// Parameters the program must read.
     pub params: Vec<(ParamKind, usize)>,
+    /// Vertex attributes the program must require (`colorSet5`, `uvSet`).
+    pub requires: Vec<String>,
     /// When set, the program may require only these vertex attributes (the mesh's).
     pub attributes: Option<Vec<String>>,
     /// Per flag: required on, required off, or either.
@@ -83,15 +85,21 @@ pub struct Query {
 }
 
 impl Query {
-    /// The words of `text`: parameter names become parameter filters, another word the name
-    /// part (the last one wins).
+    /// The words of `text`: parameter names become parameter filters, vertex attribute names
+    /// (`colorSet5`, any case) attribute filters, another word the name part (the last one
+    /// wins).
     pub fn set_text(&mut self, text: &str) {
         self.name.clear();
         self.params.clear();
+        self.requires.clear();
+        let attributes = ShaderDatabase::get().attribute_names();
         for word in text.split_whitespace() {
-            match parse_param(word) {
-                Some(p) => self.params.push(p),
-                None => self.name = word.to_ascii_lowercase(),
+            if let Some(a) = attributes.iter().find(|a| a.eq_ignore_ascii_case(word)) {
+                self.requires.push(a.clone());
+            } else if let Some(p) = parse_param(word) {
+                self.params.push(p);
+            } else {
+                self.name = word.to_ascii_lowercase();
             }
         }
     }
@@ -99,6 +107,7 @@ impl Query {
     pub fn matches(&self, p: &Program) -> bool {
         (self.name.is_empty() || p.name.to_ascii_lowercase().contains(&self.name))
             && self.params.iter().all(|&(k, i)| p.reads(k, i).is_some())
+            && self.requires.iter().all(|a| p.requires_attribute(a))
             && self.flags.iter().all(|&(f, on)| f.of(p) == on)
             && self.attributes.as_ref().is_none_or(|have| {
                 p.attributes
@@ -162,6 +171,13 @@ mod tests {
                 .iter()
                 .all(|(a, _)| a == "map1" || a == "ink_color_set"));
         }
+        let mut by_attribute = Query::default();
+        by_attribute.set_text("colorset5 Texture0");
+        let found = by_attribute.run();
+        assert!(!found.is_empty());
+        assert!(found
+            .iter()
+            .all(|p| p.requires_attribute("colorSet5") && p.reads_texture(0)));
         let mut by_name = Query::default();
         by_name.set_text("0100000008008269");
         assert_eq!(by_name.run().len(), 1);

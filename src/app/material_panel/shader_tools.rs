@@ -113,8 +113,9 @@ pub(super) fn finder_window(
                 ui.text_edit_singleline(&mut finder.text)
                     .accessible_name("Shader search")
                     .on_hover_text(
-                        "A part of the program name, and the parameters it must read \
-                         (CustomVector11, Texture5, CustomFloat8, CustomBoolean1 or V11, T5, F8, B1)",
+                        "A part of the program name, the parameters it must read \
+                         (CustomVector11, Texture5, CustomFloat8, CustomBoolean1 or V11, T5, F8, B1) \
+                         and the vertex attributes it must use (colorSet5, uvSet, bake1)",
                     );
             });
             ui.horizontal_wrapped(|ui| {
