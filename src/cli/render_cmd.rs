@@ -63,6 +63,10 @@ pub struct RenderArgs {
     /// color_grading_lut.nutexb (`--lut` wins over its LUT).
     #[arg(long, value_name = "DIR")]
     pub stage_render: Option<PathBuf>,
+    /// The frame of the stage's light animation (light00.nuanmb) to light with; a frame past
+    /// its end uses the last one, with a warning.
+    #[arg(long, value_name = "N", default_value_t = 0, requires = "stage_render")]
+    pub stage_frame: usize,
     /// The light to draw with (set from `--stage-render`); `None` = the training stage's LightChr.
     #[arg(skip)]
     pub light: Option<crate::scene::Light>,
@@ -196,6 +200,7 @@ impl RenderArgs {
             shader_dir: None,
             lut: None,
             stage_render: None,
+            stage_frame: 0,
             light: None,
             light_dir: None,
             light_color: None,

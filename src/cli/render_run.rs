@@ -421,7 +421,7 @@ fn make_renderer(args: &mut RenderArgs) -> Result<Renderer, CliError> {
             })?;
     }
     if let Some(dir) = &args.stage_render {
-        args.light = super::stage_opt::apply(&mut renderer, dir)?;
+        args.light = super::stage_opt::apply(&mut renderer, dir, args.stage_frame)?;
     }
     if let Some(lut) = &args.lut {
         load::lut::load(lut).and_then(|l| renderer.set_lut(&l))?;

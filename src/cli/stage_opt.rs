@@ -4,12 +4,16 @@ use crate::render::Renderer;
 use crate::scene::Light;
 use std::path::Path;
 
-/// Costly: uploads the stage cube and LUT. Returns LightChr when the folder has one. Broken
-/// files are printed as warnings (naming the file); the rest is still used.
-pub fn apply(renderer: &mut Renderer, dir: &Path) -> crate::Result<Option<Light>> {
-    let s = stage::read(dir)?;
+/// Costly: uploads the stage cube and LUT. Returns LightChr at `frame` of the light
+/// animation when the folder has one. Broken files are printed as warnings (naming the file);
+/// the rest is still used.
+pub fn apply(renderer: &mut Renderer, dir: &Path, frame: usize) -> crate::Result<Option<Light>> {
+    let s = stage::read_at(dir, frame)?;
     for e in &s.errors {
         eprintln!("warning: {e}");
+    }
+    for w in &s.warnings {
+        eprintln!("warning: {w}");
     }
     if let Some(cube) = &s.reflection_cube {
         renderer.set_stage_cube(cube)?;

@@ -324,6 +324,17 @@ pub fn write_stage_render(
     cube: &TextureData,
     lut: &TextureData,
 ) -> Result<()> {
+    write_stage_render_frames(dir, &[light], cube, lut)
+}
+
+/// [`write_stage_render`] with an animated light: LightChr and LightStg0 take `frames[i]` at
+/// frame i (the light nuanmb has `frames.len()` frames).
+pub fn write_stage_render_frames(
+    dir: &Path,
+    frames: &[SampleLight],
+    cube: &TextureData,
+    lut: &TextureData,
+) -> Result<()> {
     use ssbh_data::anim_data::{
         AnimData, GroupData, GroupType, NodeData, TrackData, TrackValues, Transform,
     };
@@ -334,30 +345,41 @@ pub fn write_stage_render(
         values,
     };
     let v4 = |c: [f32; 4]| ssbh_data::Vector4::new(c[0], c[1], c[2], c[3]);
-    let light_node = |name: &str, l: SampleLight| NodeData {
+    let light_node = |name: &str| NodeData {
         name: name.into(),
         tracks: vec![
             track(
                 "Transform",
-                TrackValues::Transform(vec![Transform {
-                    scale: ssbh_data::Vector3::new(25.0, 25.0, 25.0),
-                    rotation: v4(l.rotation),
-                    translation: ssbh_data::Vector3::new(0.0, 0.0, 0.0),
-                }]),
+                TrackValues::Transform(
+                    frames
+                        .iter()
+                        .map(|l| Transform {
+                            scale: ssbh_data::Vector3::new(25.0, 25.0, 25.0),
+                            rotation: v4(l.rotation),
+                            translation: ssbh_data::Vector3::new(0.0, 0.0, 0.0),
+                        })
+                        .collect(),
+                ),
             ),
-            track("CustomVector0", TrackValues::Vector4(vec![v4(l.color)])),
-            track("CustomFloat0", TrackValues::Float(vec![l.intensity])),
+            track(
+                "CustomVector0",
+                TrackValues::Vector4(frames.iter().map(|l| v4(l.color)).collect()),
+            ),
+            track(
+                "CustomFloat0",
+                TrackValues::Float(frames.iter().map(|l| l.intensity).collect()),
+            ),
         ],
     };
     let anim = AnimData {
         major_version: 2,
         minor_version: 0,
-        final_frame_index: 0.0,
+        final_frame_index: frames.len().saturating_sub(1) as f32,
         groups: vec![GroupData {
             group_type: GroupType::Transform,
             nodes: vec![
-                light_node("LightChr", light),
-                light_node("LightStg0", light),
+                light_node("LightChr"),
+                light_node("LightStg0"),
                 NodeData {
                     name: "sceneAttributesForShaderFX".into(),
                     tracks: vec![track(

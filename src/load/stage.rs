@@ -1,5 +1,6 @@
 //! A stage's render folder (`--stage-render DIR`): `light/light00.nuanmb` (LightChr, LightStg*,
-//! sceneAttributesForShaderFX, read through ssbh_data's anim data at frame 0),
+//! sceneAttributesForShaderFX, read through ssbh_data's anim data at one frame: 0, or
+//! `--stage-frame N`),
 //! `reflection_cubemap.nutexb` (the stage's `#replace_cubemap`) and `color_grading_lut.nutexb`
 //! (in DIR, or in `../lut/` as the game lays it out). See material_facts.md 6.1.
 //!
@@ -21,37 +22,44 @@ pub struct StageRender {
     pub chr_light: Option<Light>,
     /// LightStg0..N in file order.
     pub stage_lights: Vec<(String, Light)>,
-    /// sceneAttributesForShaderFX tracks at frame 0 (CustomVector0 ..., CustomFloat0 ...).
+    /// sceneAttributesForShaderFX tracks at the frame read (CustomVector0 ..., CustomFloat0 ...).
     pub scene_vectors: BTreeMap<String, Vec4>,
     pub scene_floats: BTreeMap<String, f32>,
     pub reflection_cube: Option<TextureData>,
     pub lut: Option<TextureData>,
     /// Files present but unreadable (named, with the reason).
     pub errors: Vec<Error>,
+    /// Things read but not as asked (a frame past the light animation's end), for the user.
+    pub warnings: Vec<String>,
 }
 
-fn first_vector(v: &TrackValues) -> Option<Vec4> {
+/// Track values at `frame`: a track holds a value a frame (a constant one holds one), so a
+/// frame past its end reads its last.
+fn vector_at(v: &TrackValues, frame: usize) -> Option<Vec4> {
     match v {
-        TrackValues::Vector4(v) => v.first().map(|v| Vec4::new(v.x, v.y, v.z, v.w)),
+        TrackValues::Vector4(v) => v
+            .get(frame.min(v.len().saturating_sub(1)))
+            .map(|v| Vec4::new(v.x, v.y, v.z, v.w)),
         _ => None,
     }
 }
 
-fn first_float(v: &TrackValues) -> Option<f32> {
+fn float_at(v: &TrackValues, frame: usize) -> Option<f32> {
     match v {
-        TrackValues::Float(v) => v.first().copied(),
+        TrackValues::Float(v) => v.get(frame.min(v.len().saturating_sub(1))).copied(),
         _ => None,
     }
 }
 
-/// A light node: colour = CustomVector0.rgb × CustomFloat0, direction = rotation applied to +Z.
-fn light_of(tracks: &[ssbh_data::anim_data::TrackData]) -> Light {
+/// A light node at `frame`: colour = CustomVector0.rgb × CustomFloat0, direction = rotation
+/// applied to +Z.
+fn light_of(tracks: &[ssbh_data::anim_data::TrackData], frame: usize) -> Light {
     let mut light = Light::default();
     for t in tracks {
         match t.name.as_str() {
             "Transform" => {
                 if let TrackValues::Transform(v) = &t.values {
-                    if let Some(tr) = v.first() {
+                    if let Some(tr) = v.get(frame.min(v.len().saturating_sub(1))) {
                         let r = tr.rotation;
                         let q = Quat::from_xyzw(r.x, r.y, r.z, r.w);
                         if q.length_squared() > 1e-12 {
@@ -61,12 +69,12 @@ fn light_of(tracks: &[ssbh_data::anim_data::TrackData]) -> Light {
                 }
             }
             "CustomVector0" => {
-                if let Some(c) = first_vector(&t.values) {
+                if let Some(c) = vector_at(&t.values, frame) {
                     light.color = c.truncate();
                 }
             }
             "CustomFloat0" => {
-                if let Some(f) = first_float(&t.values) {
+                if let Some(f) = float_at(&t.values, frame) {
                     light.intensity = f;
                 }
             }
@@ -76,8 +84,8 @@ fn light_of(tracks: &[ssbh_data::anim_data::TrackData]) -> Light {
     light
 }
 
-/// The lights of a `light00.nuanmb`.
-pub fn read_lights(path: &Path, out: &mut StageRender) -> Result<()> {
+/// The lights of a `light00.nuanmb` at `frame`.
+pub fn read_lights(path: &Path, frame: usize, out: &mut StageRender) -> Result<()> {
     // ssbh_data's reader returns a `Box<dyn Error>` that is not `Send`: its message is kept.
     let anim = AnimData::from_file(path).map_err(|e| {
         LoadError::invalid(
@@ -85,23 +93,35 @@ pub fn read_lights(path: &Path, out: &mut StageRender) -> Result<()> {
             format!("cannot read: {}", crate::load::error::one_line(&e)),
         )
     })?;
-    lights_from(&anim, out);
+    let last = anim.final_frame_index.max(0.0) as usize;
+    if frame > last {
+        out.warnings.push(format!(
+            "{}: frame {frame} is past the light animation's last frame {last}; frame {last} is used",
+            path.display()
+        ));
+    }
+    lights_at(&anim, frame.min(last), out);
     Ok(())
 }
 
-/// The lights of a parsed `light00.nuanmb` (LightChr, LightStg*, scene attributes).
+/// The lights of a parsed `light00.nuanmb` at frame 0.
 pub fn lights_from(anim: &AnimData, out: &mut StageRender) {
+    lights_at(anim, 0, out);
+}
+
+/// The lights of a parsed `light00.nuanmb` (LightChr, LightStg*, scene attributes) at `frame`.
+pub fn lights_at(anim: &AnimData, frame: usize, out: &mut StageRender) {
     for node in anim.groups.iter().flat_map(|g| &g.nodes) {
         if node.name == "LightChr" {
-            out.chr_light = Some(light_of(&node.tracks));
+            out.chr_light = Some(light_of(&node.tracks, frame));
         } else if node.name.starts_with("LightStg") {
             out.stage_lights
-                .push((node.name.clone(), light_of(&node.tracks)));
+                .push((node.name.clone(), light_of(&node.tracks, frame)));
         } else if node.name == "sceneAttributesForShaderFX" {
             for t in &node.tracks {
-                if let Some(v) = first_vector(&t.values) {
+                if let Some(v) = vector_at(&t.values, frame) {
                     out.scene_vectors.insert(t.name.clone(), v);
-                } else if let Some(f) = first_float(&t.values) {
+                } else if let Some(f) = float_at(&t.values, frame) {
                     out.scene_floats.insert(t.name.clone(), f);
                 }
             }
@@ -149,9 +169,14 @@ fn first_existing(candidates: &[PathBuf]) -> Option<&PathBuf> {
     candidates.iter().find(|p| p.is_file())
 }
 
-/// Reads a stage render folder. Fails only when `dir` is not a directory; broken files are
-/// listed in `errors`.
+/// Reads a stage render folder with its lights at frame 0 ([`read_at`]).
 pub fn read(dir: &Path) -> Result<StageRender> {
+    read_at(dir, 0)
+}
+
+/// Reads a stage render folder, its lights at `frame` of the light animation. Fails only when
+/// `dir` is not a directory; broken files are listed in `errors`.
+pub fn read_at(dir: &Path, frame: usize) -> Result<StageRender> {
     if !dir.is_dir() {
         return Err(LoadError::NotStageFolder {
             path: dir.to_path_buf(),
@@ -164,7 +189,7 @@ pub fn read(dir: &Path) -> Result<StageRender> {
         dir.join("light").join("light_00.nuanmb"),
     ];
     if let Some(p) = first_existing(&lights) {
-        if let Err(e) = read_lights(p, &mut out) {
+        if let Err(e) = read_lights(p, frame, &mut out) {
             out.errors.push(e);
         }
     }

@@ -340,3 +340,76 @@ fn numshexb_draw_model_off_hides_the_mesh_and_missing_materials_are_not_drawn() 
         .iter()
         .any(|w| w.contains("model.numdlb") && w.contains("no_such_material")));
 }
+
+#[test]
+fn stage_frame_picks_the_light_animations_frame() {
+    let dir = temp_dir("stage_frames");
+    let at = |color: [f32; 4]| SampleLight {
+        rotation: [0.0, 0.0, 0.0, 1.0],
+        color,
+        intensity: 1.0,
+    };
+    smush_viewer::load::sample_folder::write_stage_render_frames(
+        &dir,
+        &[at([4.0, 4.0, 4.0, 1.0]), at([6.0, 0.5, 0.5, 1.0])],
+        &cube([40, 40, 40, 255]),
+        &lut::identity(),
+    )
+    .unwrap();
+    let s = stage::read_at(&dir, 1).unwrap();
+    assert_eq!(s.chr_light.unwrap().color, Vec3::new(6.0, 0.5, 0.5));
+    assert_eq!(s.stage_lights[0].1.color, Vec3::new(6.0, 0.5, 0.5));
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    assert_eq!(
+        stage::read(&dir).unwrap().chr_light.unwrap().color,
+        Vec3::splat(4.0)
+    );
+    // Past the end: the last frame, with a warning naming the file and both frames.
+    let s = stage::read_at(&dir, 9).unwrap();
+    assert_eq!(s.chr_light.unwrap().color, Vec3::new(6.0, 0.5, 0.5));
+    assert!(
+        s.warnings[0].contains("light00.nuanmb") && s.warnings[0].contains("frame 9"),
+        "{:?}",
+        s.warnings
+    );
+
+    // The CLI lights the demo with the frame asked for: the red frame reddens it.
+    let out = temp_dir("stage_frames_out");
+    let stage_arg = dir.to_string_lossy().into_owned();
+    let render = |frame: &str| {
+        let png = out.join(format!("f{frame}.png"));
+        let o = bin()
+            .args(["render", "--width", "48", "--height", "48", "--no-bloom"])
+            .args(["--stage-render", &stage_arg, "--stage-frame", frame, "-o"])
+            .arg(&png)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        (
+            image::open(&png).unwrap().to_rgba8(),
+            String::from_utf8_lossy(&o.stderr).to_string(),
+        )
+    };
+    let (white, _) = render("0");
+    let (red, _) = render("1");
+    let balance = |img: &image::RgbaImage| {
+        img.pixels()
+            .map(|p| i64::from(p[0]) - i64::from(p[2]))
+            .sum::<i64>()
+    };
+    assert!(
+        balance(&red) > balance(&white) + 48 * 48 * 4,
+        "frame 1's red light: {} vs {}",
+        balance(&red),
+        balance(&white)
+    );
+    let (_, stderr) = render("7");
+    assert!(stderr.contains("frame 7"), "{stderr}");
+    // --stage-frame needs a stage.
+    let o = bin()
+        .args(["render", "--stage-frame", "1", "-o"])
+        .arg(out.join("none.png"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+}
