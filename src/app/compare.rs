@@ -53,6 +53,16 @@ impl Viewer {
         self.redraw = true;
     }
 
+    /// Ends the compare of every document saved since it started (A and B are the same
+    /// again). Cheap when nothing compares; called once a frame.
+    pub(super) fn end_stale_compares(&mut self, renderer: &mut Renderer) {
+        for doc in 0..self.docs.len() {
+            if self.docs[doc].comparing.is_some() && !self.docs[doc].is_modified() {
+                self.set_compare(renderer, doc, false);
+            }
+        }
+    }
+
     /// Back to the edited materials before anything changes them.
     pub(super) fn end_compare(&mut self, renderer: &mut Renderer, doc: usize) {
         self.set_compare(renderer, doc, false);
@@ -62,13 +72,6 @@ impl Viewer {
 /// The toggle: a button that reads "Compare: edited (A)" or "Compare: saved (B)".
 pub fn toggle(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     let doc = v.active;
-    let Some(d) = v.docs.get(doc) else {
-        return;
-    };
-    if d.comparing.is_some() && !d.is_modified() {
-        // Saved since: A and B are the same again.
-        v.set_compare(renderer, doc, false);
-    }
     let Some(d) = v.docs.get(doc) else {
         return;
     };

@@ -35,22 +35,16 @@ struct OldPreset {
 }
 
 impl OldPreset {
+    /// A parameter preset, as the first format applied it: the listed values, and the shader
+    /// when it named one (states and other parameters stay the material's).
     fn into_preset(self) -> Preset {
-        let shader = self.shader.as_deref().map(crate::scene::ShaderLabel::parse);
-        let mut m = Material::new(
-            &self.name,
-            shader
-                .clone()
-                .unwrap_or_else(|| crate::scene::ShaderLabel::parse("")),
-        );
+        let shader = self.shader.as_deref().unwrap_or("");
+        let mut m = Material::new(&self.name, crate::scene::ShaderLabel::parse(shader));
         set_listed(&mut m, &self.vectors, &self.floats, &self.booleans);
-        if shader.is_some() {
-            fit(&mut m);
-        }
         Preset {
             name: self.name,
             material: m,
-            whole: shader.is_some(),
+            whole: false,
         }
     }
 }
@@ -106,10 +100,13 @@ impl Preset {
     /// the material keeps its own texture (and sampler) in each slot it fills that the preset
     /// fills or the new program reads (a recolour keeps its `col` map); the parameters the
     /// program reads and the preset lacks are added with no-effect defaults. A parameter preset sets only the
-    /// values it lists, in slots the material has or not.
+    /// values it lists (and the shader, when it names one).
     pub fn apply(&self, m: &mut Material) {
         if !self.whole {
             let p = &self.material;
+            if !p.shader.program.is_empty() {
+                m.shader = p.shader.clone();
+            }
             for i in 0..m.vectors.len() {
                 if p.vectors[i].is_some() {
                     m.vectors[i] = p.vectors[i];
@@ -188,7 +185,12 @@ fn program(
 /// as the game's own materials use them: PRM with CustomFloat8 0.4, the skin program's
 /// CustomVector11/30 fake SSS, premultiplied alpha for `_sort`); the parameter presets change
 /// only what they list (values from the guide's explanations of each parameter).
-pub fn builtin() -> Vec<Preset> {
+pub fn builtin() -> &'static [Preset] {
+    static BUILTIN: std::sync::OnceLock<Vec<Preset>> = std::sync::OnceLock::new();
+    BUILTIN.get_or_init(make_builtin)
+}
+
+fn make_builtin() -> Vec<Preset> {
     let premultiplied = Some(crate::scene::material::blend_presets::premultiplied());
     let one = [1.0; 4];
     vec![
@@ -264,20 +266,27 @@ pub fn builtin() -> Vec<Preset> {
 /// `presets.json` is one): each entry is a preset named by its material label.
 pub fn import(path: &std::path::Path) -> Result<Vec<Preset>> {
     let data = crate::load::matl_json::read_json_checked(path)?;
-    Ok(data
-        .entries
-        .iter()
-        .map(|e| {
-            let mut m = crate::load::matl_json::from_entry(e);
-            // What the editor does not model stays with the material a preset is applied to.
-            m.extra = None;
-            Preset {
-                name: m.label.clone(),
-                material: m,
-                whole: true,
-            }
-        })
-        .collect())
+    Ok(presets_of(&data))
+}
+
+/// Each entry a preset named by its label; one without a shader label is a parameter preset
+/// (what [`export`] writes for one). A blank label is skipped, a repeated one kept once.
+fn presets_of(data: &ssbh_data::matl_data::MatlData) -> Vec<Preset> {
+    let mut out: Vec<Preset> = Vec::new();
+    for e in &data.entries {
+        if e.material_label.trim().is_empty() || out.iter().any(|p| p.name == e.material_label) {
+            continue;
+        }
+        let mut m = crate::load::matl_json::from_entry(e);
+        // What the editor does not model stays with the material a preset is applied to.
+        m.extra = None;
+        out.push(Preset {
+            name: m.label.clone(),
+            whole: !e.shader_label.trim().is_empty(),
+            material: m,
+        });
+    }
+    out
 }
 
 /// Writes `presets` as an ssbh_data_json material file that SSBH Editor reads as presets (a
@@ -320,7 +329,9 @@ pub fn load_user(path: &std::path::Path) -> Result<Vec<Preset>> {
         }
         .into());
     }
-    import(path)
+    // Our own file: read leniently (an empty list after deleting the last preset is fine, and
+    // one odd entry does not lose the others).
+    Ok(presets_of(&crate::load::matl_json::read_json(path)?))
 }
 
 /// Writes the user presets in SSBH Editor's format ([`export`]); an empty list writes an
@@ -375,7 +386,7 @@ mod tests {
     #[test]
     fn a_whole_preset_sets_the_shader_and_keeps_the_label_and_own_textures() {
         let skin = builtin()
-            .into_iter()
+            .iter()
             .find(|p| p.name == "Skin (fake SSS)")
             .unwrap();
         let mut m = Material::new(
@@ -409,10 +420,7 @@ mod tests {
 
     #[test]
     fn a_parameter_preset_sets_only_what_it_lists() {
-        let none = builtin()
-            .into_iter()
-            .find(|p| p.name == "No emission")
-            .unwrap();
+        let none = builtin().iter().find(|p| p.name == "No emission").unwrap();
         let mut m = Material::new(
             "a",
             ShaderLabel::new("SFX_PBS_010000080a008269", RenderPass::Opaque),
@@ -440,6 +448,24 @@ mod tests {
     }
 
     #[test]
+    fn an_empty_list_and_a_parameter_preset_survive_saving() {
+        let dir = temp("roundtrip");
+        let file = dir.join("presets.json");
+        save_user(&file, &[]).unwrap();
+        assert_eq!(load_user(&file).unwrap(), vec![]);
+        let none = builtin()
+            .iter()
+            .find(|p| p.name == "No emission")
+            .unwrap()
+            .clone();
+        save_user(&file, std::slice::from_ref(&none)).unwrap();
+        let back = load_user(&file).unwrap();
+        assert!(!back[0].whole, "still a parameter preset");
+        assert_eq!(back[0].material.vectors[3], Some(glam::Vec4::ZERO));
+        let _ = std::fs::remove_dir_all(dir);
+    }
+
+    #[test]
     fn the_first_preset_format_is_still_read() {
         let dir = temp("old");
         std::fs::create_dir_all(&dir).unwrap();
@@ -451,7 +477,12 @@ mod tests {
         )
         .unwrap();
         let list = load_user(&file).unwrap();
-        assert_eq!((list[0].whole, list[1].whole), (false, true));
+        assert_eq!(
+            (list[0].whole, list[1].whole),
+            (false, false),
+            "as they applied"
+        );
+        assert_eq!(list[1].material.shader.program, "SFX_PBS_0100000008008269");
         assert_eq!(
             list[0].material.vectors[13],
             Some(glam::Vec4::new(0.5, 0.5, 0.5, 1.0))

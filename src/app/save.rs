@@ -42,14 +42,23 @@ impl MaterialSaver for JsonSaver {
         if let Some(dir) = model.filter(|m| m.join("model.numatb").is_file()) {
             let path = dir.join("model.numatb");
             let modl = dir.join("model.numdlb");
-            if !mesh_relabels.is_empty() && !modl.is_file() {
+            // The numdlb also names materials for mesh objects the viewer did not load (hidden
+            // by the numshexb): the renames reach those, the mesh relabels (a deleted
+            // material's meshes moved) the loaded ones.
+            let mut relabels: Vec<(String, String)> = renames.to_vec();
+            for (old, new) in mesh_relabels {
+                if !relabels.iter().any(|(o, _)| o == old) {
+                    relabels.push((old.clone(), new.clone()));
+                }
+            }
+            if !relabels.is_empty() && !modl.is_file() {
                 return Err(AppError::RenameWithoutMeshes(modl).into());
             }
             save_numatb(&path, materials, renames)?;
-            if mesh_relabels.is_empty() {
+            if relabels.is_empty() {
                 return Ok(vec![path]);
             }
-            save_numdlb_renames(&modl, mesh_relabels)?;
+            save_numdlb_renames(&modl, &relabels)?;
             return Ok(vec![path, modl]);
         }
         if !renames.is_empty() || !mesh_relabels.is_empty() {
@@ -132,6 +141,34 @@ mod tests {
             back.materials[0].vectors[3],
             Some(Vec4::new(0.25, 0.5, 0.75, 1.0))
         );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_rename_reaches_the_numdlb_even_when_no_loaded_mesh_changed_label() {
+        // Mesh objects the numshexb hides are not loaded, so no mesh relabel names them; the
+        // rename must still reach their numdlb entries.
+        let dir = std::env::temp_dir().join(format!("smush_app_rename_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        crate::load::sample_folder::SampleFolder::new(1, 1)
+            .expect("sample")
+            .write(&dir)
+            .expect("write");
+        let mut scene = crate::load::load_model(&dir).expect("load");
+        let old = scene.materials[0].label.clone();
+        scene.materials[0].label = "renamed".into();
+        let written = JsonSaver
+            .save(
+                Some(&dir),
+                &scene.materials,
+                &[(old, "renamed".to_string())],
+                &[],
+            )
+            .expect("save");
+        assert_eq!(written.len(), 2, "{written:?}");
+        let modl =
+            ssbh_data::modl_data::ModlData::from_file(dir.join("model.numdlb")).expect("modl");
+        assert_eq!(modl.entries[0].material_label, "renamed");
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

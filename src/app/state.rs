@@ -659,6 +659,7 @@ impl Viewer {
             }
         }
         self.poll_loading(renderer);
+        self.end_stale_compares(renderer);
         self.poll_checks();
         self.poll_watcher();
         if let Some(r) = &mut self.shader_reload {

@@ -509,7 +509,7 @@ fn apply_a_builtin_preset(h: &mut Harness<'_, State>) {
     let before = mat(h, 0);
     let plain = frame(h);
     let strong = presets::builtin()
-        .into_iter()
+        .iter()
         .find(|p| p.name == "Strong bloom emission")
         .unwrap();
     click(h, &strong.name);

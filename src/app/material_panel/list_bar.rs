@@ -34,13 +34,14 @@ fn label_from(name: &str) -> String {
 
 pub fn ui(ui: &mut egui::Ui, doc: &Document, panel: &mut MaterialPanel) -> Option<LayoutEdit> {
     let blocked = doc.rename_blocked();
-    let whole: Vec<Preset> = presets::builtin()
-        .into_iter()
-        .chain(panel.user_presets.clone().unwrap_or_default())
+    // Drawn every frame: nothing is cloned until a button is clicked.
+    let whole: Vec<&Preset> = presets::builtin()
+        .iter()
+        .chain(panel.user_presets.iter().flatten())
         .filter(|p| p.whole)
         .collect();
     let selected = panel.selected.filter(|&i| i < doc.scene.materials.len());
-    let layout = doc.layout();
+    let layout = || doc.layout();
     let mut edit = None;
     ui.add_enabled_ui(blocked.is_none(), |ui| {
         ui.horizontal_wrapped(|ui| {
@@ -63,8 +64,8 @@ pub fn ui(ui: &mut egui::Ui, doc: &Document, panel: &mut MaterialPanel) -> Optio
                 if let Some(p) = whole.get(chosen) {
                     let mut m = p.material.clone();
                     m.label = label_from(&p.name);
-                    let at = selected.map_or(layout.materials.len(), |i| i + 1);
-                    let (layout, i) = list_ops::insert(&layout, m, at);
+                    let at = selected.map_or(doc.scene.materials.len(), |i| i + 1);
+                    let (layout, i) = list_ops::insert(&layout(), m, at);
                     edit = Some(LayoutEdit {
                         layout,
                         select: Some(i),
@@ -79,7 +80,8 @@ pub fn ui(ui: &mut egui::Ui, doc: &Document, panel: &mut MaterialPanel) -> Optio
                 .on_hover_text("A copy of the selected material, used by no mesh yet")
                 .clicked()
             {
-                if let Some((layout, i)) = selected.and_then(|s| list_ops::duplicate(&layout, s)) {
+                if let Some((layout, i)) = selected.and_then(|s| list_ops::duplicate(&layout(), s))
+                {
                     edit = Some(LayoutEdit {
                         layout,
                         select: Some(i),
@@ -93,7 +95,7 @@ pub fn ui(ui: &mut egui::Ui, doc: &Document, panel: &mut MaterialPanel) -> Optio
             {
                 edit = selected
                     .filter(|&s| s > 0)
-                    .and_then(|s| list_ops::move_to(&layout, s, s - 1))
+                    .and_then(|s| list_ops::move_to(&layout(), s, s - 1))
                     .map(|(layout, i)| LayoutEdit {
                         layout,
                         select: Some(i),
@@ -105,7 +107,7 @@ pub fn ui(ui: &mut egui::Ui, doc: &Document, panel: &mut MaterialPanel) -> Optio
                 .clicked()
             {
                 edit = selected
-                    .and_then(|s| list_ops::move_to(&layout, s, s + 1))
+                    .and_then(|s| list_ops::move_to(&layout(), s, s + 1))
                     .map(|(layout, i)| LayoutEdit {
                         layout,
                         select: Some(i),
@@ -116,9 +118,9 @@ pub fn ui(ui: &mut egui::Ui, doc: &Document, panel: &mut MaterialPanel) -> Optio
                 .on_hover_text("Sort the materials by label")
                 .clicked()
             {
-                let sorted = list_ops::sort_by_label(&layout);
+                let sorted = list_ops::sort_by_label(&layout());
                 let select = selected
-                    .and_then(|s| layout.materials.get(s))
+                    .and_then(|s| doc.scene.materials.get(s))
                     .and_then(|m| sorted.materials.iter().position(|o| o.label == m.label));
                 edit = Some(LayoutEdit {
                     layout: sorted,
@@ -127,7 +129,7 @@ pub fn ui(ui: &mut egui::Ui, doc: &Document, panel: &mut MaterialPanel) -> Optio
             }
         });
         if let Some(s) = selected {
-            if let Some(e) = delete_row(ui, doc, &layout, s, &mut panel.delete_target) {
+            if let Some(e) = delete_row(ui, doc, s, &mut panel.delete_target) {
                 edit = Some(e);
             }
         }
@@ -144,24 +146,25 @@ pub fn ui(ui: &mut egui::Ui, doc: &Document, panel: &mut MaterialPanel) -> Optio
 fn delete_row(
     ui: &mut egui::Ui,
     doc: &Document,
-    layout: &Layout,
     selected: usize,
     target: &mut Option<usize>,
 ) -> Option<LayoutEdit> {
+    let materials = &doc.scene.materials;
     let users = doc.meshes_of(selected).len();
-    if target.is_some_and(|t| t == selected || t >= layout.materials.len()) {
+    if target.is_some_and(|t| t == selected || t >= materials.len()) {
         *target = None;
     }
     let mut edit = None;
     ui.horizontal_wrapped(|ui| {
-        let refused = list_ops::delete(layout, selected, *target).err();
+        let refused = (users > 0 && target.is_none())
+            .then_some(list_ops::DeleteRefused::MeshesNeedAMaterial(users));
         let r = ui.add_enabled(refused.is_none(), egui::Button::new("Delete"));
         let r = match &refused {
             Some(why) => r.on_disabled_hover_text(format!("Not deleted: {why}.")),
             None => r.on_hover_text("Delete the selected material (undo brings it back)"),
         };
         if r.clicked() {
-            if let Ok((layout, _)) = list_ops::delete(layout, selected, *target) {
+            if let Ok((layout, _)) = list_ops::delete(&doc.layout(), selected, *target) {
                 edit = Some(LayoutEdit {
                     select: selected
                         .checked_sub(1)
@@ -179,13 +182,13 @@ fn delete_row(
                 if users == 1 { "es" } else { "" }
             ));
             let text = target
-                .and_then(|t| layout.materials.get(t))
+                .and_then(|t| materials.get(t))
                 .map_or("(pick)", |m| m.label.as_str());
             egui::ComboBox::from_id_salt("delete meshes to")
                 .selected_text(text)
                 .width(120.0)
                 .show_ui(ui, |ui| {
-                    for (i, m) in layout.materials.iter().enumerate() {
+                    for (i, m) in materials.iter().enumerate() {
                         if i != selected {
                             ui.selectable_value(target, Some(i), &m.label);
                         }

@@ -90,6 +90,11 @@ impl Thumbnails {
             .collect()
     }
 
+    /// Forgets the pictures of uploads no open document has (a reload or a closed model).
+    fn keep_only(&mut self, ids: &[u64]) {
+        self.made.retain(|(id, _), _| ids.contains(id));
+    }
+
     /// How many pictures exist (for tests).
     pub fn len(&self) -> usize {
         self.made.values().filter(|h| h.is_some()).count()
@@ -134,6 +139,8 @@ impl Changed {
 
 pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     v.panel.hovered = None;
+    let ids: Vec<u64> = v.docs.iter().map(|d| d.gpu.id).collect();
+    v.panel.thumbnails.keep_only(&ids);
     if v.docs.get(v.active).is_none() {
         ui.label("No model open (File > Open, or drop a file here).");
         return;
@@ -339,9 +346,8 @@ fn presets_ui(v: &mut Viewer, ui: &mut egui::Ui, m: &mut Material, changed: &mut
         .id_salt("presets")
         .show(ui, |ui| {
             let user = v.panel.user_presets.clone().unwrap_or_default();
-            let builtin = presets::builtin();
             ui.horizontal_wrapped(|ui| {
-                for p in &builtin {
+                for p in presets::builtin() {
                     preset_button(ui, p, m, changed);
                 }
             });
@@ -368,7 +374,7 @@ fn presets_ui(v: &mut Viewer, ui: &mut egui::Ui, m: &mut Material, changed: &mut
                     .button("Save current as preset")
                     .on_hover_text("The whole material, shader included; a preset of that name is replaced")
                     .clicked()
-                    && !v.panel.preset_name.is_empty()
+                    && !v.panel.preset_name.trim().is_empty()
                 {
                     let mut list = user.clone();
                     list.retain(|p| p.name != v.panel.preset_name);

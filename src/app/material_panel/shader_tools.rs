@@ -17,6 +17,17 @@ pub struct ShaderFinder {
     pub flags: [Option<bool>; 6],
     /// Only programs whose vertex attributes every mesh of the material has.
     pub fits_meshes: bool,
+    /// The last search and its result (the window is drawn every frame; the table is
+    /// searched again only when the search changes).
+    found: Option<(FinderKey, Vec<&'static Program>)>,
+}
+
+#[derive(Clone, PartialEq)]
+struct FinderKey {
+    text: String,
+    flags: [Option<bool>; 6],
+    fits_meshes: bool,
+    meshes: Vec<Vec<Option<bool>>>,
 }
 
 /// Which of the table's attribute names a mesh has ([`Mesh::has_attribute`]): a few bytes
@@ -142,8 +153,21 @@ pub(super) fn finder_window(
                 &mut finder.fits_meshes,
                 "Only programs the meshes have the attributes for",
             );
-            let query = query_of(finder, meshes);
-            let found = query.run();
+            let key = FinderKey {
+                text: finder.text.clone(),
+                flags: finder.flags,
+                fits_meshes: finder.fits_meshes,
+                meshes: meshes.iter().map(|m| m.has.clone()).collect(),
+            };
+            if finder.found.as_ref().is_none_or(|(k, _)| *k != key) {
+                let found = query_of(finder, meshes).run();
+                finder.found = Some((key, found));
+            }
+            let found = finder
+                .found
+                .as_ref()
+                .map(|(_, f)| f.clone())
+                .unwrap_or_default();
             ui.label(format!("{} programs", found.len()));
             let mut apply = None;
             egui::ScrollArea::vertical()
