@@ -23,6 +23,20 @@ pub fn menu_bar(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
 
 fn file_menu(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
     open_items(v, ui);
+    if ui
+        .button("Open stage render…")
+        .on_hover_text(
+            "A stage's render folder: its LightChr lights the models, its reflection cube \
+             and LUT are used (render --stage-render)",
+        )
+        .clicked()
+    {
+        ui.close();
+        match v.dialogs.open_folder() {
+            Some(d) => v.open_stage(renderer, &d),
+            None => v.status = "no stage folder chosen".into(),
+        }
+    }
     ui.separator();
     if ui
         .add(egui::Button::new("Save").shortcut_text("Ctrl+S"))

@@ -22,6 +22,7 @@ mod recent;
 pub mod save;
 pub mod settings_panel;
 pub mod shader_reload;
+pub mod stage;
 pub mod state;
 pub mod viewport;
 pub mod watch;

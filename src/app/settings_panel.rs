@@ -221,6 +221,20 @@ fn light_controls(o: &mut ViewOptions, ui: &mut egui::Ui) {
     slider(ui, &mut o.light_yaw, -180.0..=180.0, "yaw°");
     slider(ui, &mut o.light_pitch, -89.0..=89.0, "pitch°");
     slider(ui, &mut o.settings.light.intensity, 0.0..=4.0, "intensity");
+    // Colour in linear units, as LightChr's CustomVector0 holds it (often above 1).
+    ui.horizontal_wrapped(|ui| {
+        ui.label("colour");
+        let c = &mut o.settings.light.color;
+        for (v, n) in [(&mut c.x, "R"), (&mut c.y, "G"), (&mut c.z, "B")] {
+            ui.add(
+                egui::DragValue::new(v)
+                    .speed(0.02)
+                    .range(0.0..=64.0)
+                    .prefix(format!("{n} ")),
+            )
+            .accessible_name(format!("light colour {n}"));
+        }
+    });
     // The shader's N·L takes the direction toward the light: the direction it is seen in.
     o.settings.light.direction =
         crate::scene::Light::direction_from_yaw_pitch(o.light_yaw, o.light_pitch);
@@ -288,8 +302,8 @@ fn profile_viewport(v: &mut Viewer, renderer: &mut Renderer) {
 }
 
 /// The `render` command that draws what the viewport shows (model, size, camera, light,
-/// background, toggles, debug view, MSAA), shown under "Command line" with a Copy button.
-/// A LUT, stage or cube map chosen in the viewer is not part of it.
+/// background, toggles, debug view, MSAA, the stage folder), shown under "Command line" with
+/// a Copy button. A LUT file or cube map chosen in the viewer is not part of it.
 fn command_line_controls(v: &mut Viewer, ui: &mut egui::Ui) {
     let command = viewport_command(v);
     ui.horizontal_wrapped(|ui| {
@@ -324,6 +338,7 @@ pub fn viewport_command(v: &Viewer) -> String {
         .map(|stem| std::path::PathBuf::from(stem).with_extension("png"))
         .unwrap_or_else(|| "demo.png".into());
     crate::cli::render_command(path, &output, &camera, &settings)
+        + &super::stage::stage_words(v.stage.as_ref())
 }
 
 /// The panel's settings at the viewport's size and the camera for its aspect: what the

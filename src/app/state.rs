@@ -83,6 +83,8 @@ pub struct Viewer {
     watcher: Option<FileWatcher>,
     /// The text of File → Open path.
     pub open_path: String,
+    /// The stage render folder lighting the viewport ([`Viewer::open_stage`]), if one.
+    pub stage: Option<PathBuf>,
     /// Whether the watcher wakes the window yet (set at the first frame).
     waker_set: bool,
     /// Files this process just wrote, with when: their change events are not reloads.
@@ -137,6 +139,7 @@ impl Viewer {
             watcher: FileWatcher::new().ok(),
             waker_set: false,
             open_path: String::new(),
+            stage: None,
             written: Vec::new(),
             last_size: (0, 0),
         }
@@ -679,7 +682,7 @@ impl Viewer {
         }
         self.messages.window(ui.ctx());
         self.shortcuts(ui, renderer);
-        self.handle_dropped_files(ui);
+        self.handle_dropped_files(ui, renderer);
         self.handle_close_request(ui);
         super::menu::menu_bar(self, ui, renderer);
         self.playback_ui(ui, renderer);
@@ -774,7 +777,7 @@ impl Viewer {
         }
     }
 
-    fn handle_dropped_files(&mut self, ui: &egui::Ui) {
+    fn handle_dropped_files(&mut self, ui: &egui::Ui, renderer: &mut Renderer) {
         let dropped: Vec<PathBuf> = ui.ctx().input(|i| {
             i.raw
                 .dropped_files
@@ -786,6 +789,8 @@ impl Viewer {
         for p in dropped {
             if super::playback::is_animation(&p) {
                 self.request_animation(p);
+            } else if super::stage::is_stage_folder(&p) {
+                self.open_stage(renderer, &p);
             } else {
                 self.open(&p);
             }

@@ -33,4 +33,5 @@ mod viewer_anim;
 mod viewer_features;
 mod viewer_list;
 mod viewer_panels;
+mod viewer_stage;
 mod viewer_states;

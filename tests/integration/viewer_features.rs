@@ -725,7 +725,7 @@ fn the_prm_converters_edit_customvector47_and_draw_their_labels() {
 
 /// A file dropped from the desktop, as a windowing integration hands it to egui.
 #[derive(Debug)]
-struct Dropped(PathBuf);
+pub struct Dropped(pub PathBuf);
 
 impl egui::DroppedFile for Dropped {
     fn path(&self) -> &Path {

@@ -302,8 +302,13 @@ fn background_transparent_checkbox_and_colour_change_the_background() {
         .set_missing_glyph_policy(egui::MissingGlyphPolicy::Tofu);
     h.get_by_role(Role::ColorWell).click();
     settle(&mut h);
-    h.get_by(|n| n.role() == Role::SpinButton && n.value().is_some_and(|v| v.starts_with("R ")))
-        .focus();
+    // The picker's R field (not the light colour's, which also reads "R …").
+    h.get_by(|n| {
+        n.role() == Role::SpinButton
+            && n.value().is_some_and(|v| v.starts_with("R "))
+            && n.label().is_none_or(|l| !l.starts_with("light colour"))
+    })
+    .focus();
     settle(&mut h);
     h.key_press_modifiers(Modifiers::COMMAND, egui::Key::A);
     h.event(egui::Event::Text("255".into()));
