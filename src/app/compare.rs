@@ -9,8 +9,7 @@ use crate::scene::Material;
 
 /// The saved state of material `i` of `d`, when it has one that differs from the edited one.
 fn saved_differing(d: &Document, i: usize) -> Option<&Material> {
-    let saved = d.saved.get(d.origin.get(i).copied().flatten()?)?;
-    (Some(saved) != d.scene.materials.get(i)).then_some(saved)
+    d.saved_of(i).filter(|_| d.material_modified(i))
 }
 
 impl Viewer {

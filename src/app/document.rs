@@ -76,19 +76,26 @@ impl Document {
         }
     }
 
+    /// The saved state of material `i` (`None` for one added since).
+    pub fn saved_of(&self, i: usize) -> Option<&crate::scene::Material> {
+        self.saved.get(self.origin.get(i).copied().flatten()?)
+    }
+
     /// Whether material `i` differs from what was saved (an added one always does).
     pub fn material_modified(&self, i: usize) -> bool {
-        let saved = self
-            .origin
-            .get(i)
-            .copied()
-            .flatten()
-            .and_then(|o| self.saved.get(o));
+        let saved = self.saved_of(i);
         saved.is_none() || saved != self.scene.materials.get(i)
     }
 
+    /// Cheap (no allocation: the menu bar asks every frame).
     pub fn is_modified(&self) -> bool {
-        self.saved != self.scene.materials || self.saved_mesh_labels != mesh_labels(&self.scene)
+        self.saved != self.scene.materials
+            || self.saved_mesh_labels.len() != self.scene.meshes.len()
+            || self
+                .saved_mesh_labels
+                .iter()
+                .zip(&self.scene.meshes)
+                .any(|(saved, mesh)| *saved != mesh.material)
     }
 
     /// Materials renamed since the last load or save, as (old label, new label): what finds a

@@ -2,7 +2,6 @@
 //! parameter edit (`edit`), the list itself changes, so the GPU materials are built again and
 //! every mesh finds its material anew by label.
 use super::view_builder::{drawn_bounds, receives_shadow, scene_samples, GpuScene, Renderer};
-use crate::gpu::shaders::scoped;
 use crate::scene::Scene;
 
 impl Renderer {
@@ -11,20 +10,10 @@ impl Renderer {
     /// changed, and points each uploaded mesh at its material by label. Returns the problems
     /// found (a material whose bind group failed), for the user.
     pub fn rebuild_materials(&mut self, gpu: &mut GpuScene, scene: &Scene) -> Vec<String> {
-        let device = self.ctx.device.clone();
         let mut warnings = Vec::new();
         let samples = scene_samples(&scene.materials);
-        let mut materials = Vec::with_capacity(scene.materials.len());
-        let mut states = Vec::with_capacity(scene.materials.len());
-        for m in &scene.materials {
-            let ((built, state), error) =
-                scoped(&device, || self.build_material(m, &gpu.textures, samples));
-            if let Some(e) = error {
-                warnings.push(format!("material {}: {e}", m.label));
-            }
-            materials.push(built);
-            states.push(state);
-        }
+        let (materials, states) =
+            self.build_materials(&scene.materials, &gpu.textures, samples, &mut warnings);
         gpu.materials = materials;
         gpu.material_state = states;
         gpu.sample_count = samples;

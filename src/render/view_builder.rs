@@ -225,23 +225,17 @@ impl Renderer {
                 (Err(e), _) => warnings.push(e.to_string()),
             }
         }
-        let mut materials = Vec::new();
-        let mut material_state = Vec::new();
         // Alpha-to-coverage needs MSAA: the whole frame gets 4 samples when one material uses it.
         let sample_count = scene_samples(&scene.materials);
-        for m in &scene.materials {
-            let ((gpu, state), error) =
-                scoped(&device, || self.build_material(m, &textures, sample_count));
-            if let Some(e) = error {
-                warnings.push(format!("material {}: {e}", m.label));
-            }
+        let (materials, material_state) =
+            self.build_materials(&scene.materials, &textures, sample_count, &mut warnings);
+        // Textures that fell back to the slot default, once, at upload.
+        for (gpu, m) in materials.iter().zip(&scene.materials) {
             warnings.extend(
                 gpu.warnings
                     .iter()
                     .map(|w| format!("material {}: {w}", m.label)),
             );
-            materials.push(gpu);
-            material_state.push(state);
         }
         let mut meshes = Vec::new();
         let mut mesh_sources = Vec::new();
@@ -352,6 +346,31 @@ impl Renderer {
             return None;
         }
         job.map(Arc::new)
+    }
+
+    /// Costly: [`Renderer::build_material`] of each material, each in its own error scope; a
+    /// wgpu error goes to `warnings` naming the material (a texture that fell back to the slot
+    /// default stays in that material's own `warnings`).
+    pub(super) fn build_materials(
+        &mut self,
+        materials: &[Material],
+        textures: &HashMap<String, Arc<GpuTexture>>,
+        samples: u32,
+        warnings: &mut Vec<String>,
+    ) -> (Vec<GpuMaterial>, Vec<(PipelineKey, RenderPass)>) {
+        let device = self.ctx.device.clone();
+        let mut built = Vec::with_capacity(materials.len());
+        let mut states = Vec::with_capacity(materials.len());
+        for m in materials {
+            let ((gpu, state), error) =
+                scoped(&device, || self.build_material(m, textures, samples));
+            if let Some(e) = error {
+                warnings.push(format!("material {}: {e}", m.label));
+            }
+            built.push(gpu);
+            states.push(state);
+        }
+        (built, states)
     }
 
     pub(super) fn build_material(

@@ -224,6 +224,22 @@ impl TextureData {
         Ok(out)
     }
 
+    /// Width and height of mip `mip`.
+    fn mip_size(&self, mip: u32) -> (u32, u32) {
+        ((self.width >> mip).max(1), (self.height >> mip).max(1))
+    }
+
+    /// Bytes of mip `mip` of one layer (a volume: of all its slices), as the data packs them.
+    fn mip_len(&self, mip: u32) -> usize {
+        let (w, h) = self.mip_size(mip);
+        let depth = if self.dimension == TextureDimension::D3 {
+            (self.depth_or_layers >> mip).max(1)
+        } else {
+            1
+        };
+        self.format.mip_bytes(w, h, depth)
+    }
+
     /// A small picture of the texture for the editor: the first mip of layer 0 (a cube's +X
     /// face) no bigger than `max` on a side, decoded to RGBA8 (the stored bytes: sRGB data
     /// stays sRGB, as egui shows it), then point-sampled down to `max` when even the last mip
@@ -231,27 +247,14 @@ impl TextureData {
     /// mips decodes its whole first level once.
     pub fn thumbnail(&self, max: u32) -> Result<(u32, u32, Vec<u8>), SceneError> {
         let max = max.max(1);
-        let level = |m: u32| ((self.width >> m).max(1), (self.height >> m).max(1));
         let mip = (0..self.mip_count.max(1))
             .find(|&m| {
-                let (w, h) = level(m);
+                let (w, h) = self.mip_size(m);
                 w.max(h) <= max
             })
             .unwrap_or(self.mip_count.max(1) - 1);
-        let depth = |m: u32| {
-            if self.dimension == TextureDimension::D3 {
-                (self.depth_or_layers >> m).max(1)
-            } else {
-                1
-            }
-        };
-        let offset: usize = (0..mip)
-            .map(|m| {
-                let (w, h) = level(m);
-                self.format.mip_bytes(w, h, depth(m))
-            })
-            .sum();
-        let (w, h) = level(mip);
+        let offset: usize = (0..mip).map(|m| self.mip_len(m)).sum();
+        let (w, h) = self.mip_size(mip);
         // One slice of a volume: its first.
         let len = self.format.mip_bytes(w, h, 1);
         let bytes = self
@@ -296,22 +299,15 @@ impl TextureData {
     /// CPU (brightness advice). Costly for block formats.
     pub fn base_rgba8(&self) -> Result<Vec<u8>, SceneError> {
         let d = self.decode()?;
-        let (layers, depth) = match d.dimension {
-            TextureDimension::D3 => (1, d.depth_or_layers),
-            _ => (d.depth_or_layers, 1),
+        let layers = match d.dimension {
+            TextureDimension::D3 => 1,
+            _ => d.depth_or_layers,
         };
         let mut out = Vec::new();
         let mut offset = 0;
         for _ in 0..layers {
             for mip in 0..d.mip_count {
-                let w = (d.width >> mip).max(1);
-                let h = (d.height >> mip).max(1);
-                let dd = if d.dimension == TextureDimension::D3 {
-                    (depth >> mip).max(1)
-                } else {
-                    1
-                };
-                let len = d.format.mip_bytes(w, h, dd);
+                let len = d.mip_len(mip);
                 if mip == 0 {
                     let bytes = d
                         .data

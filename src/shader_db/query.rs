@@ -53,21 +53,27 @@ impl Flag {
 /// A parameter named as the game does (`CustomVector11`, `Texture5`, `CustomFloat8`,
 /// `CustomBoolean1`) or in the table's short form (`V11`, `T5`, `F8`, `B1`).
 pub fn parse_param(token: &str) -> Option<(ParamKind, usize)> {
-    let forms = [
-        ("CustomVector", ParamKind::Vector),
-        ("CustomFloat", ParamKind::Float),
-        ("CustomBoolean", ParamKind::Boolean),
-        ("Texture", ParamKind::Texture),
-        ("V", ParamKind::Vector),
-        ("F", ParamKind::Float),
-        ("B", ParamKind::Boolean),
-        ("T", ParamKind::Texture),
-    ];
-    let lower = token.to_ascii_lowercase();
-    forms.into_iter().find_map(|(prefix, kind)| {
-        let rest = lower.strip_prefix(&prefix.to_ascii_lowercase())?;
-        Some((kind, rest.parse().ok()?))
+    // The game's names shortened to the table's forms, then read as the table reads them.
+    let upper = token.to_ascii_uppercase();
+    let short = [
+        ("CUSTOMVECTOR", "V"),
+        ("CUSTOMFLOAT", "F"),
+        ("CUSTOMBOOLEAN", "B"),
+        ("TEXTURE", "T"),
+    ]
+    .into_iter()
+    .find_map(|(long, short)| {
+        upper
+            .strip_prefix(long)
+            .map(|rest| format!("{short}{rest}"))
     })
+    .unwrap_or(upper);
+    let p = super::parse_param(&short)?;
+    matches!(
+        p.kind,
+        ParamKind::Vector | ParamKind::Float | ParamKind::Boolean | ParamKind::Texture
+    )
+    .then_some((p.kind, p.index as usize))
 }
 
 #[derive(Debug, Clone, Default)]

@@ -135,7 +135,8 @@ fn matl_export_edit_import_round_trip() {
     );
 }
 
-fn solid_lut(rgb: [u8; 3]) -> TextureData {
+/// A LUT that maps every colour to `rgb`.
+pub(crate) fn solid_lut(rgb: [u8; 3]) -> TextureData {
     let mut t = lut::identity();
     for px in t.data.chunks_exact_mut(4) {
         px[..3].copy_from_slice(&rgb);
@@ -143,7 +144,8 @@ fn solid_lut(rgb: [u8; 3]) -> TextureData {
     t
 }
 
-fn cube(rgba: [u8; 4]) -> TextureData {
+/// An 8×8 cube map of one colour.
+pub(crate) fn cube(rgba: [u8; 4]) -> TextureData {
     encode_rgba8(8, 8, 6, &rgba.repeat(8 * 8 * 6), TextureFormat::Rgba8Unorm).unwrap()
 }
 

@@ -362,24 +362,13 @@ fn compare_shows_the_saved_materials_and_an_edit_returns_to_the_edited_ones() {
 
 #[test]
 fn texture_pickers_list_the_slots_dimension_with_thumbnails() {
-    use smush_viewer::scene::{TextureData, TextureDimension, TextureFormat};
+    use smush_viewer::scene::TextureData;
     let mut scene = crate::viewer_features::one_quad();
     scene.add_texture(
         "my_2d",
         TextureData::from_rgba8(8, 8, [200, 30, 30, 255].repeat(64), true),
     );
-    scene.add_texture(
-        "my_cube",
-        TextureData {
-            width: 4,
-            height: 4,
-            depth_or_layers: 6,
-            mip_count: 1,
-            format: TextureFormat::Rgba8Unorm,
-            dimension: TextureDimension::Cube,
-            data: [40, 40, 200, 255].repeat(16 * 6),
-        },
-    );
+    scene.add_texture("my_cube", crate::folder_cli::cube([40, 40, 200, 255]));
     let mut h = harness(|r| Viewer::with_scene(r, scene));
     h.get_by_label_contains("glow").click();
     settle(&mut h);

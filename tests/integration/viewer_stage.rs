@@ -2,34 +2,13 @@
 //! folder) lights and grades the viewport as `render --stage-render` does, and its light stays
 //! editable.
 use crate::common::*;
+use crate::folder_cli::{cube, solid_lut};
 use crate::viewer_features::{center_pixel, click, harness_on, settle, Answers};
 use egui_kittest::kittest::Queryable;
 use glam::{Quat, Vec3};
 use smush_viewer::app::Viewer;
 use smush_viewer::load::lut;
 use smush_viewer::load::sample_folder::{write_stage_render, SampleLight};
-use smush_viewer::scene::{TextureData, TextureDimension, TextureFormat};
-
-fn grey_cube() -> TextureData {
-    TextureData {
-        width: 4,
-        height: 4,
-        depth_or_layers: 6,
-        mip_count: 1,
-        format: TextureFormat::Rgba8Unorm,
-        dimension: TextureDimension::Cube,
-        data: [60, 60, 60, 255].repeat(16 * 6),
-    }
-}
-
-/// A LUT that maps every colour to pure green.
-fn green_lut() -> TextureData {
-    let mut l = lut::identity();
-    for px in l.data.chunks_exact_mut(4) {
-        px.copy_from_slice(&[0, 255, 0, 255]);
-    }
-    l
-}
 
 #[test]
 fn a_stage_folder_lights_and_grades_the_viewport_and_its_light_stays_editable() {
@@ -42,8 +21,8 @@ fn a_stage_folder_lights_and_grades_the_viewport_and_its_light_stays_editable() 
             color: [6.0, 1.0, 1.0, 1.0],
             intensity: 1.5,
         },
-        &grey_cube(),
-        &green_lut(),
+        &cube([60, 60, 60, 255]),
+        &solid_lut([0, 255, 0]),
     )
     .unwrap();
     assert!(smush_viewer::app::stage::is_stage_folder(&dir));
@@ -107,7 +86,7 @@ fn a_dropped_stage_folder_opens_as_a_stage_not_a_model() {
             color: [2.0, 3.0, 4.0, 1.0],
             intensity: 0.75,
         },
-        &grey_cube(),
+        &cube([60, 60, 60, 255]),
         &lut::identity(),
     )
     .unwrap();

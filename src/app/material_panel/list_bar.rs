@@ -88,30 +88,25 @@ pub fn ui(ui: &mut egui::Ui, doc: &Document, panel: &mut MaterialPanel) -> Optio
                     });
                 }
             }
-            if ui
-                .add_enabled(one, egui::Button::new("Up"))
-                .on_hover_text("Move the selected material up")
-                .clicked()
-            {
-                edit = selected
-                    .filter(|&s| s > 0)
-                    .and_then(|s| list_ops::move_to(&layout(), s, s - 1))
-                    .map(|(layout, i)| LayoutEdit {
-                        layout,
-                        select: Some(i),
-                    });
-            }
-            if ui
-                .add_enabled(one, egui::Button::new("Down"))
-                .on_hover_text("Move the selected material down")
-                .clicked()
-            {
-                edit = selected
-                    .and_then(|s| list_ops::move_to(&layout(), s, s + 1))
-                    .map(|(layout, i)| LayoutEdit {
-                        layout,
-                        select: Some(i),
-                    });
+            for (name, tip, up) in [
+                ("Up", "Move the selected material up", true),
+                ("Down", "Move the selected material down", false),
+            ] {
+                if ui
+                    .add_enabled(one, egui::Button::new(name))
+                    .on_hover_text(tip)
+                    .clicked()
+                {
+                    edit = selected
+                        .and_then(|s| {
+                            if up { s.checked_sub(1) } else { Some(s + 1) }.map(|to| (s, to))
+                        })
+                        .and_then(|(s, to)| list_ops::move_to(&layout(), s, to))
+                        .map(|(layout, i)| LayoutEdit {
+                            layout,
+                            select: Some(i),
+                        });
+                }
             }
             if ui
                 .button("Sort")

@@ -163,11 +163,7 @@ pub(super) fn finder_window(
                 let found = query_of(finder, meshes).run();
                 finder.found = Some((key, found));
             }
-            let found = finder
-                .found
-                .as_ref()
-                .map(|(_, f)| f.clone())
-                .unwrap_or_default();
+            let found: &[&Program] = finder.found.as_ref().map_or(&[], |(_, f)| f.as_slice());
             ui.label(format!("{} programs", found.len()));
             let mut apply = None;
             egui::ScrollArea::vertical()
