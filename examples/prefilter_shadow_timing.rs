@@ -43,7 +43,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let light = smush_viewer::scene::Light::default();
     let ms = median_ms(|| {
         let mut e = ctx.device.create_command_encoder(&Default::default());
-        shadow.encode(&ctx.queue, &mut e, &gpu, &light);
+        shadow.encode(&ctx.queue, &mut e, &gpu, light.direction);
         ctx.queue.submit([e.finish()]);
         ctx.wait_idle();
     });

@@ -1,17 +1,29 @@
-// The per-frame block every shading program reads (camera, light, ambient, render settings),
+// The per-frame block every shading program reads (camera, ambient, scene parameters, render
+// settings), the scene's light array beside it,
 // and the codes its flags carry. Declared once; the Rust side is generated from it
 // (src/shader_interface.rs), so `FrameUniforms`, `RENDER_*`, `DEBUG_*` and `TRANSITION_*` are
 // never mirrored by hand.
 #define_import_path smush::frame
 
+// One directional light of the scene's light array (group 0, binding 1; no fixed count):
+// index 0 is LightChr, the fighter light; 1 + i is the stage's LightStg i (material_facts.md
+// 6.1). A mesh's light set picks one (MeshUniforms.attributes.y).
+struct DirectionalLight {
+    // xyz = direction toward the light.
+    direction: vec4<f32>,
+    // rgb = colour (lightDirColor1) × intensity.
+    color: vec4<f32>,
+};
+
 struct FrameUniforms {
     view_projection: mat4x4<f32>,
     // xyz = camera position, w = elapsed seconds (UV scrolling, sprite sheets).
     eye: vec4<f32>,
-    // xyz = direction toward the light.
-    light_direction: vec4<f32>,
-    // rgb = light colour × intensity.
-    light_color: vec4<f32>,
+    // The stage's g_fresnelColor (scene CustomVector8): rim light colour and amount; 1 without a stage.
+    fresnel_color: vec4<f32>,
+    // rgb = the stage's g_IBL_ColorGain × g_IBL_Scale (scene CustomVector5 × CustomVector15): the
+    // specular cube's multiplier; 1 without a stage.
+    ibl_gain: vec4<f32>,
     // Ambient spherical harmonics per channel: amb_c = dot(vec4(N, 1), sh_c) (material_facts.md 6.2).
     sh_red: vec4<f32>,
     sh_green: vec4<f32>,

@@ -2,7 +2,7 @@
 // orbit target, lines every unit and a brighter line every 10, fading with distance. Not the
 // game's; drawn after the model passes with the scene's depth so models hide it.
 
-#import smush::frame::FrameUniforms
+#import smush::frame::{FrameUniforms, DirectionalLight}
 
 struct GridUniforms {
     // xyz = centre of the plane (the orbit target on y = 0), w = half size in world units.
@@ -12,6 +12,9 @@ struct GridUniforms {
 };
 
 @group(0) @binding(0) var<storage, read> frame: FrameUniforms;
+// The frame group's light array: this pipeline binds the model's group 0 whole, so its
+// layout, and the shader, name both bindings.
+@group(0) @binding(1) var<storage, read> lights: array<DirectionalLight>;
 @group(1) @binding(0) var<storage, read> grid: GridUniforms;
 
 struct GridOut {
@@ -45,6 +48,7 @@ fn line_coverage(p: vec2<f32>, spacing: f32) -> f32 {
 
 @fragment
 fn fs_main(in: GridOut) -> @location(0) vec4<f32> {
+    _ = arrayLength(&lights);
     let spacing = grid.params.x;
     let minor = line_coverage(in.world.xz, spacing);
     let major = line_coverage(in.world.xz, spacing * 10.0);

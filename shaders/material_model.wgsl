@@ -155,10 +155,11 @@ fn diffuse_direct(light: vec3<f32>, albedo: vec3<f32>, shading: f32) -> vec3<f32
 }
 
 // Rim light (material_facts.md 6.4): CustomVector14 colour/blend, CustomFloat8 albedo tint,
-// scene g_fresnelColor = 1. Returns (rim colour, blend weight).
-fn rim_light(rim: vec4<f32>, albedo: vec3<f32>, tint: f32, ambient: vec3<f32>, n_dot_v: f32, n_dot_l: f32, occlusion: f32) -> vec4<f32> {
-    let color = rim.rgb * ambient * clamp(mix(vec3<f32>(1.0), albedo, tint), vec3<f32>(0.0), vec3<f32>(1.0));
-    let w = pow(1.0 - clamp(n_dot_v, 0.0, 1.0), 5.0) * rim.a * 0.6 * occlusion * max(n_dot_l, 0.0);
+// `fresnel` = the stage's g_fresnelColor (scene CustomVector8; 1 without a stage). Returns (rim
+// colour, blend weight).
+fn rim_light(rim: vec4<f32>, fresnel: vec4<f32>, albedo: vec3<f32>, tint: f32, ambient: vec3<f32>, n_dot_v: f32, n_dot_l: f32, occlusion: f32) -> vec4<f32> {
+    let color = rim.rgb * fresnel.rgb * ambient * clamp(mix(vec3<f32>(1.0), albedo, tint), vec3<f32>(0.0), vec3<f32>(1.0));
+    let w = pow(1.0 - clamp(n_dot_v, 0.0, 1.0), 5.0) * fresnel.a * rim.a * 0.6 * occlusion * max(n_dot_l, 0.0);
     return vec4<f32>(color, clamp(w, 0.0, 1.0));
 }
 

@@ -5,7 +5,8 @@ struct MeshUniforms {
     model: mat4x4<f32>,
     // Inverse transpose of the model matrix (for normals and tangents).
     normal_matrix: mat4x4<f32>,
-    // x = bit set of the attributes the mesh has (ATTR_*).
+    // x = bit set of the attributes the mesh has (ATTR_*), y = its light's index in the scene's
+    // light array (0 = LightChr, 1 + i = LightStg i; see frame.wgsl DirectionalLight).
     attributes: vec4<u32>,
 };
 

@@ -7,7 +7,7 @@
 #import smush::mesh::ATTR_COLOR_SET1
 #import smush::material::{PROGRAM_DISCARD, PROGRAM_PREMULTIPLIED, PROGRAM_RECEIVES_SHADOW, PROGRAM_SH, PROGRAM_LIGHTING, PROGRAM_ANISOTROPIC_ROTATION, PROGRAM_UNKNOWN, PROGRAM_SKIN, PROGRAM_ANISOTROPIC, PROGRAM_UV_TRANSFORM, PROGRAM_CONSTANT_PRM, PROGRAM_RIM, PROGRAM_ALPHA_FLOOR, PROGRAM_ANGLE_FADE, PROGRAM_ALPHA_OVERRIDE, PROGRAM_DUAL_NORMAL, PROGRAM_SPRITE_SHEET, PROGRAM_UV_TRANSFORM2, PROGRAM_UV_TRANSFORM3, PROGRAM_UNLIT}
 #import smush::material_model::{transform_uv, scrolled, sprite_sheet_uv, scale_color_set, blend_layer, layer_factor, roughness_to_lod, nor_tangent_normal, combine_dual_nor, prm_specular, specular_f0, fresnel_schlick, ggx_distribution, ggx_anisotropic, smith_visibility, skin_shading, diffuse_direct, rim_light, angle_fade_alpha, transition_factor}
-#import smush::model_bindings::{frame, mesh, material, texture0, texture1, texture2, texture3, texture4, texture5, texture6, texture7, texture8, texture9, texture10, texture11, texture12, texture13, texture14, texture16, sampler0, sampler1, sampler2, sampler3, sampler4, sampler5, sampler6, sampler7, sampler8, sampler9, sampler10, sampler11, sampler12, sampler13, sampler14, sampler16, cv, cf, cb, lod_bias, program_has, requires_attribute, render_has, texture_channels, read_channels, shadow_at}
+#import smush::model_bindings::{frame, mesh, material, texture0, texture1, texture2, texture3, texture4, texture5, texture6, texture7, texture8, texture9, texture10, texture11, texture12, texture13, texture14, texture16, sampler0, sampler1, sampler2, sampler3, sampler4, sampler5, sampler6, sampler7, sampler8, sampler9, sampler10, sampler11, sampler12, sampler13, sampler14, sampler16, cv, cf, cb, lod_bias, program_has, requires_attribute, render_has, texture_channels, read_channels, shadow_at, mesh_light}
 
 // The textures the pipeline's program family reads (a pipeline-overridable constant, one
 // pipeline per set): the sampling code of every other slot compiles away, which is most of
@@ -262,7 +262,9 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
         b = normalize(cross(n, t));
     }
     let v = normalize(frame.eye.xyz - in.world_position);
-    let l = normalize(frame.light_direction.xyz);
+    // The light of the mesh's light set (LightChr for fighters, LightStg i for stage models).
+    let light = mesh_light();
+    let l = normalize(light.direction.xyz);
     let h = normalize(v + l);
     let n_dot_l_signed = dot(n, l);
     let n_dot_l = max(n_dot_l_signed, 0.0);
@@ -340,7 +342,7 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
     // Diffuse (material_facts.md 6.2).
     var direct = vec3<f32>(0.0);
     if (program_has(PROGRAM_LIGHTING)) {
-        direct = diffuse_direct(frame.light_color.rgb, albedo_final, skin_shading(n_dot_l_signed, sss_blend, wrap)) * shadow;
+        direct = diffuse_direct(light.color.rgb, albedo_final, skin_shading(n_dot_l_signed, sss_blend, wrap)) * shadow;
     }
     // Programs without SH ambient get none (their ambient comes from baked maps, if any).
     var ambient_light = vec3<f32>(0.0);
@@ -382,13 +384,14 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
                 d = ggx_anisotropic(n_dot_h, dot(t, h), dot(b, h), roughness, cf(10u));
             }
             let f = fresnel_schlick(dot(h, v), f0);
-            spec = spec + d * smith_visibility(n_dot_l, n_dot_v, alpha_r) * f * n_dot_l * frame.light_color.rgb * shadow;
+            spec = spec + d * smith_visibility(n_dot_l, n_dot_v, alpha_r) * f * n_dot_l * light.color.rgb * shadow;
         }
         if (cb(4u) && reads_texture(7u)) {
             let max_lod = f32(material.flags.w) - 1.0;
             // Explicit levels take the sampler's LOD bias too, as on the hardware.
             let lod = clamp(roughness_to_lod(roughness) + lod_bias(7u), 0.0, max_lod);
-            spec = spec + textureSampleLevel(texture7, sampler7, r, lod).rgb * fresnel_schlick(n_dot_v, f0);
+            // The stage scales the cube (g_IBL_ColorGain × g_IBL_Scale; 1 without a stage).
+            spec = spec + textureSampleLevel(texture7, sampler7, r, lod).rgb * frame.ibl_gain.rgb * fresnel_schlick(n_dot_v, f0);
         }
         // AO and the NOR cavity occlude specular (guide, PRM and NOR).
         spec = spec * ao * cavity * projection_light.rgb;
@@ -415,7 +418,7 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
         color = color + emission.rgb;
     }
     if (program_has(PROGRAM_RIM) && render_has(RENDER_RIM)) {
-        let rim = rim_light(cv(14u), albedo_final, cf(8u), sh_ambient(n), n_dot_v, n_dot_l, shadow * cavity);
+        let rim = rim_light(cv(14u), frame.fresnel_color, albedo_final, cf(8u), sh_ambient(n), n_dot_v, n_dot_l, shadow * cavity);
         color = mix(color, rim.rgb, rim.a);
     }
     // colorSet1/3 multiply colour and alpha, only for programs that read them.

@@ -4,12 +4,14 @@
 // shadow_common.wgsl, and the Rust layouts are generated from these declarations.
 #define_import_path smush::model_bindings
 
-#import smush::frame::FrameUniforms
+#import smush::frame::{FrameUniforms, DirectionalLight}
 #import smush::mesh::MeshUniforms
 #import smush::material::MaterialUniforms
 #import smush::shadow_common::{ShadowUniforms, shadow_factor}
 
 @group(0) @binding(0) var<storage, read> frame: FrameUniforms;
+// LightChr, then the stage's LightStg0.. (src/render/lights.rs fills it; at least one entry).
+@group(0) @binding(1) var<storage, read> lights: array<DirectionalLight>;
 @group(1) @binding(0) var<storage, read> mesh: MeshUniforms;
 @group(2) @binding(0) var<storage, read> material: MaterialUniforms;
 @group(2) @binding(1) var texture0: texture_2d<f32>;
@@ -55,6 +57,13 @@
 // 1 = lit, 0 = shadowed, at a world position (see shadow_common.wgsl).
 fn shadow_at(world_position: vec3<f32>) -> f32 {
     return shadow_factor(shadow_light, shadow_moments, shadow_sampler, world_position);
+}
+
+// The mesh's light: the one its light set names (material_facts.md 6.1). A set the scene has
+// no light for (a stage model without a stage loaded) takes LightChr.
+fn mesh_light() -> DirectionalLight {
+    let i = mesh.attributes.y;
+    return lights[select(0u, i, i < arrayLength(&lights))];
 }
 
 fn cv(i: u32) -> vec4<f32> {

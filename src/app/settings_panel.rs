@@ -61,6 +61,8 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
     let lut_action = lut_controls(&v.options, &*v.dialogs, ui);
     background_controls(&mut v.options.settings, ui);
     light_controls(&mut v.options, ui);
+    let stage_changed = super::stage::stage_light_controls(&mut v.options.settings.stage, ui);
+    let set_changed = super::stage::light_set_controls(v, ui, renderer);
     ui.separator();
     let camera_changed = camera_controls(&mut v.camera, ui);
     ui.separator();
@@ -71,7 +73,7 @@ pub fn ui(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) -> bool {
         apply_lut(v, renderer, choice);
         return true;
     }
-    v.options != before || camera_changed
+    v.options != before || camera_changed || stage_changed || set_changed
 }
 
 /// Debug mode and channel mask.
@@ -221,10 +223,18 @@ fn light_controls(o: &mut ViewOptions, ui: &mut egui::Ui) {
     slider(ui, &mut o.light_yaw, -180.0..=180.0, "yaw°");
     slider(ui, &mut o.light_pitch, -89.0..=89.0, "pitch°");
     slider(ui, &mut o.settings.light.intensity, 0.0..=4.0, "intensity");
-    // Colour in linear units, as LightChr's CustomVector0 holds it (often above 1).
+    color_values(ui, &mut o.settings.light.color, "light");
+    // The shader's N·L takes the direction toward the light: the direction it is seen in.
+    o.settings.light.direction =
+        crate::scene::Light::direction_from_yaw_pitch(o.light_yaw, o.light_pitch);
+}
+
+/// A light's colour in linear units, as the light file's CustomVector0 holds it (often above
+/// 1): three values named "`who` colour R/G/B". Returns whether one changed.
+pub(super) fn color_values(ui: &mut egui::Ui, c: &mut Vec3, who: &str) -> bool {
+    let before = *c;
     ui.horizontal_wrapped(|ui| {
         ui.label("colour");
-        let c = &mut o.settings.light.color;
         for (v, n) in [(&mut c.x, "R"), (&mut c.y, "G"), (&mut c.z, "B")] {
             ui.add(
                 egui::DragValue::new(v)
@@ -232,17 +242,20 @@ fn light_controls(o: &mut ViewOptions, ui: &mut egui::Ui) {
                     .range(0.0..=64.0)
                     .prefix(format!("{n} ")),
             )
-            .accessible_name(format!("light colour {n}"));
+            .accessible_name(format!("{who} colour {n}"));
         }
     });
-    // The shader's N·L takes the direction toward the light: the direction it is seen in.
-    o.settings.light.direction =
-        crate::scene::Light::direction_from_yaw_pitch(o.light_yaw, o.light_pitch);
+    *c != before
 }
 
 /// A slider under its name (beside it, the name would widen a narrow panel); the name is
 /// also the slider's accessible name.
-fn slider(ui: &mut egui::Ui, value: &mut f32, range: std::ops::RangeInclusive<f32>, name: &str) {
+pub(super) fn slider(
+    ui: &mut egui::Ui,
+    value: &mut f32,
+    range: std::ops::RangeInclusive<f32>,
+    name: &str,
+) {
     ui.label(name);
     ui.add(egui::Slider::new(value, range))
         .accessible_name(name);
@@ -339,6 +352,7 @@ pub fn viewport_command(v: &Viewer) -> String {
         .unwrap_or_else(|| "demo.png".into());
     crate::cli::render_command(path, &output, &camera, &settings)
         + &super::stage::stage_words(v.stage.as_ref())
+        + &super::stage::light_set_words(v.docs.get(v.active))
 }
 
 /// The panel's settings at the viewport's size and the camera for its aspect: what the

@@ -1,11 +1,15 @@
 //! A stage's render folder in the viewer (File → Open stage render…, or a stage folder dropped
-//! on the window): its reflection cube, LUT and LightChr, as `render --stage-render` uses them.
-//! The light then stays editable in the settings panel (direction, colour, intensity), and the
-//! command line there names the stage.
+//! on the window): its reflection cube, LUT, LightChr, stage lights and scene parameters, as
+//! `render --stage-render` uses them.
+//! LightChr and every stage light then stay editable in the settings panel (direction, colour,
+//! intensity), each model's light set can be changed there, and the command line names the
+//! stage, its lights and the light set.
+use super::document::Document;
 use super::messages::Level;
 use super::state::Viewer;
 use crate::load::stage;
 use crate::render::Renderer;
+use crate::scene::{Light, LightSet, StageLighting};
 use std::path::{Path, PathBuf};
 
 /// Whether `dir` looks like a stage's render folder rather than a model folder: a light
@@ -51,7 +55,7 @@ impl Viewer {
                             self.messages.push(Level::Warning, "stage", w);
                         }
                     }
-                    used.push("reflection cube");
+                    used.push("reflection cube".into());
                 }
                 Err(e) => self.messages.push(Level::Error, "stage", e.to_string()),
             }
@@ -60,7 +64,7 @@ impl Viewer {
             match renderer.set_lut(lut) {
                 Ok(()) => {
                     self.options.lut_path = Some(dir.join("color_grading_lut.nutexb"));
-                    used.push("LUT");
+                    used.push("LUT".into());
                 }
                 Err(e) => self.messages.push(Level::Error, "stage", e.to_string()),
             }
@@ -70,7 +74,13 @@ impl Viewer {
             self.options.light_yaw = yaw;
             self.options.light_pitch = pitch;
             self.options.settings.light = light;
-            used.push("LightChr");
+            used.push("LightChr".to_string());
+        }
+        self.options.settings.stage = s.lighting();
+        match s.stage_lights.len() {
+            0 => {}
+            1 => used.push("LightStg0".into()),
+            n => used.push(format!("LightStg0..{}", n - 1)),
         }
         self.status = if used.is_empty() {
             format!(
@@ -96,5 +106,112 @@ pub fn stage_words(stage: Option<&PathBuf>) -> String {
             format!(" --stage-render {quoted}")
         }
         None => String::new(),
+    }
+}
+
+/// The stage lights' editors (a collapsible section a light: yaw, pitch, intensity, colour in
+/// linear units), as `render --stage-light N:…` / `--stage-light-color N:…` take them.
+/// Returns whether one changed. Cheap: the frame's light array is rewritten every frame.
+pub fn stage_light_controls(stage: &mut StageLighting, ui: &mut egui::Ui) -> bool {
+    let mut changed = false;
+    for (name, light) in &mut stage.lights {
+        egui::CollapsingHeader::new(name.as_str())
+            .id_salt(("stage light", name.as_str()))
+            .show(ui, |ui| {
+                let (mut yaw, mut pitch) = light.yaw_pitch();
+                let before = (yaw, pitch);
+                super::settings_panel::slider(
+                    ui,
+                    &mut yaw,
+                    -180.0..=180.0,
+                    &format!("{name} yaw°"),
+                );
+                super::settings_panel::slider(
+                    ui,
+                    &mut pitch,
+                    -89.0..=89.0,
+                    &format!("{name} pitch°"),
+                );
+                if (yaw, pitch) != before {
+                    light.direction = Light::direction_from_yaw_pitch(yaw, pitch);
+                    changed = true;
+                }
+                let i = light.intensity;
+                super::settings_panel::slider(
+                    ui,
+                    &mut light.intensity,
+                    0.0..=4.0,
+                    &format!("{name} intensity"),
+                );
+                changed |= light.intensity != i;
+                changed |= super::settings_panel::color_values(ui, &mut light.color, name);
+            });
+    }
+    changed
+}
+
+/// The light set a document's meshes use when nothing changed it: stage0 for a folder under
+/// a `stage` folder, else fighter.
+fn default_light_set(doc: &Document) -> LightSet {
+    doc.path
+        .as_deref()
+        .filter(|p| p.is_dir())
+        .map_or(LightSet::Fighter, LightSet::for_folder)
+}
+
+/// The active document's light set: fighter (LightChr) or a stage light. Cheap to change
+/// (a 16-byte `Queue` write a mesh). Returns whether it changed.
+pub fn light_set_controls(v: &mut Viewer, ui: &mut egui::Ui, renderer: &Renderer) -> bool {
+    let count = v.options.settings.stage.lights.len().max(1);
+    let Some(doc) = v.docs.get_mut(v.active) else {
+        return false;
+    };
+    let current = doc
+        .scene
+        .meshes
+        .first()
+        .map_or(LightSet::Fighter, |m| m.light_set);
+    let mut chosen = current;
+    let name = |set: LightSet| match set {
+        LightSet::Fighter => "fighter (LightChr)".to_string(),
+        LightSet::Stage(n) => format!("stage (LightStg{n})"),
+    };
+    egui::ComboBox::from_label("Light set")
+        .selected_text(name(current))
+        .show_ui(ui, |ui| {
+            ui.selectable_value(&mut chosen, LightSet::Fighter, name(LightSet::Fighter));
+            for n in 0..count.min(256) as u16 {
+                let set = LightSet::Stage(n as u8);
+                ui.selectable_value(&mut chosen, set, name(set));
+            }
+        })
+        .response
+        .on_hover_text("render --light-set; a stage light the stage lacks lights with LightChr");
+    if chosen == current {
+        return false;
+    }
+    set_light_set(doc, renderer, chosen);
+    true
+}
+
+/// Cheap (`Queue` writes): lights every mesh of `doc` with `set`.
+pub fn set_light_set(doc: &mut Document, renderer: &Renderer, set: LightSet) {
+    for m in &mut doc.scene.meshes {
+        m.light_set = set;
+    }
+    let queue = &renderer.context().queue;
+    for m in &mut doc.gpu.meshes {
+        m.write_light_set(queue, set);
+    }
+}
+
+/// `--light-set X` when the document's light set is not its folder's default.
+pub fn light_set_words(doc: Option<&Document>) -> String {
+    let Some(doc) = doc else {
+        return String::new();
+    };
+    match doc.scene.meshes.first().map(|m| m.light_set) {
+        Some(set) if set != default_light_set(doc) => format!(" --light-set {}", set.word()),
+        _ => String::new(),
     }
 }

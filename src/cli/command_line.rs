@@ -44,6 +44,18 @@ pub fn render_command(
     let (yaw, pitch) = s.light.yaw_pitch();
     opt("light", nums(&[yaw, pitch, s.light.intensity]));
     opt("light-color", nums(&s.light.color.to_array()));
+    // Every stage light as drawn (they need `--stage-render`, which the caller adds).
+    for (i, (_, l)) in s.stage.lights.iter().enumerate() {
+        let (yaw, pitch) = l.yaw_pitch();
+        opt(
+            "stage-light",
+            format!("{i}:{}", nums(&[yaw, pitch, l.intensity])),
+        );
+        opt(
+            "stage-light-color",
+            format!("{i}:{}", nums(&l.color.to_array())),
+        );
+    }
     opt("msaa", s.msaa.to_string());
     if s.debug_mode != DebugMode::Shaded {
         opt("debug-mode", s.debug_mode.name());

@@ -23,6 +23,9 @@ pub enum CliError {
         #[source]
         source: crate::validate::shaders::ShaderErrors,
     },
+    /// `--stage-light N` / `--stage-light-color N` for a light the stage does not have.
+    #[error("--stage-light {index}: the stage has {count} stage light(s) (LightStg0..), so there is no LightStg{index}")]
+    StageLight { index: usize, count: usize },
     #[error(transparent)]
     Lib(#[from] crate::Error),
 }
@@ -30,7 +33,7 @@ pub enum CliError {
 impl CliError {
     pub fn exit_code(&self) -> i32 {
         match self {
-            CliError::Output { .. } => 2,
+            CliError::Output { .. } | CliError::StageLight { .. } => 2,
             CliError::Lib(crate::Error::NoAdapter { .. } | crate::Error::Device(_)) => 2,
             _ => 1,
         }

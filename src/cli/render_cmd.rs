@@ -70,6 +70,21 @@ pub struct RenderArgs {
     /// The light to draw with (set from `--stage-render`); `None` = the training stage's LightChr.
     #[arg(skip)]
     pub light: Option<crate::scene::Light>,
+    /// The stage's lights and scene parameters (set from `--stage-render`).
+    #[arg(skip)]
+    pub stage: crate::scene::StageLighting,
+    /// Moves stage light N (LightStg N of `--stage-render`): N:YAW,PITCH[,INTENSITY], as
+    /// `--light`. Repeat it for several lights.
+    #[arg(long = "stage-light", value_name = "N:YAW,PITCH[,INTENSITY]", value_parser = super::stage_opt::parse_stage_light, allow_hyphen_values = true, requires = "stage_render")]
+    pub stage_light: Vec<(usize, LightDir)>,
+    /// Colours stage light N: N:R,G,B in linear units, as `--light-color`. Repeatable.
+    #[arg(long = "stage-light-color", value_name = "N:R,G,B", value_parser = super::stage_opt::parse_stage_light_color, requires = "stage_render")]
+    pub stage_light_color: Vec<(usize, Vec3)>,
+    /// The light the models are lit by: fighter (LightChr), stage (LightStg0) or stageN
+    /// (LightStg N). Default: stage0 for model folders under a `stage` folder, else fighter. A
+    /// stage light the stage lacks (or no `--stage-render`) falls back to LightChr.
+    #[arg(long, value_name = "fighter|stageN", value_parser = crate::scene::LightSet::parse)]
+    pub light_set: Option<crate::scene::LightSet>,
     /// Where the light is: yaw,pitch in degrees (the camera's convention: 0,0 on +Z, 90,0 on
     /// +X, pitch 90 above) and optionally an intensity (default 1). Wins over the stage's and
     /// the default light's direction; the viewer's Light sliders are the same numbers.
@@ -202,6 +217,10 @@ impl RenderArgs {
             stage_render: None,
             stage_frame: 0,
             light: None,
+            stage: Default::default(),
+            stage_light: Vec::new(),
+            stage_light_color: Vec::new(),
+            light_set: None,
             light_dir: None,
             light_color: None,
             materials: None,
@@ -258,7 +277,7 @@ pub struct LightDir {
     pub intensity: Option<f32>,
 }
 
-fn parse_light(s: &str) -> Result<LightDir, String> {
+pub(super) fn parse_light(s: &str) -> Result<LightDir, String> {
     let bad =
         || format!("'{s}': expected yaw,pitch or yaw,pitch,intensity (degrees, intensity ≥ 0)");
     let v: Vec<f32> = s
@@ -284,7 +303,7 @@ fn parse_light(s: &str) -> Result<LightDir, String> {
     }
 }
 
-fn parse_light_color(s: &str) -> Result<Vec3, String> {
+pub(super) fn parse_light_color(s: &str) -> Result<Vec3, String> {
     let c = three_numbers(s, "r,g,b")?;
     if c.min_element() < 0.0 {
         return Err(format!("'{s}': light colours are 0 or more"));
@@ -348,6 +367,7 @@ pub fn settings_for(args: &RenderArgs) -> RenderSettings {
         background: args.background,
         bloom: !args.no_bloom,
         light: light_for(args),
+        stage: super::stage_opt::lighting_for(args),
         grid: args.grid,
         skeleton: args.skeleton,
         ..Default::default()

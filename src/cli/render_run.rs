@@ -314,8 +314,18 @@ fn render_job(
     }
 }
 
+/// `--light-set` over every mesh (a folder's default otherwise: `LightSet::for_folder`).
+fn apply_light_set(scene: &mut Scene, args: &RenderArgs) {
+    if let Some(set) = args.light_set {
+        for m in &mut scene.meshes {
+            m.light_set = set;
+        }
+    }
+}
+
 fn demo_scene(args: &RenderArgs) -> crate::Result<Scene> {
     let mut scene = load::demo::demo_scene();
+    apply_light_set(&mut scene, args);
     if let Some(m) = &args.materials {
         load::matl_json::apply_overrides(&mut scene, m)?;
     }
@@ -324,6 +334,7 @@ fn demo_scene(args: &RenderArgs) -> crate::Result<Scene> {
 
 fn load_input(path: &Path, args: &RenderArgs) -> crate::Result<Scene> {
     let mut scene = load::load_model(path)?;
+    apply_light_set(&mut scene, args);
     if let Some(m) = &args.materials {
         load::matl_json::apply_overrides(&mut scene, m)?;
     }
@@ -421,7 +432,8 @@ fn make_renderer(args: &mut RenderArgs) -> Result<Renderer, CliError> {
             })?;
     }
     if let Some(dir) = &args.stage_render {
-        args.light = super::stage_opt::apply(&mut renderer, dir, args.stage_frame)?;
+        (args.light, args.stage) = super::stage_opt::apply(&mut renderer, dir, args.stage_frame)?;
+        super::stage_opt::check_overrides(args)?;
     }
     if let Some(lut) = &args.lut {
         load::lut::load(lut).and_then(|l| renderer.set_lut(&l))?;

@@ -97,11 +97,13 @@ pub fn interleave(mesh: &Mesh) -> (Vec<Vertex>, u32) {
 pub use crate::shader_interface::mesh::MeshUniforms;
 
 impl MeshUniforms {
-    pub fn new(transform: Mat4, attributes: u32) -> Self {
+    /// `light` is the mesh's light set's index in the frame's light array
+    /// ([`crate::scene::LightSet::index`]).
+    pub fn new(transform: Mat4, attributes: u32, light: u32) -> Self {
         MeshUniforms {
             model: transform.to_cols_array_2d(),
             normal_matrix: transform.inverse().transpose().to_cols_array_2d(),
-            attributes: [attributes, 0, 0, 0],
+            attributes: [attributes, light, 0, 0],
         }
     }
 }
@@ -146,6 +148,8 @@ pub struct GpuMesh {
     pub rigid_bone: Option<usize>,
     /// The mesh's attribute bits (the block's `attributes.x`), for rewriting the block.
     pub attributes: u32,
+    /// Its light set ([`Mesh::light_set`]; the block's `attributes.y` holds its index).
+    pub light_set: crate::scene::LightSet,
     /// The mesh block (`MeshUniforms`): model and normal matrices, attribute bits.
     pub uniforms: wgpu::Buffer,
 }
@@ -200,7 +204,11 @@ impl GpuMesh {
             device,
             &wgpu::util::BufferInitDescriptor {
                 label: Some("mesh uniforms"),
-                contents: bytemuck::bytes_of(&MeshUniforms::new(mesh.transform, bits)),
+                contents: bytemuck::bytes_of(&MeshUniforms::new(
+                    mesh.transform,
+                    bits,
+                    mesh.light_set.index(),
+                )),
                 // COPY_DST: a pose moves a rigid mesh by rewriting its block.
                 usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
             },
@@ -239,6 +247,7 @@ impl GpuMesh {
                 _ => None,
             },
             attributes: bits,
+            light_set: mesh.light_set,
             uniforms,
         }
     }
@@ -246,7 +255,15 @@ impl GpuMesh {
     /// Cheap (only a `Queue`): rewrites the mesh block (one 144-byte write) with object-to-world
     /// matrix `transform`, keeping the attribute bits.
     pub fn write_transform(&self, queue: &wgpu::Queue, transform: Mat4) {
-        let block = MeshUniforms::new(transform, self.attributes);
+        let block = MeshUniforms::new(transform, self.attributes, self.light_set.index());
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&block));
+    }
+
+    /// Cheap (only a `Queue`: one 16-byte write): lights the mesh with light set `set`.
+    pub fn write_light_set(&mut self, queue: &wgpu::Queue, set: crate::scene::LightSet) {
+        self.light_set = set;
+        let words = [self.attributes, set.index(), 0, 0];
+        let offset = std::mem::offset_of!(MeshUniforms, attributes) as u64;
+        queue.write_buffer(&self.uniforms, offset, bytemuck::cast_slice(&words));
     }
 }

@@ -412,6 +412,8 @@ pub fn to_scene(folder: &ModelFolder) -> Scene {
         }
     }
     let flags = object_flags(mesh, folder.meshex.as_ref());
+    // The light set model.xmb would name (no crate reads XMB): see `LightSet`.
+    let light_set = crate::scene::LightSet::for_folder(&folder.dir);
     for (index, o) in mesh.objects.iter().enumerate() {
         let (hidden, cast_shadow) = flags[index];
         if hidden {
@@ -419,6 +421,7 @@ pub fn to_scene(folder: &ModelFolder) -> Scene {
         }
         let mut m = convert_object(o);
         m.cast_shadow = cast_shadow;
+        m.light_set = light_set;
         let label = modl_label(folder, o);
         match material_problem(folder, &scene, o, label.as_deref()) {
             Some(warning) => scene.warnings.push(warning),

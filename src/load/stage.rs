@@ -4,12 +4,15 @@
 //! `reflection_cubemap.nutexb` (the stage's `#replace_cubemap`) and `color_grading_lut.nutexb`
 //! (in DIR, or in `../lut/` as the game lays it out). See material_facts.md 6.1.
 //!
-//! The renderer draws one directional light, so fighters use `LightChr` as in the game; the
-//! stage lights and scene parameters are read and kept for display and checks.
+//! Fighters are lit by `LightChr` and stage models by their light set's `LightStg N`
+//! ([`crate::scene::LightSet`]); of the scene parameters, those whose effect is known reach
+//! shading ([`StageRender::lighting`]), the rest are kept for display.
 use super::{LoadError, TextureError};
 use crate::error::{Error, Result};
 use crate::load::nutexb;
-use crate::scene::{Light, TextureData, TextureDimension, TextureFormat};
+use crate::scene::{
+    Light, SceneAttributes, StageLighting, TextureData, TextureDimension, TextureFormat,
+};
 use glam::{Quat, Vec3, Vec4};
 use ssbh_data::anim_data::{AnimData, TrackValues};
 use std::collections::BTreeMap;
@@ -25,12 +28,40 @@ pub struct StageRender {
     /// sceneAttributesForShaderFX tracks at the frame read (CustomVector0 ..., CustomFloat0 ...).
     pub scene_vectors: BTreeMap<String, Vec4>,
     pub scene_floats: BTreeMap<String, f32>,
+    pub scene_bools: BTreeMap<String, bool>,
     pub reflection_cube: Option<TextureData>,
     pub lut: Option<TextureData>,
     /// Files present but unreadable (named, with the reason).
     pub errors: Vec<Error>,
     /// Things read but not as asked (a frame past the light animation's end), for the user.
     pub warnings: Vec<String>,
+}
+
+impl StageRender {
+    /// The stage lights and the scene parameters shading uses (material_facts.md 6.1, 6.7):
+    /// CustomVector8 the rim light's colour, CustomVector5 × CustomVector15 the specular
+    /// cube's gain, and CustomVector16's rotation as the shadow's direction when CustomBoolean1
+    /// is false. Cheap.
+    pub fn lighting(&self) -> StageLighting {
+        let v = |name: &str| self.scene_vectors.get(name).copied();
+        let mut scene = SceneAttributes::default();
+        if let Some(c) = v("CustomVector8") {
+            scene.fresnel_color = c;
+        }
+        let gain = v("CustomVector5").map_or(Vec3::ONE, |c| c.truncate());
+        let scale = v("CustomVector15").map_or(Vec3::ONE, |c| c.truncate());
+        scene.ibl_gain = gain * scale;
+        if self.scene_bools.get("CustomBoolean1") == Some(&false) {
+            scene.shadow_direction = v("CustomVector16").and_then(|q| {
+                let q = Quat::from_xyzw(q.x, q.y, q.z, q.w);
+                (q.length_squared() > 1e-12).then(|| (q.normalize() * Vec3::Z).normalize())
+            });
+        }
+        StageLighting {
+            lights: self.stage_lights.clone(),
+            scene,
+        }
+    }
 }
 
 /// Track values at `frame`: a track holds a value a frame (a constant one holds one), so a
@@ -40,6 +71,13 @@ fn vector_at(v: &TrackValues, frame: usize) -> Option<Vec4> {
         TrackValues::Vector4(v) => v
             .get(frame.min(v.len().saturating_sub(1)))
             .map(|v| Vec4::new(v.x, v.y, v.z, v.w)),
+        _ => None,
+    }
+}
+
+fn bool_at(v: &TrackValues, frame: usize) -> Option<bool> {
+    match v {
+        TrackValues::Boolean(v) => v.get(frame.min(v.len().saturating_sub(1))).copied(),
         _ => None,
     }
 }
@@ -123,6 +161,8 @@ pub fn lights_at(anim: &AnimData, frame: usize, out: &mut StageRender) {
                     out.scene_vectors.insert(t.name.clone(), v);
                 } else if let Some(f) = float_at(&t.values, frame) {
                     out.scene_floats.insert(t.name.clone(), f);
+                } else if let Some(b) = bool_at(&t.values, frame) {
+                    out.scene_bools.insert(t.name.clone(), b);
                 }
             }
         }
@@ -218,4 +258,33 @@ pub fn read_at(dir: &Path, frame: usize) -> Result<StageRender> {
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scene_parameters_that_reach_shading() {
+        let mut s = StageRender::default();
+        assert_eq!(s.lighting().scene, SceneAttributes::default());
+        s.scene_vectors
+            .insert("CustomVector8".into(), Vec4::new(0.5, 0.6, 0.7, 0.8));
+        s.scene_vectors
+            .insert("CustomVector5".into(), Vec4::new(2.0, 1.0, 0.5, 1.0));
+        s.scene_vectors
+            .insert("CustomVector15".into(), Vec4::new(0.5, 0.5, 2.0, 1.0));
+        let q = Quat::from_rotation_x(0.4);
+        s.scene_vectors
+            .insert("CustomVector16".into(), Vec4::from_array(q.to_array()));
+        // CustomBoolean1 true (or absent): the shadow comes from LightStg0, not CustomVector16.
+        s.scene_bools.insert("CustomBoolean1".into(), true);
+        let l = s.lighting();
+        assert_eq!(l.scene.fresnel_color, Vec4::new(0.5, 0.6, 0.7, 0.8));
+        assert_eq!(l.scene.ibl_gain, Vec3::new(1.0, 0.5, 1.0));
+        assert_eq!(l.scene.shadow_direction, None);
+        s.scene_bools.insert("CustomBoolean1".into(), false);
+        let d = s.lighting().scene.shadow_direction.unwrap_or_default();
+        assert!((d - q * Vec3::Z).length() < 1e-5, "{d}");
+    }
 }

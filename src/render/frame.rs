@@ -1,4 +1,4 @@
-//! The per-frame uniform block (group 0).
+//! The per-frame uniform block (group 0; the light array beside it is in `lights.rs`).
 use crate::scene::{Camera, RenderSettings};
 
 /// The reference viewer's L1 SH ambient coefficients (material_facts.md 6.2).
@@ -10,14 +10,15 @@ pub const SH_BLUE: [f32; 4] = [0.1419, 0.04334, -0.08283, 1.11018];
 pub use crate::shader_interface::frame::FrameUniforms;
 
 impl FrameUniforms {
-    pub fn new(camera: &Camera, settings: &RenderSettings) -> Self {
-        let aspect = settings.width as f32 / settings.height.max(1) as f32;
-        let light = settings.light;
+    /// For a view of `size` (width, height) px; `settings`' own size is not used.
+    pub fn new(camera: &Camera, settings: &RenderSettings, size: (u32, u32)) -> Self {
+        let aspect = size.0 as f32 / size.1.max(1) as f32;
+        let scene = &settings.stage.scene;
         FrameUniforms {
             view_projection: camera.view_projection(aspect).to_cols_array_2d(),
             eye: camera.eye().extend(settings.time_seconds).to_array(),
-            light_direction: light.direction.normalize_or_zero().extend(0.0).to_array(),
-            light_color: (light.color * light.intensity).extend(1.0).to_array(),
+            fresnel_color: scene.fresnel_color.to_array(),
+            ibl_gain: scene.ibl_gain.extend(1.0).to_array(),
             sh_red: SH_RED,
             sh_green: SH_GREEN,
             sh_blue: SH_BLUE,

@@ -11,6 +11,7 @@ pub mod frame;
 pub mod fullscreen;
 pub mod grid;
 pub mod interfaces;
+pub mod lights;
 mod material_list;
 pub mod overlay;
 pub mod passes;

@@ -78,7 +78,8 @@ pub(super) struct FrameCtx<'a> {
     /// Draw the skeleton overlay (the scene has bone lines and the settings ask for them).
     pub bones: bool,
     /// Redraw the shadow map (the scene or light changed).
-    pub shadow: Option<&'a crate::scene::Light>,
+    /// The direction toward the shadow-casting light.
+    pub shadow: Option<glam::Vec3>,
 }
 
 impl FrameCtx<'_> {
@@ -105,8 +106,9 @@ impl FrameCtx<'_> {
                 }
             }
             FramePass::Shadow => {
-                if let Some(light) = self.shadow {
-                    r.shadow.encode(&r.ctx.queue, encoder, self.scene, light);
+                if let Some(toward_light) = self.shadow {
+                    r.shadow
+                        .encode(&r.ctx.queue, encoder, self.scene, toward_light);
                 }
             }
             FramePass::Main => self.encode_models(
@@ -121,14 +123,14 @@ impl FrameCtx<'_> {
                 if self.grid {
                     r.grid.draw(
                         &mut rpass,
-                        &self.view.frame_bind_group,
+                        &self.view.frame.bind_group,
                         &self.view.grid,
                         t.samples,
                     );
                 }
                 if let (true, Some(lines)) = (self.bones, &self.scene.bones) {
                     r.bones
-                        .draw(&mut rpass, &self.view.frame_bind_group, lines, t.samples);
+                        .draw(&mut rpass, &self.view.frame.bind_group, lines, t.samples);
                 }
             }
             FramePass::Post => r.post.encode(encoder, &self.view.post, &t.output.view),
@@ -190,7 +192,7 @@ impl FrameCtx<'_> {
         let r = self.renderer;
         let scene = self.scene;
         let mut pass = self.model_target_pass(encoder, "models", clear);
-        pass.set_bind_group(0, &self.view.frame_bind_group, &[]);
+        pass.set_bind_group(0, &self.view.frame.bind_group, &[]);
         pass.set_bind_group(3, r.shadow.lookup_bind_group(), &[]);
         for p in passes {
             for &i in self.lists.list(*p) {

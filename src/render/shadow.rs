@@ -15,7 +15,6 @@ use super::readback;
 use super::targets::Target;
 use super::GpuScene;
 use crate::error::Result;
-use crate::scene::Light;
 use crate::shader_interface::layouts::{MODEL, SHADOW_DEPTH, SHADOW_MOMENTS};
 use crate::shader_interface::registry::ProgramModules;
 use glam::{Mat4, Vec3};
@@ -275,9 +274,9 @@ impl ShadowPass {
         queue: &wgpu::Queue,
         encoder: &mut wgpu::CommandEncoder,
         scene: &GpuScene,
-        light: &Light,
+        toward_light: Vec3,
     ) {
-        let uniforms = ShadowUniforms::new(scene.bounds, light.direction);
+        let uniforms = ShadowUniforms::new(scene.bounds, toward_light);
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {

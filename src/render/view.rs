@@ -1,5 +1,5 @@
 //! Per-view resources: everything whose size or camera belongs to one view (targets, the bloom
-//! chain's and post pass's bind groups, the frame block, the grid block). One renderer draws
+//! chain's and post pass's bind groups, the frame block and light array, the grid block). One renderer draws
 //! any number of views of different sizes in a frame: the viewport plus thumbnails or layer
 //! exports, each its own [`View`].
 use super::bloom::BloomBindings;
@@ -11,8 +11,8 @@ pub struct View {
     pub(super) post: wgpu::BindGroup,
     /// The LUT generation `post` was made with ([`super::Renderer::set_lut`] bumps it).
     pub(super) lut_generation: u64,
-    pub(super) frame_buffer: wgpu::Buffer,
-    pub(super) frame_bind_group: wgpu::BindGroup,
+    /// The frame block and light array (group 0).
+    pub(super) frame: super::lights::FrameBlock,
     pub(super) grid: super::grid::GridBindings,
 }
 

@@ -3,7 +3,6 @@
 use super::bloom::BloomPass;
 use super::draw_lists::DrawLists;
 use super::error::RenderError;
-use super::frame::FrameUniforms;
 use super::passes::{ComputeJob, FrameCtx, FRAME};
 use super::post::{PostPass, PostUniforms};
 use super::readback;
@@ -441,19 +440,13 @@ impl Renderer {
             &targets.bloom[5].view,
             &self.lut.view,
         );
-        let (frame_buffer, frame_bind_group) = crate::gpu::counters::block_bind_group(
-            device,
-            "frame",
-            &self.frame_layout,
-            std::mem::size_of::<FrameUniforms>() as u64,
-        );
+        let frame = super::lights::FrameBlock::new(device, &self.frame_layout, 1);
         View {
             targets,
             bloom,
             post,
             lut_generation: self.lut_generation,
-            frame_buffer,
-            frame_bind_group,
+            frame,
             grid: self.grid.bindings(device),
         }
     }
@@ -551,17 +544,16 @@ impl Renderer {
         if bones {
             self.bones.prepare(&self.ctx.device, view.samples());
         }
-        let view_settings = RenderSettings {
-            width: view.width(),
-            height: view.height(),
-            ..settings.clone()
-        };
-        let queue = &self.ctx.queue;
-        queue.write_buffer(
-            &view.frame_buffer,
-            0,
-            bytemuck::bytes_of(&FrameUniforms::new(camera, &view_settings)),
+        let size = (view.width(), view.height());
+        view.frame.write(
+            &self.ctx.device,
+            &self.ctx.queue,
+            &self.frame_layout,
+            camera,
+            settings,
+            size,
         );
+        let queue = &self.ctx.queue;
         queue.write_buffer(
             &view.grid.buffer,
             0,
@@ -578,14 +570,15 @@ impl Renderer {
         // The shadow map is redrawn only when the scene or the light changed.
         let mut shadow = None;
         if settings.toggles.shadows && scene.receives_shadow {
+            let toward_light = settings.stage.shadow_direction(&settings.light);
             let key = (
                 scene.id,
                 scene.pose_generation,
-                settings.light.direction.to_array().map(f32::to_bits),
+                toward_light.to_array().map(f32::to_bits),
             );
             if self.shadow_key != Some(key) {
                 self.shadow_key = Some(key);
-                shadow = Some(&settings.light);
+                shadow = Some(toward_light);
             }
         }
         Ok(FrameCtx {

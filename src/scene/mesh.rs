@@ -75,6 +75,9 @@ pub struct Mesh {
     /// Shown when no animation says otherwise ([`crate::anim::default_visible`] for model
     /// folders: expression and variant meshes start hidden); a visibility track overrides it.
     pub visible: bool,
+    /// Which of the scene's lights it is lit by ([`super::LightSet`]): fighter (LightChr) or
+    /// a stage light. Model folders under a `stage` folder default to LightStg0.
+    pub light_set: super::LightSet,
 }
 
 impl Mesh {
@@ -112,6 +115,7 @@ impl Mesh {
             binding: Binding::Unbound,
             adjacency: None,
             visible: true,
+            light_set: Default::default(),
         }
     }
 

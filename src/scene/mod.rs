@@ -2,6 +2,7 @@
 pub mod camera;
 pub mod debug;
 pub mod error;
+pub mod lighting;
 pub mod material;
 pub mod mesh;
 pub mod param_docs;
@@ -13,6 +14,7 @@ pub mod texture;
 pub use camera::{Camera, Projection};
 pub use debug::{DebugMode, Toggles, Transition};
 pub use error::SceneError;
+pub use lighting::{LightSet, SceneAttributes, StageLighting};
 pub use material::{Material, RenderPass, ShaderLabel};
 pub use mesh::{ColorSet, Mesh, UvSet};
 pub use part::ScenePart;

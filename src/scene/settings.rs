@@ -92,7 +92,10 @@ pub struct RenderSettings {
     pub bloom: bool,
     /// Colour grading (the guide's post-processing function). Off = raw linear HDR to sRGB.
     pub post_processing: bool,
+    /// LightChr: the fighter light (fighter models' light set).
     pub light: Light,
+    /// The stage's lights and scene parameters (`--stage-render`); empty without a stage.
+    pub stage: super::StageLighting,
     pub debug_mode: super::DebugMode,
     /// R = 1, G = 2, B = 4, A = 8; 15 shows everything.
     pub channel_mask: u8,
@@ -131,6 +134,7 @@ impl Default for RenderSettings {
             bloom: true,
             post_processing: true,
             light: Light::default(),
+            stage: Default::default(),
             debug_mode: Default::default(),
             channel_mask: 15,
             transition: None,

@@ -415,3 +415,91 @@ fn stage_frame_picks_the_light_animations_frame() {
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn stage_lights_light_stage_models_and_the_cli_moves_and_colours_them() {
+    let dir = temp_dir("stage_lights_cli");
+    write_stage_render(
+        &dir,
+        SampleLight {
+            rotation: [0.0, 0.0, 0.0, 1.0],
+            color: [4.0, 4.0, 4.0, 1.0],
+            intensity: 1.0,
+        },
+        &cube([40, 40, 40, 255]),
+        &lut::identity(),
+    )
+    .unwrap();
+    let out = temp_dir("stage_lights_cli_out");
+    let stage_arg = dir.to_string_lossy().into_owned();
+    let render = |extra: &[&str], name: &str| {
+        let png = out.join(format!("{name}.png"));
+        let o = bin()
+            .args(["render", "--width", "48", "--height", "48", "--no-bloom"])
+            .args(["--stage-render", &stage_arg])
+            .args(extra)
+            .arg("-o")
+            .arg(&png)
+            .output()
+            .unwrap();
+        (
+            o.status.code(),
+            png,
+            String::from_utf8_lossy(&o.stderr).to_string(),
+        )
+    };
+    let blue_of = |png: &std::path::Path| {
+        image::open(png)
+            .unwrap()
+            .to_rgba8()
+            .pixels()
+            .map(|p| i64::from(p[2]) - i64::from(p[0]))
+            .sum::<i64>()
+    };
+    let (code, plain, e) = render(&[], "plain");
+    assert_eq!(code, Some(0), "{e}");
+    // A blue LightStg0 leaves the demo (fighter models: LightChr) as it was ...
+    let blue = ["--stage-light-color", "0:0.2,0.2,8"];
+    let (code, fighter, e) = render(&blue, "fighter");
+    assert_eq!(code, Some(0), "{e}");
+    assert_eq!(
+        image::open(&plain).unwrap().to_rgba8(),
+        image::open(&fighter).unwrap().to_rgba8()
+    );
+    // ... and turns it blue once its light set is the stage's.
+    let staged: Vec<&str> = blue
+        .iter()
+        .copied()
+        .chain(["--light-set", "stage0"])
+        .collect();
+    let (code, stage_png, e) = render(&staged, "stage");
+    assert_eq!(code, Some(0), "{e}");
+    assert!(
+        blue_of(&stage_png) > blue_of(&plain) + 48 * 48 * 4,
+        "{} vs {}",
+        blue_of(&stage_png),
+        blue_of(&plain)
+    );
+    // Turning that light away darkens what it lit.
+    let away: Vec<&str> = staged
+        .iter()
+        .copied()
+        .chain(["--stage-light", "0:180,-60,1"])
+        .collect();
+    let (code, away_png, e) = render(&away, "away");
+    assert_eq!(code, Some(0), "{e}");
+    assert!(
+        blue_of(&away_png) < blue_of(&stage_png),
+        "the light turned away"
+    );
+    // A light the stage lacks is refused, naming it.
+    let (code, _, e) = render(&["--stage-light", "3:0,0"], "missing");
+    assert_eq!(code, Some(2), "{e}");
+    assert!(
+        e.contains("LightStg3") && e.contains("1 stage light"),
+        "{e}"
+    );
+    let (code, _, e) = render(&["--light-set", "sun"], "badset");
+    assert_eq!(code, Some(2), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

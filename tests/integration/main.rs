@@ -28,6 +28,7 @@ mod shader_validation;
 mod shading;
 mod shadow;
 mod shards;
+mod stage_lights;
 mod viewer;
 mod viewer_anim;
 mod viewer_features;

@@ -148,9 +148,9 @@ fn swapped_fields_of_a_block_are_reported() {
     let dir = shader_copy("swapped_fields");
     edit_copy(
         &dir.join("frame.wgsl"),
-        "    eye: vec4<f32>,\n    // xyz = direction toward the light.\n    light_direction: vec4<f32>,",
-        "    light_direction: vec4<f32>,\n    // xyz = direction toward the light.\n    eye: vec4<f32>,",
-        "frame.wgsl's eye and light fields",
+        "    eye: vec4<f32>,\n    // The stage's g_fresnelColor (scene CustomVector8): rim light colour and amount; 1 without a stage.\n    fresnel_color: vec4<f32>,",
+        "    fresnel_color: vec4<f32>,\n    // moved\n    eye: vec4<f32>,",
+        "frame.wgsl's eye and fresnel_color fields",
     );
     let report = validate_dir(&dir);
     let msgs: Vec<String> = report
@@ -160,7 +160,7 @@ fn swapped_fields_of_a_block_are_reported() {
         .collect();
     assert!(
         msgs.iter()
-            .any(|m| m.contains("`light_direction: vec4<f32>`") && m.contains("`eye: vec4<f32>`")),
+            .any(|m| m.contains("`fresnel_color: vec4<f32>`") && m.contains("`eye: vec4<f32>`")),
         "{msgs:#?}"
     );
 }

@@ -113,3 +113,98 @@ fn a_dropped_stage_folder_opens_as_a_stage_not_a_model() {
     assert_no_gpu_errors(&h.state().1);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A quad of grey PBR material (lit, unlike the viewer tests' glowing quad).
+fn lit_quad() -> smush_viewer::scene::Scene {
+    let mut scene = smush_viewer::scene::Scene::default();
+    let m = smush_viewer::load::demo::pbr_material(
+        &mut scene,
+        "grey",
+        smush_viewer::shader_db::known::PBR,
+        smush_viewer::scene::RenderPass::Opaque,
+        [120, 120, 120, 255],
+        [0.0, 1.0, 1.0, 0.0],
+    );
+    add_quad(&mut scene, m, Vec3::ZERO, glam::Vec2::splat(4.0));
+    scene
+}
+
+#[test]
+fn stage_lights_are_editable_and_light_a_model_whose_light_set_is_the_stages() {
+    let dir = temp_dir("viewer_stage_lights");
+    write_stage_render(
+        &dir,
+        SampleLight {
+            rotation: [0.0, 0.0, 0.0, 1.0],
+            color: [4.0, 4.0, 4.0, 1.0],
+            intensity: 1.0,
+        },
+        &cube([60, 60, 60, 255]),
+        &lut::identity(),
+    )
+    .unwrap();
+    let answers = Answers {
+        folder: Some(dir.clone()),
+        ..Answers::default()
+    };
+    let guard = renderer()
+        .restoring(Shared::Lut)
+        .restoring(Shared::StageCube);
+    let mut h = harness_on(guard, move |r| {
+        let mut v = Viewer::with_scene(r, lit_quad());
+        v.dialogs = Box::new(answers);
+        v
+    });
+    settle(&mut h);
+    click(&mut h, "File");
+    click(&mut h, "Open stage render…");
+    h.hover_at(egui::pos2(600.0, 300.0));
+    settle(&mut h);
+    assert_eq!(h.state().0.options.settings.stage.lights.len(), 1);
+    let lit = center_pixel(&h.state().1);
+
+    // LightStg0's editors: its section opens to sliders named after it.
+    h.get_by_label("LightStg0").scroll_to_me();
+    settle(&mut h);
+    click(&mut h, "LightStg0");
+    let sliders = h.get_all_by_label("LightStg0 intensity").count();
+    assert!(sliders > 0, "LightStg0's intensity slider");
+    assert!(h.get_all_by_label("LightStg0 yaw°").count() > 0);
+    // The quad is a fighter model: LightStg0 does not reach it.
+    h.state_mut().0.options.settings.stage.lights[0].1.intensity = 0.0;
+    h.state_mut().0.redraw = true;
+    settle(&mut h);
+    assert_eq!(
+        center_pixel(&h.state().1),
+        lit,
+        "a fighter ignores LightStg0"
+    );
+
+    // Its light set made the stage's, the dark LightStg0 lights it.
+    {
+        let (v, r) = h.state_mut();
+        smush_viewer::app::stage::set_light_set(
+            &mut v.docs[0],
+            r,
+            smush_viewer::scene::LightSet::Stage(0),
+        );
+        v.redraw = true;
+    }
+    settle(&mut h);
+    let dark = center_pixel(&h.state().1);
+    assert!(
+        u32::from(dark[0]) + 20 < u32::from(lit[0]),
+        "LightStg0 at intensity 0: {lit:?} → {dark:?}"
+    );
+    let line = smush_viewer::app::settings_panel::viewport_command(&h.state().0);
+    assert!(line.contains("--stage-light '0:0,0,0'"), "{line}");
+    // LightStg0 as LightChr (same colour and direction): the fighter's picture again.
+    h.state_mut().0.options.settings.stage.lights[0].1.intensity = 1.0;
+    h.state_mut().0.redraw = true;
+    settle(&mut h);
+    assert_eq!(center_pixel(&h.state().1), lit);
+    assert!(line.contains("--stage-light-color '0:4,4,4'"), "{line}");
+    assert!(line.contains("--light-set stage0"), "{line}");
+    assert_no_gpu_errors(&h.state().1);
+    let _ = std::fs::remove_dir_all(&dir);
+}
