@@ -390,8 +390,10 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
             let max_lod = f32(material.flags.w) - 1.0;
             // Explicit levels take the sampler's LOD bias too, as on the hardware.
             let lod = clamp(roughness_to_lod(roughness) + lod_bias(7u), 0.0, max_lod);
-            // The stage scales the cube (g_IBL_ColorGain × g_IBL_Scale; 1 without a stage).
-            spec = spec + textureSampleLevel(texture7, sampler7, r, lod).rgb * frame.ibl_gain.rgb * fresnel_schlick(n_dot_v, f0);
+            // The stage scales the cube (g_IBL_ColorGain × g_IBL_Scale; 1 without a stage). The
+            // 0.5 is the reference viewer's, and the scene's half scale that the guide's
+            // post-processing (×2 in linear) undoes: see docs/design.md, Shading choices.
+            spec = spec + 0.5 * textureSampleLevel(texture7, sampler7, r, lod).rgb * frame.ibl_gain.rgb * fresnel_schlick(n_dot_v, f0);
         }
         // AO and the NOR cavity occlude specular (guide, PRM and NOR).
         spec = spec * ao * cavity * projection_light.rgb;
@@ -404,7 +406,10 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
         if (reads_texture(14u)) {
             emission = vec4<f32>(blend_layer(emi.rgb, emi2.rgb, layer_factor(emi2.a, texture_channels(14u), cs5.a, uses_cs5), false), emi.a);
         }
-        emission = emission * cv(3u);
+        // Half, in the scene's scale: the guide's post-processing doubles linear colour
+        // (1.3703^2.2 = 2), and with CustomVector3 = 1 the texel colour is what reaches the
+        // screen (guide, Emi).
+        emission = emission * cv(3u) * vec4<f32>(0.5, 0.5, 0.5, 1.0);
     }
 
     var color = vec3<f32>(0.0);

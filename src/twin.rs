@@ -169,6 +169,11 @@ pub fn skin_shading(n_dot_l: f32, sss_blend: f32, wrap: f32) -> f32 {
     n_dot_l.max(0.0) + (skin - n_dot_l.max(0.0)) * sss_blend
 }
 
+/// The scene's scale of emission and of the specular cube term: half, which the guide's
+/// post-processing doubles back (shaders/model.wgsl, docs/design.md).
+pub const EMISSION_SCALE: f32 = 0.5;
+pub const CUBE_SCALE: f32 = 0.5;
+
 pub fn diffuse_direct(light: Vec3, albedo: Vec3, shading: f32) -> Vec3 {
     light * albedo * shading / (std::f32::consts::PI * std::f32::consts::PI)
 }

@@ -158,7 +158,8 @@ fn transition_controls(o: &mut ViewOptions, ui: &mut egui::Ui) {
 }
 
 /// The LUT in use and its buttons. Returns the user's choice: `Some(Some(path))` to load a
-/// file, `Some(None)` for the identity, `None` when nothing was clicked.
+/// file, `Some(None)` for the default (the published neutral LUT), `None` when nothing was
+/// clicked.
 fn lut_controls(
     o: &ViewOptions,
     dialogs: &dyn Dialogs,
@@ -170,7 +171,7 @@ fn lut_controls(
             .lut_path
             .as_ref()
             .map(|p| p.display().to_string())
-            .unwrap_or_else(|| "identity".into());
+            .unwrap_or_else(|| "neutral".into());
         // Truncated, so a long path does not widen the panel (and squeeze the viewport).
         ui.add(egui::Label::new(egui::RichText::new(&name).weak()).truncate())
             .on_hover_text(name);
@@ -180,19 +181,23 @@ fn lut_controls(
         if ui.button("Load LUT…").clicked() {
             action = dialogs.open_file("LUT", &["png", "cube"]).map(Some);
         }
-        if ui.button("Identity").clicked() {
+        if ui
+            .button("Neutral")
+            .on_hover_text("the game's published neutral grading")
+            .clicked()
+        {
             action = Some(None);
         }
     });
     action
 }
 
-/// Loads the chosen LUT (or the identity) into the renderer; a bad file keeps the old one and
+/// Loads the chosen LUT (or the neutral one) into the renderer; a bad file keeps the old one and
 /// says why in the status line.
 fn apply_lut(v: &mut Viewer, renderer: &mut Renderer, choice: Option<PathBuf>) {
     let r = match &choice {
         Some(p) => crate::load::lut::load(p).and_then(|t| renderer.set_lut(&t)),
-        None => renderer.set_lut(&crate::load::lut::identity()),
+        None => renderer.set_lut(&crate::load::lut::neutral()),
     };
     match r {
         Ok(()) => v.options.lut_path = choice,

@@ -60,7 +60,10 @@ pub fn stage_cube() -> Result<TextureData> {
         height: 64,
         depth_or_layers: 6,
         mip_count: 7,
-        format: TextureFormat::Rgba8Srgb,
+        // Linear data, as the game's BC6H specular cubes are: each face's 1×1 mip is the mean
+        // of its 64×64 mip in raw bytes (within 1 of 255), which sRGB-decoded texels are not
+        // (up to 20% off). Read as sRGB it had 37:1 contrast instead of 5.5:1 (issue 12).
+        format: TextureFormat::Rgba8Unorm,
         dimension: TextureDimension::Cube,
         data,
     })

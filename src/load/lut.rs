@@ -39,13 +39,15 @@ fn separable(levels: &[u8; 16]) -> TextureData {
     lut_texture(data)
 }
 
-/// The exact identity LUT (value = index · 17): the default, so that no LUT changes no colour.
+/// The exact identity LUT (value = index · 17): grading that changes no colour.
 pub fn identity() -> TextureData {
     separable(&std::array::from_fn(|i| (i * 17) as u8))
 }
 
 /// The published neutral LUT (what `assets/neutral_lut.png` decodes to): each output channel
-/// follows only its own input axis, through [`NEUTRAL_LEVELS`].
+/// follows only its own input axis, through [`NEUTRAL_LEVELS`], a slight S-curve. The default
+/// without a stage LUT, as the reference viewer's: the game's neutral grading is this strip,
+/// not the identity (darks read about 10% darker than through the identity).
 pub fn neutral() -> TextureData {
     separable(&NEUTRAL_LEVELS)
 }

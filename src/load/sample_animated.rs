@@ -126,7 +126,11 @@ pub fn sample_animation() -> AnimData {
                     vec![
                         track(
                             "CustomVector3",
-                            TrackValues::Vector4(vec![v4(BODY_COLOR), v4(BODY_COLOR), v4(darker)]),
+                            TrackValues::Vector4(
+                                [BODY_COLOR, BODY_COLOR, darker]
+                                    .map(|c| v4(super::sample_folder::emission_for(c)))
+                                    .to_vec(),
+                            ),
                         ),
                         track(
                             "CustomVector13",

@@ -5,8 +5,9 @@
 //! facing +Z, parented to bone `SampleBone` of a two-bone skeleton, and `materials` materials
 //! of the program `SFX_PBS_010000080a008269` (PBR + emission) with every parameter that program
 //! reads. Each material is "unlit": black albedo, PRM specular 0, a white emission map and
-//! CustomVector3 = its colour, so a pixel of mesh *i* shows exactly [`SampleFolder::color`]
-//! of its material. Textures: `sample_col` (BC7 sRGB), `sample_prm` (BC7 unorm), `sample_emi`
+//! CustomVector3 = twice its colour (the shader halves emission into the scene's scale, which
+//! post-processing doubles back), so a pixel of mesh *i* shows exactly
+//! [`SampleFolder::color`] of its material in the HDR target (`render --no-post`). Textures: `sample_col` (BC7 sRGB), `sample_prm` (BC7 unorm), `sample_emi`
 //! (RGBA8 sRGB) and `sample_cube` (a 6-layer RGBA8 unorm cube with mips). The material names
 //! them in another case (`Sample_Col`) to exercise case-insensitive matching.
 use crate::error::{Error, Result};
@@ -86,7 +87,14 @@ pub fn quad_object(name: &str, subindex: u64, x: f32, y: f32, half: f32) -> Mesh
     }
 }
 
-/// The sample material `label` with emission colour `color` (CustomVector3).
+/// The CustomVector3 that makes the sample's emission show `color` in the HDR target: twice
+/// its rgb (the shader's emission scale is [`crate::twin::EMISSION_SCALE`]), alpha as is.
+pub fn emission_for(color: Vec4) -> Vec4 {
+    (color.truncate() / crate::twin::EMISSION_SCALE).extend(color.w)
+}
+
+/// The sample material `label` whose emission shows `color` in the HDR target (CustomVector3
+/// = 2 × its rgb, alpha as is).
 pub fn sample_material(label: &str, color: Vec4) -> Material {
     let mut m = Material::new(
         label,
@@ -100,7 +108,7 @@ pub fn sample_material(label: &str, color: Vec4) -> Material {
         "/common/shader/sfxpbs/fighter/default_normal",
     )
     .with_texture(TextureSlot::SpecularCube, "sample_cube")
-    .with_vector(cv::EMISSION_COLOR, color);
+    .with_vector(cv::EMISSION_COLOR, emission_for(color));
     fill_program_params(&mut m);
     m
 }
@@ -185,7 +193,8 @@ fn sample_textures() -> Result<Vec<(String, TextureData)>> {
 }
 
 impl SampleFolder {
-    /// The emission colour of material `j`: distinct, well inside (0, 1).
+    /// The colour material `j` shows (in HDR; its CustomVector3 is twice it): distinct, well
+    /// inside (0, 1).
     pub fn color(j: usize) -> Vec4 {
         let t = j as f32 * 0.618_034;
         let f = |o: f32| 0.15 + 0.7 * (((t + o).fract() * std::f32::consts::TAU).sin() * 0.5 + 0.5);

@@ -143,7 +143,7 @@ impl Renderer {
         let lut = upload(
             device,
             &ctx.queue,
-            &crate::load::lut::identity(),
+            &crate::load::lut::neutral(),
             "identity lut",
         )
         .map_err(RenderError::from)?;

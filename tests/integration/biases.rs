@@ -51,7 +51,8 @@ fn lod_scene(lod_bias: f32) -> Scene {
         lod_bias,
         ..SamplerData::default()
     });
-    m.vectors[cv::EMISSION_COLOR] = Some(Vec4::ONE);
+    // 2 × the shader's emission scale: the HDR shows the texel.
+    m.vectors[cv::EMISSION_COLOR] = Some(Vec4::new(2.0, 2.0, 2.0, 1.0));
     add_quad(&mut scene, m, Vec3::ZERO, Vec2::ONE);
     scene
 }

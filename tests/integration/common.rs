@@ -12,7 +12,7 @@ use smush_viewer::shader_db::known;
 use std::sync::{Mutex, MutexGuard, OnceLock};
 use std::time::{Duration, Instant};
 
-/// Renderer-wide state a test may change. Every test expects the defaults: the identity LUT,
+/// Renderer-wide state a test may change. Every test expects the defaults: the neutral LUT,
 /// the built-in stage cube and the built-in shaders.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Shared {
@@ -25,7 +25,7 @@ impl Shared {
     /// Puts the default back.
     fn restore(self, r: &mut Renderer) -> Result<(), String> {
         match self {
-            Shared::Lut => r.set_lut(&lut::identity()).map_err(|e| e.to_string()),
+            Shared::Lut => r.set_lut(&lut::neutral()).map_err(|e| e.to_string()),
             Shared::StageCube => builtin::stage_cube()
                 .and_then(|c| r.set_stage_cube(&c))
                 .map_err(|e| e.to_string()),
@@ -180,8 +180,9 @@ pub fn render_hdr(
     hdr
 }
 
-/// An emission-only ("unlit") material: black albedo, no specular, emission = `color` × 1,
-/// so the shaded colour is exactly `color` (guide, Emi: CustomVector3 = 1 is shadeless).
+/// An emission-only ("unlit") material: black albedo, no specular, emission = `color` × 2 × the
+/// shader's 0.5, so the HDR colour is exactly `color` (guide, Emi: CustomVector3 = 1 is
+/// shadeless on screen, where post-processing doubles it).
 pub fn unlit_material(
     scene: &mut Scene,
     label: &str,
@@ -199,7 +200,7 @@ pub fn unlit_material(
     );
     let emi = smush_viewer::load::demo::col_texture(scene, [color[0], color[1], color[2], 255]);
     m.textures[TextureSlot::Emi.index()] = Some(emi);
-    m.vectors[cv::EMISSION_COLOR] = Some(Vec4::ONE);
+    m.vectors[cv::EMISSION_COLOR] = Some(Vec4::new(2.0, 2.0, 2.0, 1.0));
     m
 }
 

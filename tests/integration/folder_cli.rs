@@ -117,7 +117,10 @@ fn matl_export_edit_import_round_trip() {
     let scene = load::load_model(&dir).unwrap();
     let v = scene.materials[1].vector(cv::EMISSION_COLOR);
     assert_eq!(v.x, 0.25);
-    assert_eq!(v.y, SampleFolder::color(1).y);
+    assert_eq!(
+        v.y,
+        smush_viewer::load::sample_folder::emission_for(SampleFolder::color(1)).y
+    );
 
     // A bad JSON file is an error naming it, and the numatb is untouched.
     std::fs::write(&json, "{ not json").unwrap();
@@ -294,7 +297,7 @@ fn bc_textures_render_like_their_cpu_decode() {
         s.write(&dir).unwrap();
         let mut scene = load::load_model(&dir).unwrap();
         assert_eq!(scene.textures["sample_emi"].format, TextureFormat::Bc1Srgb);
-        scene.materials[0].vectors[cv::EMISSION_COLOR] = Some(Vec4::ONE);
+        scene.materials[0].vectors[cv::EMISSION_COLOR] = Some(Vec4::new(2.0, 2.0, 2.0, 1.0));
         let mut r = renderer();
         let img = render_hdr(&mut r, &scene, &front_ortho(1.0), &settings(32, 32));
         let got = pixel(&img, 32, 16, 10);

@@ -67,7 +67,7 @@ fn write_emission_job(r: &Renderer, block: &wgpu::Buffer) -> WriteEmission {
         label: Some("write emission"),
         source: wgpu::ShaderSource::Wgsl(
             "@group(0) @binding(0) var<storage, read_write> block: array<vec4<f32>>;\n\
-             @compute @workgroup_size(1) fn main() { block[3] = vec4<f32>(0.0, 1.0, 0.0, 1.0); }"
+             @compute @workgroup_size(1) fn main() { block[3] = vec4<f32>(0.0, 2.0, 0.0, 1.0); }"
                 .into(),
         ),
     });

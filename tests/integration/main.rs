@@ -24,6 +24,7 @@ mod msaa;
 mod passes;
 mod prefilter;
 mod progress_tty;
+mod reference_compare;
 mod shader_validation;
 mod shading;
 mod shadow;

@@ -133,7 +133,8 @@ fn emission_uv_scene(program: &str, edit: impl FnOnce(&mut Material)) -> Scene {
     let g = gradient_texture(&mut scene);
     let mut m = material(program, RenderPass::Opaque).with_texture(TextureSlot::Emi, &g);
     m.samplers[TextureSlot::Emi.index()] = Some(nearest_repeat());
-    m.vectors[cv::EMISSION_COLOR] = Some(Vec4::ONE);
+    // 2 × the shader's emission scale 0.5: the HDR shows the texel as is.
+    m.vectors[cv::EMISSION_COLOR] = Some(Vec4::new(2.0, 2.0, 2.0, 1.0));
     edit(&mut m);
     scene.materials.push(m);
     scene.meshes.push(full_quad(None));
@@ -976,7 +977,7 @@ fn custom_float16_depth_offset_pulls_a_mesh_forward() {
         let blue = col_texture(&mut scene, [0, 0, 255, 255]);
         let mut back = material(PROGRAM, RenderPass::Opaque).with_texture(TextureSlot::Emi, &blue);
         back.label = "back".into();
-        back.vectors[cv::EMISSION_COLOR] = Some(Vec4::ONE);
+        back.vectors[cv::EMISSION_COLOR] = Some(Vec4::new(2.0, 2.0, 2.0, 1.0));
         back.floats[cf::DEPTH_OFFSET] = Some(offset);
         let mut q = quad("back", Vec3::new(0.0, 0.0, -0.5), Vec2::ONE);
         q.material = Some("back".into());
@@ -1019,13 +1020,13 @@ fn projection_light_texture13_scales_specular() {
     };
     close(
         spec(1.0),
-        Vec4::new(0.5, 0.5, 0.5, 1.0),
+        Vec4::new(0.25, 0.25, 0.25, 1.0),
         3e-3,
         "cube reflection, Texture13 = 1",
     );
     close(
         spec(0.25),
-        Vec4::new(0.125, 0.125, 0.125, 1.0),
+        Vec4::new(0.0625, 0.0625, 0.0625, 1.0),
         3e-3,
         "cube reflection × Texture13",
     );
@@ -1052,7 +1053,8 @@ fn emission_layer_texture14_over_texture5_by_its_alpha() {
         Vec3::new(1.0, 0.0, 0.0),
         0.25,
         false,
-    ) * 2.0;
+    ) * 2.0
+        * twin::EMISSION_SCALE;
     close(
         pixel(&render(&scene, &settings_with(unlit)), W, 8, 8),
         e.extend(1.0),

@@ -87,6 +87,7 @@ fn edit_save_reload_changes_only_the_edited_vector() {
     let before = MatlData::from_file(&numatb).unwrap();
 
     let mut scene = load::load_model(&dir).unwrap();
+    // CustomVector3 = 2 × what the HDR shows (the shader's emission scale is 0.5).
     let new_color = Vec4::new(0.9, 0.1, 0.4, 1.0);
     let i = scene.material_index("sample_mat2").unwrap();
     scene.materials[i].vectors[cv::EMISSION_COLOR] = Some(new_color);
@@ -132,7 +133,8 @@ fn edit_save_reload_changes_only_the_edited_vector() {
     let mut r = renderer();
     let img = render_hdr(&mut r, &scene, &front_ortho(1.5), &settings(64, 64));
     let (x, y) = quad_center_pixel(2, 64);
-    assert_close(pixel(&img, 64, x, y), new_color, 0.02, "edited quad");
+    let shown = (new_color.truncate() * twin_emission()).extend(1.0);
+    assert_close(pixel(&img, 64, x, y), shown, 0.02, "edited quad");
     let (x, y) = quad_center_pixel(1, 64);
     assert_close(
         pixel(&img, 64, x, y),
@@ -225,4 +227,8 @@ fn broken_files_are_reported_by_name_and_the_rest_still_loads() {
             assert!(report.has_errors(), "{file} {kind}: check found no error");
         }
     }
+}
+
+fn twin_emission() -> f32 {
+    smush_viewer::twin::EMISSION_SCALE
 }

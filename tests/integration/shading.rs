@@ -68,7 +68,7 @@ fn roughness_to_lod_matches_twin() {
     for (i, &rough) in roughness.iter().enumerate() {
         let x = (8 + 16 * i) as u32;
         let got = pixel(&hdr, w, x, 8);
-        let expected = twin::roughness_to_lod(rough).clamp(0.0, 6.0) / 6.0;
+        let expected = twin::roughness_to_lod(rough).clamp(0.0, 6.0) / 6.0 * twin::CUBE_SCALE;
         assert!(
             (got[0] - expected).abs() < 0.01,
             "roughness {rough}: GPU {} vs twin {expected}",

@@ -301,7 +301,12 @@ fn save_all_on_a_model_folder_writes_numatb_and_a_backup_and_reloads_edited() {
     let d = dir.clone();
     let mut h = harness(move |r| Viewer::new(r, &[d]));
     open(&mut h);
-    assert_eq!(cv3(&h.state().0, 0), Some(SampleFolder::color(0)));
+    assert_eq!(
+        cv3(&h.state().0, 0),
+        Some(smush_viewer::load::sample_folder::emission_for(
+            SampleFolder::color(0)
+        ))
+    );
     let edited = Vec4::new(0.1, 0.9, 0.3, 1.0);
     edit_cv3(&mut h, edited);
     h.key_press_modifiers(

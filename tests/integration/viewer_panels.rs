@@ -457,7 +457,7 @@ fn load_lut_goes_through_the_dialog_and_identity_restores() {
     assert!(status.contains("256×16"), "{status}");
     assert_eq!(h.state().0.options.lut_path.as_ref(), Some(&lut));
 
-    click(&mut h, "Identity");
+    click(&mut h, "Neutral");
     assert_eq!(h.state().0.options.lut_path, None);
     assert_same(&frame(&h), &graded, "identity restores");
     assert_no_gpu_errors(&h.state().1);
