@@ -54,9 +54,15 @@
 // Linear, clamp to edge: filtering the moments is what makes VSM soft.
 @group(3) @binding(2) var shadow_sampler: sampler;
 
-// 1 = lit, 0 = shadowed, at a world position (see shadow_common.wgsl).
-fn shadow_at(world_position: vec3<f32>) -> f32 {
-    return shadow_factor(shadow_light, shadow_moments, shadow_sampler, world_position);
+// 1 = lit, 0 = shadowed, at a surface point (see shadow_common.wgsl). The lookup moves off the
+// surface along its geometric normal `n` by one to three moments texels, more as the surface
+// turns from the light (`n_dot_l` = N·L): a lit curved surface then lies in front of the
+// depths its own texels averaged, instead of half behind them, which drew the saw-tooth
+// terminator of issue 12 (each step one texel of the map).
+fn shadow_at(world_position: vec3<f32>, n: vec3<f32>, n_dot_l: f32) -> f32 {
+    let texel = shadow_light.params.z;
+    let offset = texel * (1.0 + 2.0 * (1.0 - clamp(n_dot_l, 0.0, 1.0)));
+    return shadow_factor(shadow_light, shadow_moments, shadow_sampler, world_position + n * offset);
 }
 
 // The mesh's light: the one its light set names (material_facts.md 6.1). A set the scene has

@@ -8,7 +8,8 @@ struct ShadowUniforms {
     // World → light clip space: an orthographic box fitted to the scene, depth 0 (nearest the
     // light) .. 1.
     light_view_projection: mat4x4<f32>,
-    // x = 1 when a shadow map was rendered (0: everything is lit), y = 1 / moments map size.
+    // x = 1 when a shadow map was rendered (0: everything is lit), y = 1 / moments map size,
+    // z = the world size of one moments texel (the box's larger side / moments map size).
     params: vec4<f32>,
 };
 

@@ -151,10 +151,22 @@ impl ShadowUniforms {
     /// `bounds: None` (an empty scene) turns the lookup off: everything is lit.
     pub fn new(bounds: Option<(Vec3, Vec3)>, toward_light: Vec3) -> Self {
         match bounds {
-            Some(b) => ShadowUniforms {
-                light_view_projection: light_view_projection(b, toward_light).to_cols_array_2d(),
-                params: [1.0, 1.0 / MOMENTS_SIZE as f32, 0.0, 0.0],
-            },
+            Some(b) => {
+                let m = light_view_projection(b, toward_light);
+                // Clip x and y span 2 over the box's width and height (rows 0 and 1 of a
+                // rotation times an orthographic scale).
+                let side =
+                    (2.0 / m.row(0).truncate().length()).max(2.0 / m.row(1).truncate().length());
+                ShadowUniforms {
+                    light_view_projection: m.to_cols_array_2d(),
+                    params: [
+                        1.0,
+                        1.0 / MOMENTS_SIZE as f32,
+                        side / MOMENTS_SIZE as f32,
+                        0.0,
+                    ],
+                }
+            }
             None => ShadowUniforms {
                 light_view_projection: Mat4::IDENTITY.to_cols_array_2d(),
                 params: [0.0, 1.0 / MOMENTS_SIZE as f32, 0.0, 0.0],

@@ -255,3 +255,99 @@ fn sort_meshes_cast_shadows_unless_numshexb_turns_casting_off() {
         );
     }
 }
+
+/// Issue 12's saw-tooth terminator: the demo's skin sphere (wrap lighting, CustomVector30.y
+/// = 3, so light reaches past the terminator) shadowed itself in steps one moments texel wide
+/// under the default light. Seen alone (the whole demo still in the shadow map), the lit
+/// fraction (shadows on ÷ off) must follow N·L: within each N·L band of 0.03 it may vary by
+/// little, where the steps made it vary by ~0.3 (texel edges cut across the bands). And the
+/// shadow must still darken what is really behind something (the lookup's normal offset does
+/// not lose real shadows).
+#[test]
+fn a_lit_sphere_has_no_shadow_steps_and_still_casts() {
+    const S: u32 = 128;
+    let scene = smush_viewer::load::demo::demo_scene();
+    let radius = smush_viewer::load::demo::RADIUS;
+    let center = Vec3::new(2.5 * 2.2 + 0.4, 2.2, 0.0);
+    let mut cam = front_ortho(radius * 1.05);
+    cam.target = center;
+    let mut r = renderer();
+    let toward = Light::default().direction;
+    let mut s = settings(S, S);
+    s.bloom = false;
+    let on = render_hdr(&mut r, &scene, &cam, &s);
+    s.toggles.shadows = false;
+    let off = render_hdr(&mut r, &scene, &cam, &s);
+    // Per N·L band from −0.3 by 0.03: the lowest and highest lit fraction.
+    let mut bands = [(f32::MAX, f32::MIN); 20];
+    let mut checked = 0;
+    for y in 0..S {
+        for x in 0..S {
+            let p = Vec2::new(
+                ((x as f32 + 0.5) / S as f32 * 2.0 - 1.0) * 1.05,
+                (1.0 - (y as f32 + 0.5) / S as f32 * 2.0) * 1.05,
+            );
+            let r2 = p.length_squared();
+            // Inside the silhouette, away from its facets' edge.
+            if r2 > 0.9 {
+                continue;
+            }
+            let n = Vec3::new(p.x, p.y, (1.0 - r2).sqrt());
+            let band = ((n.dot(toward) + 0.3) / 0.03).floor();
+            let (a, b) = (pixel(&on, S, x, y)[0], pixel(&off, S, x, y)[0]);
+            if (0.0..20.0).contains(&band) && b > 0.02 {
+                let e = &mut bands[band as usize];
+                let lit = a / b;
+                *e = (e.0.min(lit), e.1.max(lit));
+                checked += 1;
+            }
+        }
+    }
+    let spreads: Vec<f32> = bands
+        .iter()
+        .filter(|(lo, hi)| hi >= lo)
+        .map(|(lo, hi)| hi - lo)
+        .collect();
+    println!("{checked} pixels near the terminator; lit-fraction spread per band: {spreads:.3?}");
+    assert!(checked > 1000, "{checked} pixels");
+    let worst = spreads.iter().copied().fold(0.0, f32::max);
+    assert!(
+        worst < 0.12,
+        "shadow steps: a band's lit fraction spans {worst}"
+    );
+
+    // A sphere behind another along the light: its side facing the light is in shadow.
+    let mut scene = Scene::default();
+    let m = pbr_material(
+        &mut scene,
+        "ball",
+        known::PBR,
+        RenderPass::Opaque,
+        [150, 150, 150, 255],
+        [0.0, 1.0, 1.0, 0.0],
+    );
+    scene.materials.push(m);
+    for (name, at) in [("front", Vec3::ZERO), ("behind", -toward * 2.5)] {
+        let mut ball = smush_viewer::load::demo::sphere(name, at, 1.0, 48, 32);
+        ball.material = Some("ball".into());
+        scene.meshes.push(ball);
+    }
+    let cam = front_ortho(3.0);
+    s.toggles.shadows = true;
+    let shadowed = render_hdr(&mut r, &scene, &cam, &s);
+    s.toggles.shadows = false;
+    let unshadowed = render_hdr(&mut r, &scene, &cam, &s);
+    // The back sphere's point facing the light, where the front one's silhouette is not.
+    let q = -toward * 2.5 + (toward + Vec3::new(-0.3, 0.0, 0.0)).normalize() * 0.95;
+    let px = ((q.x / 3.0 * 0.5 + 0.5) * S as f32) as u32;
+    let py = ((0.5 - q.y / 3.0 * 0.5) * S as f32) as u32;
+    let (a, b) = (
+        pixel(&shadowed, S, px, py)[0],
+        pixel(&unshadowed, S, px, py)[0],
+    );
+    assert!(
+        a < b * 0.7,
+        "the front sphere shadows the back one: {a} vs {b}"
+    );
+    assert_no_gpu_errors(&r);
+}
