@@ -338,7 +338,7 @@ fn shade(in: VertexOut, front: bool, mode: u32) -> vec4<f32> {
     // Variance shadow map (material_facts.md 6.7) for programs that receive shadows.
     var shadow = 1.0;
     if (program_has(PROGRAM_RECEIVES_SHADOW) && render_has(RENDER_SHADOWS)) {
-        shadow = shadow_at(in.world_position, n_geometric, dot(n_geometric, l));
+        shadow = shadow_at(in.world_position, n_geometric);
     }
 
     // Diffuse (material_facts.md 6.2).

@@ -56,12 +56,17 @@
 
 // 1 = lit, 0 = shadowed, at a surface point (see shadow_common.wgsl). The lookup moves off the
 // surface along its geometric normal `n` by one to three moments texels, more as the surface
-// turns from the light (`n_dot_l` = N·L): a lit curved surface then lies in front of the
+// turns from the light the map is cast from: a lit curved surface then lies in front of the
 // depths its own texels averaged, instead of half behind them, which drew the saw-tooth
 // terminator of issue 12 (each step one texel of the map).
-fn shadow_at(world_position: vec3<f32>, n: vec3<f32>, n_dot_l: f32) -> f32 {
+fn shadow_at(world_position: vec3<f32>, n: vec3<f32>) -> f32 {
+    // The casting light (LightStg0 or the scene's override with a stage, not the mesh's own
+    // light): light-space depth grows away from it, along row 2 of the light matrix.
+    let m = shadow_light.light_view_projection;
+    let toward = -normalize(vec3<f32>(m[0].z, m[1].z, m[2].z));
+    let n_dot_l = clamp(dot(n, toward), 0.0, 1.0);
     let texel = shadow_light.params.z;
-    let offset = texel * (1.0 + 2.0 * (1.0 - clamp(n_dot_l, 0.0, 1.0)));
+    let offset = texel * (1.0 + 2.0 * (1.0 - n_dot_l));
     return shadow_factor(shadow_light, shadow_moments, shadow_sampler, world_position + n * offset);
 }
 

@@ -245,6 +245,7 @@ pub(super) fn color_values(ui: &mut egui::Ui, c: &mut Vec3, who: &str) -> bool {
                 egui::DragValue::new(v)
                     .speed(0.02)
                     .range(0.0..=64.0)
+                    .clamp_existing_to_range(false)
                     .prefix(format!("{n} ")),
             )
             .accessible_name(format!("{who} colour {n}"));
@@ -262,7 +263,9 @@ pub(super) fn slider(
     name: &str,
 ) {
     ui.label(name);
-    ui.add(egui::Slider::new(value, range))
+    // Edits only: a stage's values (strengths near 40, pitches past 89°) stay as the file has
+    // them until the user moves the slider.
+    ui.add(egui::Slider::new(value, range).clamping(egui::SliderClamping::Edits))
         .accessible_name(name);
 }
 

@@ -166,32 +166,58 @@ pub fn light_set_controls(v: &mut Viewer, ui: &mut egui::Ui, renderer: &Renderer
     let Some(doc) = v.docs.get_mut(v.active) else {
         return false;
     };
-    let current = doc
-        .scene
-        .meshes
-        .first()
-        .map_or(LightSet::Fighter, |m| m.light_set);
+    // `None`: the meshes' sets differ (a scene of fighter and stage folders).
+    let current = common_light_set(&doc.scene);
     let mut chosen = current;
     let name = |set: LightSet| match set {
         LightSet::Fighter => "fighter (LightChr)".to_string(),
         LightSet::Stage(n) => format!("stage (LightStg{n})"),
     };
     egui::ComboBox::from_label("Light set")
-        .selected_text(name(current))
+        .selected_text(current.map_or_else(|| "mixed".to_string(), name))
         .show_ui(ui, |ui| {
-            ui.selectable_value(&mut chosen, LightSet::Fighter, name(LightSet::Fighter));
+            ui.selectable_value(
+                &mut chosen,
+                Some(LightSet::Fighter),
+                name(LightSet::Fighter),
+            );
             for n in 0..count.min(256) as u16 {
                 let set = LightSet::Stage(n as u8);
-                ui.selectable_value(&mut chosen, set, name(set));
+                ui.selectable_value(&mut chosen, Some(set), name(set));
             }
         })
         .response
         .on_hover_text("render --light-set; a stage light the stage lacks lights with LightChr");
-    if chosen == current {
-        return false;
+    match chosen {
+        Some(set) if chosen != current => {
+            set_light_set(doc, renderer, set);
+            true
+        }
+        _ => false,
     }
-    set_light_set(doc, renderer, chosen);
-    true
+}
+
+/// The light set every mesh of `scene` has, or `None` when they differ.
+fn common_light_set(scene: &crate::scene::Scene) -> Option<LightSet> {
+    let first = scene
+        .meshes
+        .first()
+        .map_or(LightSet::Fighter, |m| m.light_set);
+    scene
+        .meshes
+        .iter()
+        .all(|m| m.light_set == first)
+        .then_some(first)
+}
+
+/// Cheap: gives a reloaded scene the light sets its document's meshes had (by mesh, when the
+/// reload has the same meshes; else nothing changes).
+pub fn keep_light_sets(old: &crate::scene::Scene, new: &mut crate::scene::Scene) {
+    if old.meshes.len() == new.meshes.len() {
+        for (o, n) in old.meshes.iter().zip(&mut new.meshes) {
+            n.light_set = o.light_set;
+        }
+    }
 }
 
 /// Cheap (`Queue` writes): lights every mesh of `doc` with `set`.
@@ -210,7 +236,8 @@ pub fn light_set_words(doc: Option<&Document>) -> String {
     let Some(doc) = doc else {
         return String::new();
     };
-    match doc.scene.meshes.first().map(|m| m.light_set) {
+    // A mixed scene cannot be said with one --light-set: its folders' defaults apply.
+    match common_light_set(&doc.scene) {
         Some(set) if set != default_light_set(doc) => format!(" --light-set {}", set.word()),
         _ => String::new(),
     }

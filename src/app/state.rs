@@ -237,7 +237,14 @@ impl Viewer {
         !self.loading.is_empty()
     }
 
-    fn add_document(&mut self, renderer: &mut Renderer, path: Option<PathBuf>, scene: Scene) {
+    fn add_document(&mut self, renderer: &mut Renderer, path: Option<PathBuf>, mut scene: Scene) {
+        // A reload (the watcher, or opening the path again) keeps the light sets chosen.
+        if let Some(old) = path
+            .as_ref()
+            .and_then(|p| self.docs.iter().find(|d| d.path.as_ref() == Some(p)))
+        {
+            super::stage::keep_light_sets(&old.scene, &mut scene);
+        }
         let warnings = scene.warnings.len();
         let doc = Document::new(path.clone(), scene, renderer);
         let warnings = warnings + doc.gpu.warnings.len();

@@ -61,10 +61,14 @@ impl LightSet {
     pub fn for_folder(dir: &std::path::Path) -> Self {
         // A relative path may start below the `stage` folder.
         let full = dir.canonicalize().unwrap_or_else(|_| dir.to_path_buf());
-        let stage = full
+        // The nearest `stage` or `fighter` folder above decides (`~/stage/fighter/mario/...`
+        // is a fighter).
+        let kind = full
             .components()
-            .any(|c| c.as_os_str().eq_ignore_ascii_case("stage"));
-        if stage {
+            .rev()
+            .map(|c| c.as_os_str().to_ascii_lowercase())
+            .find(|c| c == "stage" || c == "fighter");
+        if kind.is_some_and(|k| k == "stage") {
             LightSet::Stage(0)
         } else {
             LightSet::Fighter
@@ -137,6 +141,8 @@ mod tests {
         let dir = std::path::Path::new("/mods/stage/battlefield/normal/model/bg");
         assert_eq!(LightSet::for_folder(dir), LightSet::Stage(0));
         let dir = std::path::Path::new("/mods/fighter/mario/model/body/c00");
+        assert_eq!(LightSet::for_folder(dir), LightSet::Fighter);
+        let dir = std::path::Path::new("/home/stage/fighter/mario/model/body/c00");
         assert_eq!(LightSet::for_folder(dir), LightSet::Fighter);
     }
 

@@ -208,3 +208,53 @@ fn stage_lights_are_editable_and_light_a_model_whose_light_set_is_the_stages() {
     assert_no_gpu_errors(&h.state().1);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_stage_lights_values_outside_the_sliders_survive_opening_its_editor() {
+    let dir = temp_dir("viewer_stage_strong");
+    // A strong light (strength 40) from straight above (pitch past the slider's 89°).
+    write_stage_render(
+        &dir,
+        SampleLight {
+            rotation: Quat::from_rotation_x(-std::f32::consts::FRAC_PI_2).to_array(),
+            color: [80.0, 80.0, 80.0, 1.0],
+            intensity: 40.0,
+        },
+        &cube([60, 60, 60, 255]),
+        &lut::identity(),
+    )
+    .unwrap();
+    let answers = Answers {
+        folder: Some(dir.clone()),
+        ..Answers::default()
+    };
+    let guard = renderer()
+        .restoring(Shared::Lut)
+        .restoring(Shared::StageCube);
+    let mut h = harness_on(guard, move |r| {
+        let mut v = Viewer::with_scene(r, lit_quad());
+        v.dialogs = Box::new(answers);
+        v
+    });
+    settle(&mut h);
+    click(&mut h, "File");
+    click(&mut h, "Open stage render…");
+    settle(&mut h);
+    let loaded = h.state().0.options.settings.stage.lights[0].1;
+    assert_eq!(loaded.intensity, 40.0);
+    h.get_by_label("LightStg0").scroll_to_me();
+    settle(&mut h);
+    click(&mut h, "LightStg0");
+    settle(&mut h);
+    assert!(h.get_all_by_label("LightStg0 intensity").count() > 0);
+    let shown = h.state().0.options.settings.stage.lights[0].1;
+    assert_eq!(shown, loaded, "opening the editor changed nothing");
+    // LightChr (the same light) keeps its strength and its pitch of 90° too.
+    let chr = h.state().0.options.settings.light;
+    assert_eq!(chr.intensity, 40.0);
+    assert!(
+        (chr.direction - loaded.direction).length() < 1e-5,
+        "{chr:?}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
