@@ -12,6 +12,8 @@ pub struct FrameBlock {
     lights: wgpu::Buffer,
     /// How many lights `lights` holds room for.
     capacity: usize,
+    /// The entries written each frame, kept so that a frame allocates nothing.
+    scratch: Vec<DirectionalLight>,
     pub(super) bind_group: wgpu::BindGroup,
 }
 
@@ -23,11 +25,10 @@ fn light_entry(light: &Light) -> DirectionalLight {
 }
 
 /// The light array a frame of `settings` uses: LightChr, then each stage light in order.
-pub fn light_array(settings: &RenderSettings) -> Vec<DirectionalLight> {
+pub fn light_array(settings: &RenderSettings) -> impl Iterator<Item = DirectionalLight> + '_ {
     std::iter::once(&settings.light)
         .chain(settings.stage.lights.iter().map(|(_, l)| l))
         .map(light_entry)
-        .collect()
 }
 
 impl FrameBlock {
@@ -69,6 +70,7 @@ impl FrameBlock {
             buffer,
             lights,
             capacity,
+            scratch: Vec::with_capacity(capacity),
             bind_group,
         }
     }
@@ -87,13 +89,16 @@ impl FrameBlock {
         settings: &RenderSettings,
         size: (u32, u32),
     ) {
-        let mut lights = light_array(settings);
-        if lights.len() > self.capacity {
-            *self = FrameBlock::new(device, layout, lights.len());
+        let count = 1 + settings.stage.lights.len();
+        if count > self.capacity {
+            *self = FrameBlock::new(device, layout, count);
         }
-        lights.resize(self.capacity, lights[0]);
+        self.scratch.clear();
+        self.scratch.extend(light_array(settings));
+        self.scratch
+            .resize(self.capacity, light_entry(&settings.light));
         let block = FrameUniforms::new(camera, settings, size);
         queue.write_buffer(&self.buffer, 0, bytemuck::bytes_of(&block));
-        queue.write_buffer(&self.lights, 0, bytemuck::cast_slice(&lights));
+        queue.write_buffer(&self.lights, 0, bytemuck::cast_slice(&self.scratch));
     }
 }

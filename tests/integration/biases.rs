@@ -52,7 +52,8 @@ fn lod_scene(lod_bias: f32) -> Scene {
         ..SamplerData::default()
     });
     // 2 × the shader's emission scale: the HDR shows the texel.
-    m.vectors[cv::EMISSION_COLOR] = Some(Vec4::new(2.0, 2.0, 2.0, 1.0));
+    m.vectors[cv::EMISSION_COLOR] =
+        Some(smush_viewer::load::sample_folder::emission_for(Vec4::ONE));
     add_quad(&mut scene, m, Vec3::ZERO, Vec2::ONE);
     scene
 }

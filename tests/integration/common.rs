@@ -200,7 +200,8 @@ pub fn unlit_material(
     );
     let emi = smush_viewer::load::demo::col_texture(scene, [color[0], color[1], color[2], 255]);
     m.textures[TextureSlot::Emi.index()] = Some(emi);
-    m.vectors[cv::EMISSION_COLOR] = Some(Vec4::new(2.0, 2.0, 2.0, 1.0));
+    m.vectors[cv::EMISSION_COLOR] =
+        Some(smush_viewer::load::sample_folder::emission_for(Vec4::ONE));
     m
 }
 

@@ -297,7 +297,8 @@ fn bc_textures_render_like_their_cpu_decode() {
         s.write(&dir).unwrap();
         let mut scene = load::load_model(&dir).unwrap();
         assert_eq!(scene.textures["sample_emi"].format, TextureFormat::Bc1Srgb);
-        scene.materials[0].vectors[cv::EMISSION_COLOR] = Some(Vec4::new(2.0, 2.0, 2.0, 1.0));
+        scene.materials[0].vectors[cv::EMISSION_COLOR] =
+            Some(smush_viewer::load::sample_folder::emission_for(Vec4::ONE));
         let mut r = renderer();
         let img = render_hdr(&mut r, &scene, &front_ortho(1.0), &settings(32, 32));
         let got = pixel(&img, 32, 16, 10);

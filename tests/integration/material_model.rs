@@ -16,7 +16,7 @@ use smush_viewer::twin;
 const W: u32 = 16;
 
 /// A 1×1 Rgba16Float texture: exact values, no sRGB or 8-bit rounding.
-fn float_texture(scene: &mut Scene, name: &str, v: [f32; 4]) -> String {
+pub(crate) fn float_texture(scene: &mut Scene, name: &str, v: [f32; 4]) -> String {
     let data = v
         .iter()
         .flat_map(|c| half::f16::from_f32(*c).to_le_bytes())
@@ -134,7 +134,8 @@ fn emission_uv_scene(program: &str, edit: impl FnOnce(&mut Material)) -> Scene {
     let mut m = material(program, RenderPass::Opaque).with_texture(TextureSlot::Emi, &g);
     m.samplers[TextureSlot::Emi.index()] = Some(nearest_repeat());
     // 2 × the shader's emission scale 0.5: the HDR shows the texel as is.
-    m.vectors[cv::EMISSION_COLOR] = Some(Vec4::new(2.0, 2.0, 2.0, 1.0));
+    m.vectors[cv::EMISSION_COLOR] =
+        Some(smush_viewer::load::sample_folder::emission_for(Vec4::ONE));
     edit(&mut m);
     scene.materials.push(m);
     scene.meshes.push(full_quad(None));
@@ -977,7 +978,8 @@ fn custom_float16_depth_offset_pulls_a_mesh_forward() {
         let blue = col_texture(&mut scene, [0, 0, 255, 255]);
         let mut back = material(PROGRAM, RenderPass::Opaque).with_texture(TextureSlot::Emi, &blue);
         back.label = "back".into();
-        back.vectors[cv::EMISSION_COLOR] = Some(Vec4::new(2.0, 2.0, 2.0, 1.0));
+        back.vectors[cv::EMISSION_COLOR] =
+            Some(smush_viewer::load::sample_folder::emission_for(Vec4::ONE));
         back.floats[cf::DEPTH_OFFSET] = Some(offset);
         let mut q = quad("back", Vec3::new(0.0, 0.0, -0.5), Vec2::ONE);
         q.material = Some("back".into());

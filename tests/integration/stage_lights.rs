@@ -3,6 +3,7 @@
 //! to LightChr, and the scene parameters that reach shading (the specular cube's gain, the
 //! rim light's amount). Pixels come from the HDR target and are checked against the CPU twin.
 use crate::common::*;
+use crate::material_model::float_texture;
 use glam::{Vec2, Vec3, Vec4};
 use smush_viewer::load::demo::{col_texture, quad};
 use smush_viewer::load::program_params::fill_program_params;
@@ -10,33 +11,11 @@ use smush_viewer::scene::params::TextureSlot;
 use smush_viewer::scene::settings::srgb_to_linear;
 use smush_viewer::scene::{
     Light, LightSet, Material, RenderPass, RenderSettings, Scene, ShaderLabel, StageLighting,
-    TextureData, TextureDimension, TextureFormat,
 };
 use smush_viewer::twin;
 
 const W: u32 = 16;
 const ALBEDO: [u8; 4] = [180, 160, 140, 255];
-
-/// A 1×1 Rgba16Float texture: exact values.
-fn float_texture(scene: &mut Scene, name: &str, v: [f32; 4]) -> String {
-    let data = v
-        .iter()
-        .flat_map(|c| half::f16::from_f32(*c).to_le_bytes())
-        .collect();
-    scene.add_texture(
-        name,
-        TextureData {
-            width: 1,
-            height: 1,
-            depth_or_layers: 1,
-            mip_count: 1,
-            format: TextureFormat::Rgba16Float,
-            dimension: TextureDimension::D2,
-            data,
-        },
-    );
-    name.to_string()
-}
 
 /// Two camera-facing quads, the left half lit by `left`, the right by `right`; PRM metal 0,
 /// rough 1, AO 0, specular 0, so a pixel is the direct diffuse alone.

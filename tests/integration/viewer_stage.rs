@@ -114,6 +114,33 @@ fn a_dropped_stage_folder_opens_as_a_stage_not_a_model() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A viewer over [`lit_quad`] that opened, through File → Open stage render…, a stage folder
+/// written to `dir` whose LightChr and LightStg0 are `light`.
+fn open_stage_over_lit_quad(
+    dir: &std::path::Path,
+    light: SampleLight,
+) -> egui_kittest::Harness<'static, crate::viewer_features::State> {
+    write_stage_render(dir, light, &cube([60, 60, 60, 255]), &lut::identity()).unwrap();
+    let answers = Answers {
+        folder: Some(dir.to_path_buf()),
+        ..Answers::default()
+    };
+    let guard = renderer()
+        .restoring(Shared::Lut)
+        .restoring(Shared::StageCube);
+    let mut h = harness_on(guard, move |r| {
+        let mut v = Viewer::with_scene(r, lit_quad());
+        v.dialogs = Box::new(answers);
+        v
+    });
+    settle(&mut h);
+    click(&mut h, "File");
+    click(&mut h, "Open stage render…");
+    h.hover_at(egui::pos2(600.0, 300.0));
+    settle(&mut h);
+    h
+}
+
 /// A quad of grey PBR material (lit, unlike the viewer tests' glowing quad).
 fn lit_quad() -> smush_viewer::scene::Scene {
     let mut scene = smush_viewer::scene::Scene::default();
@@ -132,34 +159,12 @@ fn lit_quad() -> smush_viewer::scene::Scene {
 #[test]
 fn stage_lights_are_editable_and_light_a_model_whose_light_set_is_the_stages() {
     let dir = temp_dir("viewer_stage_lights");
-    write_stage_render(
-        &dir,
-        SampleLight {
-            rotation: [0.0, 0.0, 0.0, 1.0],
-            color: [4.0, 4.0, 4.0, 1.0],
-            intensity: 1.0,
-        },
-        &cube([60, 60, 60, 255]),
-        &lut::identity(),
-    )
-    .unwrap();
-    let answers = Answers {
-        folder: Some(dir.clone()),
-        ..Answers::default()
+    let light = SampleLight {
+        rotation: [0.0, 0.0, 0.0, 1.0],
+        color: [4.0, 4.0, 4.0, 1.0],
+        intensity: 1.0,
     };
-    let guard = renderer()
-        .restoring(Shared::Lut)
-        .restoring(Shared::StageCube);
-    let mut h = harness_on(guard, move |r| {
-        let mut v = Viewer::with_scene(r, lit_quad());
-        v.dialogs = Box::new(answers);
-        v
-    });
-    settle(&mut h);
-    click(&mut h, "File");
-    click(&mut h, "Open stage render…");
-    h.hover_at(egui::pos2(600.0, 300.0));
-    settle(&mut h);
+    let mut h = open_stage_over_lit_quad(&dir, light);
     assert_eq!(h.state().0.options.settings.stage.lights.len(), 1);
     let lit = center_pixel(&h.state().1);
 
@@ -213,33 +218,12 @@ fn stage_lights_are_editable_and_light_a_model_whose_light_set_is_the_stages() {
 fn a_stage_lights_values_outside_the_sliders_survive_opening_its_editor() {
     let dir = temp_dir("viewer_stage_strong");
     // A strong light (strength 40) from straight above (pitch past the slider's 89°).
-    write_stage_render(
-        &dir,
-        SampleLight {
-            rotation: Quat::from_rotation_x(-std::f32::consts::FRAC_PI_2).to_array(),
-            color: [80.0, 80.0, 80.0, 1.0],
-            intensity: 40.0,
-        },
-        &cube([60, 60, 60, 255]),
-        &lut::identity(),
-    )
-    .unwrap();
-    let answers = Answers {
-        folder: Some(dir.clone()),
-        ..Answers::default()
+    let light = SampleLight {
+        rotation: Quat::from_rotation_x(-std::f32::consts::FRAC_PI_2).to_array(),
+        color: [80.0, 80.0, 80.0, 1.0],
+        intensity: 40.0,
     };
-    let guard = renderer()
-        .restoring(Shared::Lut)
-        .restoring(Shared::StageCube);
-    let mut h = harness_on(guard, move |r| {
-        let mut v = Viewer::with_scene(r, lit_quad());
-        v.dialogs = Box::new(answers);
-        v
-    });
-    settle(&mut h);
-    click(&mut h, "File");
-    click(&mut h, "Open stage render…");
-    settle(&mut h);
+    let mut h = open_stage_over_lit_quad(&dir, light);
     let loaded = h.state().0.options.settings.stage.lights[0].1;
     assert_eq!(loaded.intensity, 40.0);
     h.get_by_label("LightStg0").scroll_to_me();
