@@ -3,6 +3,9 @@
 //! - `frame`: 1920×1080 and 512×512 frames of the demo scene (16 PBR spheres + 3 + a plane),
 //!   shaded + bloom + LUT, with 4× MSAA and without, GPU work waited for; median of 30 frames
 //!   after 3 warm-up frames.
+//! - `floor`: the pass floor (a trivial fullscreen pass into an HDR target, median of 30) at
+//!   512² and 1920×1080, and the demo frame per pass in floors (`Renderer::profile_frame_with`,
+//!   CPU timing: median of 5 steady frames), as `render --profile` prints it.
 //! - `cold`: process start → first 512×512 PNG of the demo (`smush-viewer render`), median of 5.
 //! - `edit`: one CustomVector edit with 200 materials (CPU time of the call: one queue write),
 //!   and 256×256 frame time with and without an edit every frame.
@@ -73,6 +76,44 @@ fn bench_frame() {
             );
         }
     }
+}
+
+/// Median wall time of `n` floor passes at `w`×`h`, each submitted alone and waited for.
+fn floor_ms(r: &Renderer, w: u32, h: u32, n: usize) -> f64 {
+    let floor = r.pass_floor(w, h);
+    let ctx = r.context();
+    let mut times = Vec::new();
+    for i in 0..=n {
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        floor.encode(&mut smush_viewer::render::recorder::Recorder::new(
+            &mut encoder,
+        ));
+        let t = Instant::now();
+        ctx.queue.submit([encoder.finish()]);
+        ctx.wait_idle();
+        // The first pays the JIT.
+        if i > 0 {
+            times.push(t.elapsed());
+        }
+    }
+    ms(median(times))
+}
+
+fn bench_floor() {
+    let mut r = renderer();
+    let scene = demo_scene();
+    for (w, h) in [(512, 512), (1920, 1080)] {
+        println!("floor {w}x{h}: {:.2} ms", floor_ms(&r, w, h, 30));
+        let args = smush_viewer::cli::render_args(w, h);
+        let cam = smush_viewer::cli::camera_for(&scene, &args);
+        let s = smush_viewer::cli::settings_for(&args);
+        let gpu = r.upload_scene(&scene);
+        let p = r
+            .profile_frame_with(&gpu, &cam, &s, smush_viewer::render::Timing::Cpu)
+            .expect("profile");
+        print!("{}", smush_viewer::cli::profile::table("demo", &p));
+    }
+    assert!(r.context().take_errors().is_empty());
 }
 
 fn bench_cold() {
@@ -337,6 +378,9 @@ fn main() {
     let want = common::wanted();
     if want("frame") {
         bench_frame();
+    }
+    if want("floor") {
+        bench_floor();
     }
     if want("cold") {
         bench_cold();

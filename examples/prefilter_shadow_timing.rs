@@ -42,9 +42,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let shadow = ShadowPass::new(&ctx.device, r.mesh_layout());
     let light = smush_viewer::scene::Light::default();
     let ms = median_ms(|| {
-        let mut e = ctx.device.create_command_encoder(&Default::default());
-        shadow.encode(&ctx.queue, &mut e, &gpu, light.direction);
-        ctx.queue.submit([e.finish()]);
+        shadow.draw_now(&ctx.device, &ctx.queue, &gpu, light.direction);
         ctx.wait_idle();
     });
     println!("shadow pass, demo scene (1024² depth + 512² moments): {ms:.1} ms");

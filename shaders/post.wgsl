@@ -5,7 +5,8 @@
 struct PostUniforms {
     // rgb = background (linear), a = 1 for an opaque background, 0 for transparent.
     background: vec4<f32>,
-    // x = bloom on, y = post-processing on.
+    // x = bloom on, y = post-processing on, z = premultiplied output (the FXAA pass follows and
+    // reads it as linear HDR).
     flags: vec4<u32>,
 };
 
@@ -52,6 +53,9 @@ fn fs_main(in: FullscreenOut) -> @location(0) vec4<f32> {
     }
     if (post.background.a > 0.0) {
         return vec4<f32>(mix(post.background.rgb, color, alpha), 1.0);
+    }
+    if (post.flags.z != 0u) {
+        return vec4<f32>(color * alpha, alpha);
     }
     return vec4<f32>(color, alpha);
 }

@@ -5,7 +5,7 @@ use super::camera::OrbitCamera;
 use super::dialogs::Dialogs;
 use super::state::Viewer;
 use crate::render::Renderer;
-use crate::scene::{Background, DebugMode, RenderSettings, Transition};
+use crate::scene::{AntiAliasing, Background, DebugMode, RenderSettings, Transition};
 use glam::Vec3;
 use std::path::PathBuf;
 
@@ -124,13 +124,17 @@ fn toggle_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
     ui.checkbox(&mut t.vertex_color_scale, "Vertex colour scaling");
     ui.checkbox(&mut t.shadows, "Shadows");
     ui.checkbox(&mut s.bloom, "Bloom");
-    let mut msaa = s.msaa > 1;
-    if ui
-        .checkbox(&mut msaa, "Anti-aliasing (4× MSAA)")
-        .on_hover_text("render --msaa 4 (on) or 1 (off)")
-        .changed()
-    {
-        s.msaa = if msaa { 4 } else { 1 };
+    let mut aa = s.anti_aliasing();
+    egui::ComboBox::from_label("Anti-aliasing")
+        .selected_text(aa.label())
+        .show_ui(ui, |ui| {
+            for choice in AntiAliasing::ALL {
+                ui.selectable_value(&mut aa, choice, choice.label())
+                    .on_hover_text(format!("render --aa {}", choice.name()));
+            }
+        });
+    if aa != s.anti_aliasing() {
+        aa.apply(s);
     }
     ui.checkbox(&mut s.post_processing, "Colour grading (post-processing)");
 }
@@ -292,18 +296,40 @@ fn profile_controls(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) 
         return;
     };
     ui.add(egui::Label::new(
-        egui::RichText::new(format!("{}×{}, {}", p.width, p.height, p.timing.describe())).weak(),
+        egui::RichText::new(format!(
+            "{}×{}, {}; median of {} steady frames",
+            p.width,
+            p.height,
+            p.timing.describe(),
+            p.frames
+        ))
+        .weak(),
     ));
-    // A row a pass, wrapping in a narrow panel (a grid would widen it).
+    // A row a pass, wrapping in a narrow panel (a grid would widen it); each also in pass
+    // floors (a trivial fullscreen pass at this size), a unit that moves with the machine.
     for (pass, ms) in &p.passes {
         ui.horizontal_wrapped(|ui| {
             ui.label(*pass);
             ui.label(format!("{ms:.2} ms"));
+            ui.weak(format!("{:.1} floors", p.floors(*ms)));
         });
     }
     ui.horizontal_wrapped(|ui| {
         ui.strong("total");
         ui.strong(format!("{:.2} ms", p.total_ms()));
+        ui.weak(format!("{:.1} floors", p.floors(p.total_ms())));
+    });
+    if let Some(ms) = p.shadow_redraw_ms {
+        ui.horizontal_wrapped(|ui| {
+            ui.label("shadow redraw")
+                .on_hover_text("Only when what casts or the light moves; not in the total");
+            ui.label(format!("{ms:.2} ms"));
+        });
+    }
+    ui.horizontal_wrapped(|ui| {
+        ui.label("pass floor")
+            .on_hover_text("A trivial fullscreen pass at this size, timed the same way");
+        ui.label(format!("{:.2} ms", p.floor_ms));
     });
 }
 

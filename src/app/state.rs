@@ -94,8 +94,12 @@ pub struct Viewer {
 
 impl Viewer {
     /// With no inputs, the built-in demo scene; otherwise each input loads in the background.
+    /// Anti-aliasing starts at the adapter's default (FXAA on lavapipe, 4× MSAA on a GPU:
+    /// `scene::AntiAliasing::default_for`); [`Viewer::with_scene`] keeps 4× MSAA.
     pub fn new(renderer: &mut Renderer, inputs: &[PathBuf]) -> Self {
         let mut v = Viewer::empty();
+        crate::scene::AntiAliasing::default_for(renderer.context().is_software())
+            .apply(&mut v.options.settings);
         if inputs.is_empty() {
             v.add_document(renderer, None, crate::load::demo::demo_scene());
         }

@@ -56,7 +56,7 @@ pub fn render_command(
             format!("{i}:{}", nums(&l.color.to_array())),
         );
     }
-    opt("msaa", s.msaa.to_string());
+    opt("aa", s.anti_aliasing().name().to_string());
     if s.debug_mode != DebugMode::Shaded {
         opt("debug-mode", s.debug_mode.name());
     }

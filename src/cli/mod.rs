@@ -12,7 +12,7 @@ pub mod error;
 mod logging;
 mod matl_cmd;
 mod output;
-mod profile;
+pub mod profile;
 mod render_cmd;
 mod render_run;
 mod stage_opt;

@@ -1,5 +1,7 @@
 //! `smush-viewer render [INPUT...] -o OUT`.
-use crate::scene::{Background, Camera, DebugMode, Projection, RenderSettings, Scene, Transition};
+use crate::scene::{
+    AntiAliasing, Background, Camera, DebugMode, Projection, RenderSettings, Scene, Transition,
+};
 use clap::Args;
 use glam::Vec3;
 use std::path::{Path, PathBuf};
@@ -151,9 +153,19 @@ pub struct ShadingArgs {
     /// Skip the variance shadow map.
     #[arg(long)]
     pub no_shadows: bool,
-    /// Anti-aliasing: MSAA samples per pixel, 4 (default) or 1 (off).
+    /// MSAA samples per pixel: 4 or 1 (no MSAA, and no FXAA unless `--aa fxaa`).
     #[arg(long, value_name = "1|4", value_parser = parse_msaa)]
     pub msaa: Option<u32>,
+    /// Anti-aliasing: `msaa` (4 samples a pixel in the model passes), `fxaa` (one
+    /// post-process pass after grading) or `off`. Default: `fxaa` on a software adapter
+    /// (lavapipe: 4× MSAA costs it ≈ 1.8× the model passes), `msaa` on a GPU; with `--msaa`
+    /// alone, what it says.
+    #[arg(long, value_name = "msaa|fxaa|off", value_parser = parse_aa, conflicts_with = "msaa")]
+    pub aa: Option<AntiAliasing>,
+}
+
+fn parse_aa(s: &str) -> Result<AntiAliasing, String> {
+    AntiAliasing::from_name(s).ok_or_else(|| format!("'{s}': anti-aliasing is msaa, fxaa or off"))
 }
 
 fn parse_msaa(s: &str) -> Result<u32, String> {
@@ -191,7 +203,21 @@ impl ShadingArgs {
         t.vertex_color = !self.no_vertex_color;
         t.vertex_color_scale = !self.no_vertex_color_scale;
         t.shadows = !self.no_shadows;
-        s.msaa = self.msaa.unwrap_or(DEFAULT_MSAA);
+        match (self.aa, self.msaa) {
+            (Some(aa), _) => aa.apply(s),
+            (None, msaa) => {
+                s.msaa = msaa.unwrap_or(DEFAULT_MSAA);
+                s.fxaa = false;
+            }
+        }
+    }
+
+    /// Fills in the adapter's default anti-aliasing ([`AntiAliasing::default_for`]) when
+    /// neither `--aa` nor `--msaa` was given.
+    pub fn resolve_aa(&mut self, software_adapter: bool) {
+        if self.aa.is_none() && self.msaa.is_none() {
+            self.aa = Some(AntiAliasing::default_for(software_adapter));
+        }
     }
 }
 
@@ -235,7 +261,7 @@ impl RenderArgs {
 }
 
 pub const DEFAULT_FOV: f32 = 30.0;
-/// `--msaa` when not given: 4× (the anchor editor's choice).
+/// `--msaa` when neither it nor `--aa` is resolved: 4× (the anchor editor's choice).
 pub const DEFAULT_MSAA: u32 = 4;
 pub const DEFAULT_BACKGROUND: &str = "#333333";
 /// The largest output side (the 2D texture limit of common adapters, lavapipe included).

@@ -423,6 +423,7 @@ fn make_renderer(args: &mut RenderArgs) -> Result<Renderer, CliError> {
         Error::Validation(v) => Error::Device(load::error::one_line(&v)),
         other => other,
     })?;
+    args.shading.resolve_aa(renderer.context().is_software());
     if let Some(dir) = &args.shader_dir {
         renderer
             .reload_shaders_from_dir(dir)

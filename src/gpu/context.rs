@@ -30,6 +30,12 @@ pub struct GpuContext {
 }
 
 impl GpuContext {
+    /// Cheap: whether the adapter rasterizes on the CPU (lavapipe, llvmpipe, SwiftShader),
+    /// where per-sample work is expensive (see `scene::AntiAliasing::default_for`).
+    pub fn is_software(&self) -> bool {
+        self.adapter_info.device_type == wgpu::DeviceType::Cpu
+    }
+
     /// Picks an adapter: `WGPU_BACKEND` (default: vulkan) and `WGPU_ADAPTER_NAME` (substring,
     /// case-insensitive) are honoured. No adapter → [`Error::NoAdapter`] with the fix.
     pub fn new() -> Result<Self> {

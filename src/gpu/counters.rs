@@ -2,11 +2,36 @@
 //! by [`super::pipelines::ModelPipelines::created`]). Every buffer and bind group this crate
 //! makes goes through these wrappers, so a test can prove that an edit created none.
 //!
-//! The counts are process-wide: compare two snapshots taken while holding the renderer.
+//! [`counts`] are process-wide: compare two snapshots taken while holding the renderer.
+//! [`thread_counts`] are the calling thread's own, which other threads (a parallel test, a
+//! background load) cannot disturb: the frame's statistics use those.
+use std::cell::Cell;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 static BUFFERS: AtomicU64 = AtomicU64::new(0);
 static BIND_GROUPS: AtomicU64 = AtomicU64::new(0);
+
+thread_local! {
+    static LOCAL: Cell<Counts> = const { Cell::new(Counts { buffers: 0, bind_groups: 0 }) };
+}
+
+fn count_buffer() {
+    BUFFERS.fetch_add(1, Ordering::Relaxed);
+    LOCAL.with(|c| {
+        let mut v = c.get();
+        v.buffers += 1;
+        c.set(v);
+    });
+}
+
+fn count_bind_group() {
+    BIND_GROUPS.fetch_add(1, Ordering::Relaxed);
+    LOCAL.with(|c| {
+        let mut v = c.get();
+        v.bind_groups += 1;
+        c.set(v);
+    });
+}
 
 /// A snapshot of the counts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -22,22 +47,27 @@ pub fn counts() -> Counts {
     }
 }
 
+/// The creations made on the calling thread so far.
+pub fn thread_counts() -> Counts {
+    LOCAL.with(Cell::get)
+}
+
 /// Costly (needs a `Device`): `device.create_buffer`, counted.
 pub fn buffer(device: &wgpu::Device, desc: &wgpu::BufferDescriptor) -> wgpu::Buffer {
-    BUFFERS.fetch_add(1, Ordering::Relaxed);
+    count_buffer();
     device.create_buffer(desc)
 }
 
 /// Costly (needs a `Device`): `device.create_buffer_init`, counted.
 pub fn buffer_init(device: &wgpu::Device, desc: &wgpu::util::BufferInitDescriptor) -> wgpu::Buffer {
     use wgpu::util::DeviceExt;
-    BUFFERS.fetch_add(1, Ordering::Relaxed);
+    count_buffer();
     device.create_buffer_init(desc)
 }
 
 /// Costly (needs a `Device`): `device.create_bind_group`, counted.
 pub fn bind_group(device: &wgpu::Device, desc: &wgpu::BindGroupDescriptor) -> wgpu::BindGroup {
-    BIND_GROUPS.fetch_add(1, Ordering::Relaxed);
+    count_bind_group();
     device.create_bind_group(desc)
 }
 

@@ -165,7 +165,7 @@ impl BloomPass {
     /// 1–3 are overwritten by the partial sums on the way.
     pub fn encode(
         &self,
-        encoder: &mut wgpu::CommandEncoder,
+        encoder: &mut super::recorder::Recorder,
         bindings: &BloomBindings,
         chain: &[Target],
     ) {
@@ -208,7 +208,7 @@ impl BloomPass {
     /// Records only the threshold step (tests compare it with the CPU twin).
     pub fn encode_threshold(
         &self,
-        encoder: &mut wgpu::CommandEncoder,
+        encoder: &mut super::recorder::Recorder,
         bindings: &BloomBindings,
         chain: &[Target],
     ) {

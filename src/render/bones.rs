@@ -110,6 +110,11 @@ impl BonesPass {
         })
     }
 
+    /// Cheap: how many pipelines [`Self::prepare`] has built.
+    pub fn built(&self) -> usize {
+        self.pipelines.len()
+    }
+
     /// Costly the first time for a sample count (pipeline compile), cheap after.
     pub fn prepare(&mut self, device: &wgpu::Device, samples: u32) {
         if self.pipelines.contains_key(&samples) {
@@ -128,7 +133,7 @@ impl BonesPass {
     /// Cheap: records the lines into an open model-target pass (after [`Self::prepare`]).
     pub fn draw(
         &self,
-        pass: &mut wgpu::RenderPass,
+        pass: &mut super::recorder::CountedRenderPass,
         frame: &wgpu::BindGroup,
         lines: &BoneLines,
         samples: u32,

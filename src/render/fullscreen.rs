@@ -1,4 +1,5 @@
 //! Helpers for the fullscreen passes (bloom, post-processing, shadow moments).
+use super::recorder::Recorder;
 use crate::shader_interface::registry::{self, ProgramLayout};
 
 /// What a fullscreen pipeline is built from: a registered program, one of its pipelines and
@@ -60,7 +61,7 @@ pub fn linear_clamp_sampler(device: &wgpu::Device) -> wgpu::Sampler {
 
 /// Records one fullscreen draw into `target`.
 pub fn draw(
-    encoder: &mut wgpu::CommandEncoder,
+    encoder: &mut Recorder,
     label: &str,
     pipeline: &wgpu::RenderPipeline,
     bind_groups: &[(u32, &wgpu::BindGroup)],
@@ -79,14 +80,14 @@ pub fn draw(
 /// As [`draw`] with the target's load op: `LoadOp::Load` keeps what `target` holds (for a
 /// pipeline that blends onto it).
 pub fn draw_with(
-    encoder: &mut wgpu::CommandEncoder,
+    encoder: &mut Recorder,
     label: &str,
     pipeline: &wgpu::RenderPipeline,
     bind_groups: &[(u32, &wgpu::BindGroup)],
     target: &wgpu::TextureView,
     load: wgpu::LoadOp<wgpu::Color>,
 ) {
-    let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+    let mut pass = encoder.render_pass(&wgpu::RenderPassDescriptor {
         label: Some(label),
         color_attachments: &[Some(wgpu::RenderPassColorAttachment {
             view: target,
@@ -106,5 +107,5 @@ pub fn draw_with(
     for (index, group) in bind_groups {
         pass.set_bind_group(*index, *group, &[]);
     }
-    pass.draw(0..3, 0..1);
+    pass.draw_fullscreen();
 }

@@ -72,6 +72,11 @@ impl GridPass {
         GridBindings { buffer, bind_group }
     }
 
+    /// Cheap: how many pipelines [`Self::prepare`] has built.
+    pub fn built(&self) -> usize {
+        self.pipelines.len()
+    }
+
     /// Costly the first time for a sample count (pipeline compile), cheap after.
     pub fn prepare(&mut self, device: &wgpu::Device, samples: u32) {
         if self.pipelines.contains_key(&samples) {
@@ -90,7 +95,7 @@ impl GridPass {
     /// Cheap: records the grid into an open model-target pass (after [`Self::prepare`]).
     pub fn draw(
         &self,
-        pass: &mut wgpu::RenderPass,
+        pass: &mut super::recorder::CountedRenderPass,
         frame: &wgpu::BindGroup,
         view: &GridBindings,
         samples: u32,

@@ -5,6 +5,7 @@
 //! and hands back the command buffer; the caller submits. To add a pass: a variant here, its
 //! `encode` arm, and its place in [`FRAME`].
 use super::draw_lists::DrawLists;
+use super::recorder::{CountedRenderPass, Recorder};
 use super::view::View;
 use super::{GpuScene, Renderer};
 use crate::gpu::pipelines::PipelineKey;
@@ -19,8 +20,9 @@ pub trait ComputeJob: Send + Sync {
     fn pending(&self) -> bool {
         true
     }
-    /// Records the job's compute passes (its own pipelines and bind groups).
-    fn encode(&self, encoder: &mut wgpu::CommandEncoder);
+    /// Records the job's compute passes (its own pipelines and bind groups) through the
+    /// frame's [`Recorder`], which counts them.
+    fn encode(&self, encoder: &mut Recorder);
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -38,10 +40,12 @@ pub enum FramePass {
     Overlays,
     /// Colour grading and the sRGB output.
     Post,
+    /// Post-process anti-aliasing (FXAA) of the graded image into the output.
+    Antialias,
 }
 
 /// The passes of a frame, in order.
-pub const FRAME: [FramePass; 7] = [
+pub const FRAME: [FramePass; 8] = [
     FramePass::Compute,
     FramePass::Shadow,
     FramePass::Main,
@@ -49,6 +53,7 @@ pub const FRAME: [FramePass; 7] = [
     FramePass::Near,
     FramePass::Overlays,
     FramePass::Post,
+    FramePass::Antialias,
 ];
 
 impl FramePass {
@@ -61,6 +66,7 @@ impl FramePass {
             FramePass::Near => "near",
             FramePass::Overlays => "overlays",
             FramePass::Post => "post",
+            FramePass::Antialias => "fxaa",
         }
     }
 }
@@ -77,9 +83,11 @@ pub(super) struct FrameCtx<'a> {
     pub grid: bool,
     /// Draw the skeleton overlay (the scene has bone lines and the settings ask for them).
     pub bones: bool,
-    /// Redraw the shadow map (the scene or light changed).
-    /// The direction toward the shadow-casting light.
-    pub shadow: Option<glam::Vec3>,
+    /// Redraw the shadow map (the scene, its pose or the light changed since the map was
+    /// drawn); its light box is already written.
+    pub shadow: bool,
+    /// Post writes the graded target and FXAA the output (prepared: the view has the target).
+    pub fxaa: bool,
 }
 
 impl FrameCtx<'_> {
@@ -87,16 +95,17 @@ impl FrameCtx<'_> {
     pub fn runs(&self, pass: FramePass) -> bool {
         match pass {
             FramePass::Compute => self.scene.compute.iter().any(|j| j.pending()),
-            FramePass::Shadow => self.shadow.is_some(),
+            FramePass::Shadow => self.shadow,
             FramePass::Main | FramePass::Post => true,
             FramePass::Bloom => self.bloom,
             FramePass::Near => !self.lists.list(RenderPass::Near).is_empty(),
             FramePass::Overlays => self.grid || self.bones,
+            FramePass::Antialias => self.fxaa_input().is_some(),
         }
     }
 
-    /// Cheap (recording only, plus the shadow block's 80-byte queue write).
-    pub fn encode(&self, pass: FramePass, encoder: &mut wgpu::CommandEncoder) {
+    /// Cheap (recording only: every `Queue` write of the frame was made when it was prepared).
+    pub fn encode(&self, pass: FramePass, encoder: &mut Recorder) {
         let r = self.renderer;
         let t = &self.view.targets;
         match pass {
@@ -105,12 +114,7 @@ impl FrameCtx<'_> {
                     job.encode(encoder);
                 }
             }
-            FramePass::Shadow => {
-                if let Some(toward_light) = self.shadow {
-                    r.shadow
-                        .encode(&r.ctx.queue, encoder, self.scene, toward_light);
-                }
-            }
+            FramePass::Shadow => r.shadow.encode(encoder, self.scene),
             FramePass::Main => self.encode_models(
                 encoder,
                 &[RenderPass::Opaque, RenderPass::Far, RenderPass::Sort],
@@ -133,24 +137,45 @@ impl FrameCtx<'_> {
                         .draw(&mut rpass, &self.view.frame.bind_group, lines, t.samples);
                 }
             }
-            FramePass::Post => r.post.encode(encoder, &self.view.post, &t.output.view),
+            FramePass::Post => match self.fxaa_input() {
+                Some((_, input)) => {
+                    r.post
+                        .encode(encoder, &self.view.post, &input.graded.view, true)
+                }
+                None => r
+                    .post
+                    .encode(encoder, &self.view.post, &t.output.view, false),
+            },
+            FramePass::Antialias => {
+                if let Some((pass, input)) = self.fxaa_input() {
+                    pass.encode(encoder, input, &t.output.view);
+                }
+            }
         }
+    }
+
+    /// The FXAA pass and the view's input to it, when this frame uses it.
+    fn fxaa_input(&self) -> Option<(&super::fxaa::FxaaPass, &super::fxaa::FxaaBindings)> {
+        if !self.fxaa {
+            return None;
+        }
+        Some((self.renderer.fxaa.as_ref()?, self.view.fxaa.as_ref()?))
     }
 
     /// A render pass on the HDR colour and depth (the multisampled pair resolving into the HDR
     /// target when the frame has MSAA); `clear` starts from a transparent, far-depth frame.
     fn model_target_pass<'e>(
         &self,
-        encoder: &'e mut wgpu::CommandEncoder,
+        encoder: &'e mut Recorder,
         label: &str,
         clear: bool,
-    ) -> wgpu::RenderPass<'e> {
+    ) -> CountedRenderPass<'e> {
         let t = &self.view.targets;
         let (color, resolve, depth) = match &t.msaa {
             Some((c, d)) => (&c.view, Some(&t.hdr.view), &d.view),
             None => (&t.hdr.view, None, &t.depth.view),
         };
-        encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        encoder.render_pass(&wgpu::RenderPassDescriptor {
             label: Some(label),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
                 view: color,
@@ -183,12 +208,7 @@ impl FrameCtx<'_> {
         })
     }
 
-    fn encode_models(
-        &self,
-        encoder: &mut wgpu::CommandEncoder,
-        passes: &[RenderPass],
-        clear: bool,
-    ) {
+    fn encode_models(&self, encoder: &mut Recorder, passes: &[RenderPass], clear: bool) {
         let r = self.renderer;
         let scene = self.scene;
         let mut pass = self.model_target_pass(encoder, "models", clear);

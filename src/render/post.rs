@@ -1,6 +1,6 @@
 //! Colour grading and final output (shaders/post.wgsl).
 use super::fullscreen;
-use crate::gpu::OUTPUT_FORMAT;
+use crate::gpu::{HDR_FORMAT, OUTPUT_FORMAT};
 use crate::scene::Background;
 use crate::shader_interface::layouts::POST;
 
@@ -8,20 +8,34 @@ use crate::shader_interface::layouts::POST;
 pub use crate::shader_interface::bindings::post::PostUniforms;
 
 impl PostUniforms {
-    pub fn new(background: Background, bloom: bool, post_processing: bool) -> Self {
+    /// `premultiplied`: write premultiplied colour (the FXAA pass's input) instead of straight.
+    pub fn new(
+        background: Background,
+        bloom: bool,
+        post_processing: bool,
+        premultiplied: bool,
+    ) -> Self {
         let background = match background {
             Background::Transparent => [0.0; 4],
             Background::Color(c) => [c.x, c.y, c.z, 1.0],
         };
         PostUniforms {
             background,
-            flags: [bloom as u32, post_processing as u32, 0, 0],
+            flags: [
+                bloom as u32,
+                post_processing as u32,
+                premultiplied as u32,
+                0,
+            ],
         }
     }
 }
 
 pub struct PostPass {
+    /// Writes the sRGB output (straight alpha).
     pipeline: wgpu::RenderPipeline,
+    /// Writes linear, premultiplied HDR for the FXAA pass that follows it.
+    graded: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
     pub uniforms: wgpu::Buffer,
@@ -69,19 +83,23 @@ impl PostPass {
         sampler: wgpu::Sampler,
         uniforms: wgpu::Buffer,
     ) -> Self {
-        PostPass {
-            pipeline: fullscreen::pipeline(
+        let build = |pipeline, format| {
+            fullscreen::pipeline(
                 device,
                 module,
                 &fullscreen::Fullscreen {
                     program: &POST,
-                    pipeline: "post",
+                    pipeline,
                     fragment: "fs_main",
-                    format: OUTPUT_FORMAT,
+                    format,
                     blend: None,
                 },
                 &[&layout],
-            ),
+            )
+        };
+        PostPass {
+            pipeline: build("post", OUTPUT_FORMAT),
+            graded: build("graded", HDR_FORMAT),
             layout,
             sampler,
             uniforms,
@@ -132,12 +150,16 @@ impl PostPass {
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(u));
     }
 
+    /// Records the pass into `output`: the sRGB output, or (`graded`) the linear HDR target
+    /// the FXAA pass reads, with [`PostUniforms::new`]'s `premultiplied` set to match.
     pub fn encode(
         &self,
-        encoder: &mut wgpu::CommandEncoder,
+        encoder: &mut super::recorder::Recorder,
         bind_group: &wgpu::BindGroup,
         output: &wgpu::TextureView,
+        graded: bool,
     ) {
-        fullscreen::draw(encoder, "post", &self.pipeline, &[(0, bind_group)], output);
+        let pipeline = if graded { &self.graded } else { &self.pipeline };
+        fullscreen::draw(encoder, "post", pipeline, &[(0, bind_group)], output);
     }
 }

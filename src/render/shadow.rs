@@ -12,6 +12,7 @@
 //! in the depth pass.
 use super::error::RenderError;
 use super::readback;
+use super::recorder::Recorder;
 use super::targets::Target;
 use super::GpuScene;
 use crate::error::Result;
@@ -278,20 +279,20 @@ impl ShadowPass {
         }
     }
 
-    /// Cheap (a `Queue` write of 80 bytes, then recording): fits the light box to the scene,
-    /// draws every `_opaque` mesh into the depth map and records the moments pass.
-    /// Submit `encoder` before (or with) the passes that sample [`Self::lookup_bind_group`].
-    pub fn encode(
-        &self,
-        queue: &wgpu::Queue,
-        encoder: &mut wgpu::CommandEncoder,
-        scene: &GpuScene,
-        toward_light: Vec3,
-    ) {
+    /// Cheap (only a `Queue`: 80 bytes): fits the light box to the scene's bounds for a light
+    /// from `toward_light`. Call before submitting the frame whose [`Self::encode`] draws the
+    /// map; the frame's recording itself writes nothing.
+    pub fn prepare(&self, queue: &wgpu::Queue, scene: &GpuScene, toward_light: Vec3) {
         let uniforms = ShadowUniforms::new(scene.bounds, toward_light);
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
+    }
+
+    /// Cheap (recording only): draws every casting mesh into the depth map and records the
+    /// moments pass, with the light box [`Self::prepare`] wrote. Submit the recording before
+    /// (or with) the passes that sample [`Self::lookup_bind_group`].
+    pub fn encode(&self, encoder: &mut Recorder, scene: &GpuScene) {
         {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            let mut pass = encoder.render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("shadow depth"),
                 color_attachments: &[],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
@@ -329,6 +330,21 @@ impl ShadowPass {
             &[(0, &self.moments_bind_group)],
             &self.moments.view,
         );
+    }
+
+    /// Costly (a submit): [`Self::prepare`] and [`Self::encode`] in one command buffer, for
+    /// tests and tools that draw the map outside a frame.
+    pub fn draw_now(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &GpuScene,
+        toward_light: Vec3,
+    ) {
+        self.prepare(queue, scene, toward_light);
+        let mut encoder = device.create_command_encoder(&Default::default());
+        self.encode(&mut Recorder::new(&mut encoder), scene);
+        queue.submit([encoder.finish()]);
     }
 
     /// The moments map (Rg16Float, [`MOMENTS_SIZE`]²).

@@ -9,6 +9,7 @@
 //!
 //! Rigid meshes (a parent bone, no weights) are not here: a pose rewrites their mesh block's
 //! matrix instead ([`GpuMesh::write_transform`]).
+use super::recorder::Recorder;
 use super::ComputeJob;
 use crate::anim::{Binding, Pose};
 use crate::gpu::mesh::{GpuMesh, Vertex};
@@ -236,14 +237,11 @@ impl ComputeJob for SkinningJob {
         self.pending.load(Ordering::Acquire)
     }
 
-    fn encode(&self, encoder: &mut wgpu::CommandEncoder) {
+    fn encode(&self, encoder: &mut Recorder) {
         if !self.pending.swap(false, Ordering::AcqRel) {
             return;
         }
-        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-            label: Some("skinning"),
-            timestamp_writes: None,
-        });
+        let mut pass = encoder.compute_pass("skinning");
         pass.set_bind_group(0, &self.bones_group, &[]);
         pass.set_pipeline(&self.pipelines.skin);
         for m in &self.meshes {
@@ -255,10 +253,7 @@ impl ComputeJob for SkinningJob {
         // With both in one pass the CPU-twin test saw vertex 0 of a RENORMAL_ mesh keep its
         // bind-pose x on lavapipe, although wgpu should order the two dispatches; two passes
         // made it exact (cause not pinned down).
-        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-            label: Some("renormal"),
-            timestamp_writes: None,
-        });
+        let mut pass = encoder.compute_pass("renormal");
         pass.set_pipeline(&self.pipelines.renormal);
         for m in self.meshes.iter().filter(|m| m.renormal) {
             pass.set_bind_group(1, &m.bind_group, &[]);

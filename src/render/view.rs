@@ -14,6 +14,10 @@ pub struct View {
     /// The frame block and light array (group 0).
     pub(super) frame: super::lights::FrameBlock,
     pub(super) grid: super::grid::GridBindings,
+    /// What its last frame recorded ([`super::Renderer::encode_frame`] fills it).
+    pub(super) stats: super::recorder::FrameStats,
+    /// The graded target FXAA reads, made by the view's first FXAA frame.
+    pub(super) fxaa: Option<super::fxaa::FxaaBindings>,
 }
 
 impl View {
@@ -23,6 +27,11 @@ impl View {
 
     pub fn height(&self) -> u32 {
         self.targets.hdr.height
+    }
+
+    /// Cheap: what the view's last frame recorded (passes, draws, pixels, creations).
+    pub fn stats(&self) -> &super::recorder::FrameStats {
+        &self.stats
     }
 
     pub fn samples(&self) -> u32 {

@@ -6,6 +6,7 @@ use super::error::RenderError;
 use super::passes::{ComputeJob, FrameCtx, FRAME};
 use super::post::{PostPass, PostUniforms};
 use super::readback;
+use super::recorder::{Created, FrameStats, Recorder};
 use super::targets::FrameTargets;
 use super::view::View;
 use crate::error::Result;
@@ -23,7 +24,7 @@ use std::sync::Arc;
 mod profile;
 mod shader_reload;
 
-pub use profile::{FrameProfile, Timing, TIMESTAMP_FEATURES};
+pub use profile::{median, FrameProfile, Timing, MEASURED, TIMESTAMP_FEATURES, WARM_UP};
 
 /// A scene on the GPU.
 pub struct GpuScene {
@@ -112,6 +113,8 @@ pub struct Renderer {
     pub(super) skinning: Option<Arc<super::skinning::SkinningPipelines>>,
     /// The module of every registered program: built-in until hot reload replaces them.
     modules: crate::shader_interface::registry::ProgramModules,
+    /// Built on the first frame that asks for FXAA (hot reload drops it to be rebuilt).
+    pub(super) fxaa: Option<super::fxaa::FxaaPass>,
 }
 
 impl Renderer {
@@ -168,6 +171,7 @@ impl Renderer {
             shadow_key: None,
             skinning: None,
             modules: Default::default(),
+            fxaa: None,
         })
     }
 
@@ -448,6 +452,8 @@ impl Renderer {
             lut_generation: self.lut_generation,
             frame,
             grid: self.grid.bindings(device),
+            stats: FrameStats::default(),
+            fxaa: None,
         }
     }
 
@@ -478,6 +484,19 @@ impl Renderer {
         self.sized = Some(view);
         self.ctx.queue.submit([result?]);
         Ok(())
+    }
+
+    /// Costly the first time (the FXAA pipeline, then a view's graded target), cheap after.
+    fn prepare_fxaa(&mut self, view: &mut View) {
+        let device = &self.ctx.device;
+        let modules = &self.modules;
+        let pass = self.fxaa.get_or_insert_with(|| {
+            let module = modules.module(device, &crate::shader_interface::layouts::FXAA);
+            super::fxaa::FxaaPass::new(device, &module)
+        });
+        if view.fxaa.is_none() {
+            view.fxaa = Some(pass.bindings(device, view.width(), view.height()));
+        }
     }
 
     /// Cheap: the MSAA sample count a frame of `scene` with `settings` uses (1 or 4).
@@ -559,16 +578,24 @@ impl Renderer {
             0,
             bytemuck::bytes_of(&super::grid::GridUniforms::new(camera)),
         );
+        // FXAA smooths shaded views only (debug views show raw values).
+        let fxaa = settings.fxaa && shaded;
+        if fxaa {
+            self.prepare_fxaa(view);
+        }
+        let queue = &self.ctx.queue;
         self.post.write_uniforms(
             queue,
             &PostUniforms::new(
                 settings.background,
                 settings.bloom && shaded,
                 settings.post_processing && shaded,
+                fxaa,
             ),
         );
-        // The shadow map is redrawn only when the scene or the light changed.
-        let mut shadow = None;
+        // The shadow map is redrawn only when what casts or the light changed: not for a
+        // still model, a parameter edit or an orbit (the cost guard checks it).
+        let mut shadow = false;
         if settings.toggles.shadows && scene.receives_shadow {
             let toward_light = settings.stage.shadow_direction(&settings.light);
             let key = (
@@ -578,7 +605,8 @@ impl Renderer {
             );
             if self.shadow_key != Some(key) {
                 self.shadow_key = Some(key);
-                shadow = Some(toward_light);
+                self.shadow.prepare(queue, scene, toward_light);
+                shadow = true;
             }
         }
         Ok(FrameCtx {
@@ -591,6 +619,7 @@ impl Renderer {
             grid: settings.grid,
             bones,
             shadow,
+            fxaa,
         })
     }
 
@@ -608,16 +637,47 @@ impl Renderer {
         settings: &RenderSettings,
     ) -> Result<wgpu::CommandBuffer> {
         let device = self.ctx.device.clone();
-        let ctx = self.frame_ctx(view, scene, camera, settings)?;
+        let before = (
+            crate::gpu::counters::thread_counts(),
+            self.pipelines_built(),
+        );
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("frame"),
         });
-        for pass in FRAME {
-            if ctx.runs(pass) {
-                ctx.encode(pass, &mut encoder);
+        let mut passes = Vec::with_capacity(FRAME.len());
+        {
+            let ctx = self.frame_ctx(view, scene, camera, settings)?;
+            let mut recorder = Recorder::new(&mut encoder);
+            for pass in FRAME {
+                if ctx.runs(pass) {
+                    ctx.encode(pass, &mut recorder);
+                    passes.push((pass, recorder.take_stats()));
+                }
             }
         }
+        let after = crate::gpu::counters::thread_counts();
+        view.stats = FrameStats {
+            width: view.width(),
+            height: view.height(),
+            passes,
+            created: Created {
+                pipelines: (self.pipelines_built() - before.1) as u64,
+                bind_groups: after.bind_groups - before.0.bind_groups,
+                buffers: after.buffers - before.0.buffers,
+            },
+        };
         Ok(encoder.finish())
+    }
+
+    /// Cheap: what the last frame of the renderer's own view recorded (passes, draws, pixels
+    /// written, GPU objects created); `None` before the first frame.
+    pub fn last_frame_stats(&self) -> Option<&FrameStats> {
+        self.sized.as_ref().map(View::stats)
+    }
+
+    /// Cheap: every render pipeline built so far for frames (model variants, overlays).
+    pub fn pipelines_built(&self) -> usize {
+        self.pipelines.created + self.grid.built() + self.bones.built()
     }
 
     /// Renders and reads the final image back (sRGB RGBA8).
@@ -704,15 +764,21 @@ impl Renderer {
                 settings.background,
                 settings.bloom,
                 settings.post_processing,
+                false,
             ),
         );
         let mut encoder = self.ctx.device.create_command_encoder(&Default::default());
+        let mut recorder = Recorder::new(&mut encoder);
         if settings.bloom {
             self.bloom
-                .encode(&mut encoder, &sized.bloom, &sized.targets.bloom);
+                .encode(&mut recorder, &sized.bloom, &sized.targets.bloom);
         }
-        self.post
-            .encode(&mut encoder, &sized.post, &sized.targets.output.view);
+        self.post.encode(
+            &mut recorder,
+            &sized.post,
+            &sized.targets.output.view,
+            false,
+        );
         self.ctx.queue.submit([encoder.finish()]);
         self.read_output()
     }
@@ -729,8 +795,11 @@ impl Renderer {
             return Err(RenderError::NothingRendered.into());
         };
         let mut encoder = self.ctx.device.create_command_encoder(&Default::default());
-        self.bloom
-            .encode_threshold(&mut encoder, &sized.bloom, &sized.targets.bloom);
+        self.bloom.encode_threshold(
+            &mut Recorder::new(&mut encoder),
+            &sized.bloom,
+            &sized.targets.bloom,
+        );
         self.ctx.queue.submit([encoder.finish()]);
         let t = &sized.targets.bloom[0];
         Ok((

@@ -18,7 +18,7 @@ pub use lighting::{LightSet, SceneAttributes, StageLighting};
 pub use material::{Material, RenderPass, ShaderLabel};
 pub use mesh::{ColorSet, Mesh, UvSet};
 pub use part::ScenePart;
-pub use settings::{Background, Light, RenderSettings};
+pub use settings::{AntiAliasing, Background, Light, RenderSettings};
 pub use texture::{TextureData, TextureDimension, TextureFormat};
 
 use glam::Vec3;

@@ -112,9 +112,81 @@ pub struct RenderSettings {
     /// values count as 4 when above 1 (every adapter supports 1 and 4). A scene with an
     /// alpha-to-coverage material is drawn with 4 whatever this says: coverage needs samples.
     pub msaa: u32,
+    /// Post-process anti-aliasing (shaders/fxaa.wgsl) after colour grading, in shaded views.
+    /// [`AntiAliasing`] names the useful combinations with `msaa`.
+    pub fxaa: bool,
+}
+
+/// How edges are smoothed: the `render --aa` choices and the viewer's *Anti-aliasing* box.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AntiAliasing {
+    /// 4 samples a pixel in the model passes (the anchor editor's choice): the best edges, and
+    /// on a CPU rasterizer (lavapipe) ≈ 1.8× the model passes' cost (BENCHMARKS.md).
+    Msaa4,
+    /// One post-process pass over the graded image (FXAA-class): the model passes at their
+    /// no-AA cost, edges a little softer than MSAA's.
+    Fxaa,
+    Off,
+}
+
+impl AntiAliasing {
+    pub const ALL: [AntiAliasing; 3] = [AntiAliasing::Msaa4, AntiAliasing::Fxaa, AntiAliasing::Off];
+
+    /// The name `--aa` takes.
+    pub fn name(self) -> &'static str {
+        match self {
+            AntiAliasing::Msaa4 => "msaa",
+            AntiAliasing::Fxaa => "fxaa",
+            AntiAliasing::Off => "off",
+        }
+    }
+
+    /// For menus.
+    pub fn label(self) -> &'static str {
+        match self {
+            AntiAliasing::Msaa4 => "4× MSAA",
+            AntiAliasing::Fxaa => "FXAA (post-process)",
+            AntiAliasing::Off => "Off",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|a| a.name() == name.trim())
+    }
+
+    /// The default for an adapter: FXAA on a software rasterizer (lavapipe, llvmpipe, SwiftShader:
+    /// there 4× MSAA costs ≈ 1.8× the model passes, its per-sample coverage and resolve run on
+    /// the CPU), 4× MSAA on a GPU (where samples are nearly free).
+    /// `software`: the adapter is a CPU rasterizer (`GpuContext::is_software`).
+    pub fn default_for(software: bool) -> Self {
+        if software {
+            AntiAliasing::Fxaa
+        } else {
+            AntiAliasing::Msaa4
+        }
+    }
+
+    /// `msaa` and `fxaa` of `settings` set to this choice.
+    pub fn apply(self, settings: &mut RenderSettings) {
+        (settings.msaa, settings.fxaa) = match self {
+            AntiAliasing::Msaa4 => (4, false),
+            AntiAliasing::Fxaa => (1, true),
+            AntiAliasing::Off => (1, false),
+        };
+    }
 }
 
 impl RenderSettings {
+    /// The anti-aliasing `msaa` and `fxaa` say (both on reads as MSAA: FXAA after MSAA adds
+    /// little).
+    pub fn anti_aliasing(&self) -> AntiAliasing {
+        match (self.samples(), self.fxaa) {
+            (4, _) => AntiAliasing::Msaa4,
+            (_, true) => AntiAliasing::Fxaa,
+            _ => AntiAliasing::Off,
+        }
+    }
+
     /// The sample count `msaa` asks for: 1 or 4.
     pub fn samples(&self) -> u32 {
         if self.msaa > 1 {
@@ -143,6 +215,7 @@ impl Default for RenderSettings {
             grid: false,
             skeleton: false,
             msaa: 4,
+            fxaa: false,
         }
     }
 }

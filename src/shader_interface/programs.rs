@@ -59,7 +59,24 @@ pub const PROGRAMS: &[ProgramSpec] = &[
     ProgramSpec {
         name: "post",
         file: "post.wgsl",
-        pipelines: &[pipeline("post", &["vs_main", "fs_main"])],
+        pipelines: &[
+            pipeline("post", &["vs_main", "fs_main"]),
+            pipeline("graded", &["vs_main", "fs_main"]),
+        ],
+        shared_groups: &[],
+    },
+    // Before the overlays: wgsl_to_wgpu keeps the root items (the `SetBindGroup` trait
+    // among them) of the last render program, and this one binds nothing.
+    ProgramSpec {
+        name: "floor",
+        file: "floor.wgsl",
+        pipelines: &[pipeline("floor", &["vs_main", "fs_floor"])],
+        shared_groups: &[],
+    },
+    ProgramSpec {
+        name: "fxaa",
+        file: "fxaa.wgsl",
+        pipelines: &[pipeline("fxaa", &["vs_main", "fs_fxaa"])],
         shared_groups: &[],
     },
     ProgramSpec {

@@ -4,7 +4,8 @@ use crate::common::{
     add_quad, assert_no_gpu_errors, front_ortho, renderer, settings, unlit_material,
 };
 use glam::{Vec2, Vec3};
-use smush_viewer::render::{ComputeJob, Renderer, Timing};
+use smush_viewer::render::recorder::Recorder;
+use smush_viewer::render::{ComputeJob, FramePass, Renderer, Timing};
 use smush_viewer::scene::{Camera, Projection, RenderPass, Scene};
 use std::sync::Arc;
 
@@ -53,8 +54,8 @@ impl ComputeJob for WriteEmission {
     fn label(&self) -> &str {
         "write emission"
     }
-    fn encode(&self, encoder: &mut wgpu::CommandEncoder) {
-        let mut pass = encoder.begin_compute_pass(&Default::default());
+    fn encode(&self, encoder: &mut Recorder) {
+        let mut pass = encoder.compute_pass("write emission");
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.bind_group, &[]);
         pass.dispatch_workgroups(1, 1, 1);
@@ -188,7 +189,15 @@ fn the_profile_names_every_pass_that_ran_and_draws_the_same_frame() {
     assert_eq!(cpu.timing, Timing::Cpu);
     for profile in [&auto, &cpu] {
         let names: Vec<&str> = profile.passes.iter().map(|(n, _)| *n).collect();
-        assert_eq!(names, ["shadow", "opaque+far+sort", "bloom", "post"]);
+        // Steady frames: the shadow map of a still quad is not redrawn in them; its redraw is
+        // timed apart.
+        assert_eq!(names, ["opaque+far+sort", "bloom", "post"]);
+        assert!(profile.shadow_redraw_ms.is_some_and(|ms| ms >= 0.0));
+        assert_eq!(profile.frames, smush_viewer::render::MEASURED);
+        assert!(profile.floor_ms >= 0.0 && profile.floor_ms.is_finite());
+        // The counts are those of a steady frame: no shadow pass, nothing created.
+        assert!(!profile.stats.ran(FramePass::Shadow), "{:?}", profile.stats);
+        assert_eq!(profile.stats.created, Default::default());
         assert!(profile
             .passes
             .iter()

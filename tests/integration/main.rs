@@ -4,12 +4,14 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 mod animation;
 mod animation_cli;
+mod antialias;
 mod bad_input;
 mod biases;
 mod bloom;
 mod check;
 mod cli;
 mod common;
+mod cost_guard;
 mod folder_cli;
 mod formulas;
 mod frame_passes;

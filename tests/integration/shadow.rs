@@ -34,9 +34,7 @@ fn render_shadow(r: &mut Renderer, scene: &Scene, light: &Light) -> ShadowPass {
     let gpu = r.upload_scene(scene);
     let ctx = r.context();
     let shadow = ShadowPass::new(&ctx.device, r.mesh_layout());
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    shadow.encode(&ctx.queue, &mut encoder, &gpu, light.direction);
-    ctx.queue.submit([encoder.finish()]);
+    shadow.draw_now(&ctx.device, &ctx.queue, &gpu, light.direction);
     shadow
 }
 

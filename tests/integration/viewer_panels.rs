@@ -924,17 +924,23 @@ fn profile_frame_button_shows_every_pass_with_its_time() {
         assert!(h.query_by_label(pass).is_some(), "no row for {pass}");
     }
     assert!(h.query_by_label("total").is_some());
-    // One time per pass plus the total, each a non-negative number of milliseconds.
+    // One time per row, each a non-negative number of milliseconds (labels ending in " ms";
+    // the command line's `--aa msaa` contains the letters too).
     let times: Vec<f64> = h
         .query_all_by_label_contains(" ms")
         .filter_map(|n| n.accesskit_node().value())
+        .filter(|l| l.ends_with(" ms"))
         .map(|l| {
             l.strip_suffix(" ms")
                 .and_then(|t| t.parse().ok())
                 .unwrap_or_else(|| panic!("not a time: {l:?}"))
         })
         .collect();
-    assert_eq!(times.len(), names.len() + 1, "{times:?}");
+    // The passes, the total, the pass floor and (when the frame has a shadow) its redraw.
+    let rows = names.len() + 2 + profile.shadow_redraw_ms.is_some() as usize;
+    assert_eq!(times.len(), rows, "{times:?}");
+    assert!(h.query_by_label("pass floor").is_some());
+    assert_eq!(profile.frames, smush_viewer::render::MEASURED);
     assert!(times.iter().all(|t| *t >= 0.0), "{times:?}");
     let (w, h_px) = h.state().0.viewport_size();
     assert_eq!((profile.width, profile.height), (w, h_px));
@@ -979,4 +985,40 @@ fn the_settings_panel_shows_the_render_command_for_the_view() {
     );
     click(&mut h, "Copy");
     assert_eq!(h.state().0.status, "copied the render command line");
+}
+
+/// Render settings → "Anti-aliasing": each choice sets the view's MSAA and FXAA, the frame
+/// records the FXAA pass only for FXAA, and the command line carries `--aa`.
+#[test]
+fn the_anti_aliasing_box_switches_msaa_fxaa_and_off() {
+    use smush_viewer::render::FramePass;
+    use smush_viewer::scene::AntiAliasing;
+    let mut h = harness(|r| Viewer::with_scene(r, one_quad()));
+    for aa in [AntiAliasing::Fxaa, AntiAliasing::Off, AntiAliasing::Msaa4] {
+        pick(&mut h, "Anti-aliasing", aa.label());
+        let s = &h.state().0.options.settings;
+        assert_eq!(s.anti_aliasing(), aa);
+        assert_eq!(
+            (s.samples(), s.fxaa),
+            match aa {
+                AntiAliasing::Msaa4 => (4, false),
+                AntiAliasing::Fxaa => (1, true),
+                AntiAliasing::Off => (1, false),
+            }
+        );
+        frame(&h);
+        let stats = h.state().1.last_frame_stats().cloned().unwrap_or_default();
+        assert_eq!(
+            stats.ran(FramePass::Antialias),
+            aa == AntiAliasing::Fxaa,
+            "{aa:?}: {}",
+            stats.table()
+        );
+        let command = smush_viewer::app::settings_panel::viewport_command(&h.state().0);
+        assert!(
+            command.contains(&format!("--aa {}", aa.name())),
+            "{command}"
+        );
+    }
+    assert_no_gpu_errors(&h.state().1);
 }

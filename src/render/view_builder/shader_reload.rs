@@ -15,7 +15,7 @@ use crate::render::shadow::ShadowPass;
 use crate::render::shadow_probe::ShadowProbe;
 use crate::render::skinning::SkinningPipelines;
 use crate::shader_interface::compose;
-use crate::shader_interface::layouts::{BLOOM, MODEL, POST, SKINNING};
+use crate::shader_interface::layouts::{BLOOM, FXAA, MODEL, POST, SKINNING};
 use crate::shader_interface::registry::{self, ProgramModules};
 use crate::validate::shaders::{compose_diagnostic, Diagnostic, ShaderErrors, ShaderSet, Stage};
 use crate::validate::{validate_set, Checks};
@@ -30,6 +30,7 @@ struct Rebuilt {
     grid: GridPass,
     bones: crate::render::bones::BonesPass,
     skinning: SkinningPipelines,
+    fxaa: Option<crate::render::fxaa::FxaaPass>,
 }
 
 impl Renderer {
@@ -69,6 +70,7 @@ impl Renderer {
         self.shadow = rebuilt.shadow;
         self.grid = rebuilt.grid;
         self.bones = rebuilt.bones;
+        self.fxaa = rebuilt.fxaa;
         // Scenes uploaded from now on skin with the new module (uploaded ones keep theirs).
         self.skinning = Some(std::sync::Arc::new(rebuilt.skinning));
         self.shadow_key = None;
@@ -144,6 +146,12 @@ impl Renderer {
             self.post
                 .with_module(device, &modules.module(device, &POST))
         })?;
+        // Only when built (the first FXAA frame builds it from the current modules).
+        let fxaa = step(device, set, "fxaa", || {
+            self.fxaa
+                .as_ref()
+                .map(|f| f.with_module(device, &modules.module(device, &FXAA)))
+        })?;
         let shadow = step(device, set, "shadow_depth", || {
             ShadowPass::from_modules(device, &self.mesh_layout, modules)
         })?;
@@ -175,6 +183,7 @@ impl Renderer {
             grid,
             bones,
             skinning,
+            fxaa,
         })
     }
 
