@@ -82,86 +82,88 @@ fn fs_threshold(in: FullscreenOut) -> @location(0) vec4<f32> {
 // keeps the energy of the one before at any size and offset; and it is round, where a
 // separable spline or tent draws square tails. Normalised by the weights' sum, so the image
 // edge loses nothing.
-@fragment
-fn fs_blur(in: FullscreenOut) -> @location(0) vec4<f32> {
+//
+// The Gaussian and its normalisation are separable, so it runs as two passes, along x into a
+// scratch target as wide as the level and as tall as its source, then along y into the level
+// (the same sum, ≈ 9 + 9 reads a texel instead of 9 × 9: BENCHMARKS.md, issue 23).
+fn blur_axis(position: vec2<f32>, axis: u32) -> vec3<f32> {
     let size = vec2<i32>(textureDimensions(src));
-    let ratio = bloom.texel.zw / bloom.texel.xy;
-    let centre = in.position.xy * ratio;
-    let first = max(vec2<i32>(floor(centre - 2.0 * ratio)), vec2<i32>(0));
-    // At most BLUR_TAPS texels per axis (the chain's levels are ≈ half the one before, so
-    // ±2 destination texels span 9).
-    let end = min(min(vec2<i32>(ceil(centre + 2.0 * ratio)) + 1, size), first + BLUR_TAPS);
-    // exp(-x² / (2σ²)) with x in destination texels; the Gaussian is separable, so the
-    // weights are one exp per row and per column, not per texel.
+    // Source texels per destination texel along `axis` (the other axis maps 1:1).
+    let ratio = (bloom.texel.zw / bloom.texel.xy)[axis];
+    let centre = position[axis] * ratio;
+    let first = max(i32(floor(centre - 2.0 * ratio)), 0);
+    // At most BLUR_TAPS texels (the chain's levels are ≈ half the one before, so ±2
+    // destination texels span 9).
+    let end = min(min(i32(ceil(centre + 2.0 * ratio)) + 1, size[axis]), first + BLUR_TAPS);
+    // exp(-x² / (2σ²)) with x in destination texels.
     let k = -0.5 / (0.36 * ratio * ratio);
-    var wx: array<f32, BLUR_TAPS>;
-    for (var x = first.x; x < end.x; x = x + 1) {
-        let dx = f32(x) + 0.5 - centre.x;
-        wx[x - first.x] = exp(k.x * dx * dx);
-    }
+    var at = vec2<i32>(position);
     var sum = vec3<f32>(0.0);
     var weights = 0.0;
-    for (var y = first.y; y < end.y; y = y + 1) {
-        let dy = f32(y) + 0.5 - centre.y;
-        let wy = exp(k.y * dy * dy);
-        var row = vec3<f32>(0.0);
-        var row_weight = 0.0;
-        for (var x = first.x; x < end.x; x = x + 1) {
-            let w = wx[x - first.x];
-            row = row + w * textureLoad(src, vec2<i32>(x, y), 0).rgb;
-            row_weight = row_weight + w;
-        }
-        sum = sum + wy * row;
-        weights = weights + wy * row_weight;
+    for (var i = first; i < end; i = i + 1) {
+        let d = f32(i) + 0.5 - centre;
+        let w = exp(k * d * d);
+        at[axis] = i;
+        sum = sum + w * textureLoad(src, at, 0).rgb;
+        weights = weights + w;
     }
-    return vec4<f32>(sum / max(weights, 1e-6) * bloom.params.x, 1.0);
+    return sum / max(weights, 1e-6);
+}
+
+@fragment
+fn fs_blur_x(in: FullscreenOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(blur_axis(in.position.xy, 0u), 1.0);
+}
+
+// The level is stored times its combine weight factor (params.x).
+@fragment
+fn fs_blur_y(in: FullscreenOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(blur_axis(in.position.xy, 1u) * bloom.params.x, 1.0);
 }
 
 const BLUR_TAPS: i32 = 12;
 
-// `level` at `uv`, upsampled with a Gaussian (σ = 0.9 level texels) over the 7×7 texels
-// around it, normalised by the weights' sum: smooth and round, where bilinear or separable
-// spline upsampling of the coarse levels (a glow two texels wide at 1/64) drew square and
-// diamond-shaped glows. σ below ~0.8 still left the 1/64 level's tail square. The Gaussian is
-// separable: 7 + 7 exps, not 49; texels outside the level get weight 0.
-fn upsample(level: texture_2d<f32>, uv: vec2<f32>) -> vec3<f32> {
-    let size = vec2<i32>(textureDimensions(level));
-    let p = uv * vec2<f32>(size) - 0.5;
+// The source upsampled along `axis` with a Gaussian (σ = 0.9 source texels) over the 7 texels
+// around `coordinate` (the destination's uv along that axis), normalised by the weights' sum;
+// texels outside the level get weight 0. The other axis maps 1:1. Run along x into a scratch
+// target (as wide as the finer level, as tall as the coarser), then along y: the same sum as
+// the 7×7 two-dimensional Gaussian (smooth and round, where bilinear or separable spline
+// upsampling of the coarse levels, a glow two texels wide at 1/64, drew square and
+// diamond-shaped glows; σ below ~0.8 still left the 1/64 level's tail square), with 7 + 7
+// reads a texel instead of 49.
+fn upsample_axis(position: vec2<f32>, coordinate: f32, axis: u32) -> vec3<f32> {
+    let size = vec2<i32>(textureDimensions(src));
+    let n = size[axis];
+    let p = coordinate * f32(n) - 0.5;
     // The nearest texel and three on each side: at least 2.5 texels (2.8 σ) around `p`.
-    let base = vec2<i32>(floor(p + 0.5));
-    var wx: array<f32, 7>;
-    for (var i = 0; i < 7; i = i + 1) {
-        let x = base.x + i - 3;
-        let d = f32(x) - p.x;
-        wx[i] = select(0.0, exp(-d * d / 1.62), x >= 0 && x < size.x);
-    }
+    let base = i32(floor(p + 0.5));
+    var at = vec2<i32>(position);
     var sum = vec3<f32>(0.0);
     var weights = 0.0;
-    for (var j = 0; j < 7; j = j + 1) {
-        let y = base.y + j - 3;
-        if (y < 0 || y >= size.y) {
+    for (var i = 0; i < 7; i = i + 1) {
+        let x = base + i - 3;
+        if (x < 0 || x >= n) {
             continue;
         }
-        let d = f32(y) - p.y;
-        let wy = exp(-d * d / 1.62);
-        var row = vec3<f32>(0.0);
-        var row_weight = 0.0;
-        for (var i = 0; i < 7; i = i + 1) {
-            let x = clamp(base.x + i - 3, 0, size.x - 1);
-            row = row + wx[i] * textureLoad(level, vec2<i32>(x, y), 0).rgb;
-            row_weight = row_weight + wx[i];
-        }
-        sum = sum + wy * row;
-        weights = weights + wy * row_weight;
+        let d = f32(x) - p;
+        let w = exp(-d * d / 1.62);
+        at[axis] = x;
+        sum = sum + w * textureLoad(src, at, 0).rgb;
+        weights = weights + w;
     }
     return sum / max(weights, 1e-6);
+}
+
+@fragment
+fn fs_upsample_x(in: FullscreenOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(upsample_axis(in.position.xy, in.uv.x, 0u), 1.0);
 }
 
 // One step of the coarse-to-fine sum: the coarser sum upsampled and added (the pipeline's
 // blend) to this level, which the blur stored times its weight.
 @fragment
-fn fs_upsample(in: FullscreenOut) -> @location(0) vec4<f32> {
-    return vec4<f32>(upsample(src, in.uv), 1.0);
+fn fs_upsample_y(in: FullscreenOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(upsample_axis(in.position.xy, in.uv.y, 1u), 1.0);
 }
 
 // Bilinear interpolation of `level` at `uv` (four loads, clamped at the edges).

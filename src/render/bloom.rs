@@ -1,5 +1,7 @@
 //! Bloom: threshold → 4 blur levels → combine (shaders/bloom.wgsl). Each step filters its
-//! whole source footprint, so the glow does not depend on the output size.
+//! whole source footprint, so the glow does not depend on the output size. The Gaussians of
+//! the downsamples and upsamples run separably (along x into a scratch target, then along y),
+//! the same sums with a third to a fifth of the reads.
 use super::fullscreen;
 use super::targets::Target;
 use crate::gpu::HDR_FORMAT;
@@ -7,18 +9,25 @@ use crate::shader_interface::layouts::BLOOM;
 
 pub struct BloomPass {
     threshold: wgpu::RenderPipeline,
-    blur: wgpu::RenderPipeline,
-    upsample: wgpu::RenderPipeline,
+    blur_x: wgpu::RenderPipeline,
+    blur_y: wgpu::RenderPipeline,
+    upsample_x: wgpu::RenderPipeline,
+    upsample_y: wgpu::RenderPipeline,
     combine: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
 }
 
 /// Bind groups for one set of targets.
 pub struct BloomBindings {
-    /// threshold (reads HDR), then one per blur level.
-    steps: Vec<wgpu::BindGroup>,
-    /// The three upsamples (reading levels 4, 3, 2) and the combine (reading level 1).
-    up: Vec<wgpu::BindGroup>,
+    /// The threshold (reads HDR).
+    threshold: wgpu::BindGroup,
+    /// Per blur level 1–4: (along x: level − 1 → scratch, along y: scratch → level).
+    blurs: Vec<(wgpu::BindGroup, wgpu::BindGroup)>,
+    /// Per upsample into level 3, 2, 1: (along x: level + 1 → scratch, along y: scratch added
+    /// into the level).
+    ups: Vec<(wgpu::BindGroup, wgpu::BindGroup)>,
+    /// The combine (reads level 1).
+    combine: wgpu::BindGroup,
     _uniforms: Vec<wgpu::Buffer>,
 }
 
@@ -38,10 +47,12 @@ const ADD: wgpu::BlendState = wgpu::BlendState {
 };
 
 /// The (pipeline, fragment entry point, blend) of each bloom pipeline, as registered.
-pub const PIPELINES: [(&str, &str, Option<wgpu::BlendState>); 4] = [
+pub const PIPELINES: [(&str, &str, Option<wgpu::BlendState>); 6] = [
     ("threshold", "fs_threshold", None),
-    ("blur", "fs_blur", None),
-    ("upsample", "fs_upsample", Some(ADD)),
+    ("blur_x", "fs_blur_x", None),
+    ("blur_y", "fs_blur_y", None),
+    ("upsample_x", "fs_upsample_x", None),
+    ("upsample_y", "fs_upsample_y", Some(ADD)),
     ("combine", "fs_combine", None),
 ];
 
@@ -66,31 +77,41 @@ impl BloomPass {
         module: &wgpu::ShaderModule,
         layout: wgpu::BindGroupLayout,
     ) -> Self {
-        let [threshold, blur, upsample, combine] = PIPELINES.map(|(pipeline, fragment, blend)| {
-            fullscreen::pipeline(
-                device,
-                module,
-                &fullscreen::Fullscreen {
-                    program: &BLOOM,
-                    pipeline,
-                    fragment,
-                    format: HDR_FORMAT,
-                    blend,
-                },
-                &[&layout],
-            )
-        });
+        let [threshold, blur_x, blur_y, upsample_x, upsample_y, combine] =
+            PIPELINES.map(|(pipeline, fragment, blend)| {
+                fullscreen::pipeline(
+                    device,
+                    module,
+                    &fullscreen::Fullscreen {
+                        program: &BLOOM,
+                        pipeline,
+                        fragment,
+                        format: HDR_FORMAT,
+                        blend,
+                    },
+                    &[&layout],
+                )
+            });
         BloomPass {
             threshold,
-            blur,
-            upsample,
+            blur_x,
+            blur_y,
+            upsample_x,
+            upsample_y,
             combine,
             layout,
         }
     }
 
-    /// Costly: bind groups for a target set (made once per output size).
-    pub fn bindings(&self, device: &wgpu::Device, hdr: &Target, chain: &[Target]) -> BloomBindings {
+    /// Costly: bind groups for a target set (made once per output size). `scratch` holds the
+    /// separable passes' halfway targets ([`super::targets::bloom_scratch_sizes`]).
+    pub fn bindings(
+        &self,
+        device: &wgpu::Device,
+        hdr: &Target,
+        chain: &[Target],
+        scratch: &[Target],
+    ) -> BloomBindings {
         let mut uniforms = Vec::new();
         let mut group = |src: &Target, dst: &Target, factor: f32| {
             let block = BloomUniforms {
@@ -130,33 +151,43 @@ impl BloomPass {
             uniforms.push(buffer);
             bind_group
         };
-        // Step 0 reads the HDR scene into chain[0]; step i reads chain[i-1] into chain[i] and
-        // stores it times w_i / w_(i-1) (the threshold level has weight 1), so level i holds
-        // w_i × its blur.
-        let sources = std::iter::once(hdr).chain(chain[..4].iter());
+        let threshold = group(hdr, &chain[0], 1.0);
+        // Level k reads level k − 1 and is stored times w_k / w_(k−1) (the threshold level has
+        // weight 1), so level k holds w_k × its blur.
         let factors = [
-            1.0,
             LEVEL_WEIGHTS[0],
             LEVEL_WEIGHTS[1] / LEVEL_WEIGHTS[0],
             LEVEL_WEIGHTS[2] / LEVEL_WEIGHTS[1],
             LEVEL_WEIGHTS[3] / LEVEL_WEIGHTS[2],
         ];
-        let steps = sources
-            .zip(&chain[..5])
-            .zip(factors)
-            .map(|((src, dst), f)| group(src, dst, f))
+        let blurs = (1..5)
+            .map(|k| {
+                let half = &scratch[k - 1];
+                (
+                    group(&chain[k - 1], half, 1.0),
+                    group(half, &chain[k], factors[k - 1]),
+                )
+            })
             .collect();
         // Coarse to fine: level 4 added into level 3, 3 into 2, 2 into 1; then level 1 into
         // the 1/4 result.
-        let up = vec![
-            group(&chain[4], &chain[3], 1.0),
-            group(&chain[3], &chain[2], 1.0),
-            group(&chain[2], &chain[1], 1.0),
-            group(&chain[1], &chain[5], 1.0),
-        ];
+        let ups = [3usize, 2, 1]
+            .into_iter()
+            .enumerate()
+            .map(|(i, fine)| {
+                let half = &scratch[4 + i];
+                (
+                    group(&chain[fine + 1], half, 1.0),
+                    group(half, &chain[fine], 1.0),
+                )
+            })
+            .collect();
+        let combine = group(&chain[1], &chain[5], 1.0);
         BloomBindings {
-            steps,
-            up,
+            threshold,
+            blurs,
+            ups,
+            combine,
             _uniforms: uniforms,
         }
     }
@@ -168,31 +199,31 @@ impl BloomPass {
         encoder: &mut super::recorder::Recorder,
         bindings: &BloomBindings,
         chain: &[Target],
+        scratch: &[Target],
     ) {
-        fullscreen::draw(
-            encoder,
-            "bloom threshold",
-            &self.threshold,
-            &[(0, &bindings.steps[0])],
-            &chain[0].view,
-        );
-        for (step, target) in bindings.steps[1..5].iter().zip(&chain[1..5]) {
-            fullscreen::draw(
-                encoder,
-                "bloom blur",
-                &self.blur,
-                &[(0, step)],
-                &target.view,
-            );
+        self.encode_threshold(encoder, bindings, chain);
+        for (k, (x, y)) in bindings.blurs.iter().enumerate() {
+            let half = &scratch[k].view;
+            fullscreen::draw(encoder, "bloom blur x", &self.blur_x, &[(0, x)], half);
+            let level = &chain[k + 1].view;
+            fullscreen::draw(encoder, "bloom blur y", &self.blur_y, &[(0, y)], level);
         }
         // Added into level 3, 2, 1.
-        for (i, level) in [3usize, 2, 1].into_iter().enumerate() {
+        for (i, (x, y)) in bindings.ups.iter().enumerate() {
+            let half = &scratch[4 + i].view;
+            fullscreen::draw(
+                encoder,
+                "bloom upsample x",
+                &self.upsample_x,
+                &[(0, x)],
+                half,
+            );
             fullscreen::draw_with(
                 encoder,
-                "bloom upsample",
-                &self.upsample,
-                &[(0, &bindings.up[i])],
-                &chain[level].view,
+                "bloom upsample y",
+                &self.upsample_y,
+                &[(0, y)],
+                &chain[3 - i].view,
                 wgpu::LoadOp::Load,
             );
         }
@@ -200,7 +231,7 @@ impl BloomPass {
             encoder,
             "bloom combine",
             &self.combine,
-            &[(0, &bindings.up[3])],
+            &[(0, &bindings.combine)],
             &chain[5].view,
         );
     }
@@ -216,7 +247,7 @@ impl BloomPass {
             encoder,
             "bloom threshold",
             &self.threshold,
-            &[(0, &bindings.steps[0])],
+            &[(0, &bindings.threshold)],
             &chain[0].view,
         );
     }

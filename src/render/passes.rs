@@ -120,7 +120,10 @@ impl FrameCtx<'_> {
                 &[RenderPass::Opaque, RenderPass::Far, RenderPass::Sort],
                 true,
             ),
-            FramePass::Bloom => r.bloom.encode(encoder, &self.view.bloom, &t.bloom),
+            FramePass::Bloom => {
+                r.bloom
+                    .encode(encoder, &self.view.bloom, &t.bloom, &t.bloom_scratch)
+            }
             FramePass::Near => self.encode_models(encoder, &[RenderPass::Near], false),
             FramePass::Overlays => {
                 let mut rpass = self.model_target_pass(encoder, "overlays", false);

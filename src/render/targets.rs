@@ -97,6 +97,8 @@ pub struct FrameTargets {
     /// 1/4 (threshold), 1/8, 1/16, 1/32, 1/64 (blur levels), and 1/4 again (combined), of
     /// the game's 1080-row frame: see [`bloom_level_size`].
     pub bloom: Vec<Target>,
+    /// The separable bloom passes' halfway targets: [`bloom_scratch_sizes`].
+    pub bloom_scratch: Vec<Target>,
     /// MSAA colour and depth when `samples` > 1 (anti-aliasing, alpha-to-coverage); model
     /// passes resolve into `hdr` before bloom and post read it.
     pub msaa: Option<(Target, Target)>,
@@ -120,6 +122,13 @@ impl FrameTargets {
                 rt,
             ));
         }
+        let bloom_scratch = bloom_scratch_sizes(width, height)
+            .into_iter()
+            .enumerate()
+            .map(|(i, (w, h))| {
+                Target::new(device, &format!("bloom half {i}"), w, h, HDR_FORMAT, rt)
+            })
+            .collect();
         let output = Target::with_view_formats(
             device,
             "output",
@@ -146,6 +155,7 @@ impl FrameTargets {
             output,
             output_display,
             bloom,
+            bloom_scratch,
             msaa: (samples > 1).then(|| {
                 (
                     Target::multisampled(device, "hdr msaa", width, height, HDR_FORMAT, samples),
@@ -178,4 +188,21 @@ pub fn bloom_level_size(width: u32, height: u32, divisor: u32) -> (u32, u32) {
     let aspect = width.max(1) as f64 / height.max(1) as f64;
     let w = (h as f64 * aspect).round().clamp(1.0, 4096.0) as u32;
     (w, h)
+}
+
+/// The separable bloom passes' halfway targets, in the order they are used: for blur level
+/// 1–4, its own width × its source level's height (filtered along x, not yet along y); then for
+/// the upsamples into level 3, 2, 1, the finer level's width × the coarser level's height.
+pub fn bloom_scratch_sizes(width: u32, height: u32) -> [(u32, u32); 7] {
+    let level = |k: u32| bloom_level_size(width, height, 4 << k);
+    let across = |w: u32, h: u32| (level(w).0, level(h).1);
+    [
+        across(1, 0),
+        across(2, 1),
+        across(3, 2),
+        across(4, 3),
+        across(3, 4),
+        across(2, 3),
+        across(1, 2),
+    ]
 }

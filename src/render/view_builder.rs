@@ -437,7 +437,9 @@ impl Renderer {
     pub fn create_view(&self, width: u32, height: u32, samples: u32) -> View {
         let device = &self.ctx.device;
         let targets = FrameTargets::new(device, width.max(1), height.max(1), samples);
-        let bloom = self.bloom.bindings(device, &targets.hdr, &targets.bloom);
+        let bloom =
+            self.bloom
+                .bindings(device, &targets.hdr, &targets.bloom, &targets.bloom_scratch);
         let post = self.post.bind(
             device,
             &targets.hdr.view,
@@ -770,8 +772,12 @@ impl Renderer {
         let mut encoder = self.ctx.device.create_command_encoder(&Default::default());
         let mut recorder = Recorder::new(&mut encoder);
         if settings.bloom {
-            self.bloom
-                .encode(&mut recorder, &sized.bloom, &sized.targets.bloom);
+            self.bloom.encode(
+                &mut recorder,
+                &sized.bloom,
+                &sized.targets.bloom,
+                &sized.targets.bloom_scratch,
+            );
         }
         self.post.encode(
             &mut recorder,

@@ -50,8 +50,10 @@ pub const PROGRAMS: &[ProgramSpec] = &[
         file: "bloom.wgsl",
         pipelines: &[
             pipeline("threshold", &["vs_main", "fs_threshold"]),
-            pipeline("blur", &["vs_main", "fs_blur"]),
-            pipeline("upsample", &["vs_main", "fs_upsample"]),
+            pipeline("blur_x", &["vs_main", "fs_blur_x"]),
+            pipeline("blur_y", &["vs_main", "fs_blur_y"]),
+            pipeline("upsample_x", &["vs_main", "fs_upsample_x"]),
+            pipeline("upsample_y", &["vs_main", "fs_upsample_y"]),
             pipeline("combine", &["vs_main", "fs_combine"]),
         ],
         shared_groups: &[],

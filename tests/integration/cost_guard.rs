@@ -13,26 +13,29 @@ use smush_viewer::render::{FramePass, FrameStats, GpuScene, Renderer};
 use smush_viewer::scene::{Camera, RenderSettings};
 
 /// Render passes of a steady default frame: the model pass (`_opaque` `_far` `_sort` in one),
-/// the bloom chain's 9 steps (threshold, four blurs, three upsamples, the combine) and post.
-/// No shadow pass (nothing moved), no `_near` (the demo has none), no overlays (off).
-const PASSES: u32 = 1 + 9 + 1;
+/// the bloom chain's 16 steps (threshold, four blurs and three upsamples of two separable
+/// passes each, the combine) and post. No shadow pass (nothing moved), no `_near` (the demo has
+/// none), no overlays (off), no FXAA (the default picture here is 4× MSAA).
+const BLOOM_PASSES: u32 = 1 + 4 * 2 + 3 * 2 + 1;
+const PASSES: u32 = 1 + BLOOM_PASSES + 1;
 /// Fullscreen-triangle draws: the bloom steps and post.
-const FULLSCREEN_DRAWS: u32 = 9 + 1;
+const FULLSCREEN_DRAWS: u32 = BLOOM_PASSES + 1;
 /// The model pass writes every pixel's 4 samples (4× MSAA colour; the resolve is not
 /// counted): 4 fullscreen equivalents, at any size.
 const MODEL_FULLSCREEN: f64 = 4.0;
 /// Post writes the output once.
 const POST_FULLSCREEN: f64 = 1.0;
 /// The bloom chain is the game's 1080-row chain (1/4 … 1/64 of 1080 rows, the output's aspect)
-/// whatever the output size: at 512² its targets add up to 193 662 texels written (0.74 of
-/// the image), at 1920×1080 to 344 288 (0.166). The budget is that plus 5 %: a chain sized to
-/// the output, a second chain or doubled steps fail.
-const BLOOM_PIXELS_512: u64 = 203_400;
-const BLOOM_PIXELS_1080P: u64 = 361_600;
-/// Everything a steady frame writes, in fullscreen equivalents: 4 + 0.74 + 1 at 512², 4 +
-/// 0.17 + 1 at 1080p, plus 2 % of headroom for rounding of level sizes.
-const TOTAL_FULLSCREEN_512: f64 = 5.86;
-const TOTAL_FULLSCREEN_1080P: f64 = 5.28;
+/// whatever the output size: at 512² its levels add up to 193 662 texels written and the
+/// separable passes' halfway targets to 60 018 (253 680: 0.97 of the image), at 1920×1080 to
+/// 344 288 + 106 693 (450 981: 0.22). The budget is that plus 5 %: a chain sized to the
+/// output, a second chain or doubled steps fail.
+const BLOOM_PIXELS_512: u64 = 266_400;
+const BLOOM_PIXELS_1080P: u64 = 473_600;
+/// Everything a steady frame writes, in fullscreen equivalents: 4 + 0.97 + 1 at 512², 4 +
+/// 0.22 + 1 at 1080p, plus 2 % of headroom for rounding of level sizes.
+const TOTAL_FULLSCREEN_512: f64 = 6.09;
+const TOTAL_FULLSCREEN_1080P: f64 = 5.32;
 
 /// The scene, its upload, and the default picture's camera and settings at `w`×`h`.
 fn default_picture(r: &mut Renderer, w: u32, h: u32) -> (GpuScene, Camera, RenderSettings) {
@@ -110,7 +113,7 @@ fn check_steady(stats: &FrameStats, gpu: &GpuScene, bloom_pixels: u64, total: f6
     );
     assert!(fs(FramePass::Post) <= POST_FULLSCREEN, "{table}");
     let bloom = stats.of(FramePass::Bloom);
-    assert_eq!(bloom.passes, 9, "{table}");
+    assert_eq!(bloom.passes, BLOOM_PASSES, "{table}");
     assert!(
         bloom.pixels <= bloom_pixels,
         "bloom wrote {} pixels > {bloom_pixels}\n{table}",
@@ -188,7 +191,7 @@ fn the_shadow_map_is_drawn_once_not_for_a_still_model_an_edit_or_an_orbit() {
     assert_no_gpu_errors(&r);
 }
 
-/// The counts are of what was recorded: the bloom toggle takes its nine passes away, and a
+/// The counts are of what was recorded: the bloom toggle takes its passes away, and a
 /// frame at another size writes its own pixels (the guard would see a change to either).
 #[test]
 fn the_counts_follow_what_the_frame_records() {
@@ -199,9 +202,9 @@ fn the_counts_follow_what_the_frame_records() {
     let on = frame(&mut r, &mut view, &gpu, &camera, &s);
     s.bloom = false;
     let off = frame(&mut r, &mut view, &gpu, &camera, &s);
-    assert_eq!(on.of(FramePass::Bloom).passes, 9);
+    assert_eq!(on.of(FramePass::Bloom).passes, BLOOM_PASSES);
     assert!(!off.ran(FramePass::Bloom), "{}", off.table());
-    assert_eq!(on.total().passes - off.total().passes, 9);
+    assert_eq!(on.total().passes - off.total().passes, BLOOM_PASSES);
     // 96×64 at 4 samples, then the output once.
     assert_eq!(off.of(FramePass::Main).pixels, 96 * 64 * 4);
     assert_eq!(off.of(FramePass::Post).pixels, 96 * 64);

@@ -72,8 +72,8 @@ fn builtin_shaders_validate_and_write_spirv_msl_hlsl_glsl_for_every_entry_point(
         assert_eq!(m.backends.len(), m.entry_points.len() * 4, "{name}");
         assert!(m.backends.iter().all(|b| b.ok), "{name}");
     }
-    // vs_main, fs_threshold, fs_blur, fs_upsample, fs_combine.
-    assert_eq!(report.module("bloom").unwrap().entry_points.len(), 5);
+    // vs_main, fs_threshold, fs_blur_x/y, fs_upsample_x/y, fs_combine.
+    assert_eq!(report.module("bloom").unwrap().entry_points.len(), 7);
     // common.wgsl is composed on its own as an importable module.
     assert!(report.module("common.wgsl").unwrap().include);
     // Every registered program was checked, none skipped.
