@@ -130,7 +130,11 @@ fn toggle_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
         .show_ui(ui, |ui| {
             for choice in AntiAliasing::ALL {
                 ui.selectable_value(&mut aa, choice, choice.label())
-                    .on_hover_text(format!("render --aa {}", choice.name()));
+                    .on_hover_text(format!(
+                        "render --aa {} ({})",
+                        choice.name(),
+                        choice.describe()
+                    ));
             }
         });
     if aa != s.anti_aliasing() {

@@ -12,6 +12,7 @@ pub mod error;
 mod logging;
 mod matl_cmd;
 mod output;
+mod pipeline;
 pub mod profile;
 mod render_cmd;
 mod render_run;

@@ -6,6 +6,7 @@ use super::batch::{self, Input, Manifest, Record};
 use super::error::CliError;
 use super::logging::error_line;
 use super::output::{self, Output};
+use super::pipeline::{self, Outcomes, Pending, WriteJob, WriteSpec};
 use super::render_cmd::{camera_for, output_name, settings_for, RenderArgs};
 use crate::anim::Animation;
 use crate::error::Error;
@@ -204,46 +205,74 @@ fn render_jobs(
     let total = jobs.len() * work.frames.len();
     let bar = (total > 1).then(|| progress_bar(total));
     super::logging::set_bar(bar.clone());
-    let mut taken: HashMap<&Path, &Path> = HashMap::new();
-    let mut written = 0;
-    for job in jobs {
-        let name = job.input.as_deref().unwrap_or(Path::new("demo"));
-        if let Some(b) = &bar {
-            b.set_message(name.display().to_string());
-        }
-        let before = bar.as_ref().map_or(0, |b| b.position());
-        let t = Instant::now();
-        let result = match taken.insert(&job.out, name) {
-            Some(first) => Err(Error::file(
+    let args = work.args;
+    let spec = WriteSpec {
+        sequence: work.sequence,
+        animated: work.animation.is_some(),
+        fps: args.animation.fps,
+    };
+    // Reading the next input and writing the last images overlap the GPU's work
+    // (cli/pipeline.rs); records are made in input order.
+    let written = std::thread::scope(|scope| -> Result<usize, CliError> {
+        let inputs = jobs.iter().map(|j| j.input.clone()).collect();
+        let loads = pipeline::loader(scope, inputs, |input| match input {
+            Some(path) => load_input(path, args),
+            None => demo_scene(args),
+        });
+        let (to_writer, results) = pipeline::writer(scope, spec);
+        let mut outcomes = Outcomes::default();
+        let mut taken: HashMap<&Path, &Path> = HashMap::new();
+        for job in jobs {
+            let name = job.input.as_deref().unwrap_or(Path::new("demo"));
+            if let Some(b) = &bar {
+                b.set_message(name.display().to_string());
+            }
+            let before = bar.as_ref().map_or(0, |b| b.position());
+            let t = Instant::now();
+            let scene = loads.recv().unwrap_or_else(|_| {
+                Err(Error::file(name, "the reading thread stopped".to_string()))
+            });
+            let result = match taken.insert(&job.out, name) {
+                Some(first) => Err(Error::file(
+                    name,
+                    format!(
+                        "its output {} is also {}'s; rename one of them",
+                        job.out.display(),
+                        first.display()
+                    ),
+                )),
+                None => {
+                    scene.and_then(|scene| render_job(renderer, work, job, &scene, bar.as_ref()))
+                }
+            };
+            // `None`: sent to the writer, whose result decides.
+            let error = match result {
+                Ok(images) => to_writer
+                    .send(WriteJob {
+                        images,
+                        out: job.out.clone(),
+                    })
+                    .err()
+                    .map(|_| "the writing thread stopped".to_string()),
+                Err(e) => Some(e.to_string()),
+            };
+            outcomes.pending.push_back(Pending {
                 name,
-                format!(
-                    "its output {} is also {}'s; rename one of them",
-                    job.out.display(),
-                    first.display()
-                ),
-            )),
-            None => render_job(renderer, work, job, bar.as_ref()),
-        };
-        let ms = t.elapsed().as_millis() as u64;
-        let error = result.as_ref().err().map(|e| e.to_string());
-        if let Some(e) = &error {
-            error_line(e);
-            *errors += 1;
-        } else {
-            written += 1;
+                out: &job.out,
+                ms: t.elapsed().as_millis() as u64,
+                error,
+            });
+            outcomes.report(&results, manifest, false)?;
+            if let Some(b) = &bar {
+                // Counts the frames a failed model did not get to as well.
+                b.set_position(before + work.frames.len() as u64);
+            }
         }
-        manifest.write(&Record {
-            input: name,
-            output: error.is_none().then_some(job.out.as_path()),
-            status: if error.is_none() { "ok" } else { "error" },
-            error,
-            ms,
-        })?;
-        if let Some(b) = &bar {
-            // Counts the frames a failed model did not get to as well.
-            b.set_position(before + work.frames.len() as u64);
-        }
-    }
+        drop(to_writer);
+        outcomes.report(&results, manifest, true)?;
+        *errors += outcomes.errors;
+        Ok(outcomes.written)
+    })?;
     super::logging::set_bar(None);
     if let Some(b) = bar {
         b.finish_and_clear();
@@ -260,24 +289,20 @@ fn progress_bar(len: usize) -> indicatif::ProgressBar {
     bar
 }
 
-/// Loads, renders and writes one job (every frame of it); a panic anywhere in it is this
-/// job's error.
+/// Renders one job's scene (every frame of it); a panic anywhere in it is this job's error.
+/// Its images go to the writer.
 fn render_job(
     renderer: &mut Renderer,
     work: &Work,
     job: &Job,
+    scene: &Scene,
     bar: Option<&indicatif::ProgressBar>,
-) -> crate::Result<()> {
-    let args = work.args;
+) -> crate::Result<Vec<image::RgbaImage>> {
     // Errors another input left behind are not this one's.
     renderer.context().clear_errors();
-    let scene = match &job.input {
-        Some(path) => load_input(path, args)?,
-        None => demo_scene(args)?,
-    };
     let subject = job.input.as_deref().unwrap_or(Path::new("demo"));
     let images = catch_panic(subject, "rendering", || {
-        render_scene(renderer, &scene, work, bar)
+        render_scene(renderer, scene, work, bar)
     })?;
     if images.iter().all(is_blank) {
         return Err(load::LoadError::NothingToDraw {
@@ -288,30 +313,7 @@ fn render_job(
         }
         .into());
     }
-    match work.sequence {
-        Sequence::Gif | Sequence::Apng => output::write_animation(
-            &images,
-            &job.out,
-            args.animation.fps,
-            work.sequence == Sequence::Gif,
-        ),
-        Sequence::Images { numbered } if numbered && work.animation.is_some() => images
-            .iter()
-            .enumerate()
-            .try_for_each(|(i, img)| output::write_image(img, &anim_opt::numbered(&job.out, i))),
-        // One image (also a --frames run whose animation could not be read: the bind pose,
-        // to the first frame's file).
-        Sequence::Images { numbered } => {
-            let out = if numbered {
-                anim_opt::numbered(&job.out, 0)
-            } else {
-                job.out.clone()
-            };
-            images
-                .first()
-                .map_or(Ok(()), |img| output::write_image(img, &out))
-        }
-    }
+    Ok(images)
 }
 
 /// `--light-set` over every mesh (a folder's default otherwise: `LightSet::for_folder`).

@@ -145,8 +145,17 @@ impl AntiAliasing {
     pub fn label(self) -> &'static str {
         match self {
             AntiAliasing::Msaa4 => "4× MSAA",
-            AntiAliasing::Fxaa => "FXAA (post-process)",
+            AntiAliasing::Fxaa => "FXAA",
             AntiAliasing::Off => "Off",
+        }
+    }
+
+    /// One line on what it costs, for tooltips.
+    pub fn describe(self) -> &'static str {
+        match self {
+            AntiAliasing::Msaa4 => "4 samples a pixel in the model passes",
+            AntiAliasing::Fxaa => "one post-process pass after grading",
+            AntiAliasing::Off => "no anti-aliasing",
         }
     }
 

@@ -118,3 +118,63 @@ fn four_shard_processes_equal_the_single_batch() {
         .is_some_and(|s| s.ends_with("m3_broken.glb")));
     assert!(broken["output"].is_null() && broken["error"].is_string());
 }
+
+/// The batch pipeline (reading ahead, writing behind) keeps the manifest in input order and
+/// gives each job its own outcome: a broken input fails at reading, an output path that is a
+/// folder fails at writing, and the inputs between and after them are written.
+#[test]
+fn a_pipelined_batch_records_reading_and_writing_failures_in_input_order() {
+    let dir = temp_dir("pipeline_in");
+    let out = temp_dir("pipeline_out");
+    for name in ["a", "c", "d", "f"] {
+        write_glb(&dir.join(format!("{name}.glb")), OPAQUE_MATERIAL);
+    }
+    std::fs::write(dir.join("b.glb"), b"glTF\x02\0\0\0garbage").expect("write");
+    write_glb(&dir.join("e.glb"), OPAQUE_MATERIAL);
+    // e's image cannot be written: its path is a non-empty folder.
+    std::fs::create_dir_all(out.join("e.png").join("keep")).expect("dir");
+    let manifest = out.join("manifest.jsonl");
+    let o = render(&dir, &out, &manifest, None).output().expect("run");
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let text = std::fs::read_to_string(&manifest).expect("manifest");
+    let lines: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("json"))
+        .collect();
+    let got: Vec<(String, String)> = lines
+        .iter()
+        .map(|v| {
+            let input = v["input"].as_str().unwrap_or_default();
+            let name = Path::new(input)
+                .file_name()
+                .unwrap()
+                .to_string_lossy()
+                .into_owned();
+            (name, v["status"].as_str().unwrap_or_default().to_string())
+        })
+        .collect();
+    let want: Vec<(String, String)> = [
+        ("a.glb", "ok"),
+        ("b.glb", "error"),
+        ("c.glb", "ok"),
+        ("d.glb", "ok"),
+        ("e.glb", "error"),
+        ("f.glb", "ok"),
+    ]
+    .iter()
+    .map(|(n, s)| (n.to_string(), s.to_string()))
+    .collect();
+    assert_eq!(got, want, "{text}");
+    for name in ["a", "c", "d", "f"] {
+        assert!(out.join(format!("{name}.png")).is_file(), "{name}.png");
+    }
+    assert!(
+        out.join("e.png").join("keep").is_dir(),
+        "the folder is left alone"
+    );
+}
