@@ -88,8 +88,9 @@ fn filter_edge(p: vec2<i32>, uv: vec2<f32>, c: vec4<f32>, m: f32, n: f32, s: f32
     var done_neg = false;
     var done_pos = false;
     var steps = SEARCH;
-    // The loop ends for a group of pixels as soon as all of them found both ends: llvmpipe
-    // skips a loop's remaining iterations then, where it runs both sides of every `if`.
+    // The loop ends for a group of pixels as soon as all of them found both ends (or none
+    // is an edge): llvmpipe skips a loop's remaining iterations then, where it runs both sides
+    // of every `if`. Running all 8 steps doubled the pass's cost (210 against 94 ms at 1080p).
     for (var i = 0; i < 8 && !(done_neg && done_pos); i = i + 1) {
         if (!done_neg) {
             d_neg = d_neg + steps[i];
@@ -125,12 +126,9 @@ fn fs_fxaa(in: FullscreenOut) -> @location(0) vec4<f32> {
     let hi = max(m, max(max(n, s), max(e, w)));
     let range = hi - lo;
     var out = c;
-    // A loop run at most once instead of an `if`: llvmpipe executes both sides of an `if`
-    // for every pixel (masked), but leaves a loop as soon as no pixel of the group is in it,
-    // so flat areas (most of a frame) skip the filter's cost.
-    var edge = range >= max(EDGE_MIN, hi * EDGE_RELATIVE);
-    while (edge) {
-        edge = false;
+    // llvmpipe runs an `if`'s body for every pixel (masked); what flat areas skip is the edge
+    // search's loop, which ends as soon as no pixel of a group is still in it.
+    if (range >= max(EDGE_MIN, hi * EDGE_RELATIVE)) {
         let texel = 1.0 / vec2<f32>(textureDimensions(graded));
         out = filter_edge(p, in.position.xy * texel, c, m, n, s, e, w, range);
     }
