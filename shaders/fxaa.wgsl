@@ -53,8 +53,16 @@ fn luma_at(uv: vec2<f32>) -> f32 {
     return luma(textureSampleLevel(graded, linear_clamp, uv, 0.0));
 }
 
+// The four direct neighbours' colours.
+struct Cross {
+    n: vec4<f32>,
+    s: vec4<f32>,
+    e: vec4<f32>,
+    w: vec4<f32>,
+};
+
 // The filter proper, for a pixel whose contrast says "edge" (`range` > 0: its luma range).
-fn filter_edge(p: vec2<i32>, uv: vec2<f32>, c: vec4<f32>, m: f32, n: f32, s: f32, e: f32, w: f32, range: f32) -> vec4<f32> {
+fn filter_edge(p: vec2<i32>, uv: vec2<f32>, c: vec4<f32>, x: Cross, m: f32, n: f32, s: f32, e: f32, w: f32, range: f32) -> vec4<f32> {
     let nw = luma(texel_at(p + vec2<i32>(-1, -1)));
     let ne = luma(texel_at(p + vec2<i32>(1, -1)));
     let sw = luma(texel_at(p + vec2<i32>(-1, 1)));
@@ -110,18 +118,27 @@ fn filter_edge(p: vec2<i32>, uv: vec2<f32>, c: vec4<f32>, m: f32, n: f32, s: f32
     let good = (end_luma < 0.0) != (m < edge_luma);
     let edge_blend = select(0.0, 0.5 - min(d_neg, d_pos) / (d_neg + d_pos), good);
     let blend = max(edge_blend, sub_blend);
-    return textureSampleLevel(graded, linear_clamp, uv + across_v * blend, 0.0);
+    // The colour `blend` texels across the edge: on the line between this texel's centre and
+    // the neighbour's, so the two texels mixed (what a bilinear read there gives, without one).
+    let neighbour = select(select(x.w, x.n, horizontal), select(x.e, x.s, horizontal), towards_after);
+    return mix(c, neighbour, blend);
 }
 
 @fragment
 fn fs_fxaa(in: FullscreenOut) -> @location(0) vec4<f32> {
     let p = vec2<i32>(in.position.xy);
     let c = texel_at(p);
+    let x = Cross(
+        texel_at(p + vec2<i32>(0, -1)),
+        texel_at(p + vec2<i32>(0, 1)),
+        texel_at(p + vec2<i32>(1, 0)),
+        texel_at(p + vec2<i32>(-1, 0)),
+    );
     let m = luma(c);
-    let n = luma(texel_at(p + vec2<i32>(0, -1)));
-    let s = luma(texel_at(p + vec2<i32>(0, 1)));
-    let e = luma(texel_at(p + vec2<i32>(1, 0)));
-    let w = luma(texel_at(p + vec2<i32>(-1, 0)));
+    let n = luma(x.n);
+    let s = luma(x.s);
+    let e = luma(x.e);
+    let w = luma(x.w);
     let lo = min(m, min(min(n, s), min(e, w)));
     let hi = max(m, max(max(n, s), max(e, w)));
     let range = hi - lo;
@@ -130,7 +147,7 @@ fn fs_fxaa(in: FullscreenOut) -> @location(0) vec4<f32> {
     // search's loop, which ends as soon as no pixel of a group is still in it.
     if (range >= max(EDGE_MIN, hi * EDGE_RELATIVE)) {
         let texel = 1.0 / vec2<f32>(textureDimensions(graded));
-        out = filter_edge(p, in.position.xy * texel, c, m, n, s, e, w, range);
+        out = filter_edge(p, in.position.xy * texel, c, x, m, n, s, e, w, range);
     }
     return straight(out);
 }

@@ -23,7 +23,7 @@ impl Default for OrbitCamera {
             yaw: 0.0,
             pitch: 0.0,
             distance: 5.0,
-            fov: crate::cli::render_args(1, 1).fov,
+            fov: crate::scene::camera::DEFAULT_FOV,
             ortho: false,
             center: Vec3::ZERO,
             radius: 1.0,

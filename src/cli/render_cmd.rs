@@ -260,7 +260,7 @@ impl RenderArgs {
     }
 }
 
-pub const DEFAULT_FOV: f32 = 30.0;
+pub use crate::scene::camera::DEFAULT_FOV;
 /// `--msaa` when neither it nor `--aa` is resolved: 4× (the anchor editor's choice).
 pub const DEFAULT_MSAA: u32 = 4;
 pub const DEFAULT_BACKGROUND: &str = "#333333";

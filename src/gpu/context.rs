@@ -13,7 +13,11 @@ pub const REQUESTED_FEATURES: wgpu::Features = wgpu::Features::TEXTURE_COMPRESSI
     // The game's ClampToBorder wrap mode (material samplers).
     .union(wgpu::Features::ADDRESS_MODE_CLAMP_TO_BORDER)
     .union(wgpu::Features::ADDRESS_MODE_CLAMP_TO_ZERO)
-    .union(crate::render::view_builder::TIMESTAMP_FEATURES);
+    .union(TIMESTAMP_FEATURES);
+
+/// The device features GPU timing needs (the per-pass profile, `render::Timing::Gpu`).
+pub const TIMESTAMP_FEATURES: wgpu::Features =
+    wgpu::Features::TIMESTAMP_QUERY.union(wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS);
 
 /// Device, queue and the errors wgpu reported outside an error scope.
 ///

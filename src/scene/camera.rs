@@ -1,6 +1,9 @@
 //! An orbit camera: yaw/pitch/distance around a target, +Y up.
 use glam::{Mat4, Vec3};
 
+/// The vertical field of view (degrees) `render` and the viewer start with.
+pub const DEFAULT_FOV: f32 = 30.0;
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Projection {
     /// Vertical field of view in degrees.

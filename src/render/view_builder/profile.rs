@@ -24,8 +24,7 @@ pub const WARM_UP: u32 = 2;
 pub const MEASURED: u32 = 5;
 
 /// The device features GPU timing needs (asked for in `gpu::context::REQUESTED_FEATURES`).
-pub const TIMESTAMP_FEATURES: wgpu::Features =
-    wgpu::Features::TIMESTAMP_QUERY.union(wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS);
+pub use crate::gpu::context::TIMESTAMP_FEATURES;
 
 /// How a profile's times were measured.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
