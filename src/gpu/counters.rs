@@ -15,22 +15,22 @@ thread_local! {
     static LOCAL: Cell<Counts> = const { Cell::new(Counts { buffers: 0, bind_groups: 0 }) };
 }
 
-fn count_buffer() {
-    BUFFERS.fetch_add(1, Ordering::Relaxed);
+/// Counts one creation, process-wide (`global`) and on this thread (`local`).
+fn count(global: &AtomicU64, local: impl FnOnce(&mut Counts)) {
+    global.fetch_add(1, Ordering::Relaxed);
     LOCAL.with(|c| {
         let mut v = c.get();
-        v.buffers += 1;
+        local(&mut v);
         c.set(v);
     });
 }
 
+fn count_buffer() {
+    count(&BUFFERS, |c| c.buffers += 1);
+}
+
 fn count_bind_group() {
-    BIND_GROUPS.fetch_add(1, Ordering::Relaxed);
-    LOCAL.with(|c| {
-        let mut v = c.get();
-        v.bind_groups += 1;
-        c.set(v);
-    });
+    count(&BIND_GROUPS, |c| c.bind_groups += 1);
 }
 
 /// A snapshot of the counts.

@@ -646,7 +646,9 @@ impl Renderer {
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("frame"),
         });
-        let mut passes = Vec::with_capacity(FRAME.len());
+        // The view's own list, refilled: no allocation a frame.
+        let mut passes = std::mem::take(&mut view.stats.passes);
+        passes.clear();
         {
             let ctx = self.frame_ctx(view, scene, camera, settings)?;
             let mut recorder = Recorder::new(&mut encoder);
