@@ -3,14 +3,23 @@
 #import smush::common::{FullscreenOut, fullscreen_triangle, max3}
 
 struct PostUniforms {
-    // rgb = background (linear), a = 1 for an opaque background, 0 for transparent.
+    // rgb = background (linear); a is unused (OPAQUE says whether it is drawn).
     background: vec4<f32>,
-    // x = bloom on, y = post-processing on, z = premultiplied output (the FXAA pass follows and
-    // reads it as linear HDR).
-    flags: vec4<u32>,
 };
 
-@group(0) @binding(0) var<storage, read> post: PostUniforms;
+// The switches are pipeline constants, not uniforms: one pipeline per combination in use
+// (render/post.rs, built on first use). On a CPU rasterizer every branch on a uniform is paid
+// per pixel; folded at pipeline creation they cost nothing (1080p: 95 -> 58 ms here).
+// Add the bloom texture.
+override BLOOM: bool = true;
+// The guide's colour grading (Post Processing); off shows the linear scene.
+override GRADE: bool = true;
+// An opaque background colour instead of a transparent one.
+override OPAQUE: bool = false;
+// Write linear premultiplied HDR for the FXAA pass that follows, not straight sRGB.
+override PREMULTIPLIED: bool = false;
+
+@group(0) @binding(0) var<uniform> post: PostUniforms;
 @group(0) @binding(1) var hdr: texture_2d<f32>;
 @group(0) @binding(2) var bloom_tex: texture_2d<f32>;
 @group(0) @binding(3) var lut: texture_3d<f32>;
@@ -38,23 +47,26 @@ fn fs_main(in: FullscreenOut) -> @location(0) vec4<f32> {
     // The HDR target holds premultiplied colour over a transparent clear.
     var rgb = scene.rgb;
     var alpha = scene.a;
-    if (post.flags.x != 0u) {
+    if (BLOOM) {
         let b = textureSampleLevel(bloom_tex, linear_clamp, in.uv, 0.0).rgb;
         rgb = rgb + b;
         // Bloom is light: where it spills over the background it becomes visible there too.
         alpha = max(alpha, clamp(max3(b), 0.0, 1.0));
     }
     if (alpha <= 0.0) {
-        return vec4<f32>(post.background.rgb, post.background.a);
+        if (OPAQUE) {
+            return vec4<f32>(post.background.rgb, 1.0);
+        }
+        return vec4<f32>(0.0);
     }
     var color = rgb / alpha;
-    if (post.flags.y != 0u) {
+    if (GRADE) {
         color = post_processing(color);
     }
-    if (post.background.a > 0.0) {
+    if (OPAQUE) {
         return vec4<f32>(mix(post.background.rgb, color, alpha), 1.0);
     }
-    if (post.flags.z != 0u) {
+    if (PREMULTIPLIED) {
         return vec4<f32>(color * alpha, alpha);
     }
     return vec4<f32>(color, alpha);

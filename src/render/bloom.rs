@@ -88,6 +88,7 @@ impl BloomPass {
                         fragment,
                         format: HDR_FORMAT,
                         blend,
+                        constants: &[],
                     },
                     &[&layout],
                 )

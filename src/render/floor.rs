@@ -29,6 +29,7 @@ impl PassFloor {
                 fragment: "fs_floor",
                 format: HDR_FORMAT,
                 blend: None,
+                constants: &[],
             },
             &[],
         );

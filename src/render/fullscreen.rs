@@ -11,6 +11,8 @@ pub struct Fullscreen<'a> {
     pub format: wgpu::TextureFormat,
     /// How the output is written: `None` replaces the target.
     pub blend: Option<wgpu::BlendState>,
+    /// Values for the fragment stage's `override` constants (empty: the WGSL defaults).
+    pub constants: &'a [(&'a str, f64)],
 }
 
 /// Costly (needs a `Device`): a fullscreen-triangle pipeline; `groups[g]` is the layout of
@@ -38,7 +40,10 @@ pub fn pipeline(
         fragment: Some(wgpu::FragmentState {
             module,
             entry_point: Some(desc.fragment),
-            compilation_options: Default::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: desc.constants,
+                ..Default::default()
+            },
             targets: &[Some(wgpu::ColorTargetState {
                 format: desc.format,
                 blend: desc.blend,

@@ -51,6 +51,7 @@ impl FxaaPass {
                 fragment: "fs_fxaa",
                 format: OUTPUT_FORMAT,
                 blend: None,
+                constants: &[],
             },
             &[&layout],
         );

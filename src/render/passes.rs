@@ -5,6 +5,7 @@
 //! and hands back the command buffer; the caller submits. To add a pass: a variant here, its
 //! `encode` arm, and its place in [`FRAME`].
 use super::draw_lists::DrawLists;
+use super::post::PostPass;
 use super::recorder::{CountedRenderPass, Recorder};
 use super::view::View;
 use super::{GpuScene, Renderer};
@@ -88,6 +89,8 @@ pub(super) struct FrameCtx<'a> {
     pub shadow: bool,
     /// Post writes the graded target and FXAA the output (prepared: the view has the target).
     pub fxaa: bool,
+    /// The post pipeline of this frame's variant (prepared: built if it was missing).
+    pub post: wgpu::RenderPipeline,
 }
 
 impl FrameCtx<'_> {
@@ -140,15 +143,13 @@ impl FrameCtx<'_> {
                         .draw(&mut rpass, &self.view.frame.bind_group, lines, t.samples);
                 }
             }
-            FramePass::Post => match self.fxaa_input() {
-                Some((_, input)) => {
-                    r.post
-                        .encode(encoder, &self.view.post, &input.graded.view, true)
-                }
-                None => r
-                    .post
-                    .encode(encoder, &self.view.post, &t.output.view, false),
-            },
+            FramePass::Post => {
+                let target = match self.fxaa_input() {
+                    Some((_, input)) => &input.graded.view,
+                    None => &t.output.view,
+                };
+                PostPass::encode(encoder, &self.post, &self.view.post, target);
+            }
             FramePass::Antialias => {
                 if let Some((pass, input)) = self.fxaa_input() {
                     pass.encode(encoder, input, &t.output.view);

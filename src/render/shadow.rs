@@ -225,6 +225,7 @@ impl ShadowPass {
                 fragment: "fs_moments",
                 format: MOMENTS_FORMAT,
                 blend: None,
+                constants: &[],
             },
             &[&moments_layout],
         );

@@ -4,7 +4,7 @@ use super::bloom::BloomPass;
 use super::draw_lists::DrawLists;
 use super::error::RenderError;
 use super::passes::{ComputeJob, FrameCtx, FRAME};
-use super::post::{PostPass, PostUniforms};
+use super::post::{PostPass, PostUniforms, PostVariant};
 use super::readback;
 use super::recorder::{Created, FrameStats, Recorder};
 use super::targets::FrameTargets;
@@ -586,9 +586,11 @@ impl Renderer {
             self.prepare_fxaa(view);
         }
         let queue = &self.ctx.queue;
-        self.post.write_uniforms(
-            queue,
-            &PostUniforms::new(
+        self.post
+            .write_uniforms(queue, &PostUniforms::new(settings.background));
+        let post = self.post.prepare(
+            &self.ctx.device,
+            PostVariant::new(
                 settings.background,
                 settings.bloom && shaded,
                 settings.post_processing && shaded,
@@ -622,6 +624,7 @@ impl Renderer {
             bones,
             shadow,
             fxaa,
+            post,
         })
     }
 
@@ -629,8 +632,9 @@ impl Renderer {
     /// submits (several views' buffers can go in one submit). Costly only when pipelines are
     /// missing; otherwise recording plus a few small `Queue` writes.
     ///
-    /// Note the post block is shared by the renderer's views: views in one submit must use the
-    /// same background and bloom/grading switches.
+    /// Note the post block (the background colour) is shared by the renderer's views: views in
+    /// one submit must use the same background colour. The bloom/grading switches are the post
+    /// pipeline's constants, chosen per frame.
     pub fn encode_frame(
         &mut self,
         view: &mut View,
@@ -681,7 +685,7 @@ impl Renderer {
 
     /// Cheap: every render pipeline built so far for frames (model variants, overlays).
     pub fn pipelines_built(&self) -> usize {
-        self.pipelines.created + self.grid.built() + self.bones.built()
+        self.pipelines.created + self.grid.built() + self.bones.built() + self.post.built()
     }
 
     /// Renders and reads the final image back (sRGB RGBA8).
@@ -762,9 +766,11 @@ impl Renderer {
         let Some(sized) = &self.sized else {
             return Err(RenderError::NothingRendered.into());
         };
-        self.post.write_uniforms(
-            &self.ctx.queue,
-            &PostUniforms::new(
+        self.post
+            .write_uniforms(&self.ctx.queue, &PostUniforms::new(settings.background));
+        let pipeline = self.post.prepare(
+            &self.ctx.device,
+            PostVariant::new(
                 settings.background,
                 settings.bloom,
                 settings.post_processing,
@@ -781,11 +787,11 @@ impl Renderer {
                 &sized.targets.bloom_scratch,
             );
         }
-        self.post.encode(
+        PostPass::encode(
             &mut recorder,
+            &pipeline,
             &sized.post,
             &sized.targets.output.view,
-            false,
         );
         self.ctx.queue.submit([encoder.finish()]);
         self.read_output()
