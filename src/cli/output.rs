@@ -7,8 +7,12 @@
 //!   directory, and a name with another extension (`-o out.bmp`, `-o thumbs.v2`: add a
 //!   trailing `/` to mean a directory). An existing directory is always a directory.
 //!
+//! - `-` (standard output), a character device or a FIFO takes one image (PNG unless the name
+//!   ends in `.jpg`), written straight through; a block device or socket is refused (exit 2).
+//!
 //! Images are written atomically (temporary file in the same folder + rename), so a kill
-//! leaves no half-written file. JPEG has no alpha: a transparent background turns black.
+//! leaves no half-written file; a stream target is never replaced ([`crate::load::save`]).
+//! JPEG has no alpha: a transparent background turns black.
 use super::error::CliError;
 use std::path::{Path, PathBuf};
 
@@ -37,6 +41,21 @@ pub fn resolve_for(output: &Path, single: bool, extensions: &[&str]) -> Result<O
         path: output.to_path_buf(),
         reason,
     };
+    let target = crate::load::save::Target::of(output);
+    if let Some(reason) = target.refusal() {
+        return Err(refuse(reason));
+    }
+    if target.is_stream() {
+        return if single {
+            Ok(Output::File(output.to_path_buf()))
+        } else {
+            Err(refuse(
+                "is a stream (standard output, a device or a FIFO) and takes one image, but \
+                 several models are rendered; pass a directory (e.g. -o thumbs/)"
+                    .to_string(),
+            ))
+        };
+    }
     let trailing_slash = output
         .as_os_str()
         .to_string_lossy()

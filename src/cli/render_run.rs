@@ -120,6 +120,16 @@ fn resolve_output(args: &RenderArgs, single: bool, sequence: Sequence) -> Result
             path: PathBuf::new(),
             reason: "no output: pass -o, --gif or --apng".to_string(),
         })?;
+    if sequence == (Sequence::Images { numbered: true })
+        && crate::load::save::Target::of(path).is_stream()
+    {
+        return Err(CliError::Output {
+            path: path.to_path_buf(),
+            reason: "is a stream and takes one image, but --frames writes one file per frame; \
+                     pass a directory, or --gif/--apng for one file"
+                .to_string(),
+        });
+    }
     match sequence {
         Sequence::Gif => output::resolve_for(path, single, &["gif"]),
         Sequence::Apng => output::resolve_for(path, single, &["png", "apng"]),
@@ -173,6 +183,13 @@ fn report(
     single: bool,
     numbered: Option<usize>,
 ) {
+    // An image written to standard output owns it: the report goes to stderr.
+    if let (Output::File(f), true) = (target, single && written == 1) {
+        if crate::load::save::Target::of(f) == crate::load::save::Target::Stdout {
+            eprintln!("wrote the image to standard output");
+            return;
+        }
+    }
     match target {
         _ if single && written == 1 => match (jobs.first(), numbered) {
             (Some(j), Some(n)) if n > 1 => println!(

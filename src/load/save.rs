@@ -6,6 +6,11 @@
 //!
 //! Symlinks are followed: saving through `model.numatb -> ../shared/model.numatb` replaces the
 //! link's target (the link stays a link) and keeps the backup next to the target.
+//!
+//! Targets that are not regular files ([`Target`]) are never replaced: `-` is standard output,
+//! a character device or a FIFO (or a link to one) is written straight through (no temporary
+//! file, rename or backup: `-o /dev/null` stays the system's `/dev/null`, a FIFO's reader gets
+//! the bytes), and a block device, socket or other special file is refused.
 use crate::error::{Error, Result};
 use crate::load::matl_json::to_matl;
 use crate::scene::Material;
@@ -13,6 +18,88 @@ use ssbh_data::matl_data::MatlData;
 use ssbh_data::modl_data::ModlData;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+
+/// What a path about to be written names (links followed).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Target {
+    /// A regular file, or nothing yet: replaced atomically.
+    File,
+    /// `-`: standard output.
+    Stdout,
+    /// A character device or FIFO: written straight through, never replaced.
+    Stream,
+    /// A block device, socket or other special file: refused ([`Target::refusal`]).
+    Special(&'static str),
+}
+
+impl Target {
+    /// Cheap (one `stat`).
+    pub fn of(path: &Path) -> Target {
+        if path.as_os_str() == "-" {
+            return Target::Stdout;
+        }
+        let Ok(meta) = std::fs::metadata(path) else {
+            return Target::File;
+        };
+        let t = meta.file_type();
+        if t.is_file() || t.is_dir() {
+            return Target::File;
+        }
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::FileTypeExt;
+            if t.is_char_device() || t.is_fifo() {
+                return Target::Stream;
+            }
+            if t.is_block_device() {
+                return Target::Special("a block device");
+            }
+            if t.is_socket() {
+                return Target::Special("a socket");
+            }
+        }
+        Target::Special("a special file")
+    }
+
+    /// Whether the target takes a byte stream rather than a file (standard output, a device,
+    /// a FIFO): one output, not a folder or numbered files.
+    pub fn is_stream(self) -> bool {
+        matches!(self, Target::Stdout | Target::Stream)
+    }
+
+    /// Why the target is not written, for a refused one.
+    pub fn refusal(self) -> Option<String> {
+        match self {
+            Target::Special(kind) => Some(format!(
+                "is {kind}; only regular files, character devices, FIFOs and - (standard \
+                 output) are written"
+            )),
+            _ => None,
+        }
+    }
+}
+
+/// Writes `bytes` to a stream target ([`Target::Stdout`], [`Target::Stream`]) as they are;
+/// `None` for a regular file (the caller replaces it atomically), an error for a refused one.
+fn write_special(path: &Path, bytes: &[u8]) -> Option<Result<()>> {
+    let target = Target::of(path);
+    let written = match target {
+        Target::File => return None,
+        Target::Special(_) => {
+            return Some(Err(Error::file(path, target.refusal().unwrap_or_default())))
+        }
+        Target::Stdout => {
+            let mut out = std::io::stdout().lock();
+            out.write_all(bytes).and_then(|()| out.flush())
+        }
+        // Opening a FIFO waits for its reader, as a shell redirection does.
+        Target::Stream => std::fs::OpenOptions::new()
+            .write(true)
+            .open(path)
+            .and_then(|mut f| f.write_all(bytes)),
+    };
+    Some(written.map_err(|e| Error::file(path, format!("cannot write: {e}"))))
+}
 
 /// `model.numatb` → `model.numatb.bak`.
 pub fn backup_path(path: &Path) -> PathBuf {
@@ -49,6 +136,9 @@ fn resolve(path: &Path) -> PathBuf {
 /// Writes `bytes` to `path` through a temporary file in the same folder and a rename, without
 /// a backup (exported JSON), synced to disk. `perms` (the replaced file's) is applied first.
 pub fn replace_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    if let Some(done) = write_special(path, bytes) {
+        return done;
+    }
     let path = resolve(path);
     let perms = std::fs::metadata(&path).ok().map(|m| m.permissions());
     replace_with(&path, bytes, perms, Durability::ToDisk)
@@ -60,6 +150,9 @@ pub fn replace_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 /// could lose the new file. The fsyncs cost ≈10 ms an image here, a fifth of a 256² batch's
 /// time per image.
 pub fn replace_atomic_unsynced(path: &Path, bytes: &[u8]) -> Result<()> {
+    if let Some(done) = write_special(path, bytes) {
+        return done;
+    }
     let path = resolve(path);
     let perms = std::fs::metadata(&path).ok().map(|m| m.permissions());
     replace_with(&path, bytes, perms, Durability::KillSafe)
@@ -113,6 +206,9 @@ fn replace_with(
 /// Writes `bytes` to `path` atomically (temp file + rename), keeping the original once as
 /// `path.bak` (itself written atomically, with the original's permissions).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    if let Some(done) = write_special(path, bytes) {
+        return done;
+    }
     let path = resolve(path);
     let meta = std::fs::metadata(&path).ok();
     let bak = backup_path(&path);
@@ -144,7 +240,8 @@ pub fn save_numatb(
     materials: &[Material],
     renames: &[(String, String)],
 ) -> Result<()> {
-    let original = if path.exists() {
+    // Only a regular file is read back (a FIFO would wait for a writer for ever).
+    let original = if path.exists() && Target::of(path) == Target::File {
         MatlData::from_file(path).ok().map(|mut o| {
             for e in &mut o.entries {
                 e.material_label = renamed(&e.material_label, renames);

@@ -19,6 +19,7 @@ mod fuzz_corpus;
 mod gltf_import;
 mod golden;
 mod gpu_errors;
+mod hostile_input;
 mod material_model;
 mod materials_io;
 mod model_folder;

@@ -1,0 +1,230 @@
+//! Issue 25: what a user points the tool at must not crash it, exhaust memory or clobber a
+//! file. Output targets that are not regular files; absurd animation lengths; frame lists past
+//! the end of an animation.
+use crate::common::temp_dir;
+use smush_viewer::load::sample_folder::SampleFolder;
+use std::io::Read;
+use std::os::unix::fs::FileTypeExt;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_smush-viewer"));
+    c.env_remove("RUST_LOG");
+    c
+}
+
+/// Runs `cmd`, killing it after `limit` (a hang is a failure, not a stuck test run).
+fn run_within(mut cmd: Command, limit: Duration) -> Output {
+    let mut child = cmd
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let started = Instant::now();
+    loop {
+        if child.try_wait().expect("wait").is_some() {
+            return child.wait_with_output().expect("output");
+        }
+        if started.elapsed() > limit {
+            let _ = child.kill();
+            let out = child.wait_with_output().expect("output");
+            panic!(
+                "still running after {limit:?}; stderr: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn mkfifo(path: &Path) {
+    let ok = Command::new("mkfifo")
+        .arg(path)
+        .status()
+        .expect("mkfifo")
+        .success();
+    assert!(ok, "mkfifo {}", path.display());
+}
+
+/// Reads a FIFO to its end on another thread (the writer's open waits for this reader).
+fn drain(fifo: &Path) -> std::thread::JoinHandle<Vec<u8>> {
+    let fifo = fifo.to_path_buf();
+    std::thread::spawn(move || {
+        let mut bytes = Vec::new();
+        std::fs::File::open(&fifo)
+            .and_then(|mut f| f.read_to_end(&mut bytes))
+            .expect("read the fifo");
+        bytes
+    })
+}
+
+fn is_fifo(p: &Path) -> bool {
+    std::fs::symlink_metadata(p).is_ok_and(|m| m.file_type().is_fifo())
+}
+
+/// Entries of `dir` other than `keep` (temp files, backups).
+fn leftovers(dir: &Path, keep: &[&str]) -> Vec<PathBuf> {
+    std::fs::read_dir(dir)
+        .expect("read dir")
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| {
+            let name = p.file_name().unwrap_or_default().to_string_lossy();
+            !keep.iter().any(|k| *k == name)
+        })
+        .collect()
+}
+
+const SMALL: [&str; 4] = ["--width", "64", "--height", "64"];
+const LIMIT: Duration = Duration::from_secs(120);
+
+// Before the fix `matl export` read the FIFO to make a backup (and hung there), and `render`
+// renamed a regular file over it.
+#[test]
+fn a_fifo_output_gets_the_bytes_and_stays_a_fifo() {
+    let dir = temp_dir("fifo_out");
+    let model = dir.join("model");
+    SampleFolder::new(2, 2).unwrap().write(&model).unwrap();
+    let out = dir.join("out");
+    std::fs::create_dir_all(&out).unwrap();
+
+    let json_fifo = out.join("materials.json");
+    mkfifo(&json_fifo);
+    let reader = drain(&json_fifo);
+    let mut cmd = bin();
+    cmd.args(["matl", "export", "-o"])
+        .arg(&json_fifo)
+        .arg(&model);
+    let o = run_within(cmd, LIMIT);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let json: serde_json::Value =
+        serde_json::from_slice(&reader.join().unwrap()).expect("the reader got JSON");
+    assert_eq!(json["entries"].as_array().map(Vec::len), Some(2));
+    assert!(is_fifo(&json_fifo), "the FIFO was replaced");
+
+    let png_fifo = out.join("render.png");
+    mkfifo(&png_fifo);
+    let reader = drain(&png_fifo);
+    let mut cmd = bin();
+    cmd.arg("render").args(SMALL).arg("-o").arg(&png_fifo);
+    let o = run_within(cmd, LIMIT);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::load_from_memory(&reader.join().unwrap()).expect("the reader got a PNG");
+    assert_eq!((img.width(), img.height()), (64, 64));
+    assert!(is_fifo(&png_fifo), "the FIFO was replaced");
+    // No backup, no temporary file beside the FIFOs.
+    assert_eq!(
+        leftovers(&out, &["materials.json", "render.png"]),
+        Vec::<PathBuf>::new()
+    );
+}
+
+// Before the fix a link to /dev/null was resolved and /dev/null itself replaced by a regular
+// file (with an empty `/dev/null.bak`): as root, the system's /dev/null.
+#[test]
+fn a_link_to_a_character_device_is_written_through_and_kept() {
+    let dir = temp_dir("chardev_out");
+    let model = dir.join("model");
+    SampleFolder::new(2, 2).unwrap().write(&model).unwrap();
+    let link = dir.join("sink.json");
+    std::os::unix::fs::symlink("/dev/null", &link).unwrap();
+    let mut cmd = bin();
+    cmd.args(["matl", "export", "-o"]).arg(&link).arg(&model);
+    let o = run_within(cmd, LIMIT);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    let dev = std::fs::metadata("/dev/null").unwrap();
+    assert!(dev.file_type().is_char_device(), "/dev/null was replaced");
+    assert!(!Path::new("/dev/null.bak").exists());
+    assert!(!dir.join("sink.json.bak").exists());
+
+    let mut cmd = bin();
+    cmd.arg("render").args(SMALL).args(["-o", "/dev/null"]);
+    let o = run_within(cmd, LIMIT);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::metadata("/dev/null")
+        .unwrap()
+        .file_type()
+        .is_char_device());
+}
+
+#[test]
+fn dash_writes_to_standard_output() {
+    let dir = temp_dir("stdout_out");
+    let model = dir.join("model");
+    SampleFolder::new(2, 2).unwrap().write(&model).unwrap();
+    let mut cmd = bin();
+    cmd.args(["matl", "export", "-o", "-"]).arg(&model);
+    let o = run_within(cmd, LIMIT);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON on stdout");
+    assert_eq!(json["entries"].as_array().map(Vec::len), Some(2));
+
+    let mut cmd = bin();
+    cmd.arg("render").args(SMALL).args(["-o", "-"]);
+    let o = run_within(cmd, LIMIT);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // Only the image on stdout: the report line goes to stderr.
+    let img = image::load_from_memory(&o.stdout).expect("a PNG on stdout");
+    assert_eq!((img.width(), img.height()), (64, 64));
+    assert!(stderr(&o).contains("standard output"), "{}", stderr(&o));
+    assert!(!Path::new("-").exists() && !dir.join("-").exists());
+}
+
+#[test]
+fn sockets_and_streams_for_many_images_are_refused_before_any_work() {
+    let dir = temp_dir("socket_out");
+    let socket = dir.join("sock.png");
+    let _listener = std::os::unix::net::UnixListener::bind(&socket).unwrap();
+    let mut cmd = bin();
+    cmd.arg("render").args(SMALL).arg("-o").arg(&socket);
+    let o = run_within(cmd, LIMIT);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("socket"), "{}", stderr(&o));
+    assert!(std::fs::symlink_metadata(&socket)
+        .unwrap()
+        .file_type()
+        .is_socket());
+
+    let a = dir.join("a");
+    let b = dir.join("b");
+    SampleFolder::new(2, 2).unwrap().write(&a).unwrap();
+    SampleFolder::new(2, 2).unwrap().write(&b).unwrap();
+    let mut cmd = bin();
+    cmd.args(["matl", "export", "-o"]).arg(&socket).arg(&a);
+    let o = run_within(cmd, LIMIT);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("socket"), "{}", stderr(&o));
+    assert!(std::fs::symlink_metadata(&socket)
+        .unwrap()
+        .file_type()
+        .is_socket());
+
+    // Several images cannot go to one stream.
+    let mut cmd = bin();
+    cmd.arg("render")
+        .args(SMALL)
+        .args(["-o", "-"])
+        .arg(&a)
+        .arg(&b);
+    let o = run_within(cmd, LIMIT);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(o.stdout.is_empty());
+    // Nor numbered frames (refused before the animation is even read).
+    let mut cmd = bin();
+    cmd.arg("render")
+        .args(SMALL)
+        .args(["--anim", "missing.nuanmb", "--frames", "0..2", "-o", "-"]);
+    let o = run_within(cmd, LIMIT);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--frames"), "{}", stderr(&o));
+}
