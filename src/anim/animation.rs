@@ -198,6 +198,11 @@ pub struct IgnoredTrack {
     pub reason: &'static str,
 }
 
+/// The most frames "the whole animation" may mean (`render --gif/--apng` without `--frames`;
+/// `check --anim` warns beyond it): 10,000 frames is 2.8 minutes at the game's 60 fps, longer
+/// than any motion the game plays. A longer range must be asked for with `--frames`.
+pub const MAX_WHOLE_FRAMES: usize = 10_000;
+
 /// A nuanmb's tracks, validated.
 #[derive(Debug, Clone)]
 pub struct Animation {
@@ -216,7 +221,16 @@ impl Animation {
             path: path.to_path_buf(),
             reason: crate::load::error::one_line(&e),
         })?;
-        Animation::from_data(&data)
+        Animation::from_data(&data).map_err(|e| AnimError::InFile {
+            path: path.to_path_buf(),
+            source: Box::new(e),
+        })
+    }
+
+    /// Whether playing the whole animation means more than [`MAX_WHOLE_FRAMES`] frames (a
+    /// final frame index of 1e9 is a damaged or hand-edited file, not a motion).
+    pub fn is_absurdly_long(&self) -> bool {
+        self.frame_count() > MAX_WHOLE_FRAMES as f32
     }
 
     /// Converts and validates ssbh_data's animation.

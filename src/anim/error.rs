@@ -8,8 +8,15 @@ pub enum AnimError {
     #[error("{}: cannot read the animation: {reason}", path.display())]
     Read { path: PathBuf, reason: String },
 
-    #[error("the final frame index {0} is negative or not a number")]
+    #[error("the final frame index {0} is not a finite number at least 0")]
     BadFinalFrame(f32),
+
+    /// An error of the file's content ([`crate::anim::Animation::from_file`]), with the file.
+    #[error("{}: {source}", path.display())]
+    InFile {
+        path: PathBuf,
+        source: Box<AnimError>,
+    },
 
     #[error("track {node}/{track} ({group} group) has no key frames")]
     EmptyTrack {

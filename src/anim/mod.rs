@@ -23,7 +23,7 @@ mod tests;
 
 pub use animation::{
     Animation, BoneTransform, IgnoredTrack, MaterialKeys, MaterialParam, MaterialTrack,
-    MaterialValue, TransformTrack, VisibilityTrack,
+    MaterialValue, TransformTrack, VisibilityTrack, MAX_WHOLE_FRAMES,
 };
 pub use error::AnimError;
 pub use pose::{Pose, Skeleton};

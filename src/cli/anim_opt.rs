@@ -9,9 +9,12 @@
 //!   without `--frames`) at `--fps` (default 60, the game's rate); OUT is a file for one model,
 //!   a directory for a batch (`NAME.gif` / `NAME.png`).
 //!
-//! A frame outside the animation is clamped to it with a warning. A nuanmb that cannot be
+//! `--frame N` outside the animation is clamped to it with a warning; `--frames` writes only
+//! the frames the animation has (one warning with the range, an error when there are none);
+//! the whole animation is refused beyond [`MAX_WHOLE_FRAMES`] (pass `--frames`). A nuanmb that cannot be
 //! read is reported with its path; each model then renders once in its bind pose (to the
 //! first frame's file) and the exit code is 1.
+use crate::anim::MAX_WHOLE_FRAMES;
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -158,23 +161,88 @@ impl AnimArgs {
         }
     }
 
-    /// The frames to render of an animation whose last frame is `final_frame` (`None`: no
-    /// readable animation, one bind-pose image).
-    pub fn frames(&self, final_frame: Option<f32>) -> Vec<f32> {
-        let Some(last) = final_frame else {
-            return vec![0.0];
+    /// The frames to render of `anim` (its file and last frame; `None`: no readable
+    /// animation, one bind-pose image). `--frames` keeps the frames the animation has and
+    /// warns once about the rest; the whole animation (`--gif`/`--apng` alone) is refused
+    /// beyond [`MAX_WHOLE_FRAMES`]. The error names the nuanmb.
+    pub fn frames(&self, anim: Option<(&Path, f32)>) -> Result<FramePlan, String> {
+        let Some((path, last)) = anim else {
+            return Ok(FramePlan::one(0.0));
         };
         match (self.frames, self.frame) {
-            (Some(r), _) => r.frames(),
-            (None, Some(f)) => vec![f],
-            (None, None) if self.animated_output().is_some() => FrameRange {
-                start: 0.0,
-                end: last.max(0.0),
-                step: 1.0,
+            (Some(r), _) => r.within(path, last),
+            (None, Some(f)) => Ok(FramePlan::one(f)),
+            (None, None) if self.animated_output().is_some() => {
+                let count = last.max(0.0) as f64 + 1.0;
+                if count > MAX_WHOLE_FRAMES as f64 {
+                    return Err(format!(
+                        "{}: the final frame index is {last} ({count} frames); the whole \
+                         animation is rendered up to {MAX_WHOLE_FRAMES} frames: pass --frames \
+                         A..B for the part you want",
+                        path.display()
+                    ));
+                }
+                Ok(FramePlan {
+                    frames: FrameRange {
+                        start: 0.0,
+                        end: last.max(0.0),
+                        step: 1.0,
+                    }
+                    .frames(),
+                    warning: None,
+                })
             }
-            .frames(),
-            (None, None) => vec![0.0],
+            (None, None) => Ok(FramePlan::one(0.0)),
         }
+    }
+}
+
+/// The frames one run renders, and a warning about frames `--frames` asked for that the
+/// animation does not have (said once, not per frame).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FramePlan {
+    pub frames: Vec<f32>,
+    pub warning: Option<String>,
+}
+
+impl FramePlan {
+    fn one(frame: f32) -> Self {
+        FramePlan {
+            frames: vec![frame],
+            warning: None,
+        }
+    }
+}
+
+impl FrameRange {
+    /// The range's frames inside `[0, last]` (within a thousandth of a frame); an error when
+    /// none is.
+    fn within(&self, path: &Path, last: f32) -> Result<FramePlan, String> {
+        let all = self.frames();
+        let asked = all.len();
+        let frames: Vec<f32> = all
+            .into_iter()
+            .filter(|f| (0.0..=last + 1e-3).contains(f))
+            .collect();
+        let range = format!("{}..{}:{}", self.start, self.end, self.step);
+        if frames.is_empty() {
+            return Err(format!(
+                "{}: --frames {range} asks for none of the animation's frames (0..{last})",
+                path.display()
+            ));
+        }
+        let warning = (frames.len() < asked).then(|| {
+            format!(
+                "{}: the animation has frames 0..{last}; --frames {range} writes the {} that \
+                 exist ({} to {}), {} past its end are left out",
+                path.display(),
+                frames.len(),
+                frames[0],
+                frames[frames.len() - 1],
+                asked - frames.len()
+            )
+        });
+        Ok(FramePlan { frames, warning })
     }
 }
 

@@ -30,16 +30,31 @@ impl log::Log for BarLogger {
     }
 }
 
-/// Installs the logger; `RUST_LOG` wins over `verbose` when set.
+/// Installs the logger; `RUST_LOG` wins over `verbose` when set. Plain runs print a line as
+/// `warning: …` / `error: …`, the format of the CLI's own error lines ([`error_line`]);
+/// timestamps and module paths only with `-v` or `RUST_LOG`.
 pub fn init(verbose: u8) {
     let default = match verbose {
         0 => "warn",
         1 => "warn,smush_viewer=debug",
         _ => "debug",
     };
-    let logger =
-        env_logger::Builder::from_env(env_logger::Env::default().default_filter_or(default))
-            .build();
+    let mut builder =
+        env_logger::Builder::from_env(env_logger::Env::default().default_filter_or(default));
+    if verbose == 0 && std::env::var_os("RUST_LOG").is_none() {
+        builder.format(|buf, record| {
+            use std::io::Write;
+            let level = match record.level() {
+                log::Level::Error => "error",
+                log::Level::Warn => "warning",
+                log::Level::Info => "info",
+                log::Level::Debug => "debug",
+                log::Level::Trace => "trace",
+            };
+            writeln!(buf, "{level}: {}", record.args())
+        });
+    }
+    let logger = builder.build();
     let max = logger.filter();
     if log::set_boxed_logger(Box::new(BarLogger { inner: logger })).is_ok() {
         log::set_max_level(max);

@@ -67,6 +67,26 @@ fn run_checked(mut args: RenderArgs) -> Result<i32, CliError> {
         },
         None => None,
     };
+    // Which frames, decided before the GPU starts: an absurd final frame or a range the
+    // animation lacks is refused here, not after minutes of rendering (or an abort).
+    let plan = args.animation.frames(
+        animation
+            .as_ref()
+            .zip(args.animation.anim.as_deref())
+            .map(|(a, path)| (path, a.final_frame)),
+    );
+    let frames = match plan {
+        Ok(plan) => {
+            if let Some(w) = &plan.warning {
+                log::warn!("{w}");
+            }
+            plan.frames
+        }
+        Err(e) => {
+            error_line(&e);
+            return Ok(1);
+        }
+    };
     for (path, e) in &failed {
         error_line(e);
         manifest.write(&Record {
@@ -80,9 +100,6 @@ fn run_checked(mut args: RenderArgs) -> Result<i32, CliError> {
     }
     let mut renderer = make_renderer(&mut args)?;
     let started = Instant::now();
-    let frames = args
-        .animation
-        .frames(animation.as_ref().map(|a| a.final_frame));
     let work = Work {
         args: &args,
         animation: animation.as_ref(),

@@ -4,7 +4,7 @@
 //! overshoots; an influence of a bone the skeleton lacks does not move its vertices; a track
 //! naming nothing animates nothing).
 use super::check::{CheckReport, Severity};
-use crate::anim::{visibility_key, Animation, Skeleton, MAX_INFLUENCES};
+use crate::anim::{visibility_key, Animation, Skeleton, MAX_INFLUENCES, MAX_WHOLE_FRAMES};
 use crate::load::model_folder::{ModelFolder, HLPB_FILE, MESH_FILE, SKEL_FILE};
 use std::path::Path;
 
@@ -134,6 +134,24 @@ pub fn check_animation(folder: &ModelFolder, path: &Path, r: &mut CheckReport) {
             return;
         }
     };
+    if anim.is_absurdly_long() {
+        r.push(
+            Severity::Warning,
+            "anim-absurd-length",
+            path,
+            "",
+            format!(
+                "the final frame index is {} ({} frames at 60 fps is {:.0} minutes): longer than \
+                 any motion the game plays, so the header is likely damaged; render --gif/--apng \
+                 refuse the whole animation beyond {MAX_WHOLE_FRAMES} frames",
+                anim.final_frame,
+                anim.frame_count(),
+                anim.frame_count() / 3600.0
+            ),
+            "set final_frame_index to the last key frame (ssbh_editor or ssbh_data_json), or \
+             render a part with --frames A..B",
+        );
+    }
     if let Some(skel) = folder.skel.as_ref().and_then(|s| Skeleton::new(s).ok()) {
         let missing = skel.missing_bones(&anim);
         if !missing.is_empty() {

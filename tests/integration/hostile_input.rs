@@ -228,3 +228,135 @@ fn sockets_and_streams_for_many_images_are_refused_before_any_work() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("--frames"), "{}", stderr(&o));
 }
+
+/// The sample animated model (0..2) and copies of its nuanmb with other final frame indices.
+fn animated(name: &str, finals: &[f32]) -> (PathBuf, PathBuf, Vec<PathBuf>) {
+    use smush_viewer::load::sample_animated::{sample_animation, write_animated};
+    let dir = temp_dir(name);
+    let model = dir.join("model");
+    let anim = write_animated(&model).unwrap();
+    let copies = finals
+        .iter()
+        .map(|&f| {
+            let mut data = sample_animation();
+            data.final_frame_index = f;
+            let path = dir.join(format!("final_{f}.nuanmb"));
+            data.write_to_file(&path).unwrap();
+            path
+        })
+        .collect();
+    (model, anim, copies)
+}
+
+fn render_anim(model: &Path, anim: &Path, extra: &[&str]) -> Output {
+    let mut cmd = bin();
+    cmd.arg("render")
+        .args(SMALL)
+        .args(["--msaa", "1", "--quiet"])
+        .arg(model)
+        .arg("--anim")
+        .arg(anim)
+        .args(extra);
+    run_within(cmd, LIMIT)
+}
+
+// Before the fix 1e9 allocated 40 GB and aborted (exit 134), 1e5 and 1e7 ran for ever and 1e30
+// wrapped the frame count to 0 ("the model is outside the view").
+#[test]
+fn an_absurd_final_frame_is_refused_naming_the_nuanmb() {
+    let (model, _, copies) = animated("absurd_final", &[1e5, 1e9, 1e30]);
+    let out = model.parent().unwrap().join("out");
+    for anim in &copies {
+        let name = anim.file_name().unwrap().to_string_lossy().into_owned();
+        for (flag, file) in [("--gif", "a.gif"), ("--apng", "a.png")] {
+            let target = out.join(file);
+            let o = render_anim(&model, anim, &[flag, target.to_str().unwrap()]);
+            let err = stderr(&o);
+            assert_eq!(o.status.code(), Some(1), "{name} {flag}: {err}");
+            assert!(err.contains(&name) && err.contains("--frames"), "{err}");
+            assert!(!err.contains("outside the view"), "{err}");
+            assert!(!target.exists(), "{name} {flag} wrote {}", target.display());
+        }
+        // A part of it still renders.
+        let target = out.join("part.gif");
+        let o = render_anim(
+            &model,
+            anim,
+            &["--frames", "0..1", "--gif", target.to_str().unwrap()],
+        );
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        assert!(target.exists());
+        let _ = std::fs::remove_file(&target);
+    }
+    // `check --anim` reports it.
+    let o = bin()
+        .args(["check"])
+        .arg(&model)
+        .arg("--anim")
+        .arg(&copies[1])
+        .output()
+        .unwrap();
+    let report = String::from_utf8_lossy(&o.stdout);
+    assert!(report.contains("anim-absurd-length"), "{report}");
+}
+
+#[test]
+fn an_infinite_final_frame_is_named() {
+    let (model, _, copies) = animated("infinite_final", &[f32::INFINITY]);
+    let target = model.parent().unwrap().join("inf.png");
+    let o = render_anim(&model, &copies[0], &["-o", target.to_str().unwrap()]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("final_inf.nuanmb") && err.contains("inf"),
+        "{err}"
+    );
+}
+
+// Before the fix 0..100 on a 0..2 animation wrote 101 PNGs, 98 of them copies of the last
+// frame, and listed all 98 clamped frame numbers.
+#[test]
+fn frames_past_the_end_are_left_out_with_one_warning() {
+    let (model, anim, _) = animated("frames_past_end", &[]);
+    let out = model.parent().unwrap().join("frames");
+    let o = render_anim(
+        &model,
+        &anim,
+        &[
+            "--frames",
+            "0..100",
+            "-o",
+            out.join("f.png").to_str().unwrap(),
+        ],
+    );
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    let mut written: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    written.sort();
+    assert_eq!(written, ["f_0000.png", "f_0001.png", "f_0002.png"]);
+    let warnings: Vec<&str> = err.lines().filter(|l| l.contains("warning")).collect();
+    assert_eq!(warnings.len(), 1, "{err}");
+    assert!(
+        warnings[0].contains("0..100") && warnings[0].contains("98"),
+        "{err}"
+    );
+    // None of the range exists: an error, nothing written.
+    let late = model.parent().unwrap().join("late");
+    let o = render_anim(
+        &model,
+        &anim,
+        &[
+            "--frames",
+            "5..9",
+            "-o",
+            late.join("f.png").to_str().unwrap(),
+        ],
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("none"), "{}", stderr(&o));
+    assert!(!late.exists());
+}
