@@ -100,23 +100,83 @@ pub fn write_image(img: &image::RgbaImage, path: &Path) -> crate::Result<()> {
     crate::load::save::replace_atomic_unsynced(path, &bytes.into_inner())
 }
 
-/// Encodes `frames` as one animated GIF (`gif`) or APNG at `fps` and writes it atomically.
-/// GIF keeps 256 colours a frame and 1-bit transparency (the `gif` crate's quantiser); APNG
-/// is lossless RGBA.
-pub fn write_animation(
-    frames: &[image::RgbaImage],
+/// What the renderer hands the writer next ([`write_sequence`]).
+pub enum Next {
+    Frame(image::RgbaImage),
+    /// The job's last frame was sent.
+    End,
+    /// The job failed while rendering: nothing more comes, and nothing half-made is kept.
+    Abort,
+}
+
+/// How one job's frames become files.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SequenceFiles {
+    /// One image at the job's path.
+    One,
+    /// `NAME_0000.png`, `NAME_0001.png`, … ([`super::anim_opt::numbered`]).
+    Numbered,
+    Gif,
+    Apng,
+}
+
+/// How [`write_sequence`] ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Finished {
+    Written,
+    /// [`Next::Abort`] came: a GIF/APNG in the making is removed; numbered images already
+    /// written stay (each is a whole frame).
+    Aborted,
+}
+
+/// Writes one job's `count` frames to `path` as they come from `next`: each numbered image
+/// when it arrives (atomically), GIF/APNG frames straight into the encoder and a temporary
+/// file renamed into place at the end, so memory does not grow with the frame count and a
+/// kill leaves whole files only. GIF keeps 256 colours a frame and 1-bit transparency (the
+/// `gif` crate's quantiser); APNG is lossless RGBA. On an error the caller drains the rest of
+/// the job's frames.
+pub fn write_sequence(
+    files: SequenceFiles,
     path: &Path,
+    count: usize,
     fps: f32,
-    gif: bool,
-) -> crate::Result<()> {
-    create_parent(path)?;
-    let bytes = if gif {
-        encode_gif(frames, fps)
-    } else {
-        encode_apng(frames, fps)
+    next: &mut dyn FnMut() -> Next,
+) -> crate::Result<Finished> {
+    match files {
+        SequenceFiles::One | SequenceFiles::Numbered => {
+            let mut index = 0;
+            loop {
+                match next() {
+                    Next::Frame(img) => {
+                        let out = match files {
+                            SequenceFiles::Numbered => super::anim_opt::numbered(path, index),
+                            _ if index == 0 => path.to_path_buf(),
+                            // One image asked for: later frames have nowhere to go.
+                            _ => continue,
+                        };
+                        write_image(&img, &out)?;
+                        index += 1;
+                    }
+                    Next::End => return Ok(Finished::Written),
+                    Next::Abort => return Ok(Finished::Aborted),
+                }
+            }
+        }
+        SequenceFiles::Gif | SequenceFiles::Apng => {
+            create_parent(path)?;
+            let mut file = crate::load::save::StreamingFile::create(path)?;
+            let encoded = if files == SequenceFiles::Gif {
+                stream_gif(&mut file, fps, next)
+            } else {
+                stream_apng(&mut file, count, fps, next)
+            };
+            match encoded.map_err(|e| crate::error::Error::file(path, e))? {
+                Finished::Written => file.commit().map(|()| Finished::Written),
+                // Dropping the file removes the temporary one.
+                Finished::Aborted => Ok(Finished::Aborted),
+            }
+        }
     }
-    .map_err(|e| crate::error::Error::file(path, e))?;
-    crate::load::save::replace_atomic_unsynced(path, &bytes)
 }
 
 /// Creates the folder `path` goes into, when it has one.
@@ -127,60 +187,79 @@ fn create_parent(path: &Path) -> crate::Result<()> {
     Ok(())
 }
 
-fn encode_gif(frames: &[image::RgbaImage], fps: f32) -> Result<Vec<u8>, String> {
-    let mut bytes = Vec::new();
-    {
-        let mut encoder = image::codecs::gif::GifEncoder::new_with_speed(&mut bytes, 10);
-        encoder
-            .set_repeat(image::codecs::gif::Repeat::Infinite)
-            .map_err(|e| e.to_string())?;
-        // GIF delays are in hundredths of a second: 60 fps rounds to 2/100 s (50 fps), the
-        // closest a GIF can play.
-        // (image would truncate 16.7 ms to 1/100 s, i.e. 100 fps: round to whole hundredths.)
-        let hundredths = (100.0 / fps).round().max(1.0) as u32;
-        let delay = image::Delay::from_numer_denom_ms(hundredths * 10, 1);
-        for f in frames {
-            encoder
-                .encode_frame(image::Frame::from_parts(f.clone(), 0, 0, delay))
-                .map_err(|e| e.to_string())?;
+fn stream_gif(
+    out: &mut dyn std::io::Write,
+    fps: f32,
+    next: &mut dyn FnMut() -> Next,
+) -> Result<Finished, String> {
+    let mut encoder = image::codecs::gif::GifEncoder::new_with_speed(out, 10);
+    encoder
+        .set_repeat(image::codecs::gif::Repeat::Infinite)
+        .map_err(|e| e.to_string())?;
+    // GIF delays are in hundredths of a second: 60 fps rounds to 2/100 s (50 fps), the
+    // closest a GIF can play.
+    // (image would truncate 16.7 ms to 1/100 s, i.e. 100 fps: round to whole hundredths.)
+    let hundredths = (100.0 / fps).round().max(1.0) as u32;
+    let delay = image::Delay::from_numer_denom_ms(hundredths * 10, 1);
+    loop {
+        match next() {
+            Next::Frame(f) => encoder
+                .encode_frame(image::Frame::from_parts(f, 0, 0, delay))
+                .map_err(|e| e.to_string())?,
+            // Dropping the encoder writes the GIF trailer.
+            Next::End => return Ok(Finished::Written),
+            Next::Abort => return Ok(Finished::Aborted),
         }
     }
-    Ok(bytes)
 }
 
-fn encode_apng(frames: &[image::RgbaImage], fps: f32) -> Result<Vec<u8>, String> {
-    let Some(first) = frames.first() else {
-        return Err("no frames to write".to_string());
+fn stream_apng(
+    out: &mut dyn std::io::Write,
+    count: usize,
+    fps: f32,
+    next: &mut dyn FnMut() -> Next,
+) -> Result<Finished, String> {
+    let first = match next() {
+        Next::Frame(f) => f,
+        Next::End => return Err("no frames to write".to_string()),
+        Next::Abort => return Ok(Finished::Aborted),
     };
-    let mut bytes = Vec::new();
-    {
-        let mut encoder = png::Encoder::new(&mut bytes, first.width(), first.height());
-        encoder.set_color(png::ColorType::Rgba);
-        encoder.set_depth(png::BitDepth::Eight);
-        encoder
-            .set_animated(frames.len() as u32, 0)
-            .map_err(|e| e.to_string())?;
-        // The delay is num/den seconds: 1/fps exactly for whole fps (at most 1000, a u16),
-        // else to a hundredth of a frame.
-        let (num, den) = if fps.fract() == 0.0 {
-            (1, fps as u16)
-        } else if fps * 100.0 <= f32::from(u16::MAX) {
-            (100, (fps * 100.0).round() as u16)
-        } else {
-            (1, fps.round() as u16)
-        };
-        encoder
-            .set_frame_delay(num, den.max(1))
-            .map_err(|e| e.to_string())?;
-        let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
-        for f in frames {
-            writer
+    let mut encoder = png::Encoder::new(out, first.width(), first.height());
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    // APNG declares its frame count up front: the caller sends exactly `count` frames.
+    let frames = u32::try_from(count).map_err(|_| format!("{count} frames are too many"))?;
+    encoder
+        .set_animated(frames.max(1), 0)
+        .map_err(|e| e.to_string())?;
+    // The delay is num/den seconds: 1/fps exactly for whole fps (at most 1000, a u16),
+    // else to a hundredth of a frame.
+    let (num, den) = if fps.fract() == 0.0 {
+        (1, fps as u16)
+    } else if fps * 100.0 <= f32::from(u16::MAX) {
+        (100, (fps * 100.0).round() as u16)
+    } else {
+        (1, fps.round() as u16)
+    };
+    encoder
+        .set_frame_delay(num, den.max(1))
+        .map_err(|e| e.to_string())?;
+    let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
+    writer
+        .write_image_data(first.as_raw())
+        .map_err(|e| e.to_string())?;
+    drop(first);
+    loop {
+        match next() {
+            Next::Frame(f) => writer
                 .write_image_data(f.as_raw())
-                .map_err(|e| e.to_string())?;
+                .map_err(|e| e.to_string())?,
+            Next::End => break,
+            Next::Abort => return Ok(Finished::Aborted),
         }
-        writer.finish().map_err(|e| e.to_string())?;
     }
-    Ok(bytes)
+    writer.finish().map_err(|e| e.to_string())?;
+    Ok(Finished::Written)
 }
 
 #[cfg(test)]

@@ -4,10 +4,11 @@
 //! for file reading, BC deswizzling or PNG encoding. At most one scene is read ahead and two
 //! finished jobs wait to be written; results come back in input order, so the manifest, the
 //! error lines and the exit code are what a sequential run gives.
-use super::anim_opt::{self, Sequence};
+use super::anim_opt::Sequence;
 use super::batch::{Manifest, Record};
 use super::error::CliError;
 use super::logging::error_line;
+use super::output::{write_sequence, Next, SequenceFiles};
 use crate::load::error::catch_panic;
 use crate::scene::Scene;
 use std::path::{Path, PathBuf};
@@ -18,15 +19,22 @@ use std::thread::Scope;
 #[derive(Debug, Clone, Copy)]
 pub struct WriteSpec {
     pub sequence: Sequence,
-    /// An animation was read: `--frames` writes numbered files.
-    pub animated: bool,
     pub fps: f32,
 }
 
-/// One job's images and where they go.
-pub struct WriteJob {
-    pub images: Vec<image::RgbaImage>,
-    pub out: PathBuf,
+/// What the render loop sends the writer: per job `Start`, its frames as they are read back,
+/// then `End` (the writer sends back the job's result) or `Abort` (the job failed while
+/// rendering; no result comes back for it). The channel holds two messages, so at most a few
+/// frames are in memory whatever the frame count.
+pub enum WriteMsg {
+    Start {
+        out: PathBuf,
+        /// How many frames follow (an APNG declares it up front).
+        frames: usize,
+    },
+    Frame(image::RgbaImage),
+    End,
+    Abort,
 }
 
 /// Reads every input of `inputs` in order on a thread of `scope`, one ahead of the receiver;
@@ -52,51 +60,82 @@ where
     receive
 }
 
-/// Writes each [`WriteJob`] sent to it on a thread of `scope`, in order, and sends back each
-/// one's result. Dropping the sender ends the thread after the jobs already sent.
+/// Writes each job sent to it ([`WriteMsg`]) on a thread of `scope`, in order, frame by frame
+/// as the frames come, and sends back each finished job's result. Dropping the sender ends
+/// the thread after the messages already sent.
 pub fn writer<'scope, 'env>(
     scope: &'scope Scope<'scope, 'env>,
     spec: WriteSpec,
-) -> (SyncSender<WriteJob>, Receiver<crate::Result<()>>) {
-    let (send_job, jobs) = mpsc::sync_channel::<WriteJob>(2);
+) -> (SyncSender<WriteMsg>, Receiver<crate::Result<()>>) {
+    let (send_msg, messages) = mpsc::sync_channel::<WriteMsg>(2);
     let (send_result, results) = mpsc::channel();
     scope.spawn(move || {
-        for job in jobs {
-            let result = catch_panic(&job.out, "writing", || write(&job, spec));
+        let mut messages = messages.into_iter();
+        while let Some(msg) = messages.next() {
+            let WriteMsg::Start { out, frames } = msg else {
+                // Frames of a job whose start was lost: nothing to write them to.
+                continue;
+            };
+            let mut job = JobFrames {
+                messages: &mut messages,
+                ended: None,
+            };
+            let result = catch_panic(&out, "writing", || {
+                write_sequence(files(spec), &out, frames, spec.fps, &mut || job.next())
+            });
+            // An error left frames unread: skip to the job's end so the next job starts clean.
+            while job.ended.is_none() {
+                job.next();
+            }
+            let ended = job.ended;
+            let result = match (result, ended) {
+                (_, Some(false)) => continue,
+                (Ok(_), _) => Ok(()),
+                (Err(e), _) => Err(e),
+            };
             if send_result.send(result).is_err() {
                 return;
             }
         }
     });
-    (send_job, results)
+    (send_msg, results)
 }
 
-/// One job's files: a GIF or APNG of every frame, numbered PNGs, or one PNG.
-pub fn write(job: &WriteJob, spec: WriteSpec) -> crate::Result<()> {
-    let images = &job.images;
+/// How a job is written under `spec`.
+fn files(spec: WriteSpec) -> SequenceFiles {
     match spec.sequence {
-        Sequence::Gif | Sequence::Apng => super::output::write_animation(
-            images,
-            &job.out,
-            spec.fps,
-            spec.sequence == Sequence::Gif,
-        ),
-        Sequence::Images { numbered } if numbered && spec.animated => {
-            images.iter().enumerate().try_for_each(|(i, img)| {
-                super::output::write_image(img, &anim_opt::numbered(&job.out, i))
-            })
+        Sequence::Gif => SequenceFiles::Gif,
+        Sequence::Apng => SequenceFiles::Apng,
+        // Numbered also when the animation could not be read (one bind-pose frame, to the
+        // first frame's file).
+        Sequence::Images { numbered: true } => SequenceFiles::Numbered,
+        Sequence::Images { numbered: false } => SequenceFiles::One,
+    }
+}
+
+/// One job's messages, up to its End or Abort (`ended`: which came, `true` for End).
+struct JobFrames<'a> {
+    messages: &'a mut std::sync::mpsc::IntoIter<WriteMsg>,
+    ended: Option<bool>,
+}
+
+impl JobFrames<'_> {
+    fn next(&mut self) -> Next {
+        if let Some(end) = self.ended {
+            return if end { Next::End } else { Next::Abort };
         }
-        // One image (also a --frames run whose animation could not be read: the bind pose,
-        // to the first frame's file).
-        Sequence::Images { numbered } => {
-            let out = if numbered {
-                anim_opt::numbered(&job.out, 0)
-            } else {
-                job.out.clone()
-            };
-            images
-                .first()
-                .map_or(Ok(()), |img| super::output::write_image(img, &out))
+        match self.messages.next() {
+            Some(WriteMsg::Frame(img)) => Next::Frame(img),
+            Some(WriteMsg::End) => {
+                self.ended = Some(true);
+                Next::End
+            }
+            // A new job's start cannot come before this one's end; treat it (and a closed
+            // channel) as an abort.
+            Some(WriteMsg::Abort | WriteMsg::Start { .. }) | None => {
+                self.ended = Some(false);
+                Next::Abort
+            }
         }
     }
 }

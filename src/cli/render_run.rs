@@ -6,7 +6,7 @@ use super::batch::{self, Input, Manifest, Record};
 use super::error::CliError;
 use super::logging::error_line;
 use super::output::{self, Output};
-use super::pipeline::{self, Outcomes, Pending, WriteJob, WriteSpec};
+use super::pipeline::{self, Outcomes, Pending, WriteMsg, WriteSpec};
 use super::render_cmd::{camera_for, output_name, settings_for, RenderArgs};
 use crate::anim::Animation;
 use crate::error::Error;
@@ -242,7 +242,6 @@ fn render_jobs(
     let args = work.args;
     let spec = WriteSpec {
         sequence: work.sequence,
-        animated: work.animation.is_some(),
         fps: args.animation.fps,
     };
     // Reading the next input and writing the last images overlap the GPU's work
@@ -275,21 +274,36 @@ fn render_jobs(
                         first.display()
                     ),
                 )),
-                None => {
-                    scene.and_then(|scene| render_job(renderer, work, job, &scene, bar.as_ref()))
-                }
+                None => scene.and_then(|scene| {
+                    // Each frame goes to the writer as it is read back (cli/pipeline.rs).
+                    let stopped = |_| Error::file(name, "the writing thread stopped".to_string());
+                    let frames = if work.animation.is_some() {
+                        work.frames.len()
+                    } else {
+                        1
+                    };
+                    to_writer
+                        .send(WriteMsg::Start {
+                            out: job.out.clone(),
+                            frames,
+                        })
+                        .map_err(stopped)?;
+                    let rendered =
+                        render_job(renderer, work, job, &scene, bar.as_ref(), &mut |img| {
+                            to_writer.send(WriteMsg::Frame(img)).map_err(stopped)
+                        });
+                    match rendered {
+                        Ok(()) => to_writer.send(WriteMsg::End).map_err(stopped),
+                        Err(e) => {
+                            // Nothing half-made is kept; no result comes back for it.
+                            let _ = to_writer.send(WriteMsg::Abort);
+                            Err(e)
+                        }
+                    }
+                }),
             };
-            // `None`: sent to the writer, whose result decides.
-            let error = match result {
-                Ok(images) => to_writer
-                    .send(WriteJob {
-                        images,
-                        out: job.out.clone(),
-                    })
-                    .err()
-                    .map(|_| "the writing thread stopped".to_string()),
-                Err(e) => Some(e.to_string()),
-            };
+            // `None`: the writer has the job, and its result decides.
+            let error = result.err().map(|e| e.to_string());
             outcomes.pending.push_back(Pending {
                 name,
                 out: &job.out,
@@ -324,30 +338,46 @@ fn progress_bar(len: usize) -> indicatif::ProgressBar {
 }
 
 /// Renders one job's scene (every frame of it); a panic anywhere in it is this job's error.
-/// Its images go to the writer.
+/// Each image goes to `emit` as it is read back. An image of one flat colour is an error (the
+/// model is outside the view): for one image before it is written, for a sequence when every
+/// frame was (the numbered files already written stay; a GIF/APNG is not kept).
 fn render_job(
     renderer: &mut Renderer,
     work: &Work,
     job: &Job,
     scene: &Scene,
     bar: Option<&indicatif::ProgressBar>,
-) -> crate::Result<Vec<image::RgbaImage>> {
+    emit: &mut dyn FnMut(image::RgbaImage) -> crate::Result<()>,
+) -> crate::Result<()> {
     // Errors another input left behind are not this one's.
     renderer.context().clear_errors();
     let subject = job.input.as_deref().unwrap_or(Path::new("demo"));
-    let images = catch_panic(subject, "rendering", || {
-        render_scene(renderer, scene, work, bar)
-    })?;
-    if images.iter().all(is_blank) {
-        return Err(load::LoadError::NothingToDraw {
+    let outside = || -> Error {
+        load::LoadError::NothingToDraw {
             path: subject.to_path_buf(),
             reason: "the image is one flat colour: the model is outside the view (check \
                      --camera, --target and --fov)"
                 .to_string(),
         }
-        .into());
+        .into()
+    };
+    let one = work.animation.is_none() || work.frames.len() == 1;
+    let mut all_blank = true;
+    let mut checked = |img: image::RgbaImage| {
+        let blank = is_blank(&img);
+        all_blank &= blank;
+        if one && blank {
+            return Err(outside());
+        }
+        emit(img)
+    };
+    catch_panic(subject, "rendering", || {
+        render_scene(renderer, scene, work, bar, &mut checked)
+    })?;
+    if all_blank {
+        return Err(outside());
     }
-    Ok(images)
+    Ok(())
 }
 
 /// `--light-set` over every mesh (a folder's default otherwise: `LightSet::for_folder`).
@@ -387,7 +417,8 @@ fn render_scene(
     scene: &Scene,
     work: &Work,
     bar: Option<&indicatif::ProgressBar>,
-) -> crate::Result<Vec<image::RgbaImage>> {
+    emit: &mut dyn FnMut(image::RgbaImage) -> crate::Result<()>,
+) -> crate::Result<()> {
     let args = work.args;
     let mut gpu = renderer.upload_scene(scene);
     for w in scene.warnings.iter().chain(gpu.warnings.iter()) {
@@ -401,28 +432,30 @@ fn render_scene(
         if let Some(b) = bar {
             b.inc(1);
         }
+        emit(image)?;
         if let Some(timing) = args.profile {
             super::profile::print_profile(renderer, &scene.name, &gpu, &camera, &settings, timing)?;
         }
-        return Ok(vec![image]);
+        return Ok(());
     };
     let bound = BoundAnimation::new(animation.clone(), scene, &gpu);
     for w in &bound.warnings {
         log::warn!("{}: {w}", scene.name);
     }
-    let mut images = Vec::with_capacity(work.frames.len());
     let mut clamped = Vec::new();
     for &frame in work.frames {
         let time = renderer.apply_frame(&mut gpu, scene, &bound, frame);
         if time.clamped {
             clamped.push(frame);
         }
-        images.push(renderer.render(&gpu, &camera, &settings)?);
+        let image = renderer.render(&gpu, &camera, &settings)?;
+        // A validation error stops the sequence at the frame it hit (not after all of them).
+        renderer.context().check_errors()?;
+        emit(image)?;
         if let Some(b) = bar {
             b.inc(1);
         }
     }
-    renderer.context().check_errors()?;
     if !clamped.is_empty() {
         log::warn!(
             "{}: frame{} {} outside the animation (0..{}): clamped",
@@ -439,7 +472,7 @@ fn render_scene(
     if let Some(timing) = args.profile {
         super::profile::print_profile(renderer, &scene.name, &gpu, &camera, &settings, timing)?;
     }
-    Ok(images)
+    Ok(())
 }
 
 /// Every pixel the same: nothing of the model reached the image.

@@ -284,3 +284,122 @@ fn renamed(label: &str, renames: &[(String, String)]) -> String {
         .map(|(_, new)| new.clone())
         .unwrap_or_else(|| label.to_string())
 }
+
+/// A file written as it is made (an animation's frames as they are rendered), kill-safe like
+/// [`replace_atomic_unsynced`]: the bytes go to a temporary file beside the target, renamed
+/// over it by [`StreamingFile::commit`]; dropped without a commit, the temporary file is
+/// removed and the target untouched. A stream target ([`Target::Stdout`], [`Target::Stream`])
+/// is written straight through.
+pub struct StreamingFile {
+    sink: Sink,
+    path: PathBuf,
+}
+
+enum Sink {
+    Temp {
+        file: std::io::BufWriter<std::fs::File>,
+        tmp: PathBuf,
+        perms: Option<std::fs::Permissions>,
+        /// Set once renamed into place (or removed).
+        done: bool,
+    },
+    Stream(std::io::BufWriter<std::fs::File>),
+    Stdout(std::io::Stdout),
+}
+
+impl StreamingFile {
+    /// Opens the temporary file (or the stream) for `path`.
+    pub fn create(path: &Path) -> Result<StreamingFile> {
+        let target = Target::of(path);
+        if let Some(reason) = target.refusal() {
+            return Err(Error::file(path, reason));
+        }
+        let sink = match target {
+            Target::Stdout => Sink::Stdout(std::io::stdout()),
+            Target::Stream => std::fs::OpenOptions::new()
+                .write(true)
+                .open(path)
+                .map(|f| Sink::Stream(std::io::BufWriter::new(f)))
+                .map_err(|e| Error::file(path, format!("cannot write: {e}")))?,
+            _ => {
+                let real = resolve(path);
+                let perms = std::fs::metadata(&real).ok().map(|m| m.permissions());
+                let dir = parent_dir(&real);
+                let name = real.file_name().unwrap_or_default().to_string_lossy();
+                let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+                let file = std::fs::File::create(&tmp).map_err(|e| {
+                    Error::file(
+                        path,
+                        format!("cannot create a file in {}: {e}", dir.display()),
+                    )
+                })?;
+                return Ok(StreamingFile {
+                    sink: Sink::Temp {
+                        file: std::io::BufWriter::new(file),
+                        tmp,
+                        perms,
+                        done: false,
+                    },
+                    path: real,
+                });
+            }
+        };
+        Ok(StreamingFile {
+            sink,
+            path: path.to_path_buf(),
+        })
+    }
+
+    /// Flushes and puts the file in place (the rename), or flushes the stream.
+    pub fn commit(mut self) -> Result<()> {
+        let path = self.path.clone();
+        let failed = |e: std::io::Error| Error::file(&path, format!("cannot write: {e}"));
+        match &mut self.sink {
+            Sink::Temp {
+                file,
+                tmp,
+                perms,
+                done,
+            } => {
+                file.flush().map_err(failed)?;
+                if let Some(p) = perms {
+                    file.get_ref().set_permissions(p.clone()).map_err(failed)?;
+                }
+                std::fs::rename(&*tmp, &path)
+                    .map_err(|e| Error::file(&path, format!("cannot replace the file: {e}")))?;
+                *done = true;
+                Ok(())
+            }
+            Sink::Stream(f) => f.flush().map_err(failed),
+            Sink::Stdout(out) => out.flush().map_err(failed),
+        }
+    }
+}
+
+impl Write for StreamingFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match &mut self.sink {
+            Sink::Temp { file, .. } => file.write(buf),
+            Sink::Stream(f) => f.write(buf),
+            Sink::Stdout(out) => out.write(buf),
+        }
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        match &mut self.sink {
+            Sink::Temp { file, .. } => file.flush(),
+            Sink::Stream(f) => f.flush(),
+            Sink::Stdout(out) => out.flush(),
+        }
+    }
+}
+
+impl Drop for StreamingFile {
+    fn drop(&mut self) {
+        if let Sink::Temp { tmp, done, .. } = &self.sink {
+            if !*done {
+                let _ = std::fs::remove_file(tmp);
+            }
+        }
+    }
+}

@@ -360,3 +360,93 @@ fn frames_past_the_end_are_left_out_with_one_warning() {
     assert!(stderr(&o).contains("none"), "{}", stderr(&o));
     assert!(!late.exists());
 }
+
+/// Runs `cmd` to its end, sampling the child's peak resident memory (VmHWM, a high-water
+/// mark, so a late sample still sees an earlier peak) and calling `watch` while it runs.
+fn run_sampled(mut cmd: Command, mut watch: impl FnMut()) -> (Output, u64) {
+    let mut child = cmd
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let status = format!("/proc/{}/status", child.id());
+    let started = Instant::now();
+    let mut peak_kb = 0;
+    loop {
+        if let Ok(text) = std::fs::read_to_string(&status) {
+            let hwm = text
+                .lines()
+                .find_map(|l| l.strip_prefix("VmHWM:"))
+                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok());
+            peak_kb = peak_kb.max(hwm.unwrap_or(0));
+        }
+        if child.try_wait().expect("wait").is_some() {
+            return (child.wait_with_output().expect("output"), peak_kb);
+        }
+        watch();
+        assert!(started.elapsed() < LIMIT, "still running after {LIMIT:?}");
+        std::thread::sleep(Duration::from_millis(10));
+    }
+}
+
+// Before the fix every frame of a sequence was held until the last was rendered, then all were
+// encoded and written: 201 frames at 256² peaked ≈ 50 MB above 21 frames, and a kill before
+// the end left no frame at all.
+#[test]
+fn frame_sequences_stream_to_disk_as_they_are_rendered() {
+    let (model, anim, _) = animated("streamed_frames", &[]);
+    let dir = model.parent().unwrap().to_path_buf();
+    let apng = |name: &str, frames: &str| {
+        let mut cmd = bin();
+        cmd.args(["render", "--width", "256", "--height", "256", "--msaa", "1"])
+            .args(["--no-bloom", "--quiet"])
+            .arg(&model)
+            .arg("--anim")
+            .arg(&anim)
+            .args(["--frames", frames, "--apng"])
+            .arg(dir.join(name));
+        let (o, peak) = run_sampled(cmd, || {});
+        assert!(o.status.success(), "{}", stderr(&o));
+        peak
+    };
+    let short = apng("short.png", "0..2:0.1");
+    let long = apng("long.png", "0..2:0.01");
+    // 180 more frames of 256 KB each would be 46 MB; streamed, the peak stays (allowing for
+    // the allocator's and the driver's noise).
+    assert!(
+        long < short + 16 * 1024,
+        "peak {long} kB for 201 frames against {short} kB for 21"
+    );
+    let decoded = image::codecs::png::PngDecoder::new(std::io::BufReader::new(
+        std::fs::File::open(dir.join("long.png")).unwrap(),
+    ))
+    .unwrap();
+    use image::AnimationDecoder;
+    assert_eq!(decoded.apng().unwrap().into_frames().count(), 201);
+
+    // Numbered frames appear while the run is still going.
+    let frames = dir.join("frames");
+    let mut cmd = bin();
+    cmd.arg("render")
+        .args(SMALL)
+        .args(["--msaa", "1", "--no-bloom", "--quiet"])
+        .arg(&model)
+        .arg("--anim")
+        .arg(&anim)
+        .args(["--frames", "0..2:0.01", "-o"])
+        .arg(frames.join("f.png"));
+    let mut seen_while_running = false;
+    let (o, _) = run_sampled(cmd, || {
+        seen_while_running |= frames.join("f_0000.png").exists();
+    });
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        seen_while_running,
+        "the first frame was written only after the run"
+    );
+    assert!(frames.join("f_0200.png").exists());
+    assert_eq!(
+        leftovers(&dir, &["model", "short.png", "long.png", "frames"]),
+        Vec::<PathBuf>::new()
+    );
+}
