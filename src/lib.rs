@@ -9,6 +9,7 @@ pub mod app;
 pub mod cli;
 pub mod error;
 pub mod gpu;
+pub mod limits;
 pub mod load;
 pub mod render;
 pub mod scene;

@@ -217,10 +217,12 @@ pub struct Animation {
 impl Animation {
     /// Reads a `.nuanmb` file.
     pub fn from_file(path: &Path) -> Result<Animation, AnimError> {
-        let data = AnimData::from_file(path).map_err(|e| AnimError::Read {
-            path: path.to_path_buf(),
-            reason: crate::load::error::one_line(&e),
-        })?;
+        let bytes = crate::limits::ANIMATION.read(path)?;
+        let data =
+            AnimData::read(&mut std::io::Cursor::new(bytes)).map_err(|e| AnimError::Read {
+                path: path.to_path_buf(),
+                reason: crate::load::error::one_line(&e),
+            })?;
         Animation::from_data(&data).map_err(|e| AnimError::InFile {
             path: path.to_path_buf(),
             source: Box::new(e),

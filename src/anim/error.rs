@@ -8,6 +8,10 @@ pub enum AnimError {
     #[error("{}: cannot read the animation: {reason}", path.display())]
     Read { path: PathBuf, reason: String },
 
+    /// Not a regular file, or over the size cap ([`crate::limits::ANIMATION`]).
+    #[error(transparent)]
+    Input(#[from] crate::limits::InputError),
+
     #[error("the final frame index {0} is not a finite number at least 0")]
     BadFinalFrame(f32),
 

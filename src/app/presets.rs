@@ -307,17 +307,10 @@ pub fn user_file() -> Option<PathBuf> {
 /// The file is SSBH Editor's format ([`import`]); the editor's first format (a list of
 /// `{name, shader, vectors, …}`) is still read.
 pub fn load_user(path: &std::path::Path) -> Result<Vec<Preset>> {
-    let text = match std::fs::read_to_string(path) {
-        Ok(text) => text,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
-        Err(source) => {
-            return Err(AppError::Io {
-                path: path.to_path_buf(),
-                source,
-            }
-            .into())
-        }
-    };
+    if std::fs::symlink_metadata(path).is_err() {
+        return Ok(Vec::new());
+    }
+    let text = crate::limits::PRESETS.read_text(path)?;
     if let Ok(old) = serde_json::from_str::<Vec<OldPreset>>(&text) {
         return Ok(old.into_iter().map(OldPreset::into_preset).collect());
     }

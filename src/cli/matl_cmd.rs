@@ -37,7 +37,8 @@ fn numatb_path(p: &Path) -> PathBuf {
 
 fn export(input: &Path, output: &Path) -> crate::Result<usize> {
     let path = numatb_path(input);
-    let data = MatlData::from_file(&path).map_err(|e| {
+    let bytes = crate::limits::NUMATB.read(&path)?;
+    let data = MatlData::read(&mut std::io::Cursor::new(bytes)).map_err(|e| {
         Error::file(
             &path,
             format!("cannot read: {}", crate::load::error::one_line(&e)),

@@ -37,6 +37,7 @@ pub fn load(path: &Path) -> Result<Environment> {
             }
         }
         Some("hdr") => {
+            crate::limits::IMAGE.check(path)?;
             let img = image::open(path)
                 .map_err(LoadError::texture(path))?
                 .to_rgba32f();
@@ -54,6 +55,7 @@ pub fn load(path: &Path) -> Result<Environment> {
             }))
         }
         Some("png") | Some("jpg") | Some("jpeg") => {
+            crate::limits::IMAGE.check(path)?;
             let img = image::open(path)
                 .map_err(LoadError::texture(path))?
                 .to_rgba8();

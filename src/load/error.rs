@@ -10,6 +10,9 @@ const MAX_REASON: usize = 240;
 pub enum LoadError {
     #[error("{}: no such file or directory", path.display())]
     NotFound { path: PathBuf },
+    /// Not a regular file, or over its format's size cap ([`crate::limits`]).
+    #[error(transparent)]
+    Input(crate::limits::InputError),
     #[error("{}: {source}", path.display())]
     Io {
         path: PathBuf,
@@ -95,6 +98,7 @@ impl LoadError {
     pub fn path(&self) -> &Path {
         match self {
             LoadError::Builtin { .. } => Path::new(""),
+            LoadError::Input(e) => &e.path,
             LoadError::NotFound { path }
             | LoadError::Io { path, .. }
             | LoadError::Unsupported { path }
@@ -184,6 +188,23 @@ pub fn catch_panic<T>(
             message: one_line(&panic_message(payload.as_ref())),
         }
         .into()),
+    }
+}
+
+impl From<crate::limits::InputError> for LoadError {
+    /// A missing file stays [`LoadError::NotFound`]; the rest is [`LoadError::Input`].
+    fn from(e: crate::limits::InputError) -> Self {
+        if e.missing {
+            LoadError::NotFound { path: e.path }
+        } else {
+            LoadError::Input(e)
+        }
+    }
+}
+
+impl From<crate::limits::InputError> for crate::Error {
+    fn from(e: crate::limits::InputError) -> Self {
+        crate::Error::Load(e.into())
     }
 }
 

@@ -217,9 +217,10 @@ pub fn load(path: &Path) -> Result<TextureData> {
         .and_then(|e| e.to_str())
         .is_some_and(|e| e.eq_ignore_ascii_case("cube"));
     if is_cube {
-        let text = std::fs::read_to_string(path).map_err(LoadError::io(path))?;
+        let text = crate::limits::CUBE_LUT.read_text(path)?;
         Ok(parse_cube(&text).map_err(LoadError::texture(path))?)
     } else {
+        crate::limits::IMAGE.check(path)?;
         let img = image::open(path)
             .map_err(LoadError::texture(path))?
             .to_rgba8();

@@ -219,9 +219,12 @@ pub fn write_json(path: &Path, data: &MatlData) -> Result<()> {
 
 /// Reads an ssbh_data_json material file (non-finite numbers as in [`write_json`]).
 pub fn read_json(path: &Path) -> Result<MatlData> {
-    let text = std::fs::read_to_string(path).map_err(super::LoadError::io(path))?;
-    super::matl_floats::from_str(&text)
-        .map_err(|e| Error::file(path, format!("not an ssbh_data_json material file: {e}")))
+    let text = crate::limits::MATERIAL_JSON.read_text(path)?;
+    super::matl_floats::from_str(&text).map_err(|e| {
+        // serde quotes a bad value whole (a 1 MB string): quote the start of it.
+        let e = crate::limits::excerpt(&e.to_string(), 300);
+        Error::file(path, format!("not an ssbh_data_json material file: {e}"))
+    })
 }
 
 /// Reads a material file and checks its labels ([`check_labels`]): what `matl import` and

@@ -96,6 +96,12 @@ fn read_opt<T>(
             errors.push(Error::file(&path, "empty file (0 bytes)"));
             return None;
         }
+        Ok(m) if m.len() > crate::limits::MODEL_FILE.bytes => {
+            if let Err(e) = crate::limits::MODEL_FILE.check(&path) {
+                errors.push(e.into());
+            }
+            return None;
+        }
         Err(e) => {
             errors.push(Error::file(&path, e));
             return None;

@@ -146,7 +146,7 @@ pub fn to_texture(file: &NutexbFile) -> std::result::Result<TextureData, Texture
 
 /// Reads a `.nutexb` file. Errors name the file.
 pub fn read(path: &Path) -> Result<TextureData> {
-    let bytes = std::fs::read(path).map_err(LoadError::io(path))?;
+    let bytes = crate::limits::TEXTURE.read(path)?;
     Ok(parse(&bytes).map_err(LoadError::texture(path))?)
 }
 

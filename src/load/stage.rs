@@ -125,7 +125,8 @@ fn light_of(tracks: &[ssbh_data::anim_data::TrackData], frame: usize) -> Light {
 /// The lights of a `light00.nuanmb` at `frame`.
 pub fn read_lights(path: &Path, frame: usize, out: &mut StageRender) -> Result<()> {
     // ssbh_data's reader returns a `Box<dyn Error>` that is not `Send`: its message is kept.
-    let anim = AnimData::from_file(path).map_err(|e| {
+    let bytes = crate::limits::ANIMATION.read(path)?;
+    let anim = AnimData::read(&mut std::io::Cursor::new(bytes)).map_err(|e| {
         LoadError::invalid(
             path,
             format!("cannot read: {}", crate::load::error::one_line(&e)),

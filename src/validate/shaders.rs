@@ -59,7 +59,7 @@ impl ShaderSet {
         paths.sort();
         let mut set = base.clone();
         for path in paths {
-            let source = std::fs::read_to_string(&path).map_err(|e| Error::file(&path, e))?;
+            let source = crate::limits::WGSL.read_text(&path)?;
             let name = path
                 .file_name()
                 .map(|n| n.to_string_lossy().into_owned())

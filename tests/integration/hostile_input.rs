@@ -450,3 +450,81 @@ fn frame_sequences_stream_to_disk_as_they_are_rendered() {
         Vec::<PathBuf>::new()
     );
 }
+
+// Before the fix each of these read /dev/zero until the process passed 4 GB, and a FIFO
+// input blocked for ever.
+#[test]
+fn inputs_that_are_not_regular_files_or_too_large_are_refused_in_a_line() {
+    let dir = temp_dir("input_limits");
+    let model = dir.join("model");
+    SampleFolder::new(2, 2).unwrap().write(&model).unwrap();
+    let fifo = dir.join("input.fifo");
+    mkfifo(&fifo);
+    let out = dir.join("out.png");
+    let o = out.to_str().unwrap();
+    let m = model.to_str().unwrap();
+    let f = fifo.to_str().unwrap();
+    let cube = dir.join("zero.cube");
+    std::os::unix::fs::symlink("/dev/zero", &cube).unwrap();
+    let c = cube.to_str().unwrap();
+    let cases: Vec<Vec<&str>> = vec![
+        vec!["render", m, "--anim", "/dev/zero", "-o", o],
+        vec!["render", m, "--materials", "/dev/zero", "-o", o],
+        vec!["render", m, "--materials", f, "-o", o],
+        vec!["render", m, "--lut", "/dev/zero", "-o", o],
+        vec!["render", m, "--lut", c, "-o", o],
+        vec!["matl", "import", "/dev/zero", "-o", "/dev/null"],
+        vec!["matl", "import", f, "-o", "/dev/null"],
+        vec!["matl", "export", "/dev/zero", "-o", "/dev/null"],
+        vec!["check", m, "--anim", "/dev/zero"],
+    ];
+    for args in cases {
+        let mut cmd = bin();
+        cmd.args(&args);
+        if args[0] == "render" {
+            cmd.args(SMALL);
+        }
+        let out = run_within(cmd, Duration::from_secs(60));
+        let text = format!("{}{}", stderr(&out), String::from_utf8_lossy(&out.stdout));
+        assert_ne!(out.status.code(), Some(0), "{args:?}: {text}");
+        assert!(text.contains("not a regular file"), "{args:?}: {text}");
+    }
+
+    // Over the cap (a sparse file: no disk used).
+    let big = dir.join("big.nuanmb");
+    std::fs::File::create(&big)
+        .unwrap()
+        .set_len(300 << 20)
+        .unwrap();
+    let mut cmd = bin();
+    cmd.arg("render")
+        .args(SMALL)
+        .arg(&model)
+        .arg("--anim")
+        .arg(&big)
+        .arg("-o")
+        .arg(&out);
+    let o = run_within(cmd, LIMIT);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("256 MiB"), "{}", stderr(&o));
+
+    // A bad value a megabyte long is quoted, not printed whole.
+    let json = dir.join("huge_value.json");
+    let value = "A".repeat(1 << 20);
+    std::fs::write(
+        &json,
+        format!(r#"{{"major_version":1,"minor_version":6,"entries":"{value}"}}"#),
+    )
+    .unwrap();
+    let mut cmd = bin();
+    cmd.args(["matl", "import"])
+        .arg(&json)
+        .args(["-o", "/dev/null"]);
+    let o = run_within(cmd, LIMIT);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).len() < 2000,
+        "{} bytes of message",
+        stderr(&o).len()
+    );
+}

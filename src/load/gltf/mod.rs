@@ -47,7 +47,7 @@ fn read_document(path: &Path, bytes: &[u8]) -> Result<gltf::Gltf, LoadError> {
 }
 
 pub fn load(path: &Path) -> Result<Scene> {
-    let bytes = std::fs::read(path).map_err(LoadError::io(path))?;
+    let bytes = crate::limits::GLTF.read(path)?;
     load_bytes(path, &bytes, Some(path.parent().unwrap_or(Path::new("."))))
 }
 

@@ -1,0 +1,198 @@
+//! What an input file may be before it is read: a regular file (a device, FIFO or socket
+//! where a file is expected would be read for ever or block), and no larger than its format's
+//! cap, so `--anim /dev/zero` or a mistyped multi-gigabyte path is refused in a line instead of
+//! growing the process past its memory. The caps are far above anything the game ships (its
+//! largest animations are a few MB, material files tens of KB) and written in the README.
+//!
+//! A leaf module (std only): `load`, `anim` and the front ends all read through it.
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+/// An input refused before (or while) it is read, with the file.
+#[derive(Debug, thiserror::Error)]
+#[error("{}: {reason}", path.display())]
+pub struct InputError {
+    pub path: PathBuf,
+    pub reason: String,
+    /// The file does not exist (callers keep their typed "not found").
+    pub missing: bool,
+}
+
+impl InputError {
+    fn new(path: &Path, reason: impl Into<String>) -> Self {
+        InputError {
+            path: path.to_path_buf(),
+            reason: reason.into(),
+            missing: false,
+        }
+    }
+
+    fn io(path: &Path) -> impl FnOnce(std::io::Error) -> InputError + '_ {
+        move |e| {
+            if e.kind() == std::io::ErrorKind::NotFound {
+                InputError {
+                    missing: true,
+                    ..InputError::new(path, "no such file or directory")
+                }
+            } else {
+                InputError::new(path, format!("cannot read: {e}"))
+            }
+        }
+    }
+}
+
+/// A format's size cap.
+#[derive(Debug, Clone, Copy)]
+pub struct Limit {
+    /// What the file is, for the message ("an animation (.nuanmb)").
+    pub what: &'static str,
+    pub bytes: u64,
+}
+
+const MIB: u64 = 1 << 20;
+
+/// `.nuanmb`: the game's longest motions are a few MB.
+pub const ANIMATION: Limit = Limit {
+    what: "an animation (.nuanmb)",
+    bytes: 256 * MIB,
+};
+/// ssbh_data_json material files (`--materials`, `matl import`).
+pub const MATERIAL_JSON: Limit = Limit {
+    what: "a material JSON file",
+    bytes: 64 * MIB,
+};
+/// `model.numatb` (`matl export`).
+pub const NUMATB: Limit = Limit {
+    what: "a material file (.numatb)",
+    bytes: 64 * MIB,
+};
+/// `.cube` colour-grading LUTs (a 65³ table is ≈ 8 MB of text).
+pub const CUBE_LUT: Limit = Limit {
+    what: "a .cube LUT",
+    bytes: 64 * MIB,
+};
+/// A texture (`.nutexb`): a 4096² RGBA8 texture with its mips is 90 MB.
+pub const TEXTURE: Limit = Limit {
+    what: "a texture (.nutexb)",
+    bytes: 1024 * MIB,
+};
+/// An image read by the image crate (a LUT strip, an environment panorama).
+pub const IMAGE: Limit = Limit {
+    what: "an image",
+    bytes: 1024 * MIB,
+};
+/// A `.gltf` or `.glb` file (its external buffers are read by the gltf crate).
+pub const GLTF: Limit = Limit {
+    what: "a glTF file",
+    bytes: 2048 * MIB,
+};
+/// Each file of a model folder (numshb, numdlb, numatb, nusktb, …).
+pub const MODEL_FILE: Limit = Limit {
+    what: "a model folder file",
+    bytes: 1024 * MIB,
+};
+/// A WGSL file of `--shader-dir`.
+pub const WGSL: Limit = Limit {
+    what: "a WGSL file",
+    bytes: 4 * MIB,
+};
+/// The viewer's `presets.json`.
+pub const PRESETS: Limit = Limit {
+    what: "a presets file",
+    bytes: 16 * MIB,
+};
+
+impl Limit {
+    /// Cheap (one `stat`): refuses a non-regular file or one over the cap, naming the file.
+    pub fn check(self, path: &Path) -> Result<u64, InputError> {
+        let meta = std::fs::metadata(path).map_err(InputError::io(path))?;
+        if !meta.is_file() {
+            return Err(InputError::new(
+                path,
+                format!(
+                    "is not a regular file ({}); {} is read from a file",
+                    kind(&meta),
+                    self.what
+                ),
+            ));
+        }
+        if meta.len() > self.bytes {
+            return Err(self.too_large(path, meta.len()));
+        }
+        Ok(meta.len())
+    }
+
+    /// Reads the file whole after [`Limit::check`], never more than the cap (a file that grows
+    /// while it is read, or one that reports no size, stops there and is refused).
+    pub fn read(self, path: &Path) -> Result<Vec<u8>, InputError> {
+        let size = self.check(path)?;
+        let file = std::fs::File::open(path).map_err(InputError::io(path))?;
+        let mut bytes = Vec::with_capacity(size as usize);
+        file.take(self.bytes + 1)
+            .read_to_end(&mut bytes)
+            .map_err(InputError::io(path))?;
+        if bytes.len() as u64 > self.bytes {
+            return Err(self.too_large(path, bytes.len() as u64));
+        }
+        Ok(bytes)
+    }
+
+    /// [`Limit::read`] as UTF-8 text.
+    pub fn read_text(self, path: &Path) -> Result<String, InputError> {
+        let bytes = self.read(path)?;
+        String::from_utf8(bytes).map_err(|e| {
+            InputError::new(
+                path,
+                format!(
+                    "is not UTF-8 text (bad byte at {})",
+                    e.utf8_error().valid_up_to()
+                ),
+            )
+        })
+    }
+
+    fn too_large(self, path: &Path, len: u64) -> InputError {
+        InputError::new(
+            path,
+            format!(
+                "is {:.1} MiB; {} over {} MiB is refused (see README, \"Input limits\")",
+                len as f64 / MIB as f64,
+                self.what,
+                self.bytes / MIB
+            ),
+        )
+    }
+}
+
+fn kind(meta: &std::fs::Metadata) -> &'static str {
+    let t = meta.file_type();
+    if t.is_dir() {
+        return "a folder";
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_char_device() {
+            return "a character device";
+        }
+        if t.is_block_device() {
+            return "a block device";
+        }
+        if t.is_fifo() {
+            return "a FIFO";
+        }
+        if t.is_socket() {
+            return "a socket";
+        }
+    }
+    "a special file"
+}
+
+/// At most `max` characters of `text` (on a char boundary), with "…" when cut: what an error
+/// message quotes of a bad value.
+pub fn excerpt(text: &str, max: usize) -> String {
+    match text.char_indices().nth(max) {
+        Some((i, _)) => format!("{}…", &text[..i]),
+        None => text.to_string(),
+    }
+}
