@@ -2,15 +2,14 @@
 //!
 //! Each subsystem has its own enum with typed causes, defined next to its code; `Error` wraps
 //! each one transparently (one line per subsystem), so `?` lifts them and the message is the
-//! subsystem's own.
+//! subsystem's own. Only the library's subsystems: the front ends' errors (`app::AppError`,
+//! `cli::CliError`) wrap this one, not the other way round.
 use std::path::PathBuf;
 
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     #[error(transparent)]
     Scene(#[from] crate::scene::SceneError),
-    #[error(transparent)]
-    App(#[from] crate::app::AppError),
     #[error(transparent)]
     Render(#[from] crate::render::RenderError),
     #[error(transparent)]

@@ -8,6 +8,7 @@ pub mod anim;
 pub mod app;
 pub mod cli;
 pub mod error;
+pub mod error_text;
 pub mod gpu;
 pub mod limits;
 pub mod load;

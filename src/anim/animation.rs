@@ -221,7 +221,7 @@ impl Animation {
         let data =
             AnimData::read(&mut std::io::Cursor::new(bytes)).map_err(|e| AnimError::Read {
                 path: path.to_path_buf(),
-                reason: crate::load::error::one_line(&e),
+                reason: crate::error_text::one_line(&e),
             })?;
         Animation::from_data(&data).map_err(|e| AnimError::InFile {
             path: path.to_path_buf(),

@@ -1,9 +1,16 @@
-//! What goes wrong in the viewer itself (saving, screenshots, presets); errors from loading,
-//! the GPU or rendering keep their own types and reach the status line through `crate::Error`.
+//! What goes wrong in the viewer itself (saving, screenshots, presets), and the library's
+//! errors (loading, the GPU, rendering) as [`AppError::Lib`]: the viewer's error wraps the
+//! library's, so the library does not know the viewer.
 use std::path::PathBuf;
+
+/// The viewer's results.
+pub type Result<T, E = AppError> = std::result::Result<T, E>;
 
 #[derive(Debug, thiserror::Error)]
 pub enum AppError {
+    /// An error of the library (loading, the GPU, rendering, saving files).
+    #[error(transparent)]
+    Lib(#[from] crate::Error),
     #[error("no open document number {0}")]
     NoDocument(usize),
     #[error("save cancelled")]

@@ -2,8 +2,8 @@
 //! (`$XDG_CONFIG_HOME/smush_viewer/presets.json`, else `~/.config/smush_viewer/presets.json`),
 //! kept in SSBH Editor's preset format (an ssbh_data_json material file) so the two tools
 //! share presets. Applying one is one undo step; a new material can start from one.
+use super::error::Result;
 use super::AppError;
-use crate::error::Result;
 use crate::scene::Material;
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -293,7 +293,10 @@ fn presets_of(data: &ssbh_data::matl_data::MatlData) -> Vec<Preset> {
 /// parameter preset becomes a material with just its values and no shader).
 pub fn export(path: &std::path::Path, presets: &[Preset]) -> Result<()> {
     let materials: Vec<Material> = presets.iter().map(|p| p.material.clone()).collect();
-    crate::load::matl_json::write_json(path, &crate::load::matl_json::to_matl(&materials, None))
+    Ok(crate::load::matl_json::write_json(
+        path,
+        &crate::load::matl_json::to_matl(&materials, None),
+    )?)
 }
 
 pub fn user_file() -> Option<PathBuf> {
@@ -310,7 +313,9 @@ pub fn load_user(path: &std::path::Path) -> Result<Vec<Preset>> {
     if std::fs::symlink_metadata(path).is_err() {
         return Ok(Vec::new());
     }
-    let text = crate::limits::PRESETS.read_text(path)?;
+    let text = crate::limits::PRESETS
+        .read_text(path)
+        .map_err(crate::Error::from)?;
     if let Ok(old) = serde_json::from_str::<Vec<OldPreset>>(&text) {
         return Ok(old.into_iter().map(OldPreset::into_preset).collect());
     }
@@ -319,8 +324,7 @@ pub fn load_user(path: &std::path::Path) -> Result<Vec<Preset>> {
         return Err(AppError::Presets {
             path: path.to_path_buf(),
             source,
-        }
-        .into());
+        });
     }
     // Our own file: read leniently (an empty list after deleting the last preset is fine, and
     // one odd entry does not lose the others).

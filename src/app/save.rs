@@ -6,8 +6,8 @@
 //! ssbh_data_json's format, which
 //! `render --materials` and `view` read back. Parameters the editor does not model
 //! (`Material::extra`) are written back unchanged.
+use super::error::Result;
 use super::AppError;
-use crate::error::Result;
 use crate::load::matl_json::{to_matl, write_json};
 use crate::load::save::{save_numatb, save_numdlb_renames};
 use crate::scene::Material;
@@ -52,7 +52,7 @@ impl MaterialSaver for JsonSaver {
                 }
             }
             if !relabels.is_empty() && !modl.is_file() {
-                return Err(AppError::RenameWithoutMeshes(modl).into());
+                return Err(AppError::RenameWithoutMeshes(modl));
             }
             save_numatb(&path, materials, renames)?;
             if relabels.is_empty() {
@@ -62,7 +62,7 @@ impl MaterialSaver for JsonSaver {
             return Ok(vec![path, modl]);
         }
         if !renames.is_empty() || !mesh_relabels.is_empty() {
-            return Err(AppError::RenameNeedsModelFolder.into());
+            return Err(AppError::RenameNeedsModelFolder);
         }
         let path = json_path(model);
         write_json(&path, &to_matl(materials, None))?;

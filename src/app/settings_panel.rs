@@ -388,7 +388,7 @@ pub fn viewport_command(v: &Viewer) -> String {
         .and_then(|p| p.file_stem())
         .map(|stem| std::path::PathBuf::from(stem).with_extension("png"))
         .unwrap_or_else(|| "demo.png".into());
-    crate::cli::render_command(path, &output, &camera, &settings)
+    crate::scene::command_line::render_command(path, &output, &camera, &settings)
         + &super::stage::stage_words(v.stage.as_ref())
         + &super::stage::light_set_words(v.docs.get(v.active))
 }

@@ -589,16 +589,16 @@ impl Viewer {
         }
     }
 
-    pub fn save(&mut self, doc: usize) -> crate::Result<PathBuf> {
+    pub fn save(&mut self, doc: usize) -> super::error::Result<PathBuf> {
         let Some(d) = self.docs.get_mut(doc) else {
-            return Err(AppError::NoDocument(doc).into());
+            return Err(AppError::NoDocument(doc));
         };
         if d.path.is_none() && d.save_as.is_none() {
             // The demo has no file: ask once where its materials JSON goes.
             let name = format!("{}.materials.json", d.title());
             match self.dialogs.save_file("materials JSON", "json", &name) {
                 Some(p) => d.save_as = Some(p),
-                None => return Err(AppError::SaveCancelled.into()),
+                None => return Err(AppError::SaveCancelled),
             }
         }
         let renames = d.renames();
@@ -646,10 +646,10 @@ impl Viewer {
         files
             .into_iter()
             .next()
-            .ok_or_else(|| AppError::NothingWritten.into())
+            .ok_or_else(|| AppError::NothingWritten)
     }
 
-    pub fn save_all(&mut self) -> crate::Result<()> {
+    pub fn save_all(&mut self) -> super::error::Result<()> {
         for i in 0..self.docs.len() {
             if self.docs[i].is_modified() {
                 self.save(i)?;
@@ -780,7 +780,7 @@ impl Viewer {
         }
     }
 
-    pub fn report(&mut self, r: crate::Result<()>) {
+    pub fn report(&mut self, r: super::error::Result<()>) {
         if let Err(e) = r {
             self.status = format!("error: {e}");
             self.messages

@@ -90,9 +90,9 @@ pub fn screenshot(
     v: &mut Viewer,
     renderer: &mut Renderer,
     path: &std::path::Path,
-) -> crate::Result<()> {
+) -> super::error::Result<()> {
     let Some(doc) = v.docs.get_mut(v.active) else {
-        return Err(super::AppError::NothingToScreenshot.into());
+        return Err(super::AppError::NothingToScreenshot);
     };
     // The shot shows the model as rendered, without the hover tint (the next frame restores it).
     renderer.set_highlight(&mut doc.gpu, None);

@@ -41,7 +41,7 @@ fn export(input: &Path, output: &Path) -> crate::Result<usize> {
     let data = MatlData::read(&mut std::io::Cursor::new(bytes)).map_err(|e| {
         Error::file(
             &path,
-            format!("cannot read: {}", crate::load::error::one_line(&e)),
+            format!("cannot read: {}", crate::error_text::one_line(&e)),
         )
     })?;
     write_json(output, &data)?;

@@ -7,7 +7,6 @@
 mod anim_opt;
 mod batch;
 mod check_cmd;
-pub mod command_line;
 pub mod error;
 mod logging;
 mod matl_cmd;
@@ -20,7 +19,7 @@ mod stage_opt;
 mod validate_cmd;
 mod view_cmd;
 
-pub use command_line::render_command;
+pub use crate::scene::command_line::render_command;
 pub use render_cmd::{camera_for, output_name, settings_for, RenderArgs, ShadingArgs};
 
 use clap::{Parser, Subcommand};

@@ -489,7 +489,7 @@ fn make_renderer(args: &mut RenderArgs) -> Result<Renderer, CliError> {
     let ctx = GpuContext::new()?;
     let mut renderer = Renderer::new(ctx).map_err(|e| match e {
         // A device that cannot build the pipelines is as unusable as no device.
-        Error::Validation(v) => Error::Device(load::error::one_line(&v)),
+        Error::Validation(v) => Error::Device(crate::error_text::one_line(&v)),
         other => other,
     })?;
     args.shading.resolve_aa(renderer.context().is_software());

@@ -1,10 +1,7 @@
 //! Why a model could not be loaded. Every variant names the file; the message is one line
-//! (parsers such as binrw print many-line, coloured traces: [`one_line`] keeps the first
+//! (parsers such as binrw print many-line, coloured traces: [`crate::error_text::one_line`] keeps the first
 //! line without colour, the full text goes to the debug log, shown with `-v`).
 use std::path::{Path, PathBuf};
-
-/// Longest reason kept in a one-line message (characters).
-const MAX_REASON: usize = 240;
 
 #[derive(Debug, thiserror::Error)]
 pub enum LoadError {
@@ -23,7 +20,7 @@ pub enum LoadError {
     Unsupported { path: PathBuf },
     #[error("{}: not a model folder: {reason}", path.display())]
     NotModelFolder { path: PathBuf, reason: String },
-    #[error("{}: not a valid glTF: {}", path.display(), one_line(source))]
+    #[error("{}: not a valid glTF: {}", path.display(), crate::error_text::one_line(source))]
     Gltf {
         path: PathBuf,
         #[source]
@@ -113,55 +110,6 @@ impl LoadError {
     }
 }
 
-/// An error's text as one short line without terminal colour codes: the first meaningful
-/// line (binrw's traces start with decoration), with the second in parentheses when there is
-/// one, cut at [`MAX_REASON`] characters. The full text is logged at debug level (`-v`).
-pub fn one_line(e: &dyn std::fmt::Display) -> String {
-    let full = strip_ansi(&e.to_string());
-    let mut lines = full.lines().filter_map(meaningful);
-    let first = lines.next().unwrap_or_default();
-    let text = match lines.find(|l| *l != first) {
-        Some(second) => format!("{first} ({second})"),
-        None => first,
-    };
-    let more = full.lines().filter(|l| !l.trim().is_empty()).count() > 1;
-    if more {
-        log::debug!("full error: {full}");
-    }
-    let mut out: String = text.chars().take(MAX_REASON).collect();
-    if more || text.chars().count() > MAX_REASON {
-        out.push_str(" …");
-    }
-    out
-}
-
-/// A trace line's message, or `None` for decoration (box drawing, headers, source locations).
-fn meaningful(line: &str) -> Option<String> {
-    let is_box = |c: char| ('\u{2500}'..='\u{257F}').contains(&c);
-    let had_box = line.chars().any(is_box);
-    let text: String = line.chars().filter(|c| !is_box(*c)).collect();
-    let mut text = text.trim();
-    // "0: Error: message" → "message".
-    if let Some((n, rest)) = text.split_once(':') {
-        if !n.is_empty() && n.chars().all(|c| c.is_ascii_digit()) {
-            text = rest.trim();
-        }
-    }
-    text = text.strip_prefix("Error:").unwrap_or(text).trim();
-    text = text.trim_end_matches("...").trim_end_matches(':').trim();
-    let decoration = text.is_empty()
-        || text == "Backtrace"
-        || (had_box && !text.contains(' '))
-        || text.starts_with("at ")
-        || text.starts_with("...");
-    (!decoration).then(|| text.to_string())
-}
-
-/// Removes terminal escape sequences (binrw colours its traces).
-pub fn strip_ansi(s: &str) -> String {
-    anstream::adapter::strip_str(s).to_string()
-}
-
 /// A caught panic's message.
 pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
@@ -185,7 +133,7 @@ pub fn catch_panic<T>(
         Err(payload) => Err(LoadError::Panic {
             path: path.to_path_buf(),
             stage,
-            message: one_line(&panic_message(payload.as_ref())),
+            message: crate::error_text::one_line(&panic_message(payload.as_ref())),
         }
         .into()),
     }
@@ -211,23 +159,6 @@ impl From<crate::limits::InputError> for crate::Error {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn one_line_keeps_the_first_line_without_colour() {
-        let trace = "\u{1b}[1mbad magic\u{1b}[0m at 0x4:\n  ╭─ trace\n  │ 0: frame\n";
-        assert_eq!(one_line(&trace), "bad magic at 0x4 …");
-        // binrw's shape: a decorated header, the error, boxed causes, the location.
-        let binrw = "\n ╺━━┅ Backtrace ┅━━╸\n\n 0: Error: no variants matched at 0x10...\n   \
-                     ╭──┄ Hlpb ┄──\n   ┆\n   ┆bad magic at 0x10: [1, 2]\n   ╰────\n    \
-                     ...While parsing field 'data' in SsbhFile\n     at lib.rs:500\n";
-        assert_eq!(
-            one_line(&binrw),
-            "no variants matched at 0x10 (bad magic at 0x10: [1, 2]) …"
-        );
-        let long = "x".repeat(1000);
-        assert_eq!(one_line(&long).chars().count(), MAX_REASON + 2);
-        assert_eq!(one_line(&"plain"), "plain");
-    }
 
     #[test]
     fn a_panic_becomes_the_inputs_error() {

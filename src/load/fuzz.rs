@@ -50,7 +50,7 @@ pub fn gltf(data: &[u8]) -> Result<(), String> {
 }
 
 fn read<T: SsbhData>(data: &[u8]) -> Result<T, String> {
-    T::read(&mut Cursor::new(data)).map_err(|e| crate::load::error::one_line(&e))
+    T::read(&mut Cursor::new(data)).map_err(|e| crate::error_text::one_line(&e))
 }
 
 /// One model-folder file, parsed by ssbh_data and built into a scene next to a one-mesh

@@ -7,7 +7,7 @@
 //! the game would draw: a mesh whose material is missing is not drawn (and reported), a mesh
 //! parented to a bone without skin weights sits at that bone's world transform.
 use crate::error::{Error, Result};
-use crate::load::error::one_line;
+use crate::error_text::one_line;
 use crate::load::matl_json::from_entry;
 use crate::load::nutexb;
 use crate::load::LoadError;
@@ -111,7 +111,7 @@ fn read_opt<T>(
     match read(&path) {
         Ok(v) => Some(v),
         Err(e) => {
-            let reason = crate::load::error::one_line(&e);
+            let reason = crate::error_text::one_line(&e);
             errors.push(Error::file(&path, format!("cannot read: {reason}")));
             None
         }

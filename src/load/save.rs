@@ -264,7 +264,7 @@ pub fn save_numdlb_renames(path: &Path, renames: &[(String, String)]) -> Result<
     let mut modl = ModlData::from_file(path).map_err(|e| {
         Error::file(
             path,
-            format!("cannot read: {}", crate::load::error::one_line(&e)),
+            format!("cannot read: {}", crate::error_text::one_line(&e)),
         )
     })?;
     for e in &mut modl.entries {

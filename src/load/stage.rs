@@ -129,7 +129,7 @@ pub fn read_lights(path: &Path, frame: usize, out: &mut StageRender) -> Result<(
     let anim = AnimData::read(&mut std::io::Cursor::new(bytes)).map_err(|e| {
         LoadError::invalid(
             path,
-            format!("cannot read: {}", crate::load::error::one_line(&e)),
+            format!("cannot read: {}", crate::error_text::one_line(&e)),
         )
     })?;
     let last = anim.final_frame_index.max(0.0) as usize;

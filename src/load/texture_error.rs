@@ -1,7 +1,7 @@
 //! Why a texture file (a nutexb, a LUT, an environment image) cannot be used: typed causes
 //! without the path; [`super::LoadError::Texture`] adds the file. One line each (binrw's
 //! many-line traces go through [`one_line`]).
-use super::error::one_line;
+use crate::error_text::one_line;
 use crate::scene::{SceneError, TextureDimension, TextureFormat};
 
 /// A nutexb's footer size (bytes).

@@ -1,5 +1,6 @@
 //! Plain CPU scene data: no wgpu here. Loaders produce it, `gpu` uploads it, the editor edits it.
 pub mod camera;
+pub mod command_line;
 pub mod debug;
 pub mod error;
 pub mod lighting;

@@ -788,7 +788,7 @@ fn viewport_screenshot_uses_the_chosen_size_and_transparent_background() {
     let bad = dir.join("missing").join("shot.png");
     let e = smush_viewer::app::viewport::screenshot(&mut s.0, &mut s.1, &bad).unwrap_err();
     assert!(
-        matches!(&e, smush_viewer::Error::App(AppError::Image { path, .. }) if *path == bad),
+        matches!(&e, AppError::Image { path, .. } if *path == bad),
         "{e:?}"
     );
     assert!(e.to_string().contains("shot.png"), "{e}");
@@ -802,16 +802,10 @@ fn viewer_errors_without_a_document_or_a_model_folder_are_typed() {
     s.0.docs.clear();
     let path = temp_dir("no_doc").join("shot.png");
     let e = smush_viewer::app::viewport::screenshot(&mut s.0, &mut s.1, &path).unwrap_err();
-    assert!(
-        matches!(e, smush_viewer::Error::App(AppError::NothingToScreenshot)),
-        "{e:?}"
-    );
+    assert!(matches!(e, AppError::NothingToScreenshot), "{e:?}");
     assert!(!path.exists());
     let e = s.0.save(3).unwrap_err();
-    assert!(
-        matches!(e, smush_viewer::Error::App(AppError::NoDocument(3))),
-        "{e:?}"
-    );
+    assert!(matches!(e, AppError::NoDocument(3)), "{e:?}");
     // A rename in a model that is not a model folder: refused, nothing written.
     let dir = temp_dir("rename_json");
     let m = smush_viewer::load::demo::pbr_material(
@@ -826,13 +820,7 @@ fn viewer_errors_without_a_document_or_a_model_folder_are_typed() {
     let e = JsonSaver
         .save(Some(&dir), &[m], &renames, &renames)
         .unwrap_err();
-    assert!(
-        matches!(
-            e,
-            smush_viewer::Error::App(AppError::RenameNeedsModelFolder)
-        ),
-        "{e:?}"
-    );
+    assert!(matches!(e, AppError::RenameNeedsModelFolder), "{e:?}");
     assert!(!dir.join("materials.json").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -10,6 +10,7 @@ use super::state::Viewer;
 use crate::render::Renderer;
 use crate::scene::Material;
 
+mod doc_label;
 mod fit;
 mod list_bar;
 pub mod list_ops;

@@ -1,37 +1,13 @@
 //! The shader label, render pass, fit buttons and the CustomVector / CustomFloat /
 //! CustomBoolean rows (names and tooltips from material_facts.md; parameters the program never
 //! reads are greyed).
+use super::doc_label::doc_label;
 use super::fit::{add_missing, remove_unused};
 use super::Changed;
-use crate::scene::param_docs::{self, ParamDoc};
+use crate::scene::param_docs;
 use crate::scene::params::{boolean_default, float_default, vector_default};
 use crate::scene::{Material, RenderPass};
 use crate::shader_db::{ParamKind, Program, ShaderDatabase};
-
-pub(super) fn doc_label(
-    ui: &mut egui::Ui,
-    game: &str,
-    doc: Option<ParamDoc>,
-    used: bool,
-) -> egui::Response {
-    let text = match doc {
-        Some(d) => format!("{game} · {}", d.name),
-        None => game.to_string(),
-    };
-    let rich = if used {
-        egui::RichText::new(text).strong()
-    } else {
-        egui::RichText::new(text).weak()
-    };
-    let r = ui.label(rich);
-    let mut tip = doc
-        .map(|d| d.tooltip.to_string())
-        .unwrap_or_else(|| "No documented meaning.".into());
-    if !used {
-        tip.push_str("\nThe program never reads this parameter.");
-    }
-    r.on_hover_text(tip)
-}
 
 /// Editor of one material; `changed` names the widget that changed, `animated` the
 /// parameters a material track of the open animation sets (`CustomVector3`, ...).

@@ -1,7 +1,7 @@
 //! Textures (the model's and the defaults) with their samplers, BlendState0 (the guide's
 //! presets and raw factors, alpha to coverage) and RasterizerState0 (fill, cull, depth bias).
 //! Every box is named for accessibility ("Sampler5 wrap S", "BlendState0 source colour").
-use super::params::doc_label;
+use super::doc_label::doc_label;
 use super::Changed;
 use crate::scene::material::{
     blend_presets, BlendFactor, CullMode, FillMode, MagFilter, MaxAnisotropy, MinFilter,

@@ -90,7 +90,7 @@ fn buffer_error(doc: &gltf::Document, base: Option<&Path>, e: gltf::Error) -> St
         })
         .collect();
     if missing.is_empty() {
-        format!("buffer data: {}", super::error::one_line(&e))
+        format!("buffer data: {}", crate::error_text::one_line(&e))
     } else {
         format!("buffer file missing: {}", missing.join(", "))
     }

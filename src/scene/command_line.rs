@@ -1,5 +1,6 @@
 //! The `render` command line that draws what the viewer shows: the viewer's "Copy as command
-//! line". Cheap (text only). `tests/integration/cli.rs` parses it back and compares.
+//! line". Cheap (text only). `tests/integration/cli.rs` parses it back and compares. It lives
+//! below both front ends (the viewer writes it, `render` reads it) so neither imports the other.
 use crate::scene::{Background, Camera, DebugMode, Projection, RenderSettings};
 use std::path::Path;
 
