@@ -8,16 +8,22 @@ use glam::Vec3;
 use std::path::Path;
 
 /// Costly: uploads the stage cube and LUT. Returns LightChr at `frame` of the light
-/// animation when the folder has one, and the stage lights and scene parameters. Broken files
-/// are printed as warnings (naming the file); the rest is still used.
+/// animation when the folder has one, and the stage lights and scene parameters. A file of the
+/// folder that cannot be used (an unreadable light animation or one without lights, a cube
+/// that is not a square cube map, a LUT of the wrong size) is an error naming it, exit 1, as
+/// the same file through `--lut` is: a render without it would not be the stage's.
 pub fn apply(
     renderer: &mut Renderer,
     dir: &Path,
     frame: usize,
 ) -> crate::Result<(Option<Light>, StageLighting)> {
-    let s = stage::read_at(dir, frame)?;
-    for e in &s.errors {
-        eprintln!("warning: {e}");
+    let mut s = stage::read_at(dir, frame)?;
+    if !s.errors.is_empty() {
+        let first = s.errors.remove(0);
+        for e in &s.errors {
+            super::logging::error_line(&e.to_string());
+        }
+        return Err(first);
     }
     for w in &s.warnings {
         eprintln!("warning: {w}");

@@ -140,6 +140,13 @@ pub fn read_lights(path: &Path, frame: usize, out: &mut StageRender) -> Result<(
         ));
     }
     lights_at(&anim, frame.min(last), out);
+    if out.chr_light.is_none() && out.stage_lights.is_empty() {
+        return Err(LoadError::invalid(
+            path,
+            "has no LightChr or LightStg0.. node: not a stage's light animation",
+        )
+        .into());
+    }
     Ok(())
 }
 
@@ -237,6 +244,15 @@ pub fn read_at(dir: &Path, frame: usize) -> Result<StageRender> {
     let cube = dir.join("reflection_cubemap.nutexb");
     if cube.is_file() {
         match nutexb::read(&cube) {
+            Ok(t) if t.dimension == TextureDimension::Cube && t.width != t.height => {
+                out.errors.push(
+                    LoadError::texture(&cube)(TextureError::CubeNotSquare {
+                        width: t.width,
+                        height: t.height,
+                    })
+                    .into(),
+                )
+            }
             Ok(t) if t.dimension == TextureDimension::Cube => out.reflection_cube = Some(t),
             Ok(t) => out.errors.push(
                 LoadError::texture(&cube)(TextureError::NotACube {

@@ -63,6 +63,8 @@ pub enum TextureError {
         dimension: TextureDimension,
         layers: u32,
     },
+    #[error("a cube map's faces must be square; this one's are {width}×{height}")]
+    CubeNotSquare { width: u32, height: u32 },
     #[error("a 3D texture is not an environment (expected a cube map or a panorama)")]
     NotAnEnvironment,
     #[error("OpenEXR is not supported; convert the panorama to Radiance .hdr")]

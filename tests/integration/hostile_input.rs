@@ -528,3 +528,87 @@ fn inputs_that_are_not_regular_files_or_too_large_are_refused_in_a_line() {
         stderr(&o).len()
     );
 }
+
+// Before the fix a non-square cube reached wgpu ("Validation Error … width and height must be
+// equal for Cube", the file never named); a broken light file, a 2D texture as the cube or a
+// wrong-size LUT only warned with exit 0; with --stage-light a broken light file said exit 2;
+// a light file without lights was used silently.
+#[test]
+fn a_stage_folder_file_that_cannot_be_used_is_an_error_naming_it() {
+    use crate::folder_cli::{cube, solid_lut};
+    use smush_viewer::load::nutexb::{encode_rgba8, write};
+    use smush_viewer::load::sample_folder::{write_stage_render, SampleLight};
+    use smush_viewer::scene::TextureFormat;
+    let light = SampleLight {
+        rotation: [0.0, 0.0, 0.0, 1.0],
+        color: [1.0, 1.0, 1.0, 1.0],
+        intensity: 1.0,
+    };
+    let fresh = |name: &str| {
+        let dir = temp_dir(name);
+        write_stage_render(
+            &dir,
+            light,
+            &cube([60, 60, 60, 255]),
+            &solid_lut([0, 255, 0]),
+        )
+        .unwrap();
+        dir
+    };
+    let run = |stage: &Path, extra: &[&str]| {
+        let mut cmd = bin();
+        cmd.arg("render")
+            .args(SMALL)
+            .arg("--stage-render")
+            .arg(stage)
+            .args(extra)
+            .arg("-o")
+            .arg(stage.join("out.png"));
+        run_within(cmd, LIMIT)
+    };
+    // The sample folder itself renders.
+    let good = fresh("stage_good");
+    let o = run(&good, &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+
+    let not_square = fresh("stage_not_square");
+    let t = encode_rgba8(8, 4, 6, &[9u8; 8 * 4 * 6 * 4], TextureFormat::Rgba8Unorm).unwrap();
+    write(&not_square.join("reflection_cubemap.nutexb"), &t).unwrap();
+    let flat = fresh("stage_flat_cube");
+    let t = encode_rgba8(8, 8, 1, &[9u8; 8 * 8 * 4], TextureFormat::Rgba8Unorm).unwrap();
+    write(&flat.join("reflection_cubemap.nutexb"), &t).unwrap();
+    let bad_lut = fresh("stage_bad_lut");
+    let t = encode_rgba8(8, 8, 1, &[9u8; 8 * 8 * 4], TextureFormat::Rgba8Unorm).unwrap();
+    write(&bad_lut.join("color_grading_lut.nutexb"), &t).unwrap();
+    let broken_light = fresh("stage_broken_light");
+    std::fs::write(
+        broken_light.join("light/light00.nuanmb"),
+        b"not an animation",
+    )
+    .unwrap();
+    let no_lights = fresh("stage_no_lights");
+    let mut empty = smush_viewer::load::sample_animated::sample_animation();
+    empty.groups.clear();
+    empty
+        .write_to_file(no_lights.join("light/light00.nuanmb"))
+        .unwrap();
+    for (dir, file, extra) in [
+        (&not_square, "reflection_cubemap.nutexb", &[][..]),
+        (&flat, "reflection_cubemap.nutexb", &[]),
+        (&bad_lut, "color_grading_lut.nutexb", &[]),
+        (&broken_light, "light00.nuanmb", &[]),
+        (
+            &broken_light,
+            "light00.nuanmb",
+            &["--stage-light", "0:10,20"],
+        ),
+        (&no_lights, "light00.nuanmb", &[]),
+    ] {
+        let o = run(dir, extra);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{file} {extra:?}: {err}");
+        assert!(err.contains(file), "{file}: {err}");
+        assert!(!err.contains("Validation Error"), "{err}");
+        assert!(!dir.join("out.png").exists(), "{file}: rendered anyway");
+    }
+}
