@@ -90,13 +90,38 @@ fn spelling(f: f32) -> &'static str {
     }
 }
 
+/// The three spellings [`to_value`] writes, and only those (the README's rule).
 fn parse_special(s: &str) -> Option<f32> {
-    match s.to_ascii_lowercase().as_str() {
-        "nan" => Some(f32::NAN),
-        "inf" | "+inf" | "infinity" | "+infinity" => Some(f32::INFINITY),
-        "-inf" | "-infinity" => Some(f32::NEG_INFINITY),
+    match s {
+        "NaN" => Some(f32::NAN),
+        "inf" => Some(f32::INFINITY),
+        "-inf" => Some(f32::NEG_INFINITY),
         _ => None,
     }
+}
+
+/// Another spelling of a non-finite number (`nan`, `Infinity`, `+inf`, …): refused with the
+/// spelling to use, rather than read one way here and another by other tools.
+fn near_special(s: &str) -> Option<&'static str> {
+    match s.to_ascii_lowercase().trim() {
+        "nan" | "+nan" | "-nan" => Some("NaN"),
+        "inf" | "+inf" | "infinity" | "+infinity" => Some("inf"),
+        "-inf" | "-infinity" => Some("-inf"),
+        _ => None,
+    }
+}
+
+/// Why material JSON cannot be read.
+#[derive(Debug, thiserror::Error)]
+pub enum FloatsError {
+    #[error(transparent)]
+    Json(#[from] serde_json::Error),
+    #[error("{found:?} at {pointer}: write a non-finite number exactly as \"NaN\", \"inf\" or \"-inf\" (here {want:?})")]
+    Spelling {
+        found: String,
+        pointer: String,
+        want: &'static str,
+    },
 }
 
 /// The JSON of `data`, non-finite numbers as strings.
@@ -113,11 +138,24 @@ pub fn to_value(data: &MatlData) -> serde_json::Result<Value> {
     Ok(value)
 }
 
-/// Parses material JSON, reading `"NaN"`, `"inf"`, `"-inf"` where a number goes.
-pub fn from_str(text: &str) -> serde_json::Result<MatlData> {
+/// Parses material JSON, reading `"NaN"`, `"inf"`, `"-inf"` where a number goes (another
+/// spelling is an error); each non-finite value read is logged as a warning (the game draws
+/// such a material black, white or not at all).
+pub fn from_str(text: &str) -> Result<MatlData, FloatsError> {
     let mut value: Value = serde_json::from_str(text)?;
     let mut specials = HashMap::new();
-    collect_specials(&mut value, &mut String::new(), &mut specials);
+    let mut misspelt = None;
+    collect_specials(&mut value, &mut String::new(), &mut specials, &mut misspelt);
+    if let Some(e) = misspelt {
+        return Err(e);
+    }
+    if let Some(first) = specials.keys().min() {
+        log::warn!(
+            "{} non-finite material value(s) (the first at {first}): the game shades them \
+             black, white or not at all",
+            specials.len()
+        );
+    }
     let mut data: MatlData = serde_json::from_value(value)?;
     for (pointer, f) in float_fields(&mut data) {
         if let Some(v) = specials.get(&pointer) {
@@ -127,20 +165,32 @@ pub fn from_str(text: &str) -> serde_json::Result<MatlData> {
     Ok(data)
 }
 
-/// Replaces special strings at number positions by 0 (patched after parsing).
-fn collect_specials(v: &mut Value, pointer: &mut String, out: &mut HashMap<String, f32>) {
+/// Replaces special strings at number positions by 0 (patched after parsing); the first
+/// misspelt one goes to `misspelt`.
+fn collect_specials(
+    v: &mut Value,
+    pointer: &mut String,
+    out: &mut HashMap<String, f32>,
+    misspelt: &mut Option<FloatsError>,
+) {
     let len = pointer.len();
     match v {
-        Value::String(s) => {
-            if let Some(f) = parse_special(s).filter(|_| is_float_pointer(pointer)) {
+        Value::String(s) if is_float_pointer(pointer) => {
+            if let Some(f) = parse_special(s) {
                 out.insert(pointer.clone(), f);
                 *v = Value::from(0.0);
+            } else if let (Some(want), None) = (near_special(s), &misspelt) {
+                *misspelt = Some(FloatsError::Spelling {
+                    found: crate::limits::excerpt(s, 40),
+                    pointer: pointer.clone(),
+                    want,
+                });
             }
         }
         Value::Array(items) => {
             for (i, item) in items.iter_mut().enumerate() {
                 pointer.push_str(&format!("/{i}"));
-                collect_specials(item, pointer, out);
+                collect_specials(item, pointer, out, misspelt);
                 pointer.truncate(len);
             }
         }
@@ -148,7 +198,7 @@ fn collect_specials(v: &mut Value, pointer: &mut String, out: &mut HashMap<Strin
             for (k, item) in map.iter_mut() {
                 pointer.push('/');
                 pointer.push_str(k);
-                collect_specials(item, pointer, out);
+                collect_specials(item, pointer, out, misspelt);
                 pointer.truncate(len);
             }
         }
@@ -194,5 +244,41 @@ mod tests {
         assert_eq!(e.material_label, "NaN");
         assert!(v.x.is_nan() && v.y == f32::NEG_INFINITY && v.z == 1e38 && v.w == 0.5);
         assert_eq!(e.floats[0].data, f32::INFINITY);
+    }
+
+    #[test]
+    fn only_the_three_documented_spellings_are_read() {
+        let doc = |x: &str| {
+            format!(
+                r#"{{"major_version":1,"minor_version":6,"entries":[{{"material_label":"a",
+                "shader_label":"SFX_PBS_0100000008008269_opaque","blend_states":[],
+                "floats":[{{"param_id":"CustomFloat8","data":{x}}}],"booleans":[],"vectors":[],
+                "rasterizer_states":[],"samplers":[],"textures":[],"uv_transforms":[]}}]}}"#
+            )
+        };
+        for (ok, want) in [
+            ("\"NaN\"", f32::NAN),
+            ("\"inf\"", f32::INFINITY),
+            ("\"-inf\"", f32::NEG_INFINITY),
+        ] {
+            let d = from_str(&doc(ok)).expect(ok);
+            let got = d.entries[0].floats[0].data;
+            assert!(
+                got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                "{ok}"
+            );
+        }
+        for (bad, want) in [
+            ("\"nan\"", "NaN"),
+            ("\"Infinity\"", "inf"),
+            ("\"+inf\"", "inf"),
+            ("\"-Infinity\"", "-inf"),
+        ] {
+            let e = from_str(&doc(bad)).expect_err(bad).to_string();
+            assert!(
+                e.contains(want) && e.contains("/entries/0/floats/0/data"),
+                "{bad}: {e}"
+            );
+        }
     }
 }
