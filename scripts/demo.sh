@@ -3,5 +3,5 @@
 set -eu
 cd "$(dirname "$0")/.."
 bash scripts/ensure-vulkan.sh
+# `render` itself says "wrote demo.png".
 cargo run --release --quiet -- render -o demo.png "$@"
-echo "wrote demo.png"

@@ -22,6 +22,10 @@ pub enum Error {
     File { path: PathBuf, reason: String },
     #[error("no Vulkan adapter found{detail}.\n  fix: install a Vulkan driver, e.g. on Debian/Ubuntu `sudo apt-get install mesa-vulkan-drivers` (software lavapipe),\n       or pick another backend/adapter with WGPU_BACKEND / WGPU_ADAPTER_NAME")]
     NoAdapter { detail: String },
+    /// `WGPU_BACKEND` picked a backend the renderer cannot run on (OpenGL): the fix is the
+    /// variable, not a driver.
+    #[error("WGPU_BACKEND picked the OpenGL adapter {adapter}, and the renderer needs Vulkan, Metal or DX12.\n  fix: unset WGPU_BACKEND (or set it to vulkan)")]
+    UnusableBackend { adapter: String },
     #[error("could not create the GPU device: {0}")]
     Device(String),
     #[error("GPU validation error: {0}")]

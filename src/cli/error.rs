@@ -34,7 +34,11 @@ impl CliError {
     pub fn exit_code(&self) -> i32 {
         match self {
             CliError::Output { .. } | CliError::StageLight { .. } => 2,
-            CliError::Lib(crate::Error::NoAdapter { .. } | crate::Error::Device(_)) => 2,
+            CliError::Lib(
+                crate::Error::NoAdapter { .. }
+                | crate::Error::UnusableBackend { .. }
+                | crate::Error::Device(_),
+            ) => 2,
             _ => 1,
         }
     }

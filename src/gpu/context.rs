@@ -186,12 +186,8 @@ fn check_usable(info: &wgpu::AdapterInfo, downlevel: wgpu::DownlevelFlags) -> Re
     if info.backend == wgpu::Backend::Gl {
         // wgpu's GL backend lacks what the pipelines need and fails with a page of
         // validation errors: as unusable as no adapter at all.
-        return Err(Error::NoAdapter {
-            detail: format!(
-                " (WGPU_BACKEND picked the OpenGL adapter {}; the renderer needs Vulkan, Metal \
-                 or DX12: unset WGPU_BACKEND or set it to vulkan)",
-                info.name
-            ),
+        return Err(Error::UnusableBackend {
+            adapter: info.name.clone(),
         });
     }
     if !downlevel.contains(wgpu::DownlevelFlags::VERTEX_STORAGE) {

@@ -188,9 +188,10 @@ fn replace_with(
     };
     if let Err(e) = write() {
         let _ = std::fs::remove_file(&tmp);
+        // The user's path, not the hidden temporary one they never named.
         return Err(Error::file(
-            &tmp,
-            format!("cannot write the temporary file: {e}"),
+            path,
+            format!("cannot write (through a temporary file beside it): {e}"),
         ));
     }
     if let Err(e) = std::fs::rename(&tmp, path) {

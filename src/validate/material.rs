@@ -49,7 +49,8 @@ pub fn check_folder(folder: &ModelFolder, r: &mut CheckReport) {
             "unreadable-file",
             &file,
             "",
-            format!("cannot be read: {reason}"),
+            // The folder's reasons already say "cannot read: …" (or what else is wrong).
+            reason,
             "re-export the file from its editor or restore it from a backup",
         );
     }

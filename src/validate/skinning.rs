@@ -123,12 +123,15 @@ pub fn check_animation(folder: &ModelFolder, path: &Path, r: &mut CheckReport) {
     let anim = match Animation::from_file(path) {
         Ok(a) => a,
         Err(e) => {
+            // The report names the file; the error's own prefix would say it twice.
+            let text = e.to_string();
+            let prefix = format!("{}: ", path.display());
             r.push(
                 Severity::Error,
                 "unreadable-file",
                 path,
                 "",
-                e.to_string(),
+                text.strip_prefix(&prefix).unwrap_or(&text).to_string(),
                 "re-export the animation or restore it from a backup",
             );
             return;

@@ -612,3 +612,54 @@ fn a_stage_folder_file_that_cannot_be_used_is_an_error_naming_it() {
         assert!(!dir.join("out.png").exists(), "{file}: rendered anyway");
     }
 }
+
+// Before the fix: a write error named the hidden temporary file (`/proc/.x.json.123.tmp`),
+// `check` said "bad.nuanmb: bad.nuanmb: …" and "cannot be read: cannot read: …", and
+// WGPU_BACKEND=gl said to install a Vulkan driver.
+#[test]
+fn messages_name_what_the_user_named_once() {
+    let dir = temp_dir("messages");
+    let model = dir.join("model");
+    SampleFolder::new(2, 2).unwrap().write(&model).unwrap();
+    let mut cmd = bin();
+    cmd.args(["matl", "export", "-o", "/proc/smush_x.json"])
+        .arg(&model);
+    let o = run_within(cmd, LIMIT);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("/proc/smush_x.json:") && !err.contains(".tmp"),
+        "{err}"
+    );
+
+    let bad = dir.join("bad.nuanmb");
+    std::fs::write(&bad, b"junk").unwrap();
+    std::fs::write(model.join("model.numatb"), b"junk").unwrap();
+    let o = bin()
+        .arg("check")
+        .arg(&model)
+        .arg("--anim")
+        .arg(&bad)
+        .output()
+        .unwrap();
+    let report = String::from_utf8_lossy(&o.stdout).into_owned();
+    let name = bad.display().to_string();
+    assert!(report.contains(&name), "{report}");
+    assert!(!report.contains(&format!("{name}: {name}")), "{report}");
+    assert!(!report.contains("cannot be read: cannot read"), "{report}");
+
+    let mut cmd = bin();
+    cmd.env("WGPU_BACKEND", "gl")
+        .arg("render")
+        .args(SMALL)
+        .arg("-o")
+        .arg(dir.join("gl.png"));
+    let o = run_within(cmd, LIMIT);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    // (A machine without any GL adapter gets the no-adapter message instead.)
+    if err.contains("OpenGL adapter") {
+        assert!(err.contains("unset WGPU_BACKEND"), "{err}");
+        assert!(!err.contains("install a Vulkan driver"), "{err}");
+    }
+}
