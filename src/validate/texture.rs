@@ -18,9 +18,19 @@ pub const PRM_SPECULAR_HIGH: f32 = 0.3;
 /// Per texture (by key): share of texels brighter than [`COL_BRIGHT`] and mean alpha, computed
 /// once per folder (decoding BCn is costly).
 #[derive(Default)]
-pub struct TexelStats(HashMap<String, Option<(f32, f32)>>);
+pub struct TexelStats(
+    HashMap<String, Option<(f32, f32)>>,
+    /// (texture, rule) pairs already reported: a texture is judged once, not once per material
+    /// that uses it (16 materials sharing one Col map gave 16 identical warnings).
+    std::collections::HashSet<(String, &'static str)>,
+);
 
 impl TexelStats {
+    /// Whether `rule` is yet to be reported for the texture `key` (and marks it reported).
+    fn first_report(&mut self, key: &str, rule: &'static str) -> bool {
+        self.1.insert((key.to_string(), rule))
+    }
+
     fn get(&mut self, folder: &ModelFolder, key: &str) -> Option<(f32, f32)> {
         *self.0.entry(key.to_string()).or_insert_with(|| {
             let (_, tex) = folder.textures.get(key)?;
@@ -209,7 +219,10 @@ fn check_brightness(
     let Some((bright, spec)) = stats.get(ctx.folder, &key) else {
         return;
     };
-    if slot == TextureSlot::Col && bright > COL_BRIGHT_SHARE {
+    if slot == TextureSlot::Col
+        && bright > COL_BRIGHT_SHARE
+        && stats.first_report(&key, "bright-col")
+    {
         r.push(
             Severity::Warning,
             "bright-col",
@@ -222,7 +235,10 @@ fn check_brightness(
             format!("darken the albedo so its brightest texels stay near {COL_BRIGHT}/255"),
         );
     }
-    if slot == TextureSlot::Prm && spec > PRM_SPECULAR_HIGH {
+    if slot == TextureSlot::Prm
+        && spec > PRM_SPECULAR_HIGH
+        && stats.first_report(&key, "bright-prm-specular")
+    {
         r.push(
             Severity::Warning,
             "bright-prm-specular",

@@ -300,6 +300,9 @@ fn brightness_advice_for_col_prm_and_color_set1() {
         "sample_prm.nutexb",
     );
     assert_rule(&r, "bright-colorset1", Severity::Warning, "model.numshb");
+    // Both materials sample the same Col and PRM: one finding per texture, not per material.
+    assert_eq!(r.rule("bright-col").len(), 1, "{}", r.to_text());
+    assert_eq!(r.rule("bright-prm-specular").len(), 1, "{}", r.to_text());
 }
 
 #[test]
