@@ -90,8 +90,8 @@ impl Messages {
         let (e, w) = (self.count(Level::Error), self.count(Level::Warning));
         let text = match (e, w) {
             (0, 0) => format!("Messages ({})", self.list.len()),
-            (0, w) => format!("Messages: {w} warnings"),
-            (e, w) => format!("Messages: {e} errors, {w} warnings"),
+            (0, w) => format!("Messages: {}", count(w, "warning")),
+            (e, w) => format!("Messages: {}, {}", count(e, "error"), count(w, "warning")),
         };
         if ui
             .selectable_label(self.open, text)
@@ -134,5 +134,24 @@ impl Messages {
             self.list.clear();
         }
         self.open = open;
+    }
+}
+
+/// "1 warning", "2 warnings".
+pub fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn counts_agree_with_their_noun() {
+        assert_eq!(super::count(1, "warning"), "1 warning");
+        assert_eq!(super::count(0, "warning"), "0 warnings");
+        assert_eq!(super::count(3, "error"), "3 errors");
     }
 }

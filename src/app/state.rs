@@ -272,7 +272,7 @@ impl Viewer {
             "opened {}{}",
             doc.title(),
             if warnings > 0 {
-                format!(" ({warnings} warnings)")
+                format!(" ({})", super::messages::count(warnings, "warning"))
             } else {
                 String::new()
             }
@@ -438,7 +438,11 @@ impl Viewer {
                     "animation {}{}",
                     path.display(),
                     if warnings > 0 {
-                        format!(" ({warnings} warnings: {})", p.bound.warnings.join("; "))
+                        format!(
+                            " ({}: {})",
+                            super::messages::count(warnings, "warning"),
+                            p.bound.warnings.join("; ")
+                        )
                     } else {
                         String::new()
                     }

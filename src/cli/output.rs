@@ -63,6 +63,14 @@ pub fn resolve_for(output: &Path, single: bool, extensions: &[&str]) -> Result<O
     if output.is_dir() || trailing_slash {
         return Ok(Output::Dir(output.to_path_buf()));
     }
+    // An existing file is not a folder to render into, whatever its name.
+    if output.is_file() && extension(output).is_none() {
+        return Err(refuse(format!(
+            "is an existing file without an image extension (.{}); name a new folder or a \
+             file ending in one of them",
+            extensions.join(", .")
+        )));
+    }
     match extension(output) {
         None => Ok(Output::Dir(output.to_path_buf())),
         Some(e) if extensions.contains(&e.as_str()) => {
@@ -293,5 +301,17 @@ mod tests {
             let e = resolve(&p(o), single).expect_err(o);
             assert_eq!(e.exit_code(), 2, "{o}");
         }
+    }
+
+    // Before: an existing file without an extension was taken for a folder, and the run
+    // failed with exit 1 after the GPU had started.
+    #[test]
+    fn an_existing_file_without_an_image_extension_is_refused_up_front() {
+        let file = std::env::temp_dir().join(format!("smush_out_{}", std::process::id()));
+        std::fs::write(&file, b"notes").expect("write");
+        let e = resolve(&file, true).expect_err("refused");
+        assert_eq!(e.exit_code(), 2);
+        assert!(e.to_string().contains("existing file"), "{e}");
+        let _ = std::fs::remove_file(&file);
     }
 }

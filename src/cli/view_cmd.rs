@@ -4,7 +4,8 @@ use std::path::PathBuf;
 
 #[derive(Args, Debug, Clone)]
 pub struct ViewArgs {
-    /// Models (.gltf/.glb) to open. None: the built-in demo scene.
+    /// Models to open: model folders (holding model.numshb), folders of them, .gltf/.glb files,
+    /// or a stage's render folder. None: the built-in demo scene.
     pub inputs: Vec<PathBuf>,
     /// Save a screenshot of the whole window (panels included) and exit (tests, bug reports).
     #[arg(long)]
