@@ -405,7 +405,14 @@ fn check_assignments(folder: &ModelFolder, materials: &[Material], r: &mut Check
                         m.label,
                         p.name
                     ),
-                    "add the attributes when exporting (e.g. a UV map named map1), or assign a program that does not need them",
+                    format!(
+                        "export {}, or assign a program that does not need them",
+                        missing
+                            .iter()
+                            .map(|a| attribute_kind(a))
+                            .collect::<Vec<_>>()
+                            .join(" and ")
+                    ),
                 );
             }
         }
@@ -488,6 +495,22 @@ fn check_clamped_uvs(
     }
 }
 
+/// What a vertex attribute is, for the fix text (a colour set is not a UV map).
+fn attribute_kind(name: &str) -> String {
+    let lower = name.to_ascii_lowercase();
+    if lower.starts_with("colorset") {
+        format!("a vertex colour set named {name}")
+    } else if lower.starts_with("map") || lower.starts_with("uvset") || lower.starts_with("bake") {
+        format!("a UV map named {name}")
+    } else if lower.starts_with("tangent") {
+        format!("tangents ({name})")
+    } else if lower.starts_with("normal") {
+        format!("normals ({name})")
+    } else {
+        format!("the attribute {name}")
+    }
+}
+
 /// colorSet1 above 0.5: the game doubles it.
 fn check_colorset1(
     folder: &ModelFolder,
@@ -514,5 +537,19 @@ fn check_colorset1(
                 "scale colorSet1 so that 0.5 is neutral (halve the exported vertex colours)",
             );
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn each_attribute_kind_is_named_in_the_fix() {
+        assert_eq!(
+            super::attribute_kind("colorSet1"),
+            "a vertex colour set named colorSet1"
+        );
+        assert_eq!(super::attribute_kind("uvSet2"), "a UV map named uvSet2");
+        assert_eq!(super::attribute_kind("bake1"), "a UV map named bake1");
+        assert_eq!(super::attribute_kind("Tangent0"), "tangents (Tangent0)");
     }
 }

@@ -88,6 +88,20 @@ fn missing_attribute_is_an_error() {
         .collect();
     assert!(msgs.iter().any(|m| m.contains("map1")), "{msgs:?}");
     assert!(msgs.iter().any(|m| m.contains("Tangent0")), "{msgs:?}");
+    // The fix says what each missing attribute is (it said "a UV map" for every kind).
+    let fixes: Vec<_> = r
+        .rule("missing-attribute")
+        .iter()
+        .map(|f| f.fix.clone())
+        .collect();
+    assert!(
+        fixes.iter().any(|f| f.contains("a UV map named map1")),
+        "{fixes:?}"
+    );
+    assert!(
+        fixes.iter().any(|f| f.contains("tangents (Tangent0)")),
+        "{fixes:?}"
+    );
     assert!(r.has_errors());
 }
 
