@@ -116,7 +116,8 @@ pub fn ensure_drawable(scene: &Scene, path: &Path) -> std::result::Result<(), Lo
 
 /// What `render` would otherwise draw wrongly without a word: materials some mesh uses whose
 /// program is not in the game's table (drawn as a checkerboard) or whose shader label has no
-/// render pass suffix.
+/// render pass suffix, and meshes lacking a UV map or colour set their program reads (the
+/// yellow checkerboard).
 pub fn shader_warnings(scene: &Scene) -> Vec<String> {
     let db = crate::shader_db::ShaderDatabase::get();
     let mut out = Vec::new();
@@ -136,7 +137,34 @@ pub fn shader_warnings(scene: &Scene) -> Vec<String> {
                 m.label,
                 m.shader.to_label()
             ));
-        } else if m.shader.pass.is_none() {
+        } else if let Some(p) = db.program(&m.shader.program) {
+            // What the shader draws as the yellow checkerboard: a UV map or colour set the
+            // program reads that the mesh lacks (the rule `check` calls missing-attribute).
+            for mesh in scene
+                .meshes
+                .iter()
+                .filter(|mesh| mesh.material.as_ref() == Some(&m.label))
+            {
+                let missing: Vec<&str> = p
+                    .attributes
+                    .iter()
+                    .map(|(a, _)| a.as_str())
+                    .filter(|a| lacks(mesh, a))
+                    .collect();
+                if !missing.is_empty() {
+                    out.push(format!(
+                        "{}: mesh '{}': lacks {} required by material '{}' ({}); drawn as a \
+                         yellow checkerboard (`check` lists the fix)",
+                        scene.name,
+                        mesh.name,
+                        missing.join(", "),
+                        m.label,
+                        p.name
+                    ));
+                }
+            }
+        }
+        if m.shader.pass.is_none() && db.program(&m.shader.program).is_some() {
             out.push(format!(
                 "{}: material '{}': shader label '{}' has no render pass suffix \
                  (_opaque, _far, _sort, _near); drawn in the opaque pass",
@@ -147,4 +175,22 @@ pub fn shader_warnings(scene: &Scene) -> Vec<String> {
         }
     }
     out
+}
+
+/// Whether `mesh` lacks the UV map or colour set `name` (other attributes: never, the renderer
+/// fills them).
+fn lacks(mesh: &crate::scene::Mesh, name: &str) -> bool {
+    if let Some(set) = crate::scene::UvSet::ALL
+        .into_iter()
+        .find(|s| s.name() == name)
+    {
+        return mesh.uv(set).is_none();
+    }
+    match name
+        .strip_prefix("colorSet")
+        .and_then(|n| n.parse::<usize>().ok())
+    {
+        Some(n @ 1..=7) => mesh.color_sets.get(n - 1).is_none_or(|c| c.is_none()),
+        _ => false,
+    }
 }

@@ -663,3 +663,28 @@ fn messages_name_what_the_user_named_once() {
         assert!(!err.contains("install a Vulkan driver"), "{err}");
     }
 }
+
+// Before the fix `render` drew the yellow checkerboard and said nothing; only `check` told.
+#[test]
+fn render_names_a_missing_attribute_it_draws_as_a_checkerboard() {
+    let dir = temp_dir("missing_attr_render");
+    let mut s = SampleFolder::new(2, 2).unwrap();
+    s.mesh.objects[0].texture_coordinates.clear();
+    let model = dir.join("model");
+    s.write(&model).unwrap();
+    let mut cmd = bin();
+    cmd.arg("render")
+        .args(SMALL)
+        .arg(&model)
+        .arg("-o")
+        .arg(dir.join("out.png"));
+    let o = run_within(cmd, LIMIT);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    let lines: Vec<&str> = err.lines().filter(|l| l.contains("checkerboard")).collect();
+    assert_eq!(lines.len(), 1, "{err}");
+    assert!(
+        lines[0].starts_with("warning:") && lines[0].contains("map1"),
+        "{err}"
+    );
+}
