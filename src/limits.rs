@@ -51,67 +51,45 @@ pub struct Limit {
 
 const MIB: u64 = 1 << 20;
 
+const fn mib(what: &'static str, mib: u64) -> Limit {
+    Limit {
+        what,
+        bytes: mib * MIB,
+    }
+}
+
 /// `.nuanmb`: the game's longest motions are a few MB.
-pub const ANIMATION: Limit = Limit {
-    what: "an animation (.nuanmb)",
-    bytes: 256 * MIB,
-};
+pub const ANIMATION: Limit = mib("an animation (.nuanmb)", 256);
 /// ssbh_data_json material files (`--materials`, `matl import`).
-pub const MATERIAL_JSON: Limit = Limit {
-    what: "a material JSON file",
-    bytes: 64 * MIB,
-};
+pub const MATERIAL_JSON: Limit = mib("a material JSON file", 64);
 /// `model.numatb` (`matl export`).
-pub const NUMATB: Limit = Limit {
-    what: "a material file (.numatb)",
-    bytes: 64 * MIB,
-};
+pub const NUMATB: Limit = mib("a material file (.numatb)", 64);
 /// `.cube` colour-grading LUTs (a 65³ table is ≈ 8 MB of text).
-pub const CUBE_LUT: Limit = Limit {
-    what: "a .cube LUT",
-    bytes: 64 * MIB,
-};
+pub const CUBE_LUT: Limit = mib("a .cube LUT", 64);
 /// A texture (`.nutexb`): a 4096² RGBA8 texture with its mips is 90 MB.
-pub const TEXTURE: Limit = Limit {
-    what: "a texture (.nutexb)",
-    bytes: 1024 * MIB,
-};
+pub const TEXTURE: Limit = mib("a texture (.nutexb)", 1024);
 /// An image read by the image crate (a LUT strip, an environment panorama).
-pub const IMAGE: Limit = Limit {
-    what: "an image",
-    bytes: 1024 * MIB,
-};
+pub const IMAGE: Limit = mib("an image", 1024);
 /// A `.gltf` or `.glb` file (its external buffers are read by the gltf crate).
-pub const GLTF: Limit = Limit {
-    what: "a glTF file",
-    bytes: 2048 * MIB,
-};
+pub const GLTF: Limit = mib("a glTF file", 2048);
 /// Each file of a model folder (numshb, numdlb, numatb, nusktb, …).
-pub const MODEL_FILE: Limit = Limit {
-    what: "a model folder file",
-    bytes: 1024 * MIB,
-};
+pub const MODEL_FILE: Limit = mib("a model folder file", 1024);
 /// A WGSL file of `--shader-dir`.
-pub const WGSL: Limit = Limit {
-    what: "a WGSL file",
-    bytes: 4 * MIB,
-};
+pub const WGSL: Limit = mib("a WGSL file", 4);
 /// The viewer's `presets.json`.
-pub const PRESETS: Limit = Limit {
-    what: "a presets file",
-    bytes: 16 * MIB,
-};
+pub const PRESETS: Limit = mib("a presets file", 16);
 
 impl Limit {
     /// Cheap (one `stat`): refuses a non-regular file or one over the cap, naming the file.
     pub fn check(self, path: &Path) -> Result<u64, InputError> {
         let meta = std::fs::metadata(path).map_err(InputError::io(path))?;
-        if !meta.is_file() {
+        let kind = FileKind::of(&meta);
+        if kind != FileKind::Regular {
             return Err(InputError::new(
                 path,
                 format!(
                     "is not a regular file ({}); {} is read from a file",
-                    kind(&meta),
+                    kind.describe(),
                     self.what
                 ),
             ));
@@ -164,28 +142,59 @@ impl Limit {
     }
 }
 
-fn kind(meta: &std::fs::Metadata) -> &'static str {
-    let t = meta.file_type();
-    if t.is_dir() {
-        return "a folder";
+/// What a path names (links followed): the one classification both the readers here and the
+/// writers (`load::save::Target`) go by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileKind {
+    Regular,
+    Folder,
+    CharDevice,
+    BlockDevice,
+    Fifo,
+    Socket,
+    Other,
+}
+
+impl FileKind {
+    pub fn of(meta: &std::fs::Metadata) -> FileKind {
+        let t = meta.file_type();
+        if t.is_file() {
+            return FileKind::Regular;
+        }
+        if t.is_dir() {
+            return FileKind::Folder;
+        }
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::FileTypeExt;
+            if t.is_char_device() {
+                return FileKind::CharDevice;
+            }
+            if t.is_block_device() {
+                return FileKind::BlockDevice;
+            }
+            if t.is_fifo() {
+                return FileKind::Fifo;
+            }
+            if t.is_socket() {
+                return FileKind::Socket;
+            }
+        }
+        FileKind::Other
     }
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::FileTypeExt;
-        if t.is_char_device() {
-            return "a character device";
-        }
-        if t.is_block_device() {
-            return "a block device";
-        }
-        if t.is_fifo() {
-            return "a FIFO";
-        }
-        if t.is_socket() {
-            return "a socket";
+
+    /// "a character device", for messages.
+    pub fn describe(self) -> &'static str {
+        match self {
+            FileKind::Regular => "a regular file",
+            FileKind::Folder => "a folder",
+            FileKind::CharDevice => "a character device",
+            FileKind::BlockDevice => "a block device",
+            FileKind::Fifo => "a FIFO",
+            FileKind::Socket => "a socket",
+            FileKind::Other => "a special file",
         }
     }
-    "a special file"
 }
 
 /// At most `max` characters of `text` (on a char boundary), with "…" when cut: what an error

@@ -35,30 +35,18 @@ pub enum Target {
 impl Target {
     /// Cheap (one `stat`).
     pub fn of(path: &Path) -> Target {
+        use crate::limits::FileKind;
         if path.as_os_str() == "-" {
             return Target::Stdout;
         }
         let Ok(meta) = std::fs::metadata(path) else {
             return Target::File;
         };
-        let t = meta.file_type();
-        if t.is_file() || t.is_dir() {
-            return Target::File;
+        match FileKind::of(&meta) {
+            FileKind::Regular | FileKind::Folder => Target::File,
+            FileKind::CharDevice | FileKind::Fifo => Target::Stream,
+            kind => Target::Special(kind.describe()),
         }
-        #[cfg(unix)]
-        {
-            use std::os::unix::fs::FileTypeExt;
-            if t.is_char_device() || t.is_fifo() {
-                return Target::Stream;
-            }
-            if t.is_block_device() {
-                return Target::Special("a block device");
-            }
-            if t.is_socket() {
-                return Target::Special("a socket");
-            }
-        }
-        Target::Special("a special file")
     }
 
     /// Whether the target takes a byte stream rather than a file (standard output, a device,
@@ -77,28 +65,6 @@ impl Target {
             _ => None,
         }
     }
-}
-
-/// Writes `bytes` to a stream target ([`Target::Stdout`], [`Target::Stream`]) as they are;
-/// `None` for a regular file (the caller replaces it atomically), an error for a refused one.
-fn write_special(path: &Path, bytes: &[u8]) -> Option<Result<()>> {
-    let target = Target::of(path);
-    let written = match target {
-        Target::File => return None,
-        Target::Special(_) => {
-            return Some(Err(Error::file(path, target.refusal().unwrap_or_default())))
-        }
-        Target::Stdout => {
-            let mut out = std::io::stdout().lock();
-            out.write_all(bytes).and_then(|()| out.flush())
-        }
-        // Opening a FIFO waits for its reader, as a shell redirection does.
-        Target::Stream => std::fs::OpenOptions::new()
-            .write(true)
-            .open(path)
-            .and_then(|mut f| f.write_all(bytes)),
-    };
-    Some(written.map_err(|e| Error::file(path, format!("cannot write: {e}"))))
 }
 
 /// `model.numatb` → `model.numatb.bak`.
@@ -134,14 +100,9 @@ fn resolve(path: &Path) -> PathBuf {
 }
 
 /// Writes `bytes` to `path` through a temporary file in the same folder and a rename, without
-/// a backup (exported JSON), synced to disk. `perms` (the replaced file's) is applied first.
+/// a backup (exported JSON), synced to disk, with the replaced file's permissions.
 pub fn replace_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    if let Some(done) = write_special(path, bytes) {
-        return done;
-    }
-    let path = resolve(path);
-    let perms = std::fs::metadata(&path).ok().map(|m| m.permissions());
-    replace_with(&path, bytes, perms, Durability::ToDisk)
+    write_whole(path, bytes, None, Durability::ToDisk)
 }
 
 /// [`replace_atomic`] without the two fsyncs, for outputs that can be made again (rendered
@@ -150,12 +111,7 @@ pub fn replace_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 /// could lose the new file. The fsyncs cost ≈10 ms an image here, a fifth of a 256² batch's
 /// time per image.
 pub fn replace_atomic_unsynced(path: &Path, bytes: &[u8]) -> Result<()> {
-    if let Some(done) = write_special(path, bytes) {
-        return done;
-    }
-    let path = resolve(path);
-    let perms = std::fs::metadata(&path).ok().map(|m| m.permissions());
-    replace_with(&path, bytes, perms, Durability::KillSafe)
+    write_whole(path, bytes, None, Durability::KillSafe)
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -166,71 +122,47 @@ enum Durability {
     KillSafe,
 }
 
-fn replace_with(
+/// `bytes` as the whole of `path`, through a [`StreamingFile`] (`perms`: see
+/// [`StreamingFile::open`]).
+fn write_whole(
     path: &Path,
     bytes: &[u8],
     perms: Option<std::fs::Permissions>,
     sync: Durability,
 ) -> Result<()> {
-    let dir = parent_dir(path);
-    let name = path.file_name().unwrap_or_default().to_string_lossy();
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let write = || -> std::io::Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        if let Some(p) = &perms {
-            f.set_permissions(p.clone())?;
-        }
-        match sync {
-            Durability::ToDisk => f.sync_all(),
-            Durability::KillSafe => Ok(()),
-        }
-    };
-    if let Err(e) = write() {
-        let _ = std::fs::remove_file(&tmp);
-        // The user's path, not the hidden temporary one they never named.
-        return Err(Error::file(
-            path,
-            format!("cannot write (through a temporary file beside it): {e}"),
-        ));
-    }
-    if let Err(e) = std::fs::rename(&tmp, path) {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(Error::file(path, format!("cannot replace the file: {e}")));
-    }
-    if sync == Durability::ToDisk {
-        sync_dir(&dir);
-    }
-    Ok(())
+    let mut file = StreamingFile::open(path, perms, sync)?;
+    file.write_all(bytes)
+        .map_err(|e| Error::file(path, format!("cannot write: {e}")))?;
+    file.commit()
 }
 
 /// Writes `bytes` to `path` atomically (temp file + rename), keeping the original once as
-/// `path.bak` (itself written atomically, with the original's permissions).
+/// `path.bak` (itself written atomically, with the original's permissions). A stream target
+/// ([`Target`]) is written straight through, without a backup.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    if let Some(done) = write_special(path, bytes) {
-        return done;
+    if Target::of(path) != Target::File {
+        return write_whole(path, bytes, None, Durability::ToDisk);
     }
     let path = resolve(path);
-    let meta = std::fs::metadata(&path).ok();
     let bak = backup_path(&path);
-    if meta.is_some() && !bak.exists() {
+    if let (Ok(meta), false) = (std::fs::metadata(&path), bak.exists()) {
         let original = std::fs::read(&path).map_err(|e| Error::file(&path, e))?;
-        let perms = meta.as_ref().map(|m| m.permissions());
         // Saves report each file's problem as `Error::File` (see its doc), so the reason can be
         // re-worded for the backup.
-        replace_with(&bak, &original, perms, Durability::ToDisk).map_err(|e| match e {
+        write_whole(
+            &bak,
+            &original,
+            Some(meta.permissions()),
+            Durability::ToDisk,
+        )
+        .map_err(|e| match e {
             Error::File { reason, .. } => {
                 Error::file(&bak, format!("cannot keep the original: {reason}"))
             }
             other => other,
         })?;
     }
-    replace_with(
-        &path,
-        bytes,
-        meta.map(|m| m.permissions()),
-        Durability::ToDisk,
-    )
+    write_whole(&path, bytes, None, Durability::ToDisk)
 }
 
 /// Saves materials to a `model.numatb` through ssbh_data, atomically. The file being replaced
@@ -286,14 +218,16 @@ fn renamed(label: &str, renames: &[(String, String)]) -> String {
         .unwrap_or_else(|| label.to_string())
 }
 
-/// A file written as it is made (an animation's frames as they are rendered), kill-safe like
-/// [`replace_atomic_unsynced`]: the bytes go to a temporary file beside the target, renamed
-/// over it by [`StreamingFile::commit`]; dropped without a commit, the temporary file is
-/// removed and the target untouched. A stream target ([`Target::Stdout`], [`Target::Stream`])
-/// is written straight through.
+/// A file being written: every save and output goes through one. The bytes go to a temporary
+/// file beside the target, renamed over it by [`StreamingFile::commit`] (fsynced first for a
+/// save that must survive a power cut); dropped without a commit, the temporary file is
+/// removed and the target untouched. A stream target ([`Target::Stdout`],
+/// [`Target::Stream`]) is written straight through; a refused one is an error. Animations
+/// stream their frames into one ([`StreamingFile::create`]) as they are rendered.
 pub struct StreamingFile {
     sink: Sink,
     path: PathBuf,
+    sync: Durability,
 }
 
 enum Sink {
@@ -309,14 +243,25 @@ enum Sink {
 }
 
 impl StreamingFile {
-    /// Opens the temporary file (or the stream) for `path`.
+    /// Opens the temporary file (or the stream) for `path`, kill-safe as
+    /// [`replace_atomic_unsynced`] is, with the replaced file's permissions.
     pub fn create(path: &Path) -> Result<StreamingFile> {
+        StreamingFile::open(path, None, Durability::KillSafe)
+    }
+
+    /// `perms`: the new file's permissions (`None`: the replaced file's, when there is one).
+    fn open(
+        path: &Path,
+        perms: Option<std::fs::Permissions>,
+        sync: Durability,
+    ) -> Result<StreamingFile> {
         let target = Target::of(path);
         if let Some(reason) = target.refusal() {
             return Err(Error::file(path, reason));
         }
         let sink = match target {
             Target::Stdout => Sink::Stdout(std::io::stdout()),
+            // Opening a FIFO waits for its reader, as a shell redirection does.
             Target::Stream => std::fs::OpenOptions::new()
                 .write(true)
                 .open(path)
@@ -324,10 +269,12 @@ impl StreamingFile {
                 .map_err(|e| Error::file(path, format!("cannot write: {e}")))?,
             _ => {
                 let real = resolve(path);
-                let perms = std::fs::metadata(&real).ok().map(|m| m.permissions());
+                let perms =
+                    perms.or_else(|| std::fs::metadata(&real).ok().map(|m| m.permissions()));
                 let dir = parent_dir(&real);
                 let name = real.file_name().unwrap_or_default().to_string_lossy();
                 let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+                // Errors name the user's path, not the hidden temporary one.
                 let file = std::fs::File::create(&tmp).map_err(|e| {
                     Error::file(
                         path,
@@ -342,12 +289,14 @@ impl StreamingFile {
                         done: false,
                     },
                     path: real,
+                    sync,
                 });
             }
         };
         Ok(StreamingFile {
             sink,
             path: path.to_path_buf(),
+            sync,
         })
     }
 
@@ -366,9 +315,15 @@ impl StreamingFile {
                 if let Some(p) = perms {
                     file.get_ref().set_permissions(p.clone()).map_err(failed)?;
                 }
+                if self.sync == Durability::ToDisk {
+                    file.get_ref().sync_all().map_err(failed)?;
+                }
                 std::fs::rename(&*tmp, &path)
                     .map_err(|e| Error::file(&path, format!("cannot replace the file: {e}")))?;
                 *done = true;
+                if self.sync == Durability::ToDisk {
+                    sync_dir(&parent_dir(&path));
+                }
                 Ok(())
             }
             Sink::Stream(f) => f.flush().map_err(failed),
