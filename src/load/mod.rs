@@ -149,7 +149,10 @@ pub fn shader_warnings(scene: &Scene) -> Vec<String> {
                     .attributes
                     .iter()
                     .map(|(a, _)| a.as_str())
-                    .filter(|a| lacks(mesh, a))
+                    // Normals and tangents the renderer fills in; only a missing UV map or
+                    // colour set makes the checkerboard.
+                    .filter(|a| !matches!(*a, "Position0" | "Normal0" | "Tangent0"))
+                    .filter(|a| mesh.has_attribute(a) == Some(false))
                     .collect();
                 if !missing.is_empty() {
                     out.push(format!(
@@ -175,22 +178,4 @@ pub fn shader_warnings(scene: &Scene) -> Vec<String> {
         }
     }
     out
-}
-
-/// Whether `mesh` lacks the UV map or colour set `name` (other attributes: never, the renderer
-/// fills them).
-fn lacks(mesh: &crate::scene::Mesh, name: &str) -> bool {
-    if let Some(set) = crate::scene::UvSet::ALL
-        .into_iter()
-        .find(|s| s.name() == name)
-    {
-        return mesh.uv(set).is_none();
-    }
-    match name
-        .strip_prefix("colorSet")
-        .and_then(|n| n.parse::<usize>().ok())
-    {
-        Some(n @ 1..=7) => mesh.color_sets.get(n - 1).is_none_or(|c| c.is_none()),
-        _ => false,
-    }
 }
