@@ -184,18 +184,11 @@ fn peak_memory_of(cmd: &mut Command) -> (std::process::ExitStatus, u64) {
         .stderr(std::process::Stdio::null())
         .spawn()
         .expect("spawn");
-    let status_file = format!("/proc/{}/status", child.id());
     let mut peak = 0;
     loop {
-        if let Ok(text) = std::fs::read_to_string(&status_file) {
-            let hwm = text
-                .lines()
-                .find_map(|l| l.strip_prefix("VmHWM:"))
-                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok());
-            peak = peak.max(hwm.unwrap_or(0));
-        }
+        peak = peak.max(crate::common::peak_rss_kib(child.id()).unwrap_or(0));
         if let Some(status) = child.try_wait().expect("wait") {
-            assert!(peak > 0, "no memory reading from {status_file}");
+            assert!(peak > 0, "no memory reading of process {}", child.id());
             return (status, peak);
         }
         std::thread::sleep(std::time::Duration::from_millis(2));

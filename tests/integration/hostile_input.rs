@@ -82,26 +82,36 @@ fn leftovers(dir: &Path, keep: &[&str]) -> Vec<PathBuf> {
 }
 
 const SMALL: [&str; 4] = ["--width", "64", "--height", "64"];
+
+/// A fresh temporary folder holding the two-material sample model as `model/`.
+fn with_model(name: &str) -> (PathBuf, PathBuf) {
+    let dir = temp_dir(name);
+    let model = dir.join("model");
+    SampleFolder::new(2, 2).unwrap().write(&model).unwrap();
+    (dir, model)
+}
+
+/// The binary with the arguments `args` adds, run to its end within [`LIMIT`].
+fn run(args: impl FnOnce(&mut Command) -> &mut Command) -> Output {
+    let mut cmd = bin();
+    args(&mut cmd);
+    run_within(cmd, LIMIT)
+}
+
 const LIMIT: Duration = Duration::from_secs(120);
 
 // Before the fix `matl export` read the FIFO to make a backup (and hung there), and `render`
 // renamed a regular file over it.
 #[test]
 fn a_fifo_output_gets_the_bytes_and_stays_a_fifo() {
-    let dir = temp_dir("fifo_out");
-    let model = dir.join("model");
-    SampleFolder::new(2, 2).unwrap().write(&model).unwrap();
+    let (dir, model) = with_model("fifo_out");
     let out = dir.join("out");
     std::fs::create_dir_all(&out).unwrap();
 
     let json_fifo = out.join("materials.json");
     mkfifo(&json_fifo);
     let reader = drain(&json_fifo);
-    let mut cmd = bin();
-    cmd.args(["matl", "export", "-o"])
-        .arg(&json_fifo)
-        .arg(&model);
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| c.args(["matl", "export", "-o"]).arg(&json_fifo).arg(&model));
     assert!(o.status.success(), "{}", stderr(&o));
     let json: serde_json::Value =
         serde_json::from_slice(&reader.join().unwrap()).expect("the reader got JSON");
@@ -111,9 +121,7 @@ fn a_fifo_output_gets_the_bytes_and_stays_a_fifo() {
     let png_fifo = out.join("render.png");
     mkfifo(&png_fifo);
     let reader = drain(&png_fifo);
-    let mut cmd = bin();
-    cmd.arg("render").args(SMALL).arg("-o").arg(&png_fifo);
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| c.arg("render").args(SMALL).arg("-o").arg(&png_fifo));
     assert!(o.status.success(), "{}", stderr(&o));
     let img = image::load_from_memory(&reader.join().unwrap()).expect("the reader got a PNG");
     assert_eq!((img.width(), img.height()), (64, 64));
@@ -129,14 +137,10 @@ fn a_fifo_output_gets_the_bytes_and_stays_a_fifo() {
 // file (with an empty `/dev/null.bak`): as root, the system's /dev/null.
 #[test]
 fn a_link_to_a_character_device_is_written_through_and_kept() {
-    let dir = temp_dir("chardev_out");
-    let model = dir.join("model");
-    SampleFolder::new(2, 2).unwrap().write(&model).unwrap();
+    let (dir, model) = with_model("chardev_out");
     let link = dir.join("sink.json");
     std::os::unix::fs::symlink("/dev/null", &link).unwrap();
-    let mut cmd = bin();
-    cmd.args(["matl", "export", "-o"]).arg(&link).arg(&model);
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| c.args(["matl", "export", "-o"]).arg(&link).arg(&model));
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(std::fs::symlink_metadata(&link)
         .unwrap()
@@ -147,9 +151,7 @@ fn a_link_to_a_character_device_is_written_through_and_kept() {
     assert!(!Path::new("/dev/null.bak").exists());
     assert!(!dir.join("sink.json.bak").exists());
 
-    let mut cmd = bin();
-    cmd.arg("render").args(SMALL).args(["-o", "/dev/null"]);
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| c.arg("render").args(SMALL).args(["-o", "/dev/null"]));
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(std::fs::metadata("/dev/null")
         .unwrap()
@@ -159,19 +161,13 @@ fn a_link_to_a_character_device_is_written_through_and_kept() {
 
 #[test]
 fn dash_writes_to_standard_output() {
-    let dir = temp_dir("stdout_out");
-    let model = dir.join("model");
-    SampleFolder::new(2, 2).unwrap().write(&model).unwrap();
-    let mut cmd = bin();
-    cmd.args(["matl", "export", "-o", "-"]).arg(&model);
-    let o = run_within(cmd, LIMIT);
+    let (dir, model) = with_model("stdout_out");
+    let o = run(|c| c.args(["matl", "export", "-o", "-"]).arg(&model));
     assert!(o.status.success(), "{}", stderr(&o));
     let json: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON on stdout");
     assert_eq!(json["entries"].as_array().map(Vec::len), Some(2));
 
-    let mut cmd = bin();
-    cmd.arg("render").args(SMALL).args(["-o", "-"]);
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| c.arg("render").args(SMALL).args(["-o", "-"]));
     assert!(o.status.success(), "{}", stderr(&o));
     // Only the image on stdout: the report line goes to stderr.
     let img = image::load_from_memory(&o.stdout).expect("a PNG on stdout");
@@ -185,9 +181,7 @@ fn sockets_and_streams_for_many_images_are_refused_before_any_work() {
     let dir = temp_dir("socket_out");
     let socket = dir.join("sock.png");
     let _listener = std::os::unix::net::UnixListener::bind(&socket).unwrap();
-    let mut cmd = bin();
-    cmd.arg("render").args(SMALL).arg("-o").arg(&socket);
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| c.arg("render").args(SMALL).arg("-o").arg(&socket));
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("socket"), "{}", stderr(&o));
     assert!(std::fs::symlink_metadata(&socket)
@@ -199,9 +193,7 @@ fn sockets_and_streams_for_many_images_are_refused_before_any_work() {
     let b = dir.join("b");
     SampleFolder::new(2, 2).unwrap().write(&a).unwrap();
     SampleFolder::new(2, 2).unwrap().write(&b).unwrap();
-    let mut cmd = bin();
-    cmd.args(["matl", "export", "-o"]).arg(&socket).arg(&a);
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| c.args(["matl", "export", "-o"]).arg(&socket).arg(&a));
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("socket"), "{}", stderr(&o));
     assert!(std::fs::symlink_metadata(&socket)
@@ -210,21 +202,26 @@ fn sockets_and_streams_for_many_images_are_refused_before_any_work() {
         .is_socket());
 
     // Several images cannot go to one stream.
-    let mut cmd = bin();
-    cmd.arg("render")
-        .args(SMALL)
-        .args(["-o", "-"])
-        .arg(&a)
-        .arg(&b);
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| {
+        c.arg("render")
+            .args(SMALL)
+            .args(["-o", "-"])
+            .arg(&a)
+            .arg(&b)
+    });
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(o.stdout.is_empty());
     // Nor numbered frames (refused before the animation is even read).
-    let mut cmd = bin();
-    cmd.arg("render")
-        .args(SMALL)
-        .args(["--anim", "missing.nuanmb", "--frames", "0..2", "-o", "-"]);
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| {
+        c.arg("render").args(SMALL).args([
+            "--anim",
+            "missing.nuanmb",
+            "--frames",
+            "0..2",
+            "-o",
+            "-",
+        ])
+    });
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("--frames"), "{}", stderr(&o));
 }
@@ -249,15 +246,15 @@ fn animated(name: &str, finals: &[f32]) -> (PathBuf, PathBuf, Vec<PathBuf>) {
 }
 
 fn render_anim(model: &Path, anim: &Path, extra: &[&str]) -> Output {
-    let mut cmd = bin();
-    cmd.arg("render")
-        .args(SMALL)
-        .args(["--msaa", "1", "--quiet"])
-        .arg(model)
-        .arg("--anim")
-        .arg(anim)
-        .args(extra);
-    run_within(cmd, LIMIT)
+    run(|c| {
+        c.arg("render")
+            .args(SMALL)
+            .args(["--msaa", "1", "--quiet"])
+            .arg(model)
+            .arg("--anim")
+            .arg(anim)
+            .args(extra)
+    })
 }
 
 // Before the fix 1e9 allocated 40 GB and aborted (exit 134), 1e5 and 1e7 ran for ever and 1e30
@@ -369,17 +366,10 @@ fn run_sampled(mut cmd: Command, mut watch: impl FnMut()) -> (Output, u64) {
         .stderr(Stdio::piped())
         .spawn()
         .expect("spawn");
-    let status = format!("/proc/{}/status", child.id());
     let started = Instant::now();
     let mut peak_kb = 0;
     loop {
-        if let Ok(text) = std::fs::read_to_string(&status) {
-            let hwm = text
-                .lines()
-                .find_map(|l| l.strip_prefix("VmHWM:"))
-                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok());
-            peak_kb = peak_kb.max(hwm.unwrap_or(0));
-        }
+        peak_kb = peak_kb.max(crate::common::peak_rss_kib(child.id()).unwrap_or(0));
         if child.try_wait().expect("wait").is_some() {
             return (child.wait_with_output().expect("output"), peak_kb);
         }
@@ -455,9 +445,7 @@ fn frame_sequences_stream_to_disk_as_they_are_rendered() {
 // input blocked for ever.
 #[test]
 fn inputs_that_are_not_regular_files_or_too_large_are_refused_in_a_line() {
-    let dir = temp_dir("input_limits");
-    let model = dir.join("model");
-    SampleFolder::new(2, 2).unwrap().write(&model).unwrap();
+    let (dir, model) = with_model("input_limits");
     let fifo = dir.join("input.fifo");
     mkfifo(&fifo);
     let out = dir.join("out.png");
@@ -496,15 +484,15 @@ fn inputs_that_are_not_regular_files_or_too_large_are_refused_in_a_line() {
         .unwrap()
         .set_len(300 << 20)
         .unwrap();
-    let mut cmd = bin();
-    cmd.arg("render")
-        .args(SMALL)
-        .arg(&model)
-        .arg("--anim")
-        .arg(&big)
-        .arg("-o")
-        .arg(&out);
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| {
+        c.arg("render")
+            .args(SMALL)
+            .arg(&model)
+            .arg("--anim")
+            .arg(&big)
+            .arg("-o")
+            .arg(&out)
+    });
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("256 MiB"), "{}", stderr(&o));
 
@@ -516,11 +504,11 @@ fn inputs_that_are_not_regular_files_or_too_large_are_refused_in_a_line() {
         format!(r#"{{"major_version":1,"minor_version":6,"entries":"{value}"}}"#),
     )
     .unwrap();
-    let mut cmd = bin();
-    cmd.args(["matl", "import"])
-        .arg(&json)
-        .args(["-o", "/dev/null"]);
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| {
+        c.args(["matl", "import"])
+            .arg(&json)
+            .args(["-o", "/dev/null"])
+    });
     assert_eq!(o.status.code(), Some(1));
     assert!(
         stderr(&o).len() < 2000,
@@ -555,20 +543,20 @@ fn a_stage_folder_file_that_cannot_be_used_is_an_error_naming_it() {
         .unwrap();
         dir
     };
-    let run = |stage: &Path, extra: &[&str]| {
-        let mut cmd = bin();
-        cmd.arg("render")
-            .args(SMALL)
-            .arg("--stage-render")
-            .arg(stage)
-            .args(extra)
-            .arg("-o")
-            .arg(stage.join("out.png"));
-        run_within(cmd, LIMIT)
+    let render_stage = |stage: &Path, extra: &[&str]| {
+        run(|c| {
+            c.arg("render")
+                .args(SMALL)
+                .arg("--stage-render")
+                .arg(stage)
+                .args(extra)
+                .arg("-o")
+                .arg(stage.join("out.png"))
+        })
     };
     // The sample folder itself renders.
     let good = fresh("stage_good");
-    let o = run(&good, &[]);
+    let o = render_stage(&good, &[]);
     assert!(o.status.success(), "{}", stderr(&o));
 
     let not_square = fresh("stage_not_square");
@@ -604,7 +592,7 @@ fn a_stage_folder_file_that_cannot_be_used_is_an_error_naming_it() {
         ),
         (&no_lights, "light00.nuanmb", &[]),
     ] {
-        let o = run(dir, extra);
+        let o = render_stage(dir, extra);
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(1), "{file} {extra:?}: {err}");
         assert!(err.contains(file), "{file}: {err}");
@@ -618,13 +606,11 @@ fn a_stage_folder_file_that_cannot_be_used_is_an_error_naming_it() {
 // WGPU_BACKEND=gl said to install a Vulkan driver.
 #[test]
 fn messages_name_what_the_user_named_once() {
-    let dir = temp_dir("messages");
-    let model = dir.join("model");
-    SampleFolder::new(2, 2).unwrap().write(&model).unwrap();
-    let mut cmd = bin();
-    cmd.args(["matl", "export", "-o", "/proc/smush_x.json"])
-        .arg(&model);
-    let o = run_within(cmd, LIMIT);
+    let (dir, model) = with_model("messages");
+    let o = run(|c| {
+        c.args(["matl", "export", "-o", "/proc/smush_x.json"])
+            .arg(&model)
+    });
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(
@@ -648,13 +634,13 @@ fn messages_name_what_the_user_named_once() {
     assert!(!report.contains(&format!("{name}: {name}")), "{report}");
     assert!(!report.contains("cannot be read: cannot read"), "{report}");
 
-    let mut cmd = bin();
-    cmd.env("WGPU_BACKEND", "gl")
-        .arg("render")
-        .args(SMALL)
-        .arg("-o")
-        .arg(dir.join("gl.png"));
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| {
+        c.env("WGPU_BACKEND", "gl")
+            .arg("render")
+            .args(SMALL)
+            .arg("-o")
+            .arg(dir.join("gl.png"))
+    });
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "{err}");
     // (A machine without any GL adapter gets the no-adapter message instead.)
@@ -672,13 +658,13 @@ fn render_names_a_missing_attribute_it_draws_as_a_checkerboard() {
     s.mesh.objects[0].texture_coordinates.clear();
     let model = dir.join("model");
     s.write(&model).unwrap();
-    let mut cmd = bin();
-    cmd.arg("render")
-        .args(SMALL)
-        .arg(&model)
-        .arg("-o")
-        .arg(dir.join("out.png"));
-    let o = run_within(cmd, LIMIT);
+    let o = run(|c| {
+        c.arg("render")
+            .args(SMALL)
+            .arg(&model)
+            .arg("-o")
+            .arg(dir.join("out.png"))
+    });
     let err = stderr(&o);
     assert!(o.status.success(), "{err}");
     let lines: Vec<&str> = err.lines().filter(|l| l.contains("checkerboard")).collect();
