@@ -16,6 +16,7 @@ pub mod render;
 pub mod scene;
 pub mod shader_db;
 pub mod shader_interface;
+pub mod ssbh_error;
 pub mod twin;
 pub mod validate;
 

@@ -28,17 +28,40 @@ impl InputError {
     }
 
     fn io(path: &Path) -> impl FnOnce(std::io::Error) -> InputError + '_ {
-        move |e| {
-            if e.kind() == std::io::ErrorKind::NotFound {
-                InputError {
-                    missing: true,
-                    ..InputError::new(path, "no such file or directory")
-                }
-            } else {
-                InputError::new(path, format!("cannot read: {e}"))
-            }
+        move |e| match e.kind() {
+            std::io::ErrorKind::NotFound => InputError {
+                missing: true,
+                ..InputError::new(path, "no such file or directory")
+            },
+            // ENAMETOOLONG: "no such file" would send the user looking for a typo.
+            std::io::ErrorKind::InvalidFilename => InputError::new(path, too_long(path)),
+            _ => InputError::new(path, format!("cannot read: {e}")),
         }
     }
+}
+
+/// What the system allows of a path (Linux: `PATH_MAX` and `NAME_MAX`).
+const PATH_MAX: usize = 4096;
+const NAME_MAX: usize = 255;
+
+/// Why a path the system refused as a name is refused, with its lengths.
+fn too_long(path: &Path) -> String {
+    let total = path.as_os_str().len();
+    let longest = path
+        .components()
+        .map(|c| c.as_os_str().len())
+        .max()
+        .unwrap_or(0);
+    format!(
+        "the path is too long for this system ({total} bytes, its longest name {longest}; \
+         the limits are {PATH_MAX} bytes and {NAME_MAX} a name)"
+    )
+}
+
+/// `stat` of an input the user named (links followed), with the reasons [`Limit::check`]
+/// gives: a missing file is `missing`, an over-long path says so. Cheap.
+pub fn metadata(path: &Path) -> Result<std::fs::Metadata, InputError> {
+    std::fs::metadata(path).map_err(InputError::io(path))
 }
 
 /// A format's size cap.
@@ -82,7 +105,7 @@ pub const PRESETS: Limit = mib("a presets file", 16);
 impl Limit {
     /// Cheap (one `stat`): refuses a non-regular file or one over the cap, naming the file.
     pub fn check(self, path: &Path) -> Result<u64, InputError> {
-        let meta = std::fs::metadata(path).map_err(InputError::io(path))?;
+        let meta = metadata(path)?;
         let kind = FileKind::of(&meta);
         if kind != FileKind::Regular {
             return Err(InputError::new(

@@ -218,10 +218,11 @@ impl Animation {
     /// Reads a `.nuanmb` file.
     pub fn from_file(path: &Path) -> Result<Animation, AnimError> {
         let bytes = crate::limits::ANIMATION.read(path)?;
+        let len = bytes.len() as u64;
         let data =
             AnimData::read(&mut std::io::Cursor::new(bytes)).map_err(|e| AnimError::Read {
                 path: path.to_path_buf(),
-                reason: crate::error_text::one_line(&e),
+                reason: crate::ssbh_error::describe(e.as_ref(), len),
             })?;
         Animation::from_data(&data).map_err(|e| AnimError::InFile {
             path: path.to_path_buf(),

@@ -32,12 +32,7 @@ pub fn load_model(path: &Path) -> Result<Scene> {
 }
 
 fn load_model_unguarded(path: &Path) -> Result<Scene> {
-    if !path.exists() {
-        return Err(LoadError::NotFound {
-            path: path.to_path_buf(),
-        }
-        .into());
-    }
+    crate::limits::metadata(path).map_err(LoadError::from)?;
     if path.is_dir() && model_folder::is_model_folder(path) {
         return model_folder::load(path);
     }

@@ -108,10 +108,13 @@ fn read_opt<T>(
         }
         _ => {}
     }
+    let len = std::fs::metadata(&path).map_or(0, |m| m.len());
     match read(&path) {
         Ok(v) => Some(v),
         Err(e) => {
-            let reason = crate::error_text::one_line(&e);
+            // The full binrw trace for `-v`; the line says what it means.
+            log::debug!("{}: {e}", path.display());
+            let reason = crate::ssbh_error::describe(e.as_ref(), len);
             errors.push(Error::file(&path, format!("cannot read: {reason}")));
             None
         }

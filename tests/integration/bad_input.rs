@@ -395,7 +395,7 @@ fn messages_are_one_line_without_colour_and_name_what_is_missing() {
         "{err}"
     );
     assert!(
-        err.contains("bad magic"),
+        err.contains("not a known SSBH file: the type tag at 0x10 is none of"),
         "the reason, not the trace's decoration: {err}"
     );
     let o = run(&["check".as_ref(), "--json".as_ref(), folder.as_os_str()]);

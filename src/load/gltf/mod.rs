@@ -37,7 +37,10 @@ fn read_document(path: &Path, bytes: &[u8]) -> Result<gltf::Gltf, LoadError> {
         path: path.to_path_buf(),
         source,
     };
-    validate::glb_header(bytes).map_err(|e| LoadError::invalid(path, e))?;
+    let glb = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("glb"));
+    validate::glb_header(bytes, glb).map_err(|e| LoadError::invalid(path, e))?;
     let unchecked = gltf::Gltf::from_slice_without_validation(bytes).map_err(gltf_err)?;
     validate::position_indices(unchecked.document.as_json())
         .map_err(|e| LoadError::invalid(path, e))?;
@@ -230,8 +233,8 @@ impl Loader<'_> {
         let name = format!("{}_{}", mesh.name().unwrap_or("mesh"), prim.index());
         if prim.mode() != gltf::mesh::Mode::Triangles {
             self.warn(format!(
-                "mesh {name}: primitive mode {:?} is not triangles; skipped",
-                prim.mode()
+                "mesh {name}: primitive mode {} is not triangles; skipped",
+                mode_name(prim.mode())
             ));
             return Ok(None);
         }
@@ -291,4 +294,18 @@ pub fn smooth_normals(positions: &[Vec3], indices: &[u32]) -> Vec<Vec3> {
         .into_iter()
         .map(|n| n.try_normalize().unwrap_or(Vec3::Z))
         .collect()
+}
+
+/// A primitive mode as the glTF spec writes it ("TRIANGLE_STRIP"), for messages.
+fn mode_name(m: gltf::mesh::Mode) -> &'static str {
+    use gltf::mesh::Mode;
+    match m {
+        Mode::Points => "POINTS",
+        Mode::Lines => "LINES",
+        Mode::LineLoop => "LINE_LOOP",
+        Mode::LineStrip => "LINE_STRIP",
+        Mode::Triangles => "TRIANGLES",
+        Mode::TriangleStrip => "TRIANGLE_STRIP",
+        Mode::TriangleFan => "TRIANGLE_FAN",
+    }
 }

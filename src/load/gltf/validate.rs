@@ -10,9 +10,14 @@ use gltf::Semantic;
 
 /// A GLB header whose total length is shorter than the header itself (the crate subtracts
 /// without a check). Text glTF passes.
-pub fn glb_header(bytes: &[u8]) -> Result<(), String> {
+pub fn glb_header(bytes: &[u8], glb: bool) -> Result<(), String> {
     if !bytes.starts_with(b"glTF") {
-        return Ok(());
+        // Without the tag the crate parses the bytes as JSON text and says so
+        // ("expected value at line 1 column 1"), which is no help for a .glb.
+        return match glb {
+            true => Err("not a binary glTF: the file does not start with the tag glTF".into()),
+            false => Ok(()),
+        };
     }
     let declared = bytes
         .get(8..12)
@@ -35,8 +40,9 @@ pub fn position_indices(root: &json::Root) -> Result<(), String> {
             for (semantic, index) in &prim.attributes {
                 if index.value() >= root.accessors.len() {
                     return Err(format!(
-                        "meshes[{mi}].primitives[{pi}] attribute {semantic:?} names accessor {}, \
+                        "meshes[{mi}].primitives[{pi}] attribute {} names accessor {}, \
                          but the file has {} accessor(s)",
+                        semantic.to_string(),
                         index.value(),
                         root.accessors.len()
                     ));
@@ -91,9 +97,18 @@ fn check_accessor(
     let index = a.index();
     if !dims.contains(&a.dimensions()) || !types.contains(&a.data_type()) {
         return Err(format!(
-            "{what} uses accessor {index} of type {:?} {:?}; glTF requires {dims:?} of {types:?}",
-            a.dimensions(),
-            a.data_type()
+            "{what} uses accessor {index} of type {} {}; glTF requires {} of {}",
+            dims_name(a.dimensions()),
+            type_name(a.data_type()),
+            dims.iter()
+                .map(|d| dims_name(*d))
+                .collect::<Vec<_>>()
+                .join(" or "),
+            types
+                .iter()
+                .map(|t| type_name(*t))
+                .collect::<Vec<_>>()
+                .join(" or "),
         ));
     }
     if a.count() == 0 {
@@ -209,4 +224,29 @@ pub fn node_walk(doc: &gltf::Document) -> Result<Vec<(gltf::Node<'_>, glam::Mat4
         out.push((node, world));
     }
     Ok(out)
+}
+
+/// An accessor type as the glTF spec writes it ("VEC3"), for messages.
+fn dims_name(d: Dimensions) -> &'static str {
+    match d {
+        Dimensions::Scalar => "SCALAR",
+        Dimensions::Vec2 => "VEC2",
+        Dimensions::Vec3 => "VEC3",
+        Dimensions::Vec4 => "VEC4",
+        Dimensions::Mat2 => "MAT2",
+        Dimensions::Mat3 => "MAT3",
+        Dimensions::Mat4 => "MAT4",
+    }
+}
+
+/// A component type as the glTF spec writes it ("FLOAT"), for messages.
+fn type_name(t: DataType) -> &'static str {
+    match t {
+        DataType::I8 => "BYTE",
+        DataType::U8 => "UNSIGNED_BYTE",
+        DataType::I16 => "SHORT",
+        DataType::U16 => "UNSIGNED_SHORT",
+        DataType::U32 => "UNSIGNED_INT",
+        DataType::F32 => "FLOAT",
+    }
 }
