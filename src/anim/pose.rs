@@ -189,6 +189,19 @@ impl Skeleton {
         &self.rest_world
     }
 
+    /// Bones whose rest transform (in model space) is not finite or not invertible: a
+    /// zero-scale or all-zero matrix in the nusktb. Skinning divides by it, so the vertices
+    /// that follow such a bone go to infinity or collapse, and nothing of them is drawn.
+    /// Cheap (the inverses are made once, in [`Skeleton::new`]).
+    pub fn degenerate_bones(&self) -> Vec<usize> {
+        (0..self.len())
+            .filter(|&i| {
+                let (w, inv) = (self.rest_world[i], self.inv_rest_world[i]);
+                !w.is_finite() || !inv.is_finite() || w.determinant() == 0.0
+            })
+            .collect()
+    }
+
     /// The rest pose (what a model shows with no animation): skinning matrices are identity.
     /// Helper bones are not applied: this is the pose the files store.
     pub fn rest_pose(&self) -> Pose {

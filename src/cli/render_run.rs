@@ -355,9 +355,10 @@ fn render_job(
     let outside = || -> Error {
         load::LoadError::NothingToDraw {
             path: subject.to_path_buf(),
-            reason: "the image is one flat colour: the model is outside the view (check \
-                     --camera, --target and --fov)"
-                .to_string(),
+            reason: format!(
+                "the image is one flat colour: {}",
+                load::blank::why_blank(scene)
+            ),
         }
         .into()
     };
@@ -372,7 +373,7 @@ fn render_job(
         emit(img)
     };
     catch_panic(subject, "rendering", || {
-        render_scene(renderer, scene, work, bar, &mut checked)
+        render_scene(renderer, scene, subject, work, bar, &mut checked)
     })?;
     if all_blank {
         return Err(outside());
@@ -415,6 +416,7 @@ fn load_input(path: &Path, args: &RenderArgs) -> crate::Result<Scene> {
 fn render_scene(
     renderer: &mut Renderer,
     scene: &Scene,
+    subject: &Path,
     work: &Work,
     bar: Option<&indicatif::ProgressBar>,
     emit: &mut dyn FnMut(image::RgbaImage) -> crate::Result<()>,
@@ -422,7 +424,7 @@ fn render_scene(
     let args = work.args;
     let mut gpu = renderer.upload_scene(scene);
     for w in scene.warnings.iter().chain(gpu.warnings.iter()) {
-        log::warn!("{w}");
+        warn_about(subject, w);
     }
     let camera = camera_for(scene, args);
     let settings = settings_for(args);
@@ -440,7 +442,7 @@ fn render_scene(
     };
     let bound = BoundAnimation::new(animation.clone(), scene, &gpu);
     for w in &bound.warnings {
-        log::warn!("{}: {w}", scene.name);
+        warn_about(subject, w);
     }
     let mut clamped = Vec::new();
     for &frame in work.frames {
@@ -459,7 +461,7 @@ fn render_scene(
     if !clamped.is_empty() {
         log::warn!(
             "{}: frame{} {} outside the animation (0..{}): clamped",
-            scene.name,
+            subject.display(),
             if clamped.len() == 1 { "" } else { "s" },
             clamped
                 .iter()
@@ -481,6 +483,17 @@ fn is_blank(img: &image::RgbaImage) -> bool {
     match pixels.next() {
         Some(first) => pixels.all(|p| p == first),
         None => true,
+    }
+}
+
+/// A warning about the model at `subject`, as one `warning: PATH: …` line: in a batch every
+/// line says which model it is about (the loaders' own lines often name only a material).
+fn warn_about(subject: &Path, w: &str) {
+    let name = subject.display().to_string();
+    if w.contains(&name) {
+        log::warn!("{w}");
+    } else {
+        log::warn!("{name}: {w}");
     }
 }
 

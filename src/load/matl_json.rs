@@ -220,7 +220,12 @@ pub fn write_json(path: &Path, data: &MatlData) -> Result<()> {
 /// Reads an ssbh_data_json material file (non-finite numbers as in [`write_json`]).
 pub fn read_json(path: &Path) -> Result<MatlData> {
     let text = crate::limits::MATERIAL_JSON.read_text(path)?;
-    super::matl_floats::from_str(&text).map_err(|e| {
+    parse_json(path, &text)
+}
+
+/// [`read_json`] of the file's text (`path` names it in messages). Costs no I/O.
+pub fn parse_json(path: &Path, text: &str) -> Result<MatlData> {
+    super::matl_floats::from_str(text).map_err(|e| {
         // serde quotes a bad value whole (a 1 MB string): quote the start of it.
         let e = crate::limits::excerpt(&e.to_string(), 300);
         Error::file(path, format!("not an ssbh_data_json material file: {e}"))
@@ -266,6 +271,15 @@ pub fn apply_overrides(scene: &mut Scene, path: &Path) -> Result<usize> {
         let m = from_entry(e);
         match scene.material_index(&m.label) {
             Some(i) => {
+                let had = scene.materials[i].vectors.iter().flatten().count();
+                if e.vectors.is_empty() && had > 0 {
+                    scene.warnings.push(format!(
+                        "{}: material '{}' has an empty `vectors` list (the model's has {had}): \
+                         every CustomVector reads zero",
+                        path.display(),
+                        m.label
+                    ));
+                }
                 scene.materials[i] = m;
                 replaced += 1;
             }

@@ -1,4 +1,5 @@
 //! Loaders: files on disk → `scene` data. Errors name the file and the reason.
+pub mod blank;
 pub mod builtin;
 pub mod demo;
 pub mod environment;

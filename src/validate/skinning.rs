@@ -27,6 +27,9 @@ pub fn check_skinning(folder: &ModelFolder, r: &mut CheckReport) {
             );
         }
     }
+    if let Some(s) = &skel {
+        check_degenerate(folder, s, r);
+    }
     let Some(mesh) = &folder.mesh else { return };
     let mesh_path = folder.path(MESH_FILE);
     for o in &mesh.objects {
@@ -115,6 +118,47 @@ pub fn check_skinning(folder: &ModelFolder, r: &mut CheckReport) {
                 format!("limit influences to {MAX_INFLUENCES} a vertex before exporting"),
             );
         }
+    }
+}
+
+/// Bones whose rest transform cannot be inverted (`Skeleton::degenerate_bones`): an error when
+/// a mesh follows one (its vertices are not drawn), a warning otherwise.
+fn check_degenerate(folder: &ModelFolder, skel: &Skeleton, r: &mut CheckReport) {
+    let objects = folder.mesh.as_ref().map_or(&[][..], |m| &m.objects[..]);
+    for bone in skel.degenerate_bones() {
+        let Some(name) = skel.names().get(bone) else {
+            continue;
+        };
+        let followers: Vec<&str> = objects
+            .iter()
+            .filter(|o| {
+                o.parent_bone_name == *name
+                    || o.bone_influences.iter().any(|i| i.bone_name == *name)
+            })
+            .map(|o| o.name.as_str())
+            .collect();
+        let (severity, effect) = if followers.is_empty() {
+            (Severity::Warning, "no mesh follows it yet".to_string())
+        } else {
+            (
+                Severity::Error,
+                format!(
+                    "the meshes that follow it ({}) collapse or vanish when posed",
+                    followers.join(", ")
+                ),
+            )
+        };
+        r.push(
+            severity,
+            "degenerate-bone",
+            &folder.path(SKEL_FILE),
+            format!("bone '{name}'"),
+            format!(
+                "its rest transform (with its parents') is zero or singular, so it cannot be \
+                 inverted for skinning: {effect}"
+            ),
+            "give the bone a non-zero scale in your 3D tool and re-export the skeleton",
+        );
     }
 }
 

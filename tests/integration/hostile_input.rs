@@ -9,14 +9,14 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-fn bin() -> Command {
+pub(crate) fn bin() -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_smush-viewer"));
     c.env_remove("RUST_LOG");
     c
 }
 
 /// Runs `cmd`, killing it after `limit` (a hang is a failure, not a stuck test run).
-fn run_within(mut cmd: Command, limit: Duration) -> Output {
+pub(crate) fn run_within(mut cmd: Command, limit: Duration) -> Output {
     let mut child = cmd
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -39,7 +39,7 @@ fn run_within(mut cmd: Command, limit: Duration) -> Output {
     }
 }
 
-fn stderr(o: &Output) -> String {
+pub(crate) fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
@@ -81,10 +81,10 @@ fn leftovers(dir: &Path, keep: &[&str]) -> Vec<PathBuf> {
         .collect()
 }
 
-const SMALL: [&str; 4] = ["--width", "64", "--height", "64"];
+pub(crate) const SMALL: [&str; 4] = ["--width", "64", "--height", "64"];
 
 /// A fresh temporary folder holding the two-material sample model as `model/`.
-fn with_model(name: &str) -> (PathBuf, PathBuf) {
+pub(crate) fn with_model(name: &str) -> (PathBuf, PathBuf) {
     let dir = temp_dir(name);
     let model = dir.join("model");
     SampleFolder::new(2, 2).unwrap().write(&model).unwrap();
@@ -92,7 +92,7 @@ fn with_model(name: &str) -> (PathBuf, PathBuf) {
 }
 
 /// The binary with the arguments `args` adds, run to its end within [`LIMIT`].
-fn run(args: impl FnOnce(&mut Command) -> &mut Command) -> Output {
+pub(crate) fn run(args: impl FnOnce(&mut Command) -> &mut Command) -> Output {
     let mut cmd = bin();
     args(&mut cmd);
     run_within(cmd, LIMIT)

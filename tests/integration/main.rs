@@ -18,6 +18,7 @@ mod frame_passes;
 mod fuzz_corpus;
 mod gltf_import;
 mod golden;
+mod honest_messages;
 mod gpu_errors;
 mod hostile_input;
 mod material_model;
