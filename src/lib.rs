@@ -9,6 +9,7 @@ pub mod app;
 pub mod cli;
 pub mod error;
 pub mod error_text;
+pub mod fuzz;
 pub mod gpu;
 pub mod limits;
 pub mod load;

@@ -1,6 +1,6 @@
-//! `cargo +nightly fuzz run gltf`: see smush_viewer::load::fuzz.
+//! `cargo +nightly fuzz run gltf`: see smush_viewer::fuzz.
 #![no_main]
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    let _ = smush_viewer::load::fuzz::run("gltf", data);
+    let _ = smush_viewer::fuzz::run("gltf", data);
 });

@@ -316,10 +316,15 @@ pub fn load_user(path: &std::path::Path) -> Result<Vec<Preset>> {
     let text = crate::limits::PRESETS
         .read_text(path)
         .map_err(crate::Error::from)?;
-    if let Ok(old) = serde_json::from_str::<Vec<OldPreset>>(&text) {
+    parse_user(path, &text)
+}
+
+/// [`load_user`] of the file's text (`path` names it in messages). Costs no I/O.
+pub fn parse_user(path: &std::path::Path, text: &str) -> Result<Vec<Preset>> {
+    if let Ok(old) = serde_json::from_str::<Vec<OldPreset>>(text) {
         return Ok(old.into_iter().map(OldPreset::into_preset).collect());
     }
-    if let Err(source) = serde_json::from_str::<serde_json::Value>(&text) {
+    if let Err(source) = serde_json::from_str::<serde_json::Value>(text) {
         // Not JSON at all: say so with serde's position.
         return Err(AppError::Presets {
             path: path.to_path_buf(),
@@ -328,7 +333,7 @@ pub fn load_user(path: &std::path::Path) -> Result<Vec<Preset>> {
     }
     // Our own file: read leniently (an empty list after deleting the last preset is fine, and
     // one odd entry does not lose the others).
-    Ok(presets_of(&crate::load::matl_json::read_json(path)?))
+    Ok(presets_of(&crate::load::matl_json::parse_json(path, text)?))
 }
 
 /// Writes the user presets in SSBH Editor's format ([`export`]); an empty list writes an

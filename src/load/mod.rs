@@ -4,7 +4,6 @@ pub mod builtin;
 pub mod demo;
 pub mod environment;
 pub mod error;
-pub mod fuzz;
 pub mod gltf;
 pub mod lut;
 pub mod matl_floats;

@@ -124,12 +124,26 @@ fn light_of(tracks: &[ssbh_data::anim_data::TrackData], frame: usize) -> Light {
 
 /// The lights of a `light00.nuanmb` at `frame`.
 pub fn read_lights(path: &Path, frame: usize, out: &mut StageRender) -> Result<()> {
-    // ssbh_data's reader returns a `Box<dyn Error>` that is not `Send`: its message is kept.
     let bytes = crate::limits::ANIMATION.read(path)?;
+    lights_from_bytes(path, &bytes, frame, out)
+}
+
+/// [`read_lights`] of the file's bytes (`path` names it in messages).
+pub fn lights_from_bytes(
+    path: &Path,
+    bytes: &[u8],
+    frame: usize,
+    out: &mut StageRender,
+) -> Result<()> {
+    // ssbh_data's reader returns a `Box<dyn Error>` that is not `Send`: its message is kept.
+    let len = bytes.len() as u64;
     let anim = AnimData::read(&mut std::io::Cursor::new(bytes)).map_err(|e| {
         LoadError::invalid(
             path,
-            format!("cannot read: {}", crate::error_text::one_line(&e)),
+            format!(
+                "cannot read: {}",
+                crate::ssbh_error::describe(e.as_ref(), len)
+            ),
         )
     })?;
     let last = anim.final_frame_index.max(0.0) as usize;

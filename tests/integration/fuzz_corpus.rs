@@ -1,7 +1,7 @@
 //! Replays `fuzz/regressions/<kind>/*` — inputs that once crashed, hung or blew up a loader
 //! (found by hand for issue 13 or by `cargo fuzz`) — through the same entry points as the
-//! fuzz targets (`smush_viewer::load::fuzz`). Each must return, without a panic, quickly.
-use smush_viewer::load::fuzz;
+//! fuzz targets (`smush_viewer::fuzz`). Each must return, without a panic, quickly.
+use smush_viewer::fuzz;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -39,6 +39,31 @@ fn every_regression_input_returns_without_a_panic() {
     }
     assert!(failures.is_empty(), "{failures:#?}");
     assert!(replayed >= 10, "only {replayed} corpus files found");
+}
+
+/// The seeds of the two targets added for issue 25 reach the code they are for: a good light
+/// file and both preset formats read, the broken ones fail with their reason.
+#[test]
+fn stage_light_and_presets_seeds_reach_their_readers() {
+    let run = |kind: &str, file: &str| {
+        let data = std::fs::read(corpus_dir().join(kind).join(file)).expect("seed");
+        fuzz::run(kind, &data)
+    };
+    assert_eq!(run("stage_light", "two_frames.nuanmb"), Ok(()));
+    let none = run("stage_light", "no_lights.nuanmb").unwrap_err();
+    assert!(none.contains("no LightChr"), "{none}");
+    let cut = run("stage_light", "cut_at_200.nuanmb").unwrap_err();
+    assert!(cut.contains("truncated or damaged"), "{cut}");
+    assert_eq!(run("presets", "old_format.json"), Ok(()));
+    assert_eq!(run("presets", "ssbh_editor.json"), Ok(()));
+    assert_eq!(run("presets", "empty_list.json"), Ok(()));
+    assert!(run("presets", "not_json.json").is_err());
+    let long = run("presets", "long_string.json").unwrap_err();
+    assert!(
+        long.len() < 1000,
+        "the error quotes the 20 kB value whole: {}",
+        long.len()
+    );
 }
 
 #[test]
@@ -144,4 +169,50 @@ fn write_nuhlpb_regressions() {
     hlpb.write_to_file(&path).expect("write");
     let bytes = std::fs::read(&path).expect("read");
     std::fs::write(dir.join("truncated.nuhlpb"), &bytes[..bytes.len() / 2]).expect("write");
+}
+
+#[test]
+#[ignore = "writes the stage-light and presets seeds into fuzz/regressions (run once)"]
+fn write_stage_light_and_presets_seeds() {
+    use smush_viewer::load::sample_folder::{write_stage_render_frames, SampleLight};
+    let lights = corpus_dir().join("stage_light");
+    std::fs::create_dir_all(&lights).expect("dir");
+    let tmp = crate::common::temp_dir("stage_light_seed");
+    let light = |yaw: f32| SampleLight {
+        rotation: glam::Quat::from_rotation_y(yaw).to_array(),
+        color: [1.0, 0.9, 0.8, 1.0],
+        intensity: 2.0,
+    };
+    write_stage_render_frames(
+        &tmp,
+        &[light(0.0), light(1.0)],
+        &crate::folder_cli::cube([1, 2, 3, 255]),
+        &smush_viewer::load::lut::identity(),
+    )
+    .expect("stage folder");
+    let bytes = std::fs::read(tmp.join("light/light00.nuanmb")).expect("light file");
+    std::fs::write(lights.join("two_frames.nuanmb"), &bytes).expect("write");
+    std::fs::write(lights.join("cut_at_200.nuanmb"), &bytes[..200]).expect("write");
+    let anim = crate::common::temp_dir("stage_light_seed_anim");
+    let model_anim = smush_viewer::load::sample_animated::write_animated(&anim).expect("anim");
+    std::fs::copy(model_anim, lights.join("no_lights.nuanmb")).expect("copy");
+
+    let presets = corpus_dir().join("presets");
+    std::fs::create_dir_all(&presets).expect("dir");
+    let long = "x".repeat(20_000);
+    for (name, text) in [
+        ("empty_list.json", "[]".to_string()),
+        (
+            "old_format.json",
+            r#"[{"name":"shiny","shader":null,"vectors":{"13":[1.0,0.5,0.25,1.0]},"floats":{"8":0.4},"booleans":{"1":true}}]"#.to_string(),
+        ),
+        (
+            "ssbh_editor.json",
+            r#"{"major_version":1,"minor_version":6,"entries":[{"material_label":"metal","shader_label":"","blend_states":[],"floats":[{"param_id":"CustomFloat8","data":0.7}],"booleans":[],"vectors":[{"param_id":"CustomVector13","data":{"x":1.0,"y":1.0,"z":1.0,"w":1.0}}],"rasterizer_states":[],"samplers":[],"textures":[]}]}"#.to_string(),
+        ),
+        ("not_json.json", "{\"entries\": [".to_string()),
+        ("long_string.json", format!("{{\"entries\": \"{long}\"}}")),
+    ] {
+        std::fs::write(presets.join(name), text).expect("write");
+    }
 }

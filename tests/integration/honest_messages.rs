@@ -133,7 +133,7 @@ fn random_bytes_named_glb_are_not_called_json() {
 fn gltf_errors_name_attributes_as_the_spec_does() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("fuzz/regressions/gltf/position_out_of_range.glb");
-    let err = smush_viewer::load::fuzz::run("gltf", &std::fs::read(path).unwrap()).unwrap_err();
+    let err = smush_viewer::fuzz::run("gltf", &std::fs::read(path).unwrap()).unwrap_err();
     assert!(err.contains("attribute POSITION names accessor 9"), "{err}");
     assert!(!err.contains("Valid("), "{err}");
 }

@@ -10,7 +10,7 @@ use std::io::Cursor;
 use std::path::Path;
 
 /// The input kinds, named as the fuzz targets and the corpus folders are.
-pub const KINDS: [&str; 11] = [
+pub const KINDS: [&str; 13] = [
     "gltf",
     "numshb",
     "numdlb",
@@ -22,6 +22,8 @@ pub const KINDS: [&str; 11] = [
     "nutexb",
     "matl_json",
     "wgsl",
+    "stage_light",
+    "presets",
 ];
 
 /// Runs the entry point of `kind` on `data`; `Ok` or `Err` are both fine, the error text is
@@ -38,13 +40,21 @@ pub fn run(kind: &str, data: &[u8]) -> Result<(), String> {
             .map_err(|e| e.to_string()),
         "matl_json" => matl_json(data),
         "wgsl" => wgsl(data),
+        "stage_light" => stage_light(data),
+        "presets" => presets(data),
         _ => Err(format!("unknown input kind '{kind}'")),
     }
 }
 
 /// A `.glb`/`.gltf` with embedded data only, through the whole loader.
 pub fn gltf(data: &[u8]) -> Result<(), String> {
-    crate::load::gltf::load_bytes(Path::new("fuzz.glb"), data, None)
+    // Named by what the bytes look like: a .glb must start with its tag, JSON text need not.
+    let name = if data.starts_with(b"glTF") {
+        "fuzz.glb"
+    } else {
+        "fuzz.gltf"
+    };
+    crate::load::gltf::load_bytes(Path::new(name), data, None)
         .map(drop)
         .map_err(|e| e.to_string())
 }
@@ -103,22 +113,8 @@ pub fn nuhlpb(data: &[u8]) -> Result<(), String> {
         add(&c.aim_bone_name1);
         add(&c.target_bone_name1);
     }
-    let bones = names
-        .iter()
-        .enumerate()
-        .map(|(i, n)| ssbh_data::skel_data::BoneData {
-            name: n.clone(),
-            transform: glam::Mat4::from_translation(glam::Vec3::X * i as f32).to_cols_array_2d(),
-            parent_index: i.checked_sub(1),
-            billboard_type: ssbh_data::skel_data::BillboardType::Disabled,
-        })
-        .collect();
-    let skel_data = ssbh_data::skel_data::SkelData {
-        major_version: 1,
-        minor_version: 0,
-        bones,
-    };
-    let mut skel = crate::anim::Skeleton::new(&skel_data).map_err(|e| e.to_string())?;
+    let mut skel =
+        crate::anim::Skeleton::new(&chain_skeleton(&names)).map_err(|e| e.to_string())?;
     skel.set_helpers(&hlpb);
     let still = ssbh_data::anim_data::AnimData {
         major_version: 2,
@@ -131,12 +127,41 @@ pub fn nuhlpb(data: &[u8]) -> Result<(), String> {
     Ok(())
 }
 
-/// A `light00.nuanmb`: parsed and read for lights as `--stage-render` does.
+/// A model animation (`--anim`): validated as `Animation::from_file` does, then sampled at its
+/// first, middle and last frames over a skeleton of the bones its tracks name.
 pub fn nuanmb(data: &[u8]) -> Result<(), String> {
-    let anim: ssbh_data::anim_data::AnimData = read(data)?;
-    let mut out = crate::load::stage::StageRender::default();
-    crate::load::stage::lights_from(&anim, &mut out);
+    let data: ssbh_data::anim_data::AnimData = read(data)?;
+    let anim = crate::anim::Animation::from_data(&data).map_err(|e| e.to_string())?;
+    let mut names: Vec<String> = Vec::new();
+    for t in &anim.transforms {
+        if !names.iter().any(|n| n == t.bone()) {
+            names.push(t.bone().to_string());
+        }
+    }
+    let skel = crate::anim::Skeleton::new(&chain_skeleton(&names)).map_err(|e| e.to_string())?;
+    let last = anim.frame_count();
+    for f in [0.0, last * 0.5, last] {
+        let _ = skel.pose(&anim, f);
+    }
     Ok(())
+}
+
+/// A stage's `light00.nuanmb`, read as `--stage-render` reads it (at frames 0 and 1).
+pub fn stage_light(data: &[u8]) -> Result<(), String> {
+    for frame in [0, 1] {
+        let mut out = crate::load::stage::StageRender::default();
+        crate::load::stage::lights_from_bytes(Path::new("light00.nuanmb"), data, frame, &mut out)
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
+
+/// The viewer's `presets.json`, read as it is at start-up.
+pub fn presets(data: &[u8]) -> Result<(), String> {
+    let text = std::str::from_utf8(data).map_err(|e| e.to_string())?;
+    crate::app::presets::parse_user(Path::new("presets.json"), text)
+        .map(drop)
+        .map_err(|e| e.to_string())
 }
 
 /// Material JSON as `matl import` / `--materials` read it, converted to materials.
@@ -155,4 +180,23 @@ pub fn matl_json(data: &[u8]) -> Result<(), String> {
 pub fn wgsl(data: &[u8]) -> Result<(), String> {
     let text = std::str::from_utf8(data).map_err(|e| e.to_string())?;
     crate::validate::wgsl_guard::validate_source(text)
+}
+
+/// A chain of bones named `names`, each one unit along X from its parent.
+fn chain_skeleton(names: &[String]) -> ssbh_data::skel_data::SkelData {
+    let bones = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| ssbh_data::skel_data::BoneData {
+            name: n.clone(),
+            transform: glam::Mat4::from_translation(glam::Vec3::X * i as f32).to_cols_array_2d(),
+            parent_index: i.checked_sub(1),
+            billboard_type: ssbh_data::skel_data::BillboardType::Disabled,
+        })
+        .collect();
+    ssbh_data::skel_data::SkelData {
+        major_version: 1,
+        minor_version: 0,
+        bones,
+    }
 }
