@@ -237,6 +237,28 @@ impl Document {
     }
 }
 
+/// The scenes a directory of several models opens as (`Viewer::open`): its model folders
+/// grouped by costume slot (`load::scene_group::slot_groups`), a group of one for a folder not
+/// named like a slot. `None` when `path` is one model (a model folder or a file), or a folder
+/// in which no model was found. Costs a directory walk.
+pub fn scene_groups(path: &Path) -> Option<Vec<Vec<PathBuf>>> {
+    if !path.is_dir() || load::model_folder::is_model_folder(path) {
+        return None;
+    }
+    let found = load::find_models(path).ok()?;
+    (found.len() > 1 || found.first().is_some_and(|f| f != path))
+        .then(|| load::scene_group::slot_groups(&found))
+}
+
+/// A group of [`scene_groups`] as its scene: [`load_scene`] for one folder, [`load_group`]
+/// for several.
+pub fn load_scene_group(group: &[PathBuf]) -> crate::Result<Scene> {
+    match group {
+        [one] => load_scene(one),
+        several => load_group(several),
+    }
+}
+
 /// [`load_scene`] of each folder, merged into one scene (`load::scene_group`). A folder that
 /// cannot be read is left out with a warning naming it; an error only when none can be.
 pub fn load_group(dirs: &[PathBuf]) -> crate::Result<Scene> {

@@ -45,6 +45,8 @@ pub struct ViewOptions {
     pub height: f32,
     /// `--shader-dir`: WGSL files to use and watch.
     pub shader_dir: Option<PathBuf>,
+    /// `--anim FILE --frame N`: an animation to open on the first model, paused at frame N.
+    pub anim: Option<(PathBuf, f32)>,
 }
 
 /// Shows the renderer's output target through egui_wgpu's native-texture registration. The
@@ -102,7 +104,9 @@ impl eframe::App for ViewerApp {
         self.frames += 1;
         if let Some((path, after)) = &self.screenshot {
             // Loading counts as not ready: the screenshot shows the model, not a spinner.
-            let ready = self.frames >= *after && !self.viewer.is_loading();
+            let ready = self.frames >= *after
+                && !self.viewer.is_loading()
+                && !self.viewer.has_pending_animation();
             if ready && !self.shot_requested {
                 self.shot_requested = true;
                 // Nobody is there to answer an unsaved-changes prompt: the close the
@@ -186,6 +190,9 @@ pub fn run(options: ViewOptions) -> i32 {
             );
             let mut renderer = Renderer::new(ctx)?;
             let mut viewer = Viewer::new(&mut renderer, &options.inputs);
+            if let Some((anim, frame)) = &options.anim {
+                viewer.request_animation_at(anim.clone(), *frame);
+            }
             if let Some(dir) = &options.shader_dir {
                 match shader_reload::ShaderReload::new(dir, &mut renderer) {
                     Ok(r) => viewer.shader_reload = Some(r),
@@ -208,7 +215,11 @@ pub fn run(options: ViewOptions) -> i32 {
         }),
     );
     if let Err(e) = r {
-        eprintln!("smush-viewer view: {e}");
+        // One line, without the source path winit puts in its errors.
+        eprintln!(
+            "error: cannot open the viewer's window: {}",
+            without_source_paths(&crate::error_text::one_line(&e))
+        );
         return 2;
     }
     match shot_result.lock().ok().and_then(|mut s| s.take()) {
@@ -221,5 +232,33 @@ pub fn run(options: ViewOptions) -> i32 {
             1
         }
         _ => 0,
+    }
+}
+
+/// `text` without the ` at /…/src/x.rs:765:` locations some crates put in their messages.
+fn without_source_paths(text: &str) -> String {
+    let words: Vec<&str> = text.split(' ').collect();
+    let is_source = |w: &str| w.starts_with('/') && w.contains(".rs:");
+    let mut out = Vec::new();
+    for (i, w) in words.iter().enumerate() {
+        let next_is_source = words.get(i + 1).is_some_and(|n| is_source(n));
+        if is_source(w) || (*w == "at" && next_is_source) {
+            continue;
+        }
+        out.push(*w);
+    }
+    out.join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn source_paths_are_cut_from_window_errors() {
+        let winit = "os error at /root/.cargo/registry/src/x/winit-0.30.13/src/platform_impl/linux/mod.rs:765: neither WAYLAND_DISPLAY nor DISPLAY is set";
+        assert_eq!(
+            super::without_source_paths(winit),
+            "os error neither WAYLAND_DISPLAY nor DISPLAY is set"
+        );
+        assert_eq!(super::without_source_paths("look at this"), "look at this");
     }
 }

@@ -80,6 +80,8 @@ pub struct Viewer {
     loading: Vec<(PathBuf, Receiver<crate::Result<Scene>>)>,
     /// Animations asked for (menu, drop, timeline) and opened at the next frame.
     pending_animation: Option<PathBuf>,
+    /// The frame the pending animation opens at (`view --anim FILE --frame N`).
+    pending_frame: Option<f32>,
     watcher: Option<FileWatcher>,
     /// The text of File → Open path.
     pub open_path: String,
@@ -140,6 +142,7 @@ impl Viewer {
             checking: Vec::new(),
             loading: Vec::new(),
             pending_animation: None,
+            pending_frame: None,
             watcher: FileWatcher::new().ok(),
             waker_set: false,
             open_path: String::new(),
@@ -164,29 +167,24 @@ impl Viewer {
     }
 
     fn open_as(&mut self, path: &Path, remember: bool) {
-        if path.is_dir() && !crate::load::model_folder::is_model_folder(path) {
-            if let Ok(found) = crate::load::find_models(path) {
-                if found.len() > 1 || found.first().is_some_and(|f| f != path) {
-                    let groups = crate::load::scene_group::slot_groups(&found);
-                    for g in groups.iter().take(MAX_OPENED) {
-                        match g.as_slice() {
-                            [one] => self.open_as(one, false),
-                            several => self.open_group(several),
-                        }
-                    }
-                    self.status = format!(
-                        "loading {} of the {} scenes ({} models) in {} …",
-                        groups.len().min(MAX_OPENED),
-                        groups.len(),
-                        found.len(),
-                        path.display()
-                    );
-                    if remember {
-                        self.remember(path);
-                    }
-                    return;
+        if let Some(groups) = super::document::scene_groups(path) {
+            for g in groups.iter().take(MAX_OPENED) {
+                match g.as_slice() {
+                    [one] => self.open_as(one, false),
+                    several => self.open_group(several),
                 }
             }
+            let models: usize = groups.iter().map(Vec::len).sum();
+            self.status = format!(
+                "loading {} of the {} scenes ({models} models) in {} …",
+                groups.len().min(MAX_OPENED),
+                groups.len(),
+                path.display()
+            );
+            if remember {
+                self.remember(path);
+            }
+            return;
         }
         let p = path.to_path_buf();
         self.load_in_background(path, move || load_scene(&p));
@@ -422,6 +420,18 @@ impl Viewer {
         self.pending_animation = Some(path);
     }
 
+    /// [`Viewer::request_animation`] for the command line (`view MODEL --anim FILE --frame N`):
+    /// opened, paused at `frame`, once the models given with it have loaded.
+    pub fn request_animation_at(&mut self, path: PathBuf, frame: f32) {
+        self.pending_animation = Some(path);
+        self.pending_frame = Some(frame);
+    }
+
+    /// An animation asked for that waits for its model.
+    pub fn has_pending_animation(&self) -> bool {
+        self.pending_animation.is_some()
+    }
+
     /// Reads `path` and plays it on the active model from frame 0 (paused); an unreadable
     /// file leaves the model as it was and says why in the status line.
     pub fn open_animation(&mut self, renderer: &mut Renderer, path: &Path) {
@@ -457,7 +467,9 @@ impl Viewer {
     /// The timeline (when the model has an animation or animations beside it) and the
     /// frame's playback step: advance, write the frame.
     fn playback_ui(&mut self, ui: &mut egui::Ui, renderer: &mut Renderer) {
-        if let Some(path) = self.pending_animation.take() {
+        // An animation from the command line waits for the model it is for.
+        let waiting = self.docs.is_empty() || self.is_loading();
+        if let Some(path) = self.pending_animation.take_if(|_| !waiting) {
             if path.as_os_str().is_empty() {
                 if let Some(d) = self.docs.get_mut(self.active) {
                     d.stop_animation(renderer);
@@ -465,6 +477,16 @@ impl Viewer {
                 self.redraw = true;
             } else {
                 self.open_animation(renderer, &path);
+                if let Some(f) = self.pending_frame.take() {
+                    if let Some(p) = self
+                        .docs
+                        .get_mut(self.active)
+                        .and_then(|d| d.playback.as_mut())
+                    {
+                        p.frame = f.clamp(0.0, p.final_frame());
+                        p.invalidate();
+                    }
+                }
             }
         }
         let Some(doc) = self.docs.get_mut(self.active) else {

@@ -21,24 +21,74 @@ pub struct ViewArgs {
     /// them when they change. A broken shader keeps the last good one and shows the error.
     #[arg(long)]
     pub shader_dir: Option<PathBuf>,
+    /// Open this animation (.nuanmb) on the first model, paused (the timeline plays it).
+    #[arg(long, value_name = "FILE.nuanmb")]
+    pub anim: Option<PathBuf>,
+    /// The frame `--anim` opens at (clamped to the animation).
+    #[arg(long, default_value_t = 0.0, requires = "anim")]
+    pub frame: f32,
 }
 
 /// With `--screenshot` nobody watches the window: an input that cannot be loaded (or draws
 /// nothing) is an error and exit code 1 before the window opens, as in `render`.
+/// A directory of several models is checked as the viewer opens it: each of the scenes it
+/// opens (the first `MAX_OPENED` costume slots) must load and draw.
 fn check_inputs(inputs: &[PathBuf]) -> Result<(), crate::Error> {
+    use crate::app::document::{load_scene_group, scene_groups};
     for path in inputs {
-        let scene = crate::load::load_model(path)?;
-        crate::load::ensure_drawable(&scene, path)?;
+        match scene_groups(path) {
+            Some(groups) => {
+                for g in groups.iter().take(crate::app::state::MAX_OPENED) {
+                    let scene = load_scene_group(g)?;
+                    let first = g.first().map_or(path.as_path(), PathBuf::as_path);
+                    crate::load::ensure_drawable(&scene, first)?;
+                }
+            }
+            None => {
+                let scene = crate::load::load_model(path)?;
+                crate::load::ensure_drawable(&scene, path)?;
+            }
+        }
     }
     Ok(())
 }
 
+/// Why no window can open here, before winit says it with a source path: on Linux and the
+/// BSDs a window needs an X11 or Wayland display.
+fn no_display() -> Option<String> {
+    if !cfg!(all(unix, not(target_os = "macos"))) {
+        return None;
+    }
+    let set = |v: &str| std::env::var_os(v).is_some_and(|x| !x.is_empty());
+    if set("DISPLAY") || set("WAYLAND_DISPLAY") || set("WAYLAND_SOCKET") {
+        return None;
+    }
+    Some(
+        "no display: `view` opens a window and neither DISPLAY nor WAYLAND_DISPLAY is set; \
+         run it in a desktop session, under a virtual one (`xvfb-run -a smush-viewer view …`), \
+         or make images headless with `smush-viewer render`"
+            .to_string(),
+    )
+}
+
 pub fn run(args: ViewArgs) -> i32 {
+    // A screenshot's inputs are checked first: their errors say more than a missing display.
     if args.screenshot.is_some() {
+        // Nobody reads the status line: an animation that cannot be read fails the run.
+        if let Some(a) = &args.anim {
+            if let Err(e) = crate::anim::Animation::from_file(a) {
+                eprintln!("error: {e}");
+                return 1;
+            }
+        }
         if let Err(e) = check_inputs(&args.inputs) {
             eprintln!("error: {e}");
             return 1;
         }
+    }
+    if let Some(e) = no_display() {
+        eprintln!("error: {e}");
+        return 2;
     }
     crate::app::run(crate::app::ViewOptions {
         inputs: args.inputs,
@@ -46,5 +96,6 @@ pub fn run(args: ViewArgs) -> i32 {
         width: args.width,
         height: args.height,
         shader_dir: args.shader_dir,
+        anim: args.anim.map(|a| (a, args.frame)),
     })
 }
