@@ -87,11 +87,16 @@ fn sh_ambient(n: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(dot(v, frame.sh_red), dot(v, frame.sh_green), dot(v, frame.sh_blue));
 }
 
+// The error checkerboard's bright checks: just under the knee of the guide's bloom threshold
+// (component max 0.4625 blooms nothing), so with bloom on it still reads as a checkerboard
+// instead of glowing into a solid disc (issue 25).
+const CHECKER_LEVEL: f32 = 0.45;
+
 // The game's screen-space error checkerboard: 16 px tiles of 8 px checks (material_facts.md 5.2).
 fn checkerboard(position: vec2<f32>, color: vec3<f32>) -> vec4<f32> {
     let p = vec2<u32>(position) / 8u;
     if (((p.x + p.y) & 1u) == 0u) {
-        return vec4<f32>(color, 1.0);
+        return vec4<f32>(color * CHECKER_LEVEL, 1.0);
     }
     return vec4<f32>(0.0, 0.0, 0.0, 1.0);
 }

@@ -729,17 +729,24 @@ fn error_checkerboards() {
         });
         render_hdr(&mut r, &scene, &front_ortho(1.0), &s)
     };
+    // The bright checks sit at 0.45, under the bloom threshold's knee (shaders/model.wgsl).
+    let near = |p: [f32; 4], want: [f32; 4]| {
+        assert!(
+            p.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-3),
+            "{p:?} is not {want:?}"
+        )
+    };
     // Unknown program: red/black 8-pixel checks.
     let red = checker("SFX_PBS_ffffffffffffffff", false);
-    assert_eq!(red[0], [1.0, 0.0, 0.0, 1.0]);
-    assert_eq!(red[8], [0.0, 0.0, 0.0, 1.0]);
-    assert_eq!(red[8 * 32 + 8], [1.0, 0.0, 0.0, 1.0]);
+    near(red[0], [0.45, 0.0, 0.0, 1.0]);
+    near(red[8], [0.0, 0.0, 0.0, 1.0]);
+    near(red[8 * 32 + 8], [0.45, 0.0, 0.0, 1.0]);
     // A program requiring uvSet on a mesh without it: yellow/black.
     let yellow = checker("SFX_PBS_010000000800824f", false);
-    assert_eq!(yellow[0], [1.0, 1.0, 0.0, 1.0]);
-    assert_eq!(yellow[8], [0.0, 0.0, 0.0, 1.0]);
+    near(yellow[0], [0.45, 0.45, 0.0, 1.0]);
+    near(yellow[8], [0.0, 0.0, 0.0, 1.0]);
     let fine = checker("SFX_PBS_010000000800824f", true);
-    assert_ne!(fine[0], [1.0, 1.0, 0.0, 1.0]);
+    assert!((fine[0][0] - 0.45).abs() > 1e-3 || (fine[0][1] - 0.45).abs() > 1e-3);
 }
 
 fn solid_cube(scene: &mut Scene, name: &str, v: [f32; 4]) -> String {

@@ -124,3 +124,48 @@ fn view_anim_opens_the_animation_at_its_frame() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("bad.nuanmb"), "{}", stderr(&o));
 }
+
+// Before: under the default bloom the red checks glowed over the black ones into a solid red
+// shape (the black checks read ≈ (200, 0, 0)).
+#[test]
+fn an_error_checkerboard_reads_as_one_in_a_default_render() {
+    let dir = temp_dir("checker_bloom");
+    let model = dir.join("model");
+    SampleFolder::new(1, 1).unwrap().write(&model).unwrap();
+    let json = dir.join("unknown.json");
+    let o =
+        crate::hostile_input::run(|c| c.args(["matl", "export"]).arg(&model).arg("-o").arg(&json));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    for e in v["entries"].as_array_mut().unwrap() {
+        e["shader_label"] = "SFX_PBS_ffffffffffffffff_opaque".into();
+    }
+    std::fs::write(&json, v.to_string()).unwrap();
+    let png = dir.join("checker.png");
+    let o = crate::hostile_input::run(|c| {
+        c.arg("render")
+            .arg(&model)
+            .arg("--materials")
+            .arg(&json)
+            .args(["--width", "128", "--height", "128", "-o"])
+            .arg(&png)
+    });
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(&png).unwrap().to_rgba8();
+    let red = img
+        .pixels()
+        .filter(|p| p[0] > 150 && p[1] < 40 && p[2] < 40)
+        .count();
+    let black = img
+        .pixels()
+        .filter(|p| p.0[..3].iter().all(|c| *c < 30))
+        .count();
+    assert!(red > 500, "only {red} red pixels");
+    // Half the checks are black (≈ 0.55 of the red count here; the edges pick up a little
+    // glow and anti-aliasing); before, none were.
+    assert!(
+        black as f32 > 0.4 * red as f32,
+        "{black} black pixels against {red} red: the checks glow into each other"
+    );
+}
