@@ -92,7 +92,14 @@ impl FileWatcher {
                         .file_name()
                         .map(|n| n.to_string_lossy().to_string())
                         .unwrap_or_default();
-                    if !name.starts_with('.') && !name.ends_with(".bak") && !out.contains(&p) {
+                    // A write into an unnamed O_TMPFILE inode (how every save starts,
+                    // `load::save`) is reported under the name `#INODE`, which never exists.
+                    let unnamed = name.starts_with('#') && !p.exists();
+                    if !name.starts_with('.')
+                        && !name.ends_with(".bak")
+                        && !unnamed
+                        && !out.contains(&p)
+                    {
                         out.push(p);
                     }
                 }

@@ -2,7 +2,10 @@
 //! over the target and fsync the folder (a crash or a full disk leaves either the old or the
 //! new file, never half of one). The first save keeps the original as `NAME.bak`, written the
 //! same way (so a failed copy never leaves a truncated backup that later saves would keep);
-//! later saves leave that backup alone. The new file gets the original's permissions.
+//! later saves leave that backup alone. The new file gets the original's permissions. On Linux
+//! the temporary file is an unnamed `O_TMPFILE` inode, given a name only for the rename, so a
+//! kill mid-write leaves nothing behind (a named `.NAME.PID.tmp` where the file system has no
+//! `O_TMPFILE`).
 //!
 //! Symlinks are followed: saving through `model.numatb -> ../shared/model.numatb` replaces the
 //! link's target (the link stays a link) and keeps the backup next to the target.
@@ -233,7 +236,12 @@ pub struct StreamingFile {
 enum Sink {
     Temp {
         file: std::io::BufWriter<std::fs::File>,
+        /// The name the file is renamed from. With `unnamed` it does not exist until
+        /// [`StreamingFile::commit`] links the inode there.
         tmp: PathBuf,
+        /// An O_TMPFILE inode (Linux): no directory entry while it is written, so a kill
+        /// leaves nothing behind.
+        unnamed: bool,
         perms: Option<std::fs::Permissions>,
         /// Set once renamed into place (or removed).
         done: bool,
@@ -275,16 +283,23 @@ impl StreamingFile {
                 let name = real.file_name().unwrap_or_default().to_string_lossy();
                 let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
                 // Errors name the user's path, not the hidden temporary one.
-                let file = std::fs::File::create(&tmp).map_err(|e| {
-                    Error::file(
-                        path,
-                        format!("cannot create a file in {}: {e}", dir.display()),
-                    )
-                })?;
+                let (file, unnamed) = match unnamed_file(&dir) {
+                    Some(f) => (f, true),
+                    None => (
+                        std::fs::File::create(&tmp).map_err(|e| {
+                            Error::file(
+                                path,
+                                format!("cannot create a file in {}: {e}", dir.display()),
+                            )
+                        })?,
+                        false,
+                    ),
+                };
                 return Ok(StreamingFile {
                     sink: Sink::Temp {
                         file: std::io::BufWriter::new(file),
                         tmp,
+                        unnamed,
                         perms,
                         done: false,
                     },
@@ -308,6 +323,7 @@ impl StreamingFile {
             Sink::Temp {
                 file,
                 tmp,
+                unnamed,
                 perms,
                 done,
             } => {
@@ -317,6 +333,11 @@ impl StreamingFile {
                 }
                 if self.sync == Durability::ToDisk {
                     file.get_ref().sync_all().map_err(failed)?;
+                }
+                if *unnamed {
+                    // The name exists only for the rename that follows (microseconds).
+                    name_unnamed(file.get_mut(), tmp).map_err(failed)?;
+                    *unnamed = false;
                 }
                 std::fs::rename(&*tmp, &path)
                     .map_err(|e| Error::file(&path, format!("cannot replace the file: {e}")))?;
@@ -352,10 +373,57 @@ impl Write for StreamingFile {
 
 impl Drop for StreamingFile {
     fn drop(&mut self) {
-        if let Sink::Temp { tmp, done, .. } = &self.sink {
-            if !*done {
+        if let Sink::Temp {
+            tmp, done, unnamed, ..
+        } = &self.sink
+        {
+            // An unnamed inode goes with its last descriptor.
+            if !*done && !*unnamed {
                 let _ = std::fs::remove_file(tmp);
             }
         }
     }
+}
+
+/// An O_TMPFILE file in `dir` (Linux): `None` where the file system or kernel has none.
+#[cfg(target_os = "linux")]
+fn unnamed_file(dir: &Path) -> Option<std::fs::File> {
+    use rustix::fs::{openat, Mode, OFlags, CWD};
+    // Read-write: the fallback of `name_unnamed` reads the bytes back.
+    let flags = OFlags::TMPFILE | OFlags::RDWR | OFlags::CLOEXEC;
+    openat(CWD, dir, flags, Mode::from_raw_mode(0o644))
+        .ok()
+        .map(std::fs::File::from)
+}
+
+#[cfg(not(target_os = "linux"))]
+fn unnamed_file(_dir: &Path) -> Option<std::fs::File> {
+    None
+}
+
+/// Gives the O_TMPFILE inode of `file` the name `tmp` (a link through /proc/self/fd); where
+/// that is not possible (no /proc), copies its bytes into a new file of that name.
+#[cfg(target_os = "linux")]
+fn name_unnamed(file: &mut std::fs::File, tmp: &Path) -> std::io::Result<()> {
+    use rustix::fs::{linkat, AtFlags, CWD};
+    use std::os::fd::AsRawFd;
+    let proc = format!("/proc/self/fd/{}", file.as_raw_fd());
+    if linkat(CWD, proc.as_str(), CWD, tmp, AtFlags::SYMLINK_FOLLOW).is_ok() {
+        return Ok(());
+    }
+    copy_to_named(file, tmp)
+}
+
+#[cfg(not(target_os = "linux"))]
+fn name_unnamed(file: &mut std::fs::File, tmp: &Path) -> std::io::Result<()> {
+    copy_to_named(file, tmp)
+}
+
+/// The fallback of [`name_unnamed`]: the bytes written so far, into `tmp`.
+fn copy_to_named(file: &mut std::fs::File, tmp: &Path) -> std::io::Result<()> {
+    use std::io::Seek;
+    file.seek(std::io::SeekFrom::Start(0))?;
+    let mut out = std::fs::File::create(tmp)?;
+    std::io::copy(file, &mut out)?;
+    out.set_permissions(file.metadata()?.permissions())
 }

@@ -674,3 +674,72 @@ fn render_names_a_missing_attribute_it_draws_as_a_checkerboard() {
         "{err}"
     );
 }
+
+/// Hidden entries of `dir` (temporary files start with a dot).
+fn hidden(dir: &Path) -> Vec<PathBuf> {
+    std::fs::read_dir(dir)
+        .expect("read dir")
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| {
+            p.file_name()
+                .is_some_and(|n| n.to_string_lossy().starts_with('.'))
+        })
+        .collect()
+}
+
+// Before the fix a process that died between creating its temporary file and the rename
+// (here: the writer is forgotten, so no destructor runs, as under kill -9) left
+// `.NAME.PID.tmp` behind; 6 of 40 killed `matl import`s did.
+#[test]
+fn a_writer_that_dies_mid_write_leaves_no_temporary_file() {
+    use std::io::Write;
+    let dir = temp_dir("killed_writer");
+    let path = dir.join("out.bin");
+    std::fs::write(&path, b"old").unwrap();
+    let mut f = smush_viewer::load::save::StreamingFile::create(&path).unwrap();
+    f.write_all(&[7u8; 100_000]).unwrap();
+    std::mem::forget(f);
+    assert_eq!(hidden(&dir), Vec::<PathBuf>::new());
+    assert_eq!(std::fs::read(&path).unwrap(), b"old");
+    // A committed one still replaces the file, with its permissions.
+    let mut f = smush_viewer::load::save::StreamingFile::create(&path).unwrap();
+    f.write_all(b"new").unwrap();
+    f.commit().unwrap();
+    assert_eq!(std::fs::read(&path).unwrap(), b"new");
+    assert_eq!(hidden(&dir), Vec::<PathBuf>::new());
+}
+
+#[test]
+fn killed_matl_imports_leave_no_hidden_files_and_a_whole_numatb() {
+    let (dir, model) = with_model("killed_import");
+    let json = dir.join("m.json");
+    let o = run(|c| c.args(["matl", "export"]).arg(&model).arg("-o").arg(&json));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let original = std::fs::read(model.join("model.numatb")).unwrap();
+    // What a whole import writes, into a copy of the folder.
+    let copy = dir.join("copy");
+    std::fs::create_dir_all(&copy).unwrap();
+    std::fs::copy(model.join("model.numatb"), copy.join("model.numatb")).unwrap();
+    let o = run(|c| c.args(["matl", "import"]).arg(&json).arg("-o").arg(&copy));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let imported = std::fs::read(copy.join("model.numatb")).unwrap();
+    for i in 0..12u64 {
+        let mut child = bin()
+            .args(["matl", "import"])
+            .arg(&json)
+            .arg("-o")
+            .arg(&model)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(Duration::from_millis(3 + (i * 7) % 40));
+        let _ = child.kill();
+        let _ = child.wait();
+    }
+    assert_eq!(hidden(&model), Vec::<PathBuf>::new());
+    // Whatever the kill hit, the numatb is the old one or the new one, whole.
+    let now = std::fs::read(model.join("model.numatb")).unwrap();
+    assert!(now == original || now == imported, "a partial numatb");
+}
