@@ -17,7 +17,8 @@ pub enum CliError {
         source: std::io::Error,
     },
     /// `--shader-dir` holds shaders that do not validate or do not fit the renderer.
-    #[error("--shader-dir {}: {source}", path.display())]
+    // The diagnostics start "error: …" themselves: the header line only counts them.
+    #[error("--shader-dir {}: {} shader error(s)\n{source}", path.display(), source.0.len())]
     Shaders {
         path: PathBuf,
         #[source]

@@ -5,7 +5,9 @@
 pub mod backends;
 pub mod bindings;
 pub mod check;
+pub mod hidden_import;
 pub mod material;
+pub mod naga_text;
 pub mod report;
 pub mod shaders;
 pub mod skinning;

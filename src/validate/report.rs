@@ -3,6 +3,7 @@
 //! well under a second in a debug build.
 use super::backends::{self, BACKENDS};
 use super::bindings::{self, PipelineInterface};
+use super::hidden_import::{hidden_import_path, HiddenImport};
 use super::shaders::{self, Diagnostic, ProgramEntry, ShaderSet, Stage};
 use crate::shader_interface::compose;
 
@@ -228,6 +229,35 @@ pub fn validate_set(set: &ShaderSet, caps: naga::valid::Capabilities, checks: &C
     let mut modules = Vec::new();
     // Import paths of modules that failed (theirs or an import's error).
     let mut broken: Vec<String> = Vec::new();
+    // A file whose `#define_import_path` the preprocessor cannot see (an unclosed comment
+    // before it) was neither a module nor checked: its error is its own, not only "import not
+    // found" in every importer.
+    let hidden: Vec<Option<HiddenImport>> = set
+        .files
+        .iter()
+        .map(|f| match f.import_path() {
+            Some(_) => None,
+            None => hidden_import_path(&f.source),
+        })
+        .collect();
+    for (f, h) in set.files.iter().zip(&hidden) {
+        let Some(h) = h else { continue };
+        let mut r = empty_report(&f.name, vec![f.path.clone()], true);
+        r.errors.push(Diagnostic {
+            line: u32::try_from(h.cause_line).ok(),
+            ..Diagnostic::general(
+                Stage::Parse,
+                &f.name,
+                std::path::Path::new(&f.path),
+                format!(
+                    "its `#define_import_path {}` (line {}) is not read: {}",
+                    h.path, h.line, h.why
+                ),
+            )
+        });
+        broken.push(h.path.clone());
+        modules.push(r);
+    }
     for i in set.modules() {
         let f = &set.files[i];
         let mut r = empty_report(&f.name, vec![f.path.clone()], true);
@@ -259,6 +289,9 @@ pub fn validate_set(set: &ShaderSet, caps: naga::valid::Capabilities, checks: &C
         modules.push(r);
     }
     for program in &set.programs {
+        if hidden[program.file].is_some() {
+            continue;
+        }
         let f = &set.files[program.file];
         let mut r = empty_report(&program.name, vec![f.path.clone()], false);
         if let Some(why) = &guard[program.file] {

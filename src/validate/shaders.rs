@@ -169,7 +169,12 @@ impl std::fmt::Display for Diagnostic {
                 .as_deref()
                 .map(|e| format!(" (entry point {e})"))
                 .unwrap_or_default();
-            write!(f, "error: {}{ep}: {}", self.file, self.message)
+            let at = match (self.line, self.column) {
+                (Some(l), Some(c)) => format!(":{l}:{c}"),
+                (Some(l), None) => format!(":{l}"),
+                _ => String::new(),
+            };
+            write!(f, "error: {}{at}{ep}: {}", self.file, self.message)
         } else {
             f.write_str(self.snippet.trim_end())
         }
@@ -260,10 +265,44 @@ pub fn compose_diagnostic(
             format!("import `{what}` not found (no file in the set has that #define_import_path)"),
             vec![(*pos..*pos, "imported here".to_string())],
         ),
+        // The preprocessor's errors carry a byte position: a line to show as well.
+        ComposerErrorInner::ImportParseError(_, pos)
+        | ComposerErrorInner::NotEnoughEndIfs(pos)
+        | ComposerErrorInner::TooManyEndIfs(pos)
+        | ComposerErrorInner::ElseWithoutCondition(pos)
+        | ComposerErrorInner::UnknownShaderDefOperator { pos, .. }
+        | ComposerErrorInner::UnknownShaderDef { pos, .. }
+        | ComposerErrorInner::InvalidShaderDefComparisonValue { pos, .. }
+        | ComposerErrorInner::OverrideNotVirtual { pos, .. } => (
+            error.inner.to_string(),
+            vec![(map(*pos..*pos), "here".to_string())],
+        ),
+        ComposerErrorInner::DecorationInSource(r) => (
+            error.inner.to_string(),
+            vec![(map(r.clone()), "here".to_string())],
+        ),
         other => (other.to_string(), Vec::new()),
     };
-    let message = undecorate(&message);
-    let notes: Vec<String> = notes.iter().map(|n| undecorate(n)).collect();
+    let message = super::naga_text::plain_ir(&undecorate(&message));
+    // naga's "Expression [14] is invalid" restates the label; the notes after it say why.
+    let notes: Vec<String> = notes
+        .iter()
+        .map(|n| super::naga_text::plain_ir(&undecorate(n)))
+        .filter(|n| !(n.starts_with("this ") && n.ends_with(" is invalid")))
+        .collect();
+    // A validation error points into the composed source, whose imported names carry
+    // naga_oil's markers: the snippet shows the text as the user wrote it.
+    let (source, offsets) = super::naga_text::strip_markers(&source);
+    let at = |o: usize| offsets.get(o).copied().unwrap_or(source.len());
+    let mut labels: Vec<(std::ops::Range<usize>, String)> = labels
+        .into_iter()
+        .map(|(r, t)| (at(r.start)..at(r.end), t))
+        .collect();
+    if labels.is_empty() {
+        if let Some(o) = super::naga_text::locate(&message, &source) {
+            labels.push((o..o + 2, "here".to_string()));
+        }
+    }
     let file = set
         .file_by_path(&path)
         .map(|i| set.files[i].path.clone())
@@ -282,7 +321,7 @@ pub fn compose_diagnostic(
                     .iter()
                     .map(|(r, t)| {
                         Label::primary(id, r.start.min(len)..r.end.min(len).max(r.start.min(len)))
-                            .with_message(undecorate(t))
+                            .with_message(super::naga_text::plain_ir(&undecorate(t)))
                     })
                     .collect(),
             )

@@ -696,3 +696,83 @@ fn render_with_a_shader_dir_uses_the_edited_shaders_and_refuses_a_broken_one() {
         "{stderr}"
     );
 }
+
+// Issue 25 item 8. Before: material.wgsl was listed as fine and every importer failed with
+// "import `smush::material` not found".
+#[test]
+fn a_define_import_path_hidden_by_an_unclosed_comment_is_reported_in_its_file() {
+    let dir = shader_copy("hidden_import_path");
+    let file = dir.join("material.wgsl");
+    let src = std::fs::read_to_string(&file).unwrap();
+    std::fs::write(&file, format!("/* a note never closed\n{src}")).unwrap();
+    let report = validate_dir(&dir);
+    let errors: Vec<_> = report.errors().collect();
+    assert_eq!(errors.len(), 1, "{errors:#?}");
+    assert!(
+        errors[0].file.ends_with("material.wgsl"),
+        "{}",
+        errors[0].file
+    );
+    assert_eq!(errors[0].line, Some(1));
+    assert!(
+        errors[0]
+            .message
+            .contains("`#define_import_path smush::material`")
+            && errors[0].message.contains("never closed"),
+        "{}",
+        errors[0].message
+    );
+    assert!(report.module("model").unwrap().skipped.is_some());
+}
+
+// Before: the snippet quoted the composed source, `frameX_naga_oil_mod_XONWXK43I…X.sh_red`,
+// labelled "naga::ir::Expression [14]", under "Function [35] 'sh_ambient' is invalid".
+#[test]
+fn snippets_show_the_source_as_written_without_naga_handles() {
+    let dir = shader_copy("unmangled");
+    edit_copy(
+        &dir.join("model.wgsl"),
+        "dot(v, frame.sh_blue))",
+        "frame.sh_blue)",
+        "sh_ambient's return",
+    );
+    let report = validate_dir(&dir);
+    let errors: Vec<_> = report.errors().collect();
+    assert_eq!(errors.len(), 1, "{errors:#?}");
+    let e = errors[0];
+    assert!(e.snippet.contains("frame.sh_blue"), "{}", e.snippet);
+    for bad in ["naga_oil_mod", "naga::ir::", "[35]", "Expression ["] {
+        assert!(
+            !e.snippet.contains(bad) && !e.message.contains(bad),
+            "{bad} in {e}"
+        );
+    }
+    assert!(
+        e.message.starts_with("function 'sh_ambient' is invalid"),
+        "{}",
+        e.message
+    );
+    assert!(e.line.is_some());
+}
+
+// Before: "error: --shader-dir DIR: error: expected …" (the prefix twice on one line).
+#[test]
+fn render_shader_dir_errors_say_error_once_a_line() {
+    let dir = shader_copy("prefix_once");
+    plant(&dir.join("model.wgsl"), "fn fs_main(", "    let x = ;");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_smush-viewer"))
+        .args(["render", "--width", "32", "--height", "32", "--shader-dir"])
+        .arg(&dir)
+        .arg("-o")
+        .arg(dir.join("x.png"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.lines().all(|l| l.matches("error:").count() <= 1),
+        "{err}"
+    );
+    assert!(err.contains("1 shader error(s)"), "{err}");
+    assert!(err.contains("model.wgsl:"), "{err}");
+}
