@@ -59,8 +59,11 @@ pub fn gltf(data: &[u8]) -> Result<(), String> {
         .map_err(|e| e.to_string())
 }
 
+/// Parsed as the model folder reads it, its error worded as the user sees it
+/// (`ssbh_error::describe`, which walks binrw's error tree: fuzzed too).
 fn read<T: SsbhData>(data: &[u8]) -> Result<T, String> {
-    T::read(&mut Cursor::new(data)).map_err(|e| crate::error_text::one_line(&e))
+    T::read(&mut Cursor::new(data))
+        .map_err(|e| crate::ssbh_error::describe(e.as_ref(), data.len() as u64))
 }
 
 /// One model-folder file, parsed by ssbh_data and built into a scene next to a one-mesh
