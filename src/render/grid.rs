@@ -1,5 +1,5 @@
-//! The floor grid overlay (shaders/grid.wgsl): the y = 0 plane around the orbit target, drawn
-//! after the model passes against the scene's depth, so models hide it. Not the game's; the
+//! The floor grid overlay (shaders/grid.wgsl): the y = 0 plane around the orbit target, one
+//! triangle (no seam), drawn after the model passes against the scene's depth, so models hide it. Not the game's; the
 //! viewer's View → Floor grid and `render --grid` turn it on.
 use crate::scene::Camera;
 use crate::shader_interface::layouts::GRID;
@@ -10,13 +10,13 @@ use std::collections::HashMap;
 pub use crate::shader_interface::bindings::grid::GridUniforms;
 
 impl GridUniforms {
-    /// A plane centred under the camera's target, sized to the view distance, a line per unit
-    /// (a power of ten of the distance, so lines neither vanish nor crowd).
+    /// The plane seen by `camera`: faded out at four view distances from the target, minor
+    /// lines a power of ten of the distance apart (so lines neither vanish nor crowd). Cheap.
     pub fn new(camera: &Camera) -> Self {
-        let half = (camera.distance * 4.0).max(1.0);
+        let radius = (camera.distance * 4.0).max(1.0);
         let spacing = 10f32.powf((camera.distance.max(1e-3) / 10.0).log10().floor());
         GridUniforms {
-            center: [camera.target.x, 0.0, camera.target.z, half],
+            center: [camera.target.x, 0.0, camera.target.z, radius],
             params: [spacing, 0.8, 0.0, 0.0],
         }
     }
@@ -106,6 +106,6 @@ impl GridPass {
         pass.set_pipeline(pipeline);
         pass.set_bind_group(0, frame, &[]);
         pass.set_bind_group(1, &view.bind_group, &[]);
-        pass.draw(0..6, 0..1);
+        pass.draw(0..3, 0..1);
     }
 }

@@ -275,3 +275,109 @@ fn render_grid_and_profile_options_work_from_the_command_line() {
     assert!(header.contains(Timing::Cpu.describe()), "{header}");
     assert!(stderr.contains("opaque+far+sort"), "{stderr}");
 }
+
+/// Where pixel centre (px, py) of a `size`² image sees the plane y = 0 (`None`: above the
+/// horizon or past the far plane): the CPU twin of shaders/grid.wgsl's ray cut.
+fn plane_point(inv: glam::Mat4, size: f32, px: f32, py: f32) -> Option<Vec2> {
+    let ndc = Vec2::new(2.0 * px / size - 1.0, 1.0 - 2.0 * py / size);
+    let near = inv * glam::Vec4::new(ndc.x, ndc.y, 0.0, 1.0);
+    let far = inv * glam::Vec4::new(ndc.x, ndc.y, 1.0, 1.0);
+    let d = -near.y / (far.y - near.y);
+    let p = near + (far - near) * d;
+    ((0.0..=1.0).contains(&d) && p.w > 0.0).then(|| Vec2::new(p.x / p.w, p.z / p.w))
+}
+
+// Issues 26 (item 4) and 28 (item 7). Before: two triangles drew the plane, with a dashed line
+// along their shared diagonal, a square's hard edge, and every line the same full white.
+#[test]
+fn the_floor_grid_is_seam_free_fades_out_and_colours_the_axes() {
+    let mut r = renderer();
+    let scene = quad_scene([0, 0, 0]);
+    // The quad (at the origin, facing +Z) stays; it hides a little of the grid in the middle.
+    let gpu = r.upload_scene(&scene);
+    let cam = Camera {
+        target: Vec3::ZERO,
+        yaw_degrees: 35.0,
+        pitch_degrees: 30.0,
+        distance: 10.0,
+        projection: Projection::Perspective {
+            fov_y_degrees: 50.0,
+        },
+        near: 0.1,
+        far: 400.0,
+    };
+    const N: usize = 128;
+    let mut s = settings(N as u32, N as u32);
+    s.bloom = false;
+    s.grid = true;
+    r.render_frame(&gpu, &cam, &s).unwrap();
+    let on = r.read_hdr().unwrap();
+    s.grid = false;
+    r.render_frame(&gpu, &cam, &s).unwrap();
+    let off = r.read_hdr().unwrap();
+    let inv = cam.view_projection(1.0).inverse();
+    let radius = 4.0 * cam.distance;
+    let (mut strays, mut plane_pixels) = (0, 0);
+    let (mut red, mut blue) = (0, 0);
+    let (mut inner_max, mut rim_max, mut beyond_max) = (0f32, 0f32, 0f32);
+    for y in 0..N {
+        for x in 0..N {
+            let i = y * N + x;
+            if on[i] == off[i] && off[i][3] > 0.0 {
+                continue; // the quad covers it
+            }
+            let c = |dx: f32, dy: f32| {
+                plane_point(inv, N as f32, x as f32 + 0.5 + dx, y as f32 + 0.5 + dy)
+            };
+            let (Some(p), Some(px), Some(py)) = (c(0.0, 0.0), c(1.0, 0.0), c(0.0, 1.0)) else {
+                assert!(
+                    on[i][3] < 0.01,
+                    "pixel {x},{y} above the horizon: {:?}",
+                    on[i]
+                );
+                continue;
+            };
+            plane_pixels += 1;
+            // Pixels per unit-spaced line, as fwidth sees it.
+            let w = (px - p).abs() + (py - p).abs();
+            let dist = |q: f32, w: f32| (q - q.round()).abs() / w.max(1e-6);
+            let to_line = dist(p.x, w.x).min(dist(p.y, w.y));
+            let a = on[i][3];
+            let r_frac = p.length() / radius;
+            if to_line > 3.0 && w.max_element() < 0.15 {
+                // Far from every line (and not near the horizon, where lines are faded out).
+                if a > 0.02 {
+                    strays += 1;
+                }
+                continue;
+            }
+            if r_frac < 0.25 {
+                inner_max = inner_max.max(a);
+            } else if (0.85..1.0).contains(&r_frac) {
+                rim_max = rim_max.max(a);
+            } else if r_frac > 1.0 {
+                beyond_max = beyond_max.max(a);
+            }
+            let [cr, _, cb, _] = on[i];
+            if dist(p.y, w.y) < 0.4 && dist(p.x, w.x) > 4.0 && r_frac < 0.25 && cr > 2.0 * cb {
+                red += 1; // the X axis, z = 0
+            }
+            if dist(p.x, w.x) < 0.4 && dist(p.y, w.y) > 4.0 && r_frac < 0.25 && cb > 2.0 * cr {
+                blue += 1; // the Z axis, x = 0
+            }
+        }
+    }
+    assert!(plane_pixels > N * N / 3, "{plane_pixels}");
+    assert_eq!(strays, 0, "grid pixels away from every line (a seam?)");
+    assert!(inner_max > 0.3, "{inner_max}");
+    assert!(
+        rim_max < 0.35 * inner_max,
+        "a hard edge: {rim_max} against {inner_max}"
+    );
+    assert!(
+        beyond_max < 0.01,
+        "drawn past the fade radius: {beyond_max}"
+    );
+    assert!(red >= 5 && blue >= 5, "axis pixels: {red} red, {blue} blue");
+    assert_no_gpu_errors(&r);
+}

@@ -540,24 +540,28 @@ fn hot_reload_replaces_every_registered_program_and_an_edited_grid_changes_the_p
         r.render_frame(&gpu, &cam, &s).unwrap();
         r.read_hdr().unwrap()
     };
-    // Line pixels (alpha > 0.05) and how many of them are clearly red.
+    // Line pixels (alpha > 0.05) and how many of them are clearly green (the built-in grid
+    // draws grey lines and red and blue axes).
     let lines = |hdr: &[[f32; 4]]| {
         let line: Vec<&[f32; 4]> = hdr.iter().filter(|p| p[3] > 0.05).collect();
-        let red = line.iter().filter(|p| p[0] > 2.0 * p[1] + 0.02).count();
-        (line.len(), red)
+        let green = line
+            .iter()
+            .filter(|p| p[1] > 2.0 * p[0].max(p[2]) + 0.02)
+            .count();
+        (line.len(), green)
     };
-    let (grey, red) = lines(&render(r.0));
+    let (grey, green) = lines(&render(r.0));
     assert!(
-        grey > 40 && red == 0,
-        "built-in grid: {grey} line pixels, {red} red"
+        grey > 40 && green == 0,
+        "built-in grid: {grey} line pixels, {green} green"
     );
 
     let dir = shader_copy("reload_grid");
     edit_copy(
         &dir.join("grid.wgsl"),
-        "return vec4<f32>(vec3<f32>(0.6) * a, a);",
-        "return vec4<f32>(vec3<f32>(0.6, 0.0, 0.0) * a, a);",
-        "grid.wgsl's return",
+        "    return c * (in.opacity * fade);",
+        "    return vec4<f32>(0.0, 0.6, 0.0, 1.0) * (c.a * in.opacity * fade);",
+        "grid.wgsl's colour",
     );
     r.0.reload_shaders_from_dir(&dir).unwrap();
     let registered: Vec<&str> = smush_viewer::shader_interface::programs::PROGRAMS
@@ -565,10 +569,10 @@ fn hot_reload_replaces_every_registered_program_and_an_edited_grid_changes_the_p
         .map(|p| p.name)
         .collect();
     assert_eq!(r.0.reloaded_programs(), registered);
-    let (edited, red) = lines(&render(r.0));
+    let (edited, green) = lines(&render(r.0));
     assert!(
-        edited > 40 && red == edited,
-        "reloaded grid: {edited} line pixels, {red} red"
+        edited > 40 && green == edited,
+        "reloaded grid: {edited} line pixels, {green} green"
     );
 
     r.0.reload_shaders(&builtin_set()).unwrap();
