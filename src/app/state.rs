@@ -82,6 +82,8 @@ pub struct Viewer {
     pending_animation: Option<PathBuf>,
     /// The frame the pending animation opens at (`view --anim FILE --frame N`).
     pending_frame: Option<f32>,
+    /// The window title last sent (sent again only when it changes).
+    window_title: String,
     watcher: Option<FileWatcher>,
     /// The text of File → Open path.
     pub open_path: String,
@@ -143,6 +145,7 @@ impl Viewer {
             loading: Vec::new(),
             pending_animation: None,
             pending_frame: None,
+            window_title: String::new(),
             watcher: FileWatcher::new().ok(),
             waker_set: false,
             open_path: String::new(),
@@ -308,15 +311,22 @@ impl Viewer {
         self.redraw = true;
     }
 
+    /// Opens finished loads in the order they were asked for (the slots of a folder as
+    /// c00, c01, …, whichever thread finishes first): a load waits for the ones before it.
     fn poll_loading(&mut self, renderer: &mut Renderer) {
-        let mut done = Vec::new();
-        for (i, (_, rx)) in self.loading.iter().enumerate() {
-            if let Ok(r) = rx.try_recv() {
-                done.push((i, r));
-            }
-        }
-        for (i, r) in done.into_iter().rev() {
-            let (path, _) = self.loading.remove(i);
+        while let Some((_, rx)) = self.loading.first() {
+            let r = match rx.try_recv() {
+                Ok(r) => r,
+                Err(std::sync::mpsc::TryRecvError::Empty) => break,
+                Err(std::sync::mpsc::TryRecvError::Disconnected) => {
+                    Err(crate::Error::Load(crate::load::LoadError::Panic {
+                        path: self.loading[0].0.clone(),
+                        stage: "loading",
+                        message: "the loading thread ended without a result".into(),
+                    }))
+                }
+            };
+            let (path, _) = self.loading.remove(0);
             match r {
                 Ok(scene) => self.add_document(renderer, Some(path), scene),
                 Err(e) => {
@@ -684,6 +694,32 @@ impl Viewer {
         Ok(())
     }
 
+    /// The window title: the shown document, `*` when it has unsaved edits, and how many
+    /// others do ("c00: body + sword * (+1 unsaved) — smush-viewer"). Cheap.
+    pub fn title(&self) -> String {
+        let Some(doc) = self.doc() else {
+            return "smush-viewer".to_string();
+        };
+        let star = if doc.is_modified() { " *" } else { "" };
+        let others = self
+            .docs
+            .iter()
+            .enumerate()
+            .filter(|(i, d)| *i != self.active && d.is_modified())
+            .count();
+        let more = if others > 0 {
+            format!(" (+{others} unsaved)")
+        } else {
+            String::new()
+        };
+        format!("{}{star}{more} — smush-viewer", doc.title())
+    }
+
+    /// The title last sent to the window ([`Viewer::title`] as of the last frame).
+    pub fn sent_title(&self) -> &str {
+        &self.window_title
+    }
+
     pub fn any_modified(&self) -> bool {
         self.docs.iter().any(Document::is_modified)
     }
@@ -702,6 +738,12 @@ impl Viewer {
         self.end_stale_compares(renderer);
         self.poll_checks();
         self.poll_watcher();
+        let title = self.title();
+        if title != self.window_title {
+            ui.ctx()
+                .send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
+            self.window_title = title;
+        }
         if let Some(r) = &mut self.shader_reload {
             let before = r.error.clone();
             if r.poll(renderer) {

@@ -74,11 +74,14 @@ impl Light {
         Vec3::new(y.sin() * p.cos(), p.sin(), y.cos() * p.cos())
     }
 
-    /// The inverse of [`Light::direction_from_yaw_pitch`]: (yaw, pitch) in degrees.
+    /// The inverse of [`Light::direction_from_yaw_pitch`]: (yaw, pitch) in degrees, yaw in
+    /// (−180, 180]: a light behind the model is yaw 180 (sin(180°) leaves x a hair below zero,
+    /// which atan2 would call −180).
     pub fn yaw_pitch(&self) -> (f32, f32) {
         let d = self.direction.normalize_or_zero();
+        let yaw = d.x.atan2(d.z).to_degrees();
         (
-            d.x.atan2(d.z).to_degrees(),
+            if yaw <= -179.9995 { yaw + 360.0 } else { yaw },
             d.y.clamp(-1.0, 1.0).asin().to_degrees(),
         )
     }

@@ -389,6 +389,8 @@ fn a_fighters_folders_of_one_slot_open_as_one_scene() {
     );
     let v = &h.state().0;
     let titles: Vec<String> = v.docs.iter().map(|d| d.title()).collect();
+    // Issue 28 item 7: in slot order, though c01 (one folder) finishes loading first.
+    assert_eq!(titles, ["c00: body + sword", "c01"], "slot order");
     let group = titles
         .iter()
         .position(|t| t == "c00: body + sword")

@@ -277,11 +277,18 @@ fn ctrl_s_on_a_glb_writes_its_materials_json_and_clears_the_marker() {
     let p = path.clone();
     let mut h = harness(move |r| Viewer::new(r, &[p]));
     open(&mut h);
+    let title = |h: &Harness<'_, State>| h.state().0.title();
+    assert_eq!(title(&h), "plain.glb — smush-viewer");
     let edited = Vec4::new(0.75, 0.5, 0.25, 1.0);
     edit_cv3(&mut h, edited);
     assert!(h.state().0.docs[0].is_modified());
+    // Issue 28 item 7: the window title names the document and its unsaved state.
+    assert_eq!(title(&h), "plain.glb * — smush-viewer");
+    h.run();
+    assert_eq!(h.state().0.sent_title(), "plain.glb * — smush-viewer");
     h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
     settle(&mut h);
+    assert_eq!(title(&h), "plain.glb — smush-viewer");
     let json = dir.join("plain.materials.json");
     let v = &h.state().0;
     assert!(!v.docs[0].is_modified(), "status: {}", v.status);

@@ -985,6 +985,11 @@ fn the_settings_panel_shows_the_render_command_for_the_view() {
     );
     click(&mut h, "Copy");
     assert_eq!(h.state().0.status, "copied the render command line");
+    // Issue 28 item 7: a light behind the model is written 180, not -180.
+    h.state_mut().0.options.light_yaw = 180.0;
+    h.run();
+    let behind = shown(&h);
+    assert!(behind.contains("--light '180,"), "{behind}");
 }
 
 /// Render settings → "Anti-aliasing": each choice sets the view's MSAA and FXAA, the frame
