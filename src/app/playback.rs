@@ -223,16 +223,21 @@ pub fn timeline(
         }
     });
     let last = p.final_frame().max(0.0);
-    let slider = ui.add(
-        egui::Slider::new(&mut p.frame, 0.0..=last)
-            .text("Frame")
-            .step_by(0.0)
-            .fixed_decimals(1),
-    );
-    if slider.dragged() || slider.changed() {
-        p.playing = false;
-    }
-    ui.label(format!("{:.1} / {last}", p.frame));
+    ui.horizontal(|ui| {
+        // The frame slider takes the timeline's width (it is the one you scrub with), leaving
+        // room for its value box, its name and the "frame / last" label.
+        ui.spacing_mut().slider_width = (ui.available_width() - 200.0).max(120.0);
+        let slider = ui.add(
+            egui::Slider::new(&mut p.frame, 0.0..=last)
+                .text("Frame")
+                .step_by(0.0)
+                .fixed_decimals(1),
+        );
+        if slider.dragged() || slider.changed() {
+            p.playing = false;
+        }
+        ui.label(format!("{:.1} / {last}", p.frame));
+    });
     if closed {
         *chosen = Some(PathBuf::new());
     }

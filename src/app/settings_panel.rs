@@ -94,8 +94,11 @@ fn debug_controls(s: &mut RenderSettings, ui: &mut egui::Ui) {
                 }
             }
         });
-    ui.horizontal_wrapped(|ui| {
-        ui.label("Channels");
+    // The name above, the four boxes in one row: wrapped beside the name, "A" fell onto a
+    // line of its own in a narrow panel.
+    ui.label("Channels");
+    ui.horizontal(|ui| {
+        ui.spacing_mut().item_spacing.x = 4.0;
         for (bit, n) in [(1u8, "R"), (2, "G"), (4, "B"), (8, "A")] {
             let mut on = s.channel_mask & bit != 0;
             if ui.checkbox(&mut on, n).changed() {

@@ -2,6 +2,7 @@
 //! timeline (frame step, play/pause, loop, the frame slider), the viewport pixels following
 //! the tracks, edits during playback, the "animated" marker, the motion list, and closing.
 use crate::viewer_features::{click, harness, settle, step_until, Answers, State};
+use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use smush_viewer::app::Viewer;
@@ -102,6 +103,21 @@ fn the_timeline_steps_plays_and_the_viewport_follows_the_tracks() {
     assert!(
         h.query_by_label("0.0 / 2").is_some(),
         "the timeline shows frame 0 of 2"
+    );
+    // Issue 28 item 7: the frame slider takes the timeline's width (it was ≈ 95 px, narrower
+    // than the speed slider).
+    let frame_w = h
+        .get_by_role_and_label(Role::Slider, "Frame")
+        .rect()
+        .width();
+    let speed_w = h
+        .get_by_role_and_label(Role::Slider, "Speed")
+        .rect()
+        .width();
+    let window_w = h.ctx.content_rect().width();
+    assert!(
+        frame_w > speed_w && frame_w > 0.6 * window_w,
+        "frame slider {frame_w} px, speed {speed_w} px, window {window_w} px"
     );
     // Frame 0 is the rest pose (measured again: the timeline made the viewport shorter).
     let (ball_rest, n) = mean_x(&frame(&h), true);

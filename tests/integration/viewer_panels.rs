@@ -1027,3 +1027,22 @@ fn the_anti_aliasing_box_switches_msaa_fxaa_and_off() {
     }
     assert_no_gpu_errors(&h.state().1);
 }
+
+// Issue 28 item 7: at 1280×800 the Channels row wrapped "A" onto a line of its own.
+#[test]
+fn the_channel_boxes_share_one_row() {
+    let mut h = crate::viewer_features::harness_sized(renderer(), [1280.0, 800.0], |r| {
+        Viewer::with_scene(r, one_quad())
+    });
+    h.get_by_role_and_label(Role::CheckBox, "A").scroll_to_me();
+    settle(&mut h);
+    let y = |c: &str| h.get_by_role_and_label(Role::CheckBox, c).rect().center().y;
+    for c in ["G", "B", "A"] {
+        assert!(
+            (y(c) - y("R")).abs() < 1.0,
+            "{c} at y {} but R at {}",
+            y(c),
+            y("R")
+        );
+    }
+}
