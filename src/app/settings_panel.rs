@@ -367,9 +367,14 @@ fn command_line_controls(v: &mut Viewer, ui: &mut egui::Ui) {
             v.status = "copied the render command line".into();
         }
     });
-    // Broken anywhere: an unbreakable word (a camera triple whose digits change with the
-    // viewport's aspect) would otherwise widen the panel, which resizes the viewport, which
-    // changes the numbers (seen as a one-pixel flicker of the viewport width).
+    ui.label(command_line_job(command, ui));
+}
+
+/// The command line as wrapped text: broken between words (a word longer than the line is
+/// still broken, so no word widens the panel, which would resize the viewport and change the
+/// numbers: a one-pixel flicker), and kept clear of the panel's floating scroll bar, which
+/// covered the end of each line.
+pub fn command_line_job(command: String, ui: &egui::Ui) -> egui::text::LayoutJob {
     let mut job = egui::text::LayoutJob::single_section(
         command,
         egui::TextFormat {
@@ -378,9 +383,10 @@ fn command_line_controls(v: &mut Viewer, ui: &mut egui::Ui) {
             ..Default::default()
         },
     );
-    job.wrap.max_width = ui.available_width();
-    job.wrap.break_anywhere = true;
-    ui.label(job);
+    let bar = ui.spacing().scroll.bar_width + ui.spacing().scroll.bar_outer_margin;
+    job.wrap.max_width = (ui.available_width() - bar).max(40.0);
+    job.wrap.break_anywhere = false;
+    job
 }
 
 /// The command line for the active document as the viewport shows it. Cheap.

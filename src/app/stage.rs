@@ -173,7 +173,11 @@ pub fn light_set_controls(v: &mut Viewer, ui: &mut egui::Ui, renderer: &Renderer
         LightSet::Fighter => "fighter (LightChr)".to_string(),
         LightSet::Stage(n) => format!("stage (LightStg{n})"),
     };
-    egui::ComboBox::from_label("Light set")
+    // The name on a line of its own: beside the combo in the narrow settings panel it was
+    // squeezed into a one-letter column that made the row ≈ 90 px tall.
+    ui.label("Light set");
+    egui::ComboBox::from_id_salt("light_set")
+        .width(ui.available_width().clamp(120.0, 220.0))
         .selected_text(current.map_or_else(|| "mixed".to_string(), name))
         .show_ui(ui, |ui| {
             ui.selectable_value(

@@ -1046,3 +1046,69 @@ fn the_channel_boxes_share_one_row() {
         );
     }
 }
+
+// Issue 28 item 7: at 1280×800 "Light set" was squeezed into a one-letter column beside a
+// ≈ 90 px tall combo.
+#[test]
+fn the_light_set_label_reads_on_one_line() {
+    let mut h = crate::viewer_features::harness_sized(renderer(), [1280.0, 800.0], |r| {
+        Viewer::with_scene(r, one_quad())
+    });
+    h.get_by_label("Light set").scroll_to_me();
+    settle(&mut h);
+    let label = h.get_by_label("Light set").rect();
+    assert!(
+        label.width() > 2.0 * label.height(),
+        "the label is {} × {} px",
+        label.width(),
+        label.height()
+    );
+    // The combo is the first one below the label.
+    let combo = h
+        .get_all_by_role(Role::ComboBox)
+        .map(|n| n.rect())
+        .filter(|r| r.top() >= label.bottom() - 1.0)
+        .min_by(|a, b| a.top().total_cmp(&b.top()))
+        .expect("a combo below the label");
+    assert!(
+        combo.top() - label.bottom() < 12.0,
+        "{combo:?} under {label:?}"
+    );
+    assert!(
+        combo.height() < 30.0,
+        "the combo is {} px tall",
+        combo.height()
+    );
+}
+
+// Issue 28 item 7: the command line broke mid-token and the panel's scroll bar covered the end
+// of its lines.
+#[test]
+fn the_command_line_wraps_between_words_clear_of_the_scroll_bar() {
+    let command = "smush-viewer render model -o model.png --width 1234 --height 567 \
+                   --camera '35.5,20.25,12.125' --target '0,8.5,0' --light '180,-45,1.5'"
+        .to_string();
+    let ctx = egui::Context::default();
+    let mut rows: Vec<String> = Vec::new();
+    let mut bar_clear = false;
+    let mut out = ctx.run_ui(Default::default(), |ui| {
+        ui.set_width(230.0);
+        let job = smush_viewer::app::settings_panel::command_line_job(command.clone(), ui);
+        bar_clear = job.wrap.max_width + ui.spacing().scroll.bar_width <= ui.available_width();
+        let galley = ui.fonts_mut(|f| f.layout_job(job));
+        rows = galley.rows.iter().map(|r| r.row.text()).collect();
+    });
+    out.textures_delta.clear();
+    assert!(bar_clear, "the text runs under the scroll bar");
+    assert!(rows.len() > 1, "{rows:?}");
+    // Every row but the last ends at a word's end (the space kept on the row or dropped).
+    let words: Vec<&str> = command.split(' ').collect();
+    for r in &rows[..rows.len() - 1] {
+        let last = r.trim_end().rsplit(' ').next().unwrap_or("");
+        assert!(
+            words.contains(&last),
+            "a row ends mid-token: {r:?} (rows {rows:?})"
+        );
+    }
+    assert_eq!(rows.concat().replace(' ', ""), command.replace(' ', ""));
+}
