@@ -1,4 +1,4 @@
-//! The menu bar: File (open by dialog, open an animation, recent, save, screenshot), Edit (undo/redo), View.
+//! The menu bar: File (open by dialog, open an animation, recent, save, screenshot), Edit (undo/redo), View, Help (device info).
 use super::camera::ViewPreset;
 use super::state::{Prompt, Viewer};
 use crate::render::Renderer;
@@ -9,6 +9,16 @@ pub fn menu_bar(v: &mut Viewer, ui: &mut egui::Ui, renderer: &mut Renderer) {
             ui.menu_button("File", |ui| file_menu(v, ui, renderer));
             ui.menu_button("Edit", |ui| edit_menu(v, ui, renderer));
             ui.menu_button("View", |ui| view_menu(v, ui));
+            ui.menu_button("Help", |ui| {
+                if ui
+                    .button("Device info…")
+                    .on_hover_text("the adapter, backend, driver, features and limits")
+                    .clicked()
+                {
+                    v.show_device_info = true;
+                    ui.close();
+                }
+            });
             document_picker(v, ui);
             if let Some(d) = v.doc() {
                 ui.label(format!(

@@ -9,6 +9,7 @@
 pub mod camera;
 pub mod compare;
 pub mod convert;
+pub mod device_info;
 pub mod dialogs;
 pub mod document;
 pub mod error;
@@ -47,6 +48,8 @@ pub struct ViewOptions {
     pub shader_dir: Option<PathBuf>,
     /// `--anim FILE --frame N`: an animation to open on the first model, paused at frame N.
     pub anim: Option<(PathBuf, f32)>,
+    /// `--backend`: the graphics API (`None`: `WGPU_BACKEND`, else wgpu's default).
+    pub backends: Option<wgpu::Backends>,
 }
 
 /// Shows the renderer's output target through egui_wgpu's native-texture registration. The
@@ -145,10 +148,10 @@ fn save_color_image(img: &egui::ColorImage, path: &std::path::Path) -> Result<()
     })
 }
 
-fn wgpu_configuration() -> egui_wgpu::WgpuConfiguration {
+fn wgpu_configuration(backends: Option<wgpu::Backends>) -> egui_wgpu::WgpuConfiguration {
     let mut config = egui_wgpu::WgpuConfiguration::default();
     if let egui_wgpu::WgpuSetup::CreateNew(setup) = &mut config.wgpu_setup {
-        if let Some(b) = wgpu::Backends::from_env() {
+        if let Some(b) = backends.or_else(wgpu::Backends::from_env) {
             setup.instance_descriptor.backends = b;
         }
         // The optional features `render` uses when the adapter has them (BC textures, wireframe).
@@ -166,7 +169,7 @@ fn wgpu_configuration() -> egui_wgpu::WgpuConfiguration {
 pub fn run(options: ViewOptions) -> i32 {
     let native = eframe::NativeOptions {
         renderer: eframe::Renderer::Wgpu,
-        wgpu_options: wgpu_configuration(),
+        wgpu_options: wgpu_configuration(options.backends),
         viewport: egui::ViewportBuilder::default()
             .with_title("smush-viewer")
             .with_inner_size([options.width.max(320.0), options.height.max(240.0)])

@@ -84,6 +84,8 @@ pub struct Viewer {
     pending_frame: Option<f32>,
     /// The window title last sent (sent again only when it changes).
     window_title: String,
+    /// Help → Device info is open.
+    pub show_device_info: bool,
     watcher: Option<FileWatcher>,
     /// The text of File → Open path.
     pub open_path: String,
@@ -146,6 +148,7 @@ impl Viewer {
             pending_animation: None,
             pending_frame: None,
             window_title: String::new(),
+            show_device_info: false,
             watcher: FileWatcher::new().ok(),
             waker_set: false,
             open_path: String::new(),
@@ -806,6 +809,7 @@ impl Viewer {
         egui::CentralPanel::default().show(ui, |ui| {
             super::viewport::ui(self, ui, renderer, host);
         });
+        self.device_info(ui, renderer);
         self.prompts(ui, renderer);
         // A drag, or typing into one text field (label, shader), is one undo step.
         if !ui.ctx().input(|i| i.pointer.any_down()) && !ui.ctx().egui_wants_keyboard_input() {
@@ -885,6 +889,18 @@ impl Viewer {
                 .send_viewport_cmd(egui::ViewportCommand::CancelClose);
             self.prompt = Some(Prompt::Close);
         }
+    }
+
+    fn device_info(&mut self, ui: &egui::Ui, renderer: &Renderer) {
+        if !self.show_device_info {
+            return;
+        }
+        let rows = super::device_info::report(renderer.context());
+        let mut open = true;
+        if super::device_info::window(ui.ctx(), &mut open, &rows).is_some() {
+            self.status = "copied the device info".into();
+        }
+        self.show_device_info = open;
     }
 
     fn prompts(&mut self, ui: &egui::Ui, renderer: &mut Renderer) {

@@ -27,6 +27,30 @@ pub struct ViewArgs {
     /// The frame `--anim` opens at (clamped to the animation).
     #[arg(long, default_value_t = 0.0, requires = "anim")]
     pub frame: f32,
+    /// The graphics API to draw with (default: Vulkan, or WGPU_BACKEND when set). gl is refused:
+    /// the renderer needs storage buffers in vertex shaders, which wgpu's GL backend lacks.
+    #[arg(long, value_enum)]
+    pub backend: Option<Backend>,
+}
+
+/// `view --backend`.
+#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Backend {
+    Vulkan,
+    Metal,
+    Dx12,
+    Gl,
+}
+
+impl Backend {
+    fn backends(self) -> wgpu::Backends {
+        match self {
+            Backend::Vulkan => wgpu::Backends::VULKAN,
+            Backend::Metal => wgpu::Backends::METAL,
+            Backend::Dx12 => wgpu::Backends::DX12,
+            Backend::Gl => wgpu::Backends::GL,
+        }
+    }
 }
 
 /// With `--screenshot` nobody watches the window: an input that cannot be loaded (or draws
@@ -72,6 +96,22 @@ fn no_display() -> Option<String> {
 }
 
 pub fn run(args: ViewArgs) -> i32 {
+    let env_gl = args.backend.is_none() && wgpu::Backends::from_env() == Some(wgpu::Backends::GL);
+    if env_gl {
+        eprintln!(
+            "error: WGPU_BACKEND=gl: the renderer needs Vulkan, Metal or DX12 (wgpu's GL backend \
+             lacks storage buffers in vertex shaders)\n  fix: unset WGPU_BACKEND (or set it to vulkan)"
+        );
+        return 2;
+    }
+    if args.backend == Some(Backend::Gl) {
+        eprintln!(
+            "error: --backend gl: the renderer needs Vulkan, Metal or DX12 (its parameter \
+             blocks are storage buffers read in vertex shaders, which wgpu's GL backend lacks)\n  \
+             fix: leave --backend out (Vulkan) or pick vulkan, metal or dx12"
+        );
+        return 2;
+    }
     // A screenshot's inputs are checked first: their errors say more than a missing display.
     if args.screenshot.is_some() {
         // Nobody reads the status line: an animation that cannot be read fails the run.
@@ -97,5 +137,6 @@ pub fn run(args: ViewArgs) -> i32 {
         height: args.height,
         shader_dir: args.shader_dir,
         anim: args.anim.map(|a| (a, args.frame)),
+        backends: args.backend.map(Backend::backends),
     })
 }

@@ -169,3 +169,39 @@ fn an_error_checkerboard_reads_as_one_in_a_default_render() {
         "{black} black pixels against {red} red: the checks glow into each other"
     );
 }
+
+// Issue 28 item 6: `view --backend`, with the GL refusal explained as `render` explains it.
+#[test]
+fn view_refuses_the_gl_backend_before_opening_a_window() {
+    for (args, env) in [
+        (vec!["view", "--backend", "gl"], None),
+        (vec!["view"], Some("gl")),
+    ] {
+        let mut c = bin();
+        c.args(&args);
+        if let Some(e) = env {
+            c.env("WGPU_BACKEND", e);
+        }
+        let o = run_within(c, LIMIT);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("needs Vulkan, Metal or DX12") && err.contains("fix:"),
+            "{err}"
+        );
+    }
+    let o = run_within(
+        {
+            let mut c = bin();
+            c.args(["view", "--backend", "opengl"]);
+            c
+        },
+        LIMIT,
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("vulkan, metal, dx12, gl"),
+        "{}",
+        stderr(&o)
+    );
+}

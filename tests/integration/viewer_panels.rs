@@ -1112,3 +1112,29 @@ fn the_command_line_wraps_between_words_clear_of_the_scroll_bar() {
     }
     assert_eq!(rows.concat().replace(' ', ""), command.replace(' ', ""));
 }
+
+// Issue 28 item 6: Help → Device info shows the adapter, backend, driver, features and limits.
+#[test]
+fn help_device_info_names_the_adapter_and_copies() {
+    let mut h = harness(|r| Viewer::with_scene(r, one_quad()));
+    click(&mut h, "Help");
+    click(&mut h, "Device info…");
+    settle(&mut h);
+    let name = h.state().1.context().adapter_info.name.clone();
+    for label in [
+        "Adapter",
+        "Backend",
+        "Driver",
+        "Optional features",
+        "Max texture size",
+    ] {
+        assert!(h.query_by_label(label).is_some(), "no {label} row");
+    }
+    assert!(
+        h.query_by_label(&name).is_some(),
+        "the adapter {name} is not shown"
+    );
+    assert!(h.query_by_label("Vulkan").is_some(), "the backend");
+    click(&mut h, "Copy device info");
+    assert_eq!(h.state().0.status, "copied the device info");
+}
