@@ -133,7 +133,7 @@ pub fn nuhlpb(data: &[u8]) -> Result<(), String> {
 /// A model animation (`--anim`): validated as `Animation::from_file` does, then sampled at its
 /// first, middle and last frames over a skeleton of the bones its tracks name.
 pub fn nuanmb(data: &[u8]) -> Result<(), String> {
-    let data: ssbh_data::anim_data::AnimData = read(data)?;
+    let data = crate::ssbh_error::read_anim(data)?;
     let anim = crate::anim::Animation::from_data(&data).map_err(|e| e.to_string())?;
     let mut names: Vec<String> = Vec::new();
     for t in &anim.transforms {

@@ -101,3 +101,25 @@ fn list(variants: &[(&str, BinError)]) -> String {
     let names: Vec<&str> = variants.iter().map(|(n, _)| *n).collect();
     names.join(", ")
 }
+
+/// A `.nuanmb` parsed as ssbh_data's `AnimData`, the reason in words on failure. Version 1.2
+/// files (not Smash Ultimate's: its animations are 2.0 and 2.1) are refused before ssbh_data
+/// converts them, because its 1.2 track reader unwraps a buffer index taken from the file and
+/// panics on a bad one (found by the stage_light fuzz target; a panic in a fuzz run or a
+/// batch is a crash, not an error).
+pub fn read_anim(bytes: &[u8]) -> Result<ssbh_data::anim_data::AnimData, String> {
+    use ssbh_lib::formats::anim::Anim;
+    let len = bytes.len() as u64;
+    let anim = Anim::read(&mut std::io::Cursor::new(bytes)).map_err(|e| describe(&e, len))?;
+    if matches!(anim, Anim::V12 { .. }) {
+        return Err(
+            "version 1.2 animations are not read (Smash Ultimate's are 2.0 and 2.1)".into(),
+        );
+    }
+    ssbh_data::anim_data::AnimData::try_from(&anim).map_err(|e| {
+        format!(
+            "damaged animation data: {}",
+            crate::error_text::one_line(&e)
+        )
+    })
+}

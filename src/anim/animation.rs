@@ -218,12 +218,10 @@ impl Animation {
     /// Reads a `.nuanmb` file.
     pub fn from_file(path: &Path) -> Result<Animation, AnimError> {
         let bytes = crate::limits::ANIMATION.read(path)?;
-        let len = bytes.len() as u64;
-        let data =
-            AnimData::read(&mut std::io::Cursor::new(bytes)).map_err(|e| AnimError::Read {
-                path: path.to_path_buf(),
-                reason: crate::ssbh_error::describe(e.as_ref(), len),
-            })?;
+        let data = crate::ssbh_error::read_anim(&bytes).map_err(|reason| AnimError::Read {
+            path: path.to_path_buf(),
+            reason,
+        })?;
         Animation::from_data(&data).map_err(|e| AnimError::InFile {
             path: path.to_path_buf(),
             source: Box::new(e),

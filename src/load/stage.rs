@@ -135,17 +135,8 @@ pub fn lights_from_bytes(
     frame: usize,
     out: &mut StageRender,
 ) -> Result<()> {
-    // ssbh_data's reader returns a `Box<dyn Error>` that is not `Send`: its message is kept.
-    let len = bytes.len() as u64;
-    let anim = AnimData::read(&mut std::io::Cursor::new(bytes)).map_err(|e| {
-        LoadError::invalid(
-            path,
-            format!(
-                "cannot read: {}",
-                crate::ssbh_error::describe(e.as_ref(), len)
-            ),
-        )
-    })?;
+    let anim = crate::ssbh_error::read_anim(bytes)
+        .map_err(|e| LoadError::invalid(path, format!("cannot read: {e}")))?;
     let last = anim.final_frame_index.max(0.0) as usize;
     if frame > last {
         out.warnings.push(format!(

@@ -54,6 +54,13 @@ fn stage_light_and_presets_seeds_reach_their_readers() {
     assert!(none.contains("no LightChr"), "{none}");
     let cut = run("stage_light", "cut_at_200.nuanmb").unwrap_err();
     assert!(cut.contains("truncated or damaged"), "{cut}");
+    // Found by 30 minutes of the stage_light target: a version 1.2 file whose track names
+    // a buffer it lacks panicked inside ssbh_data (an unwrap); both animation readers refuse
+    // 1.2 now.
+    for kind in ["stage_light", "nuanmb"] {
+        let v12 = run(kind, "fuzz_v12_buffer_index.nuanmb").unwrap_err();
+        assert!(v12.contains("version 1.2"), "{kind}: {v12}");
+    }
     assert_eq!(run("presets", "old_format.json"), Ok(()));
     assert_eq!(run("presets", "ssbh_editor.json"), Ok(()));
     assert_eq!(run("presets", "empty_list.json"), Ok(()));
