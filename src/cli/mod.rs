@@ -16,6 +16,7 @@ pub mod profile;
 mod render_cmd;
 mod render_run;
 mod stage_opt;
+mod texture_cmd;
 mod validate_cmd;
 mod view_cmd;
 
@@ -51,6 +52,8 @@ pub enum Command {
     /// Export or import materials as ssbh_data_json JSON.
     #[command(subcommand)]
     Matl(matl_cmd::MatlCommand),
+    /// Write one mip of one layer of a texture (.nutexb) as a PNG, and print its format.
+    Texture(texture_cmd::TextureArgs),
 }
 
 pub fn main() -> i32 {
@@ -84,6 +87,7 @@ fn dispatch(command: Command) -> i32 {
         Command::View(args) => view_cmd::run(args),
         Command::Check(args) => check_cmd::run(args),
         Command::Matl(cmd) => matl_cmd::run(cmd),
+        Command::Texture(args) => texture_cmd::run(args),
     }
 }
 

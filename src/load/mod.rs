@@ -17,6 +17,7 @@ pub mod save;
 pub mod scene_group;
 pub mod stage;
 pub mod texture_error;
+pub mod texture_export;
 
 pub use error::LoadError;
 pub use texture_error::TextureError;

@@ -35,6 +35,7 @@ mod shading;
 mod shadow;
 mod shards;
 mod stage_lights;
+mod texture_cli;
 mod viewer;
 mod viewer_anim;
 mod viewer_features;
