@@ -2,36 +2,7 @@
 //! image_dds: what `smush-viewer texture FILE.nutexb -o OUT.png --mip N --layer N` writes.
 //! Costly for large BCn textures (a CPU decode of the whole chain), no GPU.
 use super::texture_error::TextureError;
-use crate::scene::{TextureData, TextureFormat};
-
-/// The image_dds format of a texture format.
-fn image_format(f: TextureFormat) -> image_dds::ImageFormat {
-    use image_dds::ImageFormat as F;
-    use TextureFormat as T;
-    match f {
-        T::Rgba8Unorm => F::Rgba8Unorm,
-        T::Rgba8Srgb => F::Rgba8UnormSrgb,
-        T::Rgba16Float => F::Rgba16Float,
-        T::Rgba32Float => F::Rgba32Float,
-        T::R8Unorm => F::R8Unorm,
-        T::Bgra8Unorm => F::Bgra8Unorm,
-        T::Bgra8Srgb => F::Bgra8UnormSrgb,
-        T::Bc1Unorm => F::BC1RgbaUnorm,
-        T::Bc1Srgb => F::BC1RgbaUnormSrgb,
-        T::Bc2Unorm => F::BC2RgbaUnorm,
-        T::Bc2Srgb => F::BC2RgbaUnormSrgb,
-        T::Bc3Unorm => F::BC3RgbaUnorm,
-        T::Bc3Srgb => F::BC3RgbaUnormSrgb,
-        T::Bc4Unorm => F::BC4RUnorm,
-        T::Bc4Snorm => F::BC4RSnorm,
-        T::Bc5Unorm => F::BC5RgUnorm,
-        T::Bc5Snorm => F::BC5RgSnorm,
-        T::Bc6hUfloat => F::BC6hRgbUfloat,
-        T::Bc6hSfloat => F::BC6hRgbSfloat,
-        T::Bc7Unorm => F::BC7RgbaUnorm,
-        T::Bc7Srgb => F::BC7RgbaUnormSrgb,
-    }
-}
+use crate::scene::TextureData;
 
 /// Why a level cannot be exported.
 #[derive(Debug, thiserror::Error)]
@@ -77,7 +48,7 @@ pub fn decode_level(
         depth,
         layers,
         mipmaps: t.mip_count.max(1),
-        image_format: image_format(t.format),
+        image_format: t.format.image_dds_format(),
         data: &t.data[..],
     };
     let rgba = surface.decode_layers_mipmaps_rgba8(layer..layer + 1, mip..mip + 1)?;

@@ -158,16 +158,16 @@ impl TextureData {
     }
 }
 
-impl TextureData {
-    /// The same texture decoded to RGBA8 (sRGB kept) or, for BC6H, to RGBA16 float: what a device
-    /// without BC support uploads. Costly (CPU decode of every mip and layer).
-    pub fn decode(&self) -> Result<TextureData, SceneError> {
+impl TextureFormat {
+    /// The same format as image_dds names it (its decoders and encoders). Cheap.
+    pub fn image_dds_format(self) -> image_dds::ImageFormat {
         use image_dds::ImageFormat as F;
         use TextureFormat as T;
-        let image_format = match self.format {
-            T::Rgba8Unorm | T::Rgba8Srgb | T::Rgba16Float | T::Rgba32Float => {
-                return Ok(self.clone())
-            }
+        match self {
+            T::Rgba8Unorm => F::Rgba8Unorm,
+            T::Rgba8Srgb => F::Rgba8UnormSrgb,
+            T::Rgba16Float => F::Rgba16Float,
+            T::Rgba32Float => F::Rgba32Float,
             T::R8Unorm => F::R8Unorm,
             T::Bgra8Unorm => F::Bgra8Unorm,
             T::Bgra8Srgb => F::Bgra8UnormSrgb,
@@ -185,7 +185,22 @@ impl TextureData {
             T::Bc6hSfloat => F::BC6hRgbSfloat,
             T::Bc7Unorm => F::BC7RgbaUnorm,
             T::Bc7Srgb => F::BC7RgbaUnormSrgb,
-        };
+        }
+    }
+}
+
+impl TextureData {
+    /// The same texture decoded to RGBA8 (sRGB kept) or, for BC6H, to RGBA16 float: what a device
+    /// without BC support uploads. Costly (CPU decode of every mip and layer).
+    pub fn decode(&self) -> Result<TextureData, SceneError> {
+        use TextureFormat as T;
+        if matches!(
+            self.format,
+            T::Rgba8Unorm | T::Rgba8Srgb | T::Rgba16Float | T::Rgba32Float
+        ) {
+            return Ok(self.clone());
+        }
+        let image_format = self.format.image_dds_format();
         let (depth, layers) = match self.dimension {
             TextureDimension::D3 => (self.depth_or_layers, 1),
             _ => (1, self.depth_or_layers),
